@@ -1,0 +1,117 @@
+#include "cli.h"
+
+#include <unistd.h>
+
+#include <iomanip>
+#include <ostream>
+
+#include "box2d_build.h"
+#include "run.h"
+#include "scene_load.h"
+#include "version.h"
+
+namespace porebox {
+
+namespace {
+
+const char* kUsage =
+    "usage: porebox <command> [options]\n"
+    "\n"
+    "commands:\n"
+    "  run SCENE [--out DIR] [--quiet] [--force] [--set path=value]...\n"
+    "        run a scene; writes DIR/scene.json, DIR/series.csv, DIR/summary.json\n"
+    "        (DIR defaults to runs/<scene name>)\n"
+    "  check SCENE [--set path=value]...\n"
+    "        validate a scene and print it fully resolved\n"
+    "  keys  list every scene key with its type, default, unit and meaning\n"
+    "  --version, help\n"
+    "\n"
+    "exit codes: 0 done, 1 failed, 2 bad input, 3 run stopped as unstable\n";
+
+struct Args {
+  std::string command, scene, out;
+  std::vector<std::string> sets;
+  bool quiet = false, force = false;
+};
+
+// Returns an error message, or "" when the arguments parse.
+std::string parse(const std::vector<std::string>& a, Args& r) {
+  if (a.empty()) return "no command given";
+  r.command = a[0];
+  for (std::size_t i = 1; i < a.size(); ++i) {
+    const std::string& s = a[i];
+    auto value = [&](const char* opt) -> std::string {
+      if (i + 1 >= a.size()) throw std::string(opt) + " needs a value";
+      return a[++i];
+    };
+    if (s == "--out") r.out = value("--out");
+    else if (s == "--set") r.sets.push_back(value("--set"));
+    else if (s.rfind("--set=", 0) == 0) r.sets.push_back(s.substr(6));
+    else if (s.rfind("--out=", 0) == 0) r.out = s.substr(6);
+    else if (s == "--quiet") r.quiet = true;
+    else if (s == "--force") r.force = true;
+    else if (!s.empty() && s[0] == '-') return "unknown option " + s;
+    else if (r.scene.empty()) r.scene = s;
+    else return "unexpected argument " + s;
+  }
+  return "";
+}
+
+}  // namespace
+
+int cli_main(const std::vector<std::string>& argv, std::ostream& out, std::ostream& err) {
+  if (!argv.empty() && (argv[0] == "--version" || argv[0] == "version")) {
+    out << "porebox " << kVersion << "\nBox2D " << kBox2DVersion << " (" << kBox2DBuild
+        << ", sizeof(b2Vec2::x) = " << sizeof(b2Vec2::x) << ")\n";
+    return kExitOk;
+  }
+  if (argv.empty() || argv[0] == "help" || argv[0] == "--help" || argv[0] == "-h") {
+    (argv.empty() ? err : out) << kUsage;
+    return argv.empty() ? kExitBadInput : kExitOk;
+  }
+  Args a;
+  try {
+    const std::string bad = parse(argv, a);
+    if (!bad.empty()) {
+      err << "porebox: " << bad << "\n" << kUsage;
+      return kExitBadInput;
+    }
+  } catch (const std::string& bad) {
+    err << "porebox: " << bad << "\n";
+    return kExitBadInput;
+  }
+  if (a.command == "keys") {
+    out << "| key | type | default | unit | allowed | meaning |\n|---|---|---|---|---|---|\n";
+    for (const auto& k : scene_keys())
+      out << "| `" << k.path << "` | " << k.type << " | " << k.default_value << " | " << k.unit << " | "
+          << k.allowed << " | " << k.help << " |\n";
+    return kExitOk;
+  }
+  if (a.command != "run" && a.command != "check") {
+    err << "porebox: unknown command '" << a.command << "'\n" << kUsage;
+    return kExitBadInput;
+  }
+  if (a.scene.empty()) {
+    err << "porebox " << a.command << ": which scene? (porebox " << a.command << " SCENE.json)\n";
+    return kExitBadInput;
+  }
+  LoadedScene loaded;
+  try {
+    loaded = load_scene_file(a.scene, a.sets);
+  } catch (const SceneError& e) {
+    err << "porebox: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  if (a.command == "check") {
+    out << loaded.resolved.dump(2) << "\n";
+    return kExitOk;
+  }
+  RunOptions opt;
+  opt.scene_file = a.scene;
+  opt.out_dir = a.out.empty() ? "runs/" + loaded.scene.name : a.out;
+  opt.force = a.force;
+  opt.progress = !a.quiet && isatty(STDERR_FILENO);
+  return run_scene(loaded, opt, out, err);
+}
+
+}  // namespace porebox

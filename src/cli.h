@@ -1,0 +1,14 @@
+#pragma once
+// The `porebox` command line: subcommands, help, exit codes.
+//   0 done, 1 failed (I/O, internal), 2 bad input (scene, arguments), 3 run unstable.
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace porebox {
+
+enum ExitCode { kExitOk = 0, kExitFailed = 1, kExitBadInput = 2, kExitUnstable = 3 };
+
+int cli_main(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+}  // namespace porebox

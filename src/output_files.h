@@ -1,0 +1,35 @@
+#pragma once
+// Files a run writes. Whole files (summary.json, scene.json) are written atomically:
+// temp file, fsync, rename, so a reader never sees half of one. series.csv grows a
+// row at a time and is flushed after each row, so an interrupted run keeps its rows.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace porebox {
+
+void write_file_atomic(const std::string& path, const std::string& contents);
+
+// Create `dir` (and parents). Refuses a non-empty existing directory unless `force`.
+// Returns an empty string on success, else the reason.
+std::string prepare_output_dir(const std::string& dir, bool force);
+
+class SeriesWriter {
+ public:
+  SeriesWriter() = default;
+  SeriesWriter(const SeriesWriter&) = delete;
+  SeriesWriter& operator=(const SeriesWriter&) = delete;
+  ~SeriesWriter();
+  // Opens `path` and writes the header row.
+  void open(const std::string& path, const std::vector<std::string>& columns);
+  void row(const std::vector<double>& values);  // one value per column
+  bool is_open() const { return file_ != nullptr; }
+  std::size_t columns() const { return columns_; }
+
+ private:
+  std::FILE* file_ = nullptr;
+  std::size_t columns_ = 0;
+  std::string path_;
+};
+
+}  // namespace porebox

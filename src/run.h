@@ -1,0 +1,24 @@
+#pragma once
+// `porebox run`: one scene from start to its outputs.
+#include <iosfwd>
+#include <string>
+
+#include "scene_load.h"
+
+namespace porebox {
+
+struct RunOptions {
+  std::string scene_file;  // as given, for messages
+  std::string out_dir;
+  bool force = false;      // write into a non-empty out_dir
+  bool progress = false;   // progress line on the terminal
+};
+
+// Writes out_dir/scene.json first (the resolved scene, with versions), then runs
+// the scene's stages, then out_dir/summary.json. Returns an ExitCode.
+int run_scene(const LoadedScene& scene, const RunOptions& opt, std::ostream& out, std::ostream& err);
+
+// The resolved scene as written to scene.json: the scene plus what produced it.
+json scene_record(const LoadedScene& scene);
+
+}  // namespace porebox

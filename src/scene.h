@@ -1,0 +1,226 @@
+#pragma once
+// The scene: plain parameter structs, SI units, defaults from the paper
+// (Khalili & Mahboubi 2013, Tables 3-6). The JSON scene maps onto these one to one
+// (scene_fields.h); `porebox keys` prints every key with its unit and default.
+// Optional components (std::optional) are built only when the scene declares them.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scene_fields.h"
+
+namespace porebox {
+
+// Linear spring contact with a Coulomb slider (Fig. 2).
+struct ContactMaterial {
+  double kn = 1e8;        // normal stiffness, N/m
+  double ks = 1e8;        // shear stiffness, N/m
+  double friction = 0.5;  // Coulomb coefficient mu, -
+
+  template <class V>
+  void fields(V& v) {
+    v.number("kn", kn, "N/m", positive(), "normal contact stiffness");
+    v.number("ks", ks, "N/m", nonnegative(), "shear contact stiffness");
+    v.number("friction", friction, "-", nonnegative(), "Coulomb friction coefficient mu (|Fs| <= mu Fn)");
+  }
+};
+
+struct Grains {
+  int count = 1228;                        // inner particles, -
+  double diameter_min = 3.6e-3;            // m
+  double diameter_max = 5.58e-3;           // m
+  std::string distribution = "uniform_count";
+  double density = 2500;                   // kg/m^3
+  double bulk_modulus = 35e9;              // Bp, Pa (mixture modulus, eq. 4)
+  ContactMaterial contact{};               // grain-grain contact
+
+  template <class V>
+  void fields(V& v) {
+    v.integer("count", count, between(1, 5e6), "number of inner particles");
+    v.number("diameter_min", diameter_min, "m", positive(), "smallest diameter");
+    v.number("diameter_max", diameter_max, "m", positive(), "largest diameter");
+    v.choice("distribution", distribution, {"uniform_count", "uniform_area"},
+             "diameters uniform by count, or by solid area (more small grains)");
+    v.number("density", density, "kg/m^3", positive(), "grain density");
+    v.number("bulk_modulus", bulk_modulus, "Pa", positive(), "grain bulk modulus Bp (eq. 4)");
+    v.object("contact", contact, "grain-grain contact law");
+  }
+};
+
+// PFC local damping F_damp = -alpha |F| sign(v) per degree of freedom, and an
+// optional viscous normal dashpot as a fraction of critical damping.
+struct Damping {
+  double local = 0.7;           // alpha, -
+  double normal_viscous = 0.0;  // fraction of critical damping of the normal spring, -
+
+  template <class V>
+  void fields(V& v) {
+    v.number("local", local, "-", between(0, 1), "PFC local (non-viscous) damping alpha");
+    v.number("normal_viscous", normal_viscous, "-", between(0, 1),
+             "viscous normal dashpot, fraction of critical damping");
+  }
+};
+
+struct TimeStep {
+  double dt = 0;        // s; 0 = from the critical time step times `safety`
+  double safety = 0.2;  // fraction of the critical time step, -
+
+  template <class V>
+  void fields(V& v) {
+    v.number("dt", dt, "s", nonnegative(), "time step; 0 = safety x critical time step");
+    v.number("safety", safety, "-", above_up_to(0, 1), "fraction of the critical time step used when dt = 0");
+  }
+};
+
+// Fig. 5: random placement with radii / shrink in a loose box, growth to full
+// size with velocities damped, then the four box walls close in (servo) until the
+// assembly settles under `pressure`. The friction used here sets how dense it gets.
+struct Generation {
+  double aspect_ratio = 2.0;        // box height / width, -
+  double initial_void_ratio = 0.35; // void ratio of the loose box at full radii, -
+  double shrink = 1.6;              // radii divided by this at random placement, -
+  double friction = 0.1;            // grain friction while generating, -
+  double pressure = 20e3;           // Pa, wall stress the box closes to
+  double target_void_ratio = 0;     // -, 0 = none; else the friction is tuned toward it
+  double target_tolerance = 0.003;  // -, accepted |e - target|
+  double growth_time = 0.01;        // s of simulated time to grow radii
+  double settle_unbalanced = 1e-3;  // settled when mean unbalanced / mean contact force below this, -
+  double max_time = 0.5;            // s of simulated time before giving up
+
+  template <class V>
+  void fields(V& v) {
+    v.number("aspect_ratio", aspect_ratio, "-", positive(), "generation box height / width");
+    v.number("initial_void_ratio", initial_void_ratio, "-", positive(),
+             "void ratio of the loose generation box at full radii (sets its size)");
+    v.number("shrink", shrink, "-", at_least(1), "radii divided by this at random placement");
+    v.number("friction", friction, "-", nonnegative(), "grain friction during generation");
+    v.number("pressure", pressure, "Pa", positive(), "stress the box walls close to");
+    v.number("target_void_ratio", target_void_ratio, "-", nonnegative(),
+             "void ratio to tune the generation friction toward; 0 = none");
+    v.number("target_tolerance", target_tolerance, "-", positive(), "accepted |e - target_void_ratio|");
+    v.number("growth_time", growth_time, "s", positive(), "simulated time over which radii grow");
+    v.number("settle_unbalanced", settle_unbalanced, "-", positive(),
+             "settled when mean unbalanced force / mean contact force is below this");
+    v.number("max_time", max_time, "s", positive(), "simulated time allowed for settling");
+  }
+};
+
+struct Walls {
+  ContactMaterial contact{1e8, 1e8, 0.5};  // wall-grain contact (Table 4)
+  double length_factor = 3.0;              // wall length / specimen width, -
+
+  template <class V>
+  void fields(V& v) {
+    v.object("contact", contact, "wall-particle contact law");
+    v.number("length_factor", length_factor, "-", at_least(1), "wall length as a multiple of the specimen width");
+  }
+};
+
+struct Membrane {
+  int beads = 300;                         // boundary particles in the ring, -
+  double bead_diameter = 0;                // m; 0 = the size that closes the ring
+  double density = 2500;                   // kg/m^3
+  ContactMaterial contact{1e8, 1e8, 0.0};  // bead-grain and bead-bead contact
+
+  template <class V>
+  void fields(V& v) {
+    v.integer("beads", beads, between(12, 1e6), "boundary particles in the ring");
+    v.number("bead_diameter", bead_diameter, "m", nonnegative(), "bead diameter; 0 = the diameter that closes the ring");
+    v.number("density", density, "kg/m^3", positive(), "bead density");
+    v.object("contact", contact, "contact law of the beads");
+  }
+};
+
+struct Consolidation {
+  double sigma3 = 100e3;             // Pa, isotropic confining stress
+  double stress_tolerance = 0.01;    // relative error of wall and membrane stress, -
+  double unbalanced = 1e-4;          // mean unbalanced / mean contact force, -
+  double max_time = 1.0;             // s of simulated time before giving up
+
+  template <class V>
+  void fields(V& v) {
+    v.number("sigma3", sigma3, "Pa", positive(), "isotropic consolidation stress");
+    v.number("stress_tolerance", stress_tolerance, "-", above_up_to(0, 1),
+             "equilibrium: wall stresses within this relative error of sigma3");
+    v.number("unbalanced", unbalanced, "-", positive(),
+             "equilibrium: mean unbalanced force / mean contact force below this");
+    v.number("max_time", max_time, "s", positive(), "simulated time allowed to reach equilibrium");
+  }
+};
+
+struct Shear {
+  std::string method = "drained";
+  double axial_strain_end = 0.10;  // -, stop at this axial strain
+  double strain_rate = 0.5;        // 1/s, top wall velocity / initial height
+
+  template <class V>
+  void fields(V& v) {
+    v.choice("method", method, {"drained"}, "test method (Table 6)");
+    v.number("axial_strain_end", axial_strain_end, "-", above_up_to(0, 0.5), "axial strain at which shearing stops");
+    v.number("strain_rate", strain_rate, "1/s", positive(), "axial strain rate (top wall velocity / height)");
+  }
+};
+
+struct Output {
+  double series_strain_interval = 1e-4;  // -, a series row per this much axial strain (shear)
+  int series_every_steps = 1000;         // -, a series row at least every this many steps
+
+  template <class V>
+  void fields(V& v) {
+    v.number("series_strain_interval", series_strain_interval, "-", positive(),
+             "axial strain between rows of series.csv while shearing");
+    v.integer("series_every_steps", series_every_steps, between(1, 1e9),
+              "steps between rows of series.csv at the latest");
+  }
+};
+
+// Written by `porebox run` into the resolved scene.json: what produced it. Read
+// back without effect, so a resolved scene runs again as it is.
+struct Provenance {
+  std::string version;  // porebox version
+  std::string box2d;    // Box2D version and build
+
+  template <class V>
+  void fields(V& v) {
+    v.text("version", version, "porebox version that wrote this resolved scene (informational)");
+    v.text("box2d", box2d, "Box2D version and build that wrote it (informational)");
+  }
+};
+
+struct Scene {
+  std::string name = "scene";
+  std::string description;
+  std::int64_t seed = 1;
+  std::vector<double> gravity{0.0, 0.0};  // m/s^2
+  Grains grains{};
+  Damping damping{};
+  TimeStep time{};
+  Generation generation{};
+  std::optional<Walls> walls;
+  std::optional<Membrane> membrane;
+  std::optional<Consolidation> consolidation;
+  std::optional<Shear> shear;
+  Output output{};
+  std::optional<Provenance> porebox;
+
+  template <class V>
+  void fields(V& v) {
+    v.text("name", name, "label used in outputs");
+    v.text("description", description, "free text");
+    v.integer("seed", seed, between(0, 9.0e15), "random seed of specimen generation");
+    v.numbers("gravity", gravity, "m/s^2", any_number(), 2, 2, "gravity vector (none in the paper's tests)");
+    v.object("grains", grains, "inner particles (Table 3)");
+    v.object("damping", damping, "damping of every body");
+    v.object("time", time, "time step");
+    v.object("generation", generation, "specimen generation (Fig. 5)");
+    v.component("walls", walls, "rigid top and bottom walls (Table 4)");
+    v.component("membrane", membrane, "ring of boundary particles with tension-only links");
+    v.component("consolidation", consolidation, "isotropic consolidation (needs walls and membrane)");
+    v.component("shear", shear, "biaxial shear (needs consolidation)");
+    v.object("output", output, "what is written and how often");
+    v.component("porebox", porebox, "provenance written by porebox run (informational, ignored)");
+  }
+};
+
+}  // namespace porebox

@@ -1,0 +1,124 @@
+#include "scene_load.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace porebox {
+
+namespace {
+
+// "a.b.c" or "/a/b/c" -> JSON pointer "/a/b/c".
+std::string pointer_of(const std::string& path) {
+  if (!path.empty() && path[0] == '/') return path;
+  std::string p = "/";
+  for (char c : path) p += (c == '.') ? '/' : c;
+  return p;
+}
+
+void apply_override(json& root, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw SceneError("--set", "", "path=value (e.g. consolidation.sigma3=200e3)", "\"" + assignment + "\"");
+  const std::string path = pointer_of(assignment.substr(0, eq));
+  const std::string text = assignment.substr(eq + 1);
+  json value = json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (value.is_discarded()) value = text;  // a bare word is a string
+  // Create intermediate objects, so `--set walls.contact.kn=1e9` declares `walls`.
+  json::json_pointer ptr(path);
+  json* node = &root;
+  std::string walked;
+  std::vector<std::string> parts;
+  for (json::json_pointer p = ptr; !p.empty(); p = p.parent_pointer()) parts.insert(parts.begin(), p.back());
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    walked += "/" + parts[i];
+    if (node->is_null()) *node = json::object();
+    if (!node->is_object())
+      throw SceneError("--set " + assignment, walked, "an object to hold the key", describe_json(*node));
+    node = &(*node)[parts[i]];
+  }
+  if (node->is_null()) *node = json::object();
+  if (!node->is_object())
+    throw SceneError("--set " + assignment, walked, "an object to hold the key", describe_json(*node));
+  (*node)[parts.back()] = value;
+}
+
+}  // namespace
+
+json resolved_json(Scene s) {
+  json out = json::object();
+  JsonWriter w(out);
+  s.fields(w);
+  return out;
+}
+
+std::vector<KeyDoc> scene_keys() {
+  std::vector<KeyDoc> rows;
+  Scene s;
+  DocWriter d(rows, "");
+  s.fields(d);
+  return rows;
+}
+
+void check_scene(const Scene& s, const std::string& file) {
+  auto fail = [&](const std::string& path, const std::string& expected, const std::string& found) {
+    throw SceneError(file, path, expected, found);
+  };
+  const Grains& g = s.grains;
+  if (g.diameter_min > g.diameter_max)
+    fail("/grains/diameter_min", "diameter_min <= diameter_max (" + format_number(g.diameter_max) + " m)",
+         format_number(g.diameter_min));
+  const Generation& gen = s.generation;
+  if (gen.target_void_ratio > 0) {
+    if (gen.target_void_ratio < kHexagonalVoidRatio)
+      fail("/generation/target_void_ratio",
+           "a void ratio some packing of disks can reach (>= " + format_number(kHexagonalVoidRatio) +
+               ", the densest packing, hexagonal)",
+           format_number(gen.target_void_ratio));
+    if (gen.target_void_ratio >= gen.initial_void_ratio)
+      fail("/generation/target_void_ratio",
+           "a void ratio below generation.initial_void_ratio (" + format_number(gen.initial_void_ratio) +
+               "): the box only closes in",
+           format_number(gen.target_void_ratio));
+  }
+  if (s.consolidation && !(s.walls && s.membrane))
+    fail("/consolidation", "walls and membrane declared too (consolidation loads them)", "no " +
+         std::string(!s.walls ? "walls" : "membrane"));
+  if (s.shear && !s.consolidation)
+    fail("/shear", "consolidation declared too (shear starts from a consolidated specimen)", "no consolidation");
+  if (s.membrane && s.membrane->bead_diameter > 0 && s.membrane->bead_diameter > g.diameter_min)
+    fail("/membrane/bead_diameter", "a bead no larger than the smallest grain (" + format_number(g.diameter_min) +
+         " m), so beads keep grains in", format_number(s.membrane->bead_diameter));
+}
+
+LoadedScene load_scene_text(const std::string& text, const std::string& file,
+                            const std::vector<std::string>& overrides) {
+  json root;
+  try {
+    root = json::parse(text);
+  } catch (const json::parse_error& e) {
+    // nlohmann's message carries line and column; keep it, but say it our way.
+    std::string what = e.what();
+    const auto pos = what.find("parse error");
+    throw SceneError(file, "", "valid JSON", pos == std::string::npos ? what : what.substr(pos));
+  }
+  if (!root.is_object()) throw SceneError(file, "", "a JSON object at the top", describe_json(root));
+  for (const auto& o : overrides) apply_override(root, o);
+  LoadedScene out;
+  JsonReader r(root, "", file);
+  out.scene.fields(r);
+  r.finish();
+  check_scene(out.scene, file);
+  out.resolved = resolved_json(out.scene);
+  return out;
+}
+
+LoadedScene load_scene_file(const std::string& file, const std::vector<std::string>& overrides) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw SceneError(file, "", "a readable scene file", "cannot open it");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return load_scene_text(ss.str(), file, overrides);
+}
+
+}  // namespace porebox

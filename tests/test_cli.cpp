@@ -1,0 +1,106 @@
+// The command line: exit codes, --set, the resolved scene written.
+#include <doctest/doctest.h>
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "cli.h"
+#include "scene_load.h"
+
+using namespace porebox;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string out, err;
+};
+
+Result cli(std::vector<std::string> args) {
+  std::ostringstream out, err;
+  const int code = cli_main(args, out, err);
+  return {code, out.str(), err.str()};
+}
+
+std::string temp_dir(const std::string& name) {
+  const auto d = fs::temp_directory_path() / ("porebox_test_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d.string();
+}
+
+std::string write_scene(const std::string& dir, const std::string& text) {
+  fs::create_directories(dir);
+  const std::string path = dir + "/scene.json";
+  std::ofstream(path) << text;
+  return path;
+}
+
+}  // namespace
+
+TEST_CASE("--version names porebox, Box2D and its precision") {
+  const auto r = cli({"--version"});
+  CHECK(r.code == 0);
+  CHECK(r.out.find("porebox 0.1.0") != std::string::npos);
+  CHECK(r.out.find("Box2D 2.4.1 (double precision") != std::string::npos);
+  CHECK(r.out.find("sizeof(b2Vec2::x) = 8") != std::string::npos);
+}
+
+TEST_CASE("usage errors exit 2") {
+  CHECK(cli({}).code == kExitBadInput);
+  CHECK(cli({"frobnicate"}).code == kExitBadInput);
+  CHECK(cli({"run"}).code == kExitBadInput);
+  CHECK(cli({"run", "a.json", "--bogus"}).err.find("unknown option --bogus") != std::string::npos);
+  CHECK(cli({"run", "a.json", "--set"}).err.find("--set needs a value") != std::string::npos);
+  CHECK(cli({"help"}).code == 0);
+}
+
+TEST_CASE("a bad scene exits 2 with the validator's message and writes nothing") {
+  const std::string dir = temp_dir("bad");
+  const std::string scene = write_scene(dir, R"({"grains": {"contact": {"kn": -1}}})");
+  const auto r = cli({"run", scene, "--out", dir + "/out", "--quiet"});
+  CHECK(r.code == kExitBadInput);
+  CHECK(r.err == "porebox: " + scene + ": at /grains/contact/kn: expected a number > 0 (N/m), found -1\n");
+  CHECK_FALSE(fs::exists(dir + "/out"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("run writes the resolved scene, with --set applied, and a summary") {
+  const std::string dir = temp_dir("run");
+  const std::string scene = write_scene(dir, R"({"name": "t", "grains": {"count": 10}})");
+  const auto r = cli({"run", scene, "--out", dir + "/out", "--quiet", "--set", "seed=42"});
+  REQUIRE(r.code == 0);
+  std::ifstream f(dir + "/out/scene.json");
+  const auto resolved = json::parse(f);
+  CHECK(resolved["seed"] == 42);
+  CHECK(resolved["grains"]["count"] == 10);
+  CHECK(resolved["grains"]["contact"]["kn"] == 1e8);  // defaults are written out
+  CHECK(resolved["porebox"]["version"] == "0.1.0");
+  CHECK(fs::exists(dir + "/out/summary.json"));
+  // The resolved scene runs again as it is: a run can be repeated exactly.
+  const std::string copy = dir + "/again.json";
+  fs::copy_file(dir + "/out/scene.json", copy);
+  CHECK(cli({"check", copy}).code == 0);
+  // An existing, non-empty output directory is not overwritten without --force.
+  const auto again = cli({"run", scene, "--out", dir + "/out", "--quiet"});
+  CHECK(again.code == kExitBadInput);
+  CHECK(again.err.find("exists and is not empty (pass --force") != std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("the real binary's exit code for a bad scene is 2") {
+  const std::string dir = temp_dir("bin");
+  const std::string scene = write_scene(dir, R"({"grains": {"count": -3}})");
+  const std::string cmd = std::string(POREBOX_BINARY) + " check " + scene + " 2> " + dir + "/err.txt";
+  const int status = std::system(cmd.c_str());
+  CHECK(WEXITSTATUS(status) == 2);
+  std::ifstream e(dir + "/err.txt");
+  std::string line;
+  std::getline(e, line);
+  CHECK(line == "porebox: " + scene + ": at /grains/count: expected a whole number in [1, 5000000], found -3");
+  fs::remove_all(dir);
+}
