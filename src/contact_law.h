@@ -1,0 +1,57 @@
+#pragma once
+// The soft contact law of the paper (Fig. 2) and PFC local damping. Pure functions
+// of the contact's geometry, velocity and history: no Box2D, so they are tested
+// against closed forms directly (tests/test_contact_law.cpp).
+#include <algorithm>
+#include <cmath>
+
+namespace porebox {
+
+// Parameters of one pair of materials.
+struct PairLaw {
+  double kn = 1e8;        // normal stiffness, N/m
+  double ks = 1e8;        // shear stiffness, N/m
+  double friction = 0.5;  // Coulomb coefficient mu, -
+  double dashpot = 0.0;   // viscous normal damping, fraction of critical, -
+};
+
+struct ContactForce {
+  double fn = 0;         // normal force on B along n (>= 0, pushes B away from A), N
+  double fs = 0;         // tangential force on B along t = (-n.y, n.x), N
+  bool sliding = false;  // |fs| was capped at mu fn
+};
+
+// One contact for one step.
+//   overlap  delta > 0, m
+//   vn       approach speed of B toward A along -n (> 0 while closing), m/s
+//   vt       tangential speed of B's contact point relative to A's along t, m/s
+//   m_eff    mA mB / (mA + mB) (mB for a wall), kg (used by the dashpot only)
+//   shear    history: the tangential spring force carried along t, N (updated)
+// Normal: fn = kn delta + c vn, c = 2 beta sqrt(m_eff kn); no tension (fn >= 0).
+// Shear (incremental, as PFC): fs <- fs - ks vt dt, then Coulomb |fs| <= mu fn.
+// In 2D the tangent t rotates with n, so a scalar history is rotated with the
+// contact by construction.
+inline ContactForce contact_force(const PairLaw& law, double overlap, double vn, double vt, double m_eff,
+                                  double dt, double& shear) {
+  ContactForce f;
+  double fn = law.kn * overlap;
+  if (law.dashpot > 0) fn += 2.0 * law.dashpot * std::sqrt(m_eff * law.kn) * vn;
+  f.fn = std::max(fn, 0.0);
+  shear -= law.ks * vt * dt;
+  const double cap = law.friction * f.fn;
+  if (std::fabs(shear) > cap) {
+    shear = std::copysign(cap, shear);
+    f.sliding = true;
+  }
+  f.fs = shear;
+  return f;
+}
+
+// PFC local (non-viscous) damping on one degree of freedom: the total force F is
+// reduced by alpha |F| against the velocity, F_damp = -alpha |F| sign(v).
+inline double locally_damped(double force, double velocity, double alpha) {
+  if (velocity == 0.0) return force;
+  return force - alpha * std::fabs(force) * (velocity > 0 ? 1.0 : -1.0);
+}
+
+}  // namespace porebox

@@ -1,0 +1,269 @@
+#include "dem_world.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace porebox {
+
+// Box2D finds the pairs and calls PreSolve for each touching one; its rigid
+// response is switched off there, every step, so only our springs act.
+struct DemWorld::DisableContacts : b2ContactListener {
+  void PreSolve(b2Contact* contact, const b2Manifold*) override { contact->SetEnabled(false); }
+};
+
+namespace {
+int id_of(b2Fixture* f) { return int(f->GetUserData().pointer) - 1; }
+}  // namespace
+
+double critical_time_step(double m_min, double kn_max, double ks_max) {
+  double dt = 2.0 * std::sqrt(m_min / kn_max);
+  if (ks_max > 0) dt = std::min(dt, 2.0 * std::sqrt(m_min / (3.0 * ks_max)));
+  return dt;
+}
+
+DemWorld::DemWorld(double gx, double gy)
+    : world_(std::make_unique<b2World>(b2Vec2(0, 0))),
+      gx_(gx), gy_(gy),
+      listener_(std::make_unique<DisableContacts>()) {
+  world_->SetAllowSleeping(false);
+  world_->SetContinuousPhysics(false);  // no time-of-impact sub-steps: contacts are soft
+  world_->SetContactListener(listener_.get());
+}
+
+DemWorld::~DemWorld() {
+  world_->SetContactListener(nullptr);
+}
+
+int DemWorld::add_disk(Kind kind, double x, double y, double radius, double density) {
+  b2BodyDef def;
+  def.type = b2_dynamicBody;
+  def.position.Set(x, y);
+  def.allowSleep = false;
+  def.bullet = false;
+  b2Body* body = world_->CreateBody(&def);
+  b2CircleShape circle;
+  circle.m_radius = radius;
+  b2FixtureDef fd;
+  fd.shape = &circle;
+  fd.density = density;
+  fd.friction = 0;
+  const int id = size();
+  fd.userData.pointer = uintptr_t(id + 1);
+  body->CreateFixture(&fd);
+  body_.push_back(body);
+  kind_.push_back(kind);
+  radius_.push_back(radius);
+  density_.push_back(density);
+  mass_.push_back(body->GetMass());
+  fx_.push_back(0);
+  fy_.push_back(0);
+  tq_.push_back(0);
+  wall_n_.push_back(b2Vec2(0, 0));
+  wall_half_.push_back(0);
+  return id;
+}
+
+int DemWorld::add_wall(double x, double y, double nx, double ny, double half_length) {
+  b2BodyDef def;
+  def.type = b2_kinematicBody;
+  def.position.Set(x, y);
+  b2Body* body = world_->CreateBody(&def);
+  const double len = std::hypot(nx, ny);
+  const b2Vec2 n(nx / len, ny / len), t(-n.y, n.x);
+  b2EdgeShape edge;
+  edge.SetTwoSided(-half_length * t, half_length * t);
+  b2FixtureDef fd;
+  fd.shape = &edge;
+  const int id = size();
+  fd.userData.pointer = uintptr_t(id + 1);
+  body->CreateFixture(&fd);
+  body_.push_back(body);
+  kind_.push_back(Kind::wall);
+  radius_.push_back(0);
+  density_.push_back(0);
+  mass_.push_back(0);
+  fx_.push_back(0);
+  fy_.push_back(0);
+  tq_.push_back(0);
+  wall_n_.push_back(n);
+  wall_half_.push_back(half_length);
+  return id;
+}
+
+void DemWorld::remove_body(int id) {
+  if (!body_[id]) return;
+  world_->DestroyBody(body_[id]);  // destroys its contacts and joints too
+  body_[id] = nullptr;
+}
+
+b2Joint* DemWorld::link(int a, int b, double length) {
+  b2DistanceJointDef def;
+  def.Initialize(body_[a], body_[b], body_[a]->GetPosition(), body_[b]->GetPosition());
+  def.length = length;
+  def.maxLength = length;       // taut at `length`: resists separation
+  def.minLength = 0.0;          // slack below it: approach is left to the bead contact
+  def.stiffness = 0.0;          // no spring: a rigid upper limit only
+  def.damping = 0.0;
+  def.collideConnected = true;  // neighbouring beads still touch through our contact law
+  b2Joint* j = world_->CreateJoint(&def);
+  links_.push_back(j);
+  return j;
+}
+
+void DemWorld::set_law(Kind a, Kind b, const PairLaw& law) {
+  laws_[int(a)][int(b)] = law;
+  laws_[int(b)][int(a)] = law;
+}
+
+void DemWorld::set_radius(int id, double radius) {
+  b2Fixture* f = body_[id]->GetFixtureList();
+  static_cast<b2CircleShape*>(f->GetShape())->m_radius = radius;
+  radius_[id] = radius;
+  body_[id]->ResetMassData();
+  mass_[id] = body_[id]->GetMass();
+}
+
+void DemWorld::set_velocity(int id, double vx, double vy, double w) {
+  body_[id]->SetLinearVelocity(b2Vec2(vx, vy));
+  body_[id]->SetAngularVelocity(w);
+}
+
+void DemWorld::set_position(int id, double x, double y, double angle) {
+  body_[id]->SetTransform(b2Vec2(x, y), angle);
+}
+
+void DemWorld::set_wall_velocity(int id, double vx, double vy) {
+  body_[id]->SetLinearVelocity(b2Vec2(vx, vy));
+}
+
+void DemWorld::refresh_pairs() { world_->Step(0.0, 0, 0); }
+
+void DemWorld::begin_step() {
+  std::fill(fx_.begin(), fx_.end(), 0.0);
+  std::fill(fy_.begin(), fy_.end(), 0.0);
+  std::fill(tq_.begin(), tq_.end(), 0.0);
+  if (gx_ != 0.0 || gy_ != 0.0) {
+    for (int i = 0, n = size(); i < n; ++i) {
+      if (!body_[i] || kind_[i] == Kind::wall) continue;
+      fx_[i] += mass_[i] * gx_;
+      fy_[i] += mass_[i] * gy_;
+    }
+  }
+  contacts_.clear();
+  max_overlap_ratio_ = 0.0;
+}
+
+// Disk-disk contact on the current positions. n from A to B, lever arms to the
+// middle of the overlap, l = r - delta/2.
+void DemWorld::disk_contact(b2Contact* c, int a, int b, double dt) {
+  const b2Vec2 pa = body_[a]->GetPosition(), pb = body_[b]->GetPosition();
+  const b2Vec2 d = pb - pa;
+  const double ra = radius_[a], rb = radius_[b];
+  const double dist2 = d.LengthSquared(), reach = ra + rb;
+  double& shear = c->GetUserData().value[0];
+  if (dist2 >= reach * reach || dist2 == 0.0) {
+    shear = 0.0;  // apart: history dropped
+    return;
+  }
+  const double dist = std::sqrt(dist2);
+  const double overlap = reach - dist;
+  const b2Vec2 n = (1.0 / dist) * d, t(-n.y, n.x);
+  const double la = ra - 0.5 * overlap, lb = rb - 0.5 * overlap;
+  const b2Vec2 va = body_[a]->GetLinearVelocity(), vb = body_[b]->GetLinearVelocity();
+  const double wa = body_[a]->GetAngularVelocity(), wb = body_[b]->GetAngularVelocity();
+  // Velocity of each body's material point at the contact: v + w x r.
+  const b2Vec2 ua = va + b2Vec2(-wa * la * n.y, wa * la * n.x);
+  const b2Vec2 ub = vb + b2Vec2(wb * lb * n.y, -wb * lb * n.x);
+  const b2Vec2 rel = ub - ua;
+  const double ma = mass_[a], mb = mass_[b];
+  const ContactForce f =
+      contact_force(laws_[int(kind_[a])][int(kind_[b])], overlap, -b2Dot(rel, n), b2Dot(rel, t),
+                    ma * mb / (ma + mb), dt, shear);
+  const b2Vec2 F = f.fn * n + f.fs * t;  // on b
+  fx_[b] += F.x;
+  fy_[b] += F.y;
+  fx_[a] -= F.x;
+  fy_[a] -= F.y;
+  tq_[a] -= la * f.fs;
+  tq_[b] -= lb * f.fs;
+  const b2Vec2 cp = pa + la * n;
+  contacts_.push_back({a, b, n.x, n.y, cp.x, cp.y, f.fn, f.fs, overlap, f.sliding});
+  max_overlap_ratio_ = std::max(max_overlap_ratio_, overlap / std::min(ra, rb));
+}
+
+// Disk-wall contact: the wall is a line through its body position with a fixed
+// normal pointing at the disks it holds.
+void DemWorld::wall_contact(b2Contact* c, int w, int b, double dt) {
+  const b2Vec2 pw = body_[w]->GetPosition(), pb = body_[b]->GetPosition();
+  const b2Vec2 n = wall_n_[w], t(-n.y, n.x);
+  const double rb = radius_[b];
+  const double dist = b2Dot(pb - pw, n);
+  double& shear = c->GetUserData().value[0];
+  if (dist >= rb || dist <= -rb || std::fabs(b2Dot(pb - pw, t)) > wall_half_[w]) {
+    shear = 0.0;
+    return;
+  }
+  const double overlap = rb - dist;
+  const double lb = rb - 0.5 * overlap;
+  const b2Vec2 vb = body_[b]->GetLinearVelocity();
+  const double wb = body_[b]->GetAngularVelocity();
+  const b2Vec2 ub = vb + b2Vec2(wb * lb * n.y, -wb * lb * n.x);
+  const b2Vec2 rel = ub - body_[w]->GetLinearVelocity();
+  const ContactForce f = contact_force(laws_[int(Kind::wall)][int(kind_[b])], overlap, -b2Dot(rel, n),
+                                       b2Dot(rel, t), mass_[b], dt, shear);
+  const b2Vec2 F = f.fn * n + f.fs * t;
+  fx_[b] += F.x;
+  fy_[b] += F.y;
+  fx_[w] -= F.x;  // the reaction: what the wall carries
+  fy_[w] -= F.y;
+  tq_[b] -= lb * f.fs;
+  const b2Vec2 cp = pb - lb * n;
+  contacts_.push_back({w, b, n.x, n.y, cp.x, cp.y, f.fn, f.fs, overlap, f.sliding});
+  max_overlap_ratio_ = std::max(max_overlap_ratio_, overlap / rb);
+}
+
+void DemWorld::compute_contact_forces(double dt) {
+  for (b2Contact* c = world_->GetContactList(); c; c = c->GetNext()) {
+    int a = id_of(c->GetFixtureA()), b = id_of(c->GetFixtureB());
+    if (kind_[b] == Kind::wall) std::swap(a, b);
+    if (kind_[a] == Kind::wall) {
+      if (kind_[b] != Kind::wall) wall_contact(c, a, b, dt);
+      continue;
+    }
+    if (a > b) std::swap(a, b);
+    disk_contact(c, a, b, dt);
+  }
+}
+
+void DemWorld::integrate(double dt) {
+  for (int i = 0, n = size(); i < n; ++i) {
+    b2Body* body = body_[i];
+    if (!body || kind_[i] == Kind::wall) continue;
+    double fx = fx_[i], fy = fy_[i], tq = tq_[i];
+    if (alpha_ > 0) {
+      const b2Vec2 v = body->GetLinearVelocity();
+      fx = locally_damped(fx, v.x, alpha_);
+      fy = locally_damped(fy, v.y, alpha_);
+      tq = locally_damped(tq, body->GetAngularVelocity(), alpha_);
+    }
+    body->ApplyForceToCenter(b2Vec2(fx, fy), false);
+    body->ApplyTorque(tq, false);
+  }
+  // Contacts are disabled, so iterations only serve the membrane's joints.
+  world_->Step(dt, 8, 3);
+}
+
+double DemWorld::unbalanced_ratio() const {
+  double net = 0, contact = 0;
+  int grains = 0;
+  for (int i = 0, n = size(); i < n; ++i) {
+    if (!body_[i] || kind_[i] != Kind::grain) continue;
+    net += std::hypot(fx_[i], fy_[i]);
+    ++grains;
+  }
+  for (const auto& c : contacts_) contact += std::hypot(c.fn, c.fs);
+  if (grains == 0 || contacts_.empty() || contact == 0) return contacts_.empty() ? 1.0 : 0.0;
+  return (net / grains) / (contact / double(contacts_.size()));
+}
+
+}  // namespace porebox

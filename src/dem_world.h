@@ -1,0 +1,115 @@
+#pragma once
+// The granular engine on Box2D: disks (grains, membrane beads) and walls as Box2D
+// bodies, Box2D's broad phase finding the pairs, its rigid contact response off,
+// our spring law applied as forces, Box2D integrating them (and solving the
+// membrane's distance joints).
+//
+// One time step reads like its phases:
+//   begin_step()               clear force accumulators, add gravity
+//   compute_contact_forces()   spring law on the current positions (all pairs)
+//   add_force(...)             external loads: membrane pressure, fluid, servo
+//   integrate()                local damping on each body's total force, b2World::Step
+// Body data is kept in contiguous arrays indexed by our body id (fixture user data).
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "box2d_build.h"
+#include "contact_law.h"
+
+namespace porebox {
+
+enum class Kind : std::uint8_t { grain = 0, bead = 1, wall = 2 };
+constexpr int kKinds = 3;
+
+// One touching pair this step, as the contact law saw it.
+struct ContactRecord {
+  int a = 0, b = 0;        // body ids (a < b for disks; a is the wall for wall contacts)
+  double nx = 0, ny = 0;   // unit normal from a to b
+  double cx = 0, cy = 0;   // contact point, m
+  double fn = 0, fs = 0;   // normal and tangential force on b, N
+  double overlap = 0;      // m
+  bool sliding = false;
+};
+
+class DemWorld {
+ public:
+  DemWorld(double gx, double gy);
+  ~DemWorld();
+  DemWorld(const DemWorld&) = delete;
+  DemWorld& operator=(const DemWorld&) = delete;
+
+  // --- building -------------------------------------------------------------
+  int add_disk(Kind kind, double x, double y, double radius, double density);
+  // A rigid wall (kinematic): a segment through (x, y) of half length `half_length`,
+  // normal (nx, ny) pointing to the side disks are pushed to.
+  int add_wall(double x, double y, double nx, double ny, double half_length);
+  void remove_body(int id);  // the id stays allocated, marked dead
+  // Tension-only link: resists separation beyond `length`, not approach.
+  b2Joint* link(int a, int b, double length);
+  void set_law(Kind a, Kind b, const PairLaw& law);
+  const PairLaw& law(Kind a, Kind b) const { return laws_[int(a)][int(b)]; }
+  void set_radius(int id, double radius);  // mass and inertia follow (density kept)
+  void set_local_damping(double alpha) { alpha_ = alpha; }
+  void set_velocity(int id, double vx, double vy, double w);
+  void set_position(int id, double x, double y, double angle);
+  void set_wall_velocity(int id, double vx, double vy);
+  // Make Box2D pair new bodies now (a zero-length step: no motion).
+  void refresh_pairs();
+
+  // --- one step ---------------------------------------------------------------
+  void begin_step();
+  void compute_contact_forces(double dt);
+  void add_force(int id, double fx, double fy) { fx_[id] += fx; fy_[id] += fy; }
+  void add_torque(int id, double t) { tq_[id] += t; }
+  void integrate(double dt);
+
+  // --- state --------------------------------------------------------------------
+  int size() const { return int(body_.size()); }
+  bool alive(int id) const { return body_[id] != nullptr; }
+  Kind kind(int id) const { return kind_[id]; }
+  double radius(int id) const { return radius_[id]; }
+  double mass(int id) const { return mass_[id]; }
+  b2Vec2 position(int id) const { return body_[id]->GetPosition(); }
+  double angle(int id) const { return body_[id]->GetAngle(); }
+  b2Vec2 velocity(int id) const { return body_[id]->GetLinearVelocity(); }
+  double spin(int id) const { return body_[id]->GetAngularVelocity(); }
+  b2Vec2 wall_normal(int id) const { return wall_n_[id]; }
+  // Total force of this step on a body before damping: contacts + external, N.
+  double force_x(int id) const { return fx_[id]; }
+  double force_y(int id) const { return fy_[id]; }
+  double torque(int id) const { return tq_[id]; }
+  const std::vector<ContactRecord>& contacts() const { return contacts_; }
+  // Mean |net force| on dynamic disks over mean contact force (this step), -.
+  double unbalanced_ratio() const;
+  double max_overlap_ratio() const { return max_overlap_ratio_; }  // overlap / smaller radius
+  b2World& box2d() { return *world_; }
+  const std::vector<b2Joint*>& links() const { return links_; }
+
+ private:
+  void wall_contact(b2Contact* c, int wall, int disk, double dt);
+  void disk_contact(b2Contact* c, int a, int b, double dt);
+
+  std::unique_ptr<b2World> world_;
+  std::vector<b2Body*> body_;
+  std::vector<Kind> kind_;
+  std::vector<double> radius_, density_, mass_;
+  std::vector<double> fx_, fy_, tq_;
+  std::vector<b2Vec2> wall_n_;
+  std::vector<double> wall_half_;
+  std::vector<b2Joint*> links_;
+  std::vector<ContactRecord> contacts_;
+  PairLaw laws_[kKinds][kKinds];
+  double gx_ = 0.0, gy_ = 0.0;  // gravity, m/s^2 (applied by us, so damping sees it)
+  double alpha_ = 0.0;
+  double max_overlap_ratio_ = 0.0;
+  struct DisableContacts;
+  std::unique_ptr<DisableContacts> listener_;
+};
+
+// Time step of the stiffest spring on the lightest disk (issue: stability).
+// Translational: 2 sqrt(m / kn). Tangential with rotation: a disk's contact point
+// has effective mass m/3 (1/m + r^2/I = 3/m for I = m r^2/2): 2 sqrt(m / (3 ks)).
+double critical_time_step(double m_min, double kn_max, double ks_max);
+
+}  // namespace porebox
