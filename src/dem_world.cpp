@@ -107,6 +107,8 @@ b2Joint* DemWorld::link(int a, int b, double length) {
   def.collideConnected = true;  // neighbouring beads still touch through our contact law
   b2Joint* j = world_->CreateJoint(&def);
   links_.push_back(j);
+  link_a_.push_back(a);
+  link_b_.push_back(b);
   return j;
 }
 
@@ -236,14 +238,31 @@ void DemWorld::compute_contact_forces(double dt) {
 }
 
 void DemWorld::integrate(double dt) {
+  if (!links_.empty() && alpha_ > 0) {
+    jx_.assign(body_.size(), 0.0);
+    jy_.assign(body_.size(), 0.0);
+    if (last_dt_ > 0) {
+      for (std::size_t k = 0; k < links_.size(); ++k) {
+        if (!body_[link_a_[k]] || !body_[link_b_[k]]) continue;
+        const b2Vec2 f = links_[k]->GetReactionForce(1.0 / last_dt_);  // on body b
+        jx_[link_b_[k]] += f.x;
+        jy_[link_b_[k]] += f.y;
+        jx_[link_a_[k]] -= f.x;
+        jy_[link_a_[k]] -= f.y;
+      }
+    }
+  }
+  const bool joints = !jx_.empty();
   for (int i = 0, n = size(); i < n; ++i) {
     b2Body* body = body_[i];
     if (!body || kind_[i] == Kind::wall) continue;
     double fx = fx_[i], fy = fy_[i], tq = tq_[i];
     if (alpha_ > 0) {
       const b2Vec2 v = body->GetLinearVelocity();
-      fx = locally_damped(fx, v.x, alpha_);
-      fy = locally_damped(fy, v.y, alpha_);
+      // Damping -alpha |F_total| sign(v) with F_total = ours + the links' (last step).
+      const double tx = joints ? fx + jx_[i] : fx, ty = joints ? fy + jy_[i] : fy;
+      fx += locally_damped(tx, v.x, alpha_) - tx;
+      fy += locally_damped(ty, v.y, alpha_) - ty;
       tq = locally_damped(tq, body->GetAngularVelocity(), alpha_);
     }
     body->ApplyForceToCenter(b2Vec2(fx, fy), false);
@@ -251,6 +270,7 @@ void DemWorld::integrate(double dt) {
   }
   // Contacts are disabled, so iterations only serve the membrane's joints.
   world_->Step(dt, 8, 3);
+  last_dt_ = dt;
 }
 
 double DemWorld::unbalanced_ratio() const {

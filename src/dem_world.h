@@ -9,6 +9,8 @@
 //   compute_contact_forces()   spring law on the current positions (all pairs)
 //   add_force(...)             external loads: membrane pressure, fluid, servo
 //   integrate()                local damping on each body's total force, b2World::Step
+// A bead's total force includes its links' tension, which Box2D solves inside Step;
+// local damping sees it through the links' reactions of the previous step.
 // Body data is kept in contiguous arrays indexed by our body id (fixture user data).
 #include <cstdint>
 #include <memory>
@@ -98,6 +100,9 @@ class DemWorld {
   std::vector<b2Vec2> wall_n_;
   std::vector<double> wall_half_;
   std::vector<b2Joint*> links_;
+  std::vector<int> link_a_, link_b_;
+  std::vector<double> jx_, jy_;  // joint reaction on each body in the last step, N
+  double last_dt_ = 0.0;
   std::vector<ContactRecord> contacts_;
   PairLaw laws_[kKinds][kKinds];
   double gx_ = 0.0, gy_ = 0.0;  // gravity, m/s^2 (applied by us, so damping sees it)
