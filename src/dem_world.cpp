@@ -125,6 +125,23 @@ void DemWorld::set_radius(int id, double radius) {
   mass_[id] = body_[id]->GetMass();
 }
 
+void DemWorld::set_radius_keep_mass(int id, double radius) {
+  b2MassData md;
+  body_[id]->GetMassData(&md);
+  static_cast<b2CircleShape*>(body_[id]->GetFixtureList()->GetShape())->m_radius = radius;
+  radius_[id] = radius;
+  body_[id]->SetMassData(&md);
+}
+
+void DemWorld::set_mass(int id, double mass, double inertia) {
+  b2MassData md;
+  md.mass = mass;
+  md.center.SetZero();
+  md.I = inertia;
+  body_[id]->SetMassData(&md);
+  mass_[id] = mass;
+}
+
 void DemWorld::set_velocity(int id, double vx, double vy, double w) {
   body_[id]->SetLinearVelocity(b2Vec2(vx, vy));
   body_[id]->SetAngularVelocity(w);
@@ -271,6 +288,28 @@ void DemWorld::integrate(double dt) {
   // Contacts are disabled, so iterations only serve the membrane's joints.
   world_->Step(dt, 8, 3);
   last_dt_ = dt;
+}
+
+const ContactRecord* DemWorld::deepest_contact() const {
+  const ContactRecord* best = nullptr;
+  double worst = -1;
+  for (const auto& c : contacts_) {
+    const double r = kind_[c.a] == Kind::wall ? radius_[c.b] : std::min(radius_[c.a], radius_[c.b]);
+    if (c.overlap / r > worst) {
+      worst = c.overlap / r;
+      best = &c;
+    }
+  }
+  return best;
+}
+
+std::vector<DemWorld::History> DemWorld::histories() const {
+  std::vector<History> out;
+  for (b2Contact* c = world_->GetContactList(); c; c = c->GetNext()) {
+    const int a = id_of(c->GetFixtureA()), b = id_of(c->GetFixtureB());
+    out.push_back({std::min(a, b), std::max(a, b), c->GetUserData().value[0]});
+  }
+  return out;
 }
 
 double DemWorld::unbalanced_ratio() const {

@@ -52,6 +52,10 @@ class DemWorld {
   void set_law(Kind a, Kind b, const PairLaw& law);
   const PairLaw& law(Kind a, Kind b) const { return laws_[int(a)][int(b)]; }
   void set_radius(int id, double radius);  // mass and inertia follow (density kept)
+  // Radius changes, mass and inertia stay (specimen growth: the time step is set by
+  // the final masses).
+  void set_radius_keep_mass(int id, double radius);
+  void set_mass(int id, double mass, double inertia);  // kg, kg m^2 (about the centre)
   void set_local_damping(double alpha) { alpha_ = alpha; }
   void set_velocity(int id, double vx, double vy, double w);
   void set_position(int id, double x, double y, double angle);
@@ -72,6 +76,9 @@ class DemWorld {
   Kind kind(int id) const { return kind_[id]; }
   double radius(int id) const { return radius_[id]; }
   double mass(int id) const { return mass_[id]; }
+  double inertia(int id) const { return body_[id]->GetInertia(); }
+  double density(int id) const { return density_[id]; }
+  double wall_half_length(int id) const { return wall_half_[id]; }
   b2Vec2 position(int id) const { return body_[id]->GetPosition(); }
   double angle(int id) const { return body_[id]->GetAngle(); }
   b2Vec2 velocity(int id) const { return body_[id]->GetLinearVelocity(); }
@@ -85,7 +92,21 @@ class DemWorld {
   // Mean |net force| on dynamic disks over mean contact force (this step), -.
   double unbalanced_ratio() const;
   double max_overlap_ratio() const { return max_overlap_ratio_; }  // overlap / smaller radius
+  const ContactRecord* deepest_contact() const;  // the contact of max_overlap_ratio, or nullptr
   b2World& box2d() { return *world_; }
+
+  // Contact histories (tangential spring force) by body pair, a < b.
+  struct History { int a, b; double shear; };
+  std::vector<History> histories() const;
+  // Set every existing contact's history from `shear_of(a, b)`.
+  template <class F>
+  void restore_histories(F shear_of) {
+    for (b2Contact* c = world_->GetContactList(); c; c = c->GetNext()) {
+      const int a = int(c->GetFixtureA()->GetUserData().pointer) - 1;
+      const int b = int(c->GetFixtureB()->GetUserData().pointer) - 1;
+      c->GetUserData().value[0] = shear_of(a, b);
+    }
+  }
   const std::vector<b2Joint*>& links() const { return links_; }
 
  private:

@@ -107,7 +107,6 @@ MembraneRing build_membrane(DemWorld& world, const Membrane& params, double x0, 
     double x, y, nx, ny;
     path.at(u, x, y, nx, ny);
     ring.beads.push_back(world.add_disk(Kind::bead, x, y, r, params.density));
-    ring.lateral.push_back(std::fabs(nx) > std::fabs(ny) ? 1 : 0);
     u = path.next(u, s);
   }
   for (int i = 0; i < n; ++i) world.link(ring.beads[i], ring.beads[(i + 1) % n], s);
@@ -117,7 +116,6 @@ MembraneRing build_membrane(DemWorld& world, const Membrane& params, double x0, 
 void apply_confining_pressure(DemWorld& world, const MembraneRing& ring, double p) {
   const int n = int(ring.beads.size());
   for (int i = 0; i < n; ++i) {
-    if (!ring.lateral[i]) continue;
     const b2Vec2 prev = world.position(ring.beads[(i + n - 1) % n]);
     const b2Vec2 next = world.position(ring.beads[(i + 1) % n]);
     const b2Vec2 chord = next - prev;

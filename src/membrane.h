@@ -11,7 +11,6 @@ namespace porebox {
 
 struct MembraneRing {
   std::vector<int> beads;          // body ids, counter-clockwise
-  std::vector<unsigned char> lateral;  // 1: a side bead, carries the confining pressure
   double bead_radius = 0;          // m
   double link_length = 0;          // m, centre spacing at which a link goes taut
   bool empty() const { return beads.empty(); }
@@ -22,16 +21,18 @@ struct MembraneRing {
 // quarter-circle corners, evenly spaced, so the beads' inner edges trace the
 // rectangle. With bead_diameter = 0 the beads just close the ring: for N beads
 // and perimeter 2(W + H) + 2 pi r, r = 2(W + H) / (2N - 2 pi).
-// A bead is lateral (carries sigma3) where the ring's outward normal is closer to
-// horizontal than vertical; beads along the top and bottom are loaded by the walls.
 MembraneRing build_membrane(DemWorld& world, const Membrane& params, double x0, double y0, double x1,
                             double y1);
 
 double membrane_bead_radius(const Membrane& params, double width, double height);
 
-// Follower forces of a pressure p acting from outside on the lateral beads:
-// each bead gets p times its tributary length along the ring's inward normal,
+// Follower forces of a cell pressure p acting from outside on every bead: each bead
+// gets p times its tributary length along the ring's inward normal,
 // F_i = p * rot90(x_{i+1} - x_{i-1}) / 2 (counter-clockwise ring: rot90 points in).
+// Over a closed ring they sum to zero exactly, whatever its shape. Beads between
+// the grains and a wall are pressed onto the grains too, as a triaxial cell's
+// pressure acts on the top cap: the walls then carry only the deviator,
+// sigma1 = p + (wall load) / W.
 void apply_confining_pressure(DemWorld& world, const MembraneRing& ring, double p);
 
 // Area enclosed by the beads' inner edges: the polygon through the bead centres

@@ -134,6 +134,7 @@ struct Membrane {
 
 struct Consolidation {
   double sigma3 = 100e3;             // Pa, isotropic confining stress
+  double friction = 0.5;             // grain friction while consolidating, -
   double stress_tolerance = 0.01;    // relative error of wall and membrane stress, -
   double unbalanced = 1e-4;          // mean unbalanced / mean contact force, -
   double max_time = 1.0;             // s of simulated time before giving up
@@ -141,6 +142,9 @@ struct Consolidation {
   template <class V>
   void fields(V& v) {
     v.number("sigma3", sigma3, "Pa", positive(), "isotropic consolidation stress");
+    v.number("friction", friction, "-", nonnegative(),
+             "grain friction while consolidating (the test's own, grains.contact.friction, is set for shear, "
+             "so tests of different friction share one specimen)");
     v.number("stress_tolerance", stress_tolerance, "-", above_up_to(0, 1),
              "equilibrium: wall stresses within this relative error of sigma3");
     v.number("unbalanced", unbalanced, "-", positive(),
@@ -159,6 +163,18 @@ struct Shear {
     v.choice("method", method, {"drained"}, "test method (Table 6)");
     v.number("axial_strain_end", axial_strain_end, "-", above_up_to(0, 0.5), "axial strain at which shearing stops");
     v.number("strain_rate", strain_rate, "1/s", positive(), "axial strain rate (top wall velocity / height)");
+  }
+};
+
+// Where a prepared (consolidated) specimen is kept, so tests share one.
+struct SpecimenCache {
+  std::string file;  // path (relative to the working directory); "" = prepare in the run only
+
+  template <class V>
+  void fields(V& v) {
+    v.text("file", file,
+           "prepared specimen file: loaded when it exists and was made from the same preparation "
+           "settings, else prepared and saved there; \"\" = prepare in the run");
   }
 };
 
@@ -201,6 +217,7 @@ struct Scene {
   std::optional<Membrane> membrane;
   std::optional<Consolidation> consolidation;
   std::optional<Shear> shear;
+  SpecimenCache specimen{};
   Output output{};
   std::optional<Provenance> porebox;
 
@@ -218,6 +235,7 @@ struct Scene {
     v.component("membrane", membrane, "ring of boundary particles with tension-only links");
     v.component("consolidation", consolidation, "isotropic consolidation (needs walls and membrane)");
     v.component("shear", shear, "biaxial shear (needs consolidation)");
+    v.object("specimen", specimen, "sharing a prepared specimen between runs");
     v.object("output", output, "what is written and how often");
     v.component("porebox", porebox, "provenance written by porebox run (informational, ignored)");
   }

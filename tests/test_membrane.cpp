@@ -14,7 +14,6 @@ TEST_CASE("membrane ring loaded from inside by p rounds out; link tension = p R 
   Membrane m;
   m.beads = 60;
   MembraneRing ring = build_membrane(w, m, -0.02, -0.04, 0.02, 0.04);
-  for (auto& l : ring.lateral) l = 1;  // pressure all round, as pore pressure loads it
   w.refresh_pairs();
   const double p = 50e3, dt = 2e-6;
   for (int step = 0; step < 40000; ++step) {

@@ -1,0 +1,148 @@
+#include "assembly.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "scene_load.h"
+
+namespace porebox {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+PairLaw pair_law(const ContactMaterial& m, double dashpot) { return {m.kn, m.ks, m.friction, dashpot}; }
+}  // namespace
+
+void configure_laws(DemWorld& world, const Scene& scene, double grain_friction) {
+  const double beta = scene.damping.normal_viscous;
+  ContactMaterial g = scene.grains.contact;
+  g.friction = grain_friction;
+  world.set_law(Kind::grain, Kind::grain, pair_law(g, beta));
+  // The generation box uses the wall law too; without a `walls` component, Table 4's.
+  const ContactMaterial wall = scene.walls ? scene.walls->contact : Walls{}.contact;
+  world.set_law(Kind::wall, Kind::grain, pair_law(wall, beta));
+  world.set_law(Kind::wall, Kind::bead, pair_law(wall, beta));
+  const ContactMaterial bead = scene.membrane ? scene.membrane->contact : Membrane{}.contact;
+  world.set_law(Kind::bead, Kind::grain, pair_law(bead, beta));
+  world.set_law(Kind::bead, Kind::bead, pair_law(bead, beta));
+  world.set_local_damping(scene.damping.local);
+}
+
+double critical_time_step_of(const Scene& scene) {
+  const Grains& g = scene.grains;
+  double m_min = g.density * kPi * 0.25 * g.diameter_min * g.diameter_min;
+  double kn = g.contact.kn, ks = g.contact.ks;
+  const ContactMaterial wall = scene.walls ? scene.walls->contact : Walls{}.contact;
+  kn = std::max(kn, wall.kn);
+  ks = std::max(ks, wall.ks);
+  if (scene.membrane) {
+    // The lightest bead: the ring around the smallest box the grains could fill
+    // (void ratio of the densest disk packing), so the bound holds for any specimen.
+    const double a = g.diameter_min, b = g.diameter_max;
+    const double mean_d2 = g.distribution == "uniform_area" ? a * b : (a * a + a * b + b * b) / 3.0;
+    const double area = g.count * kPi * 0.25 * mean_d2 * (1.0 + kHexagonalVoidRatio);
+    const double w = std::sqrt(area / scene.generation.aspect_ratio), h = w * scene.generation.aspect_ratio;
+    const double rb = membrane_bead_radius(*scene.membrane, w, h) * 0.98;  // equal-chord spacing is a bit less
+    m_min = std::min(m_min, scene.membrane->density * kPi * rb * rb);
+    kn = std::max(kn, scene.membrane->contact.kn);
+    ks = std::max(ks, scene.membrane->contact.ks);
+  }
+  return critical_time_step(m_min, kn, ks);
+}
+
+double choose_time_step(const Scene& scene, const std::string& file) {
+  const double crit = critical_time_step_of(scene);
+  if (scene.time.dt > 0) {
+    if (scene.time.dt > crit)
+      throw SceneError(file, "/time/dt",
+                       "a time step below the critical one of the contact springs on the lightest disk (" +
+                           format_number(crit) + " s, 2 sqrt(m_min / (3 ks_max)) or 2 sqrt(m_min / kn_max))",
+                       format_number(scene.time.dt));
+    return scene.time.dt;
+  }
+  return scene.time.safety * crit;
+}
+
+SpecimenState capture(const Assembly& a) {
+  const DemWorld& w = *a.world;
+  SpecimenState s;
+  std::vector<int> index(w.size(), -1);
+  for (int id = 0; id < w.size(); ++id) {
+    if (!w.alive(id)) continue;
+    index[id] = int(s.bodies.size());
+    BodyState b;
+    b.kind = w.kind(id);
+    const b2Vec2 p = w.position(id), v = w.velocity(id);
+    b.x = p.x;
+    b.y = p.y;
+    b.angle = w.angle(id);
+    b.vx = v.x;
+    b.vy = v.y;
+    b.w = w.spin(id);
+    b.radius = w.radius(id);
+    b.mass = w.mass(id);
+    b.inertia = w.inertia(id);
+    b.density = w.density(id);
+    if (b.kind == Kind::wall) {
+      b.nx = w.wall_normal(id).x;
+      b.ny = w.wall_normal(id).y;
+      b.half_length = w.wall_half_length(id);
+    }
+    s.bodies.push_back(b);
+  }
+  for (int id : a.grains) s.grains.push_back(index[id]);
+  for (int id : a.ring.beads) s.beads.push_back(index[id]);
+  s.bead_radius = a.ring.bead_radius;
+  s.link_length = a.ring.link_length;
+  s.bottom = a.bottom >= 0 ? index[a.bottom] : -1;
+  s.top = a.top >= 0 ? index[a.top] : -1;
+  // Contact histories in a canonical order (by body pair), not Box2D's list order.
+  for (const auto& h : w.histories()) {
+    if (h.shear == 0.0 || index[h.a] < 0 || index[h.b] < 0) continue;
+    s.history.push_back({index[h.a], index[h.b], h.shear});
+  }
+  std::sort(s.history.begin(), s.history.end(), [](const ContactHistory& x, const ContactHistory& y) {
+    return x.a != y.a ? x.a < y.a : x.b < y.b;
+  });
+  return s;
+}
+
+Assembly build(const SpecimenState& s, const Scene& scene, double grain_friction, double dt) {
+  Assembly a;
+  a.world = std::make_unique<DemWorld>(scene.gravity[0], scene.gravity[1]);
+  DemWorld& w = *a.world;
+  configure_laws(w, scene, grain_friction);
+  for (const BodyState& b : s.bodies) {
+    int id;
+    if (b.kind == Kind::wall) {
+      id = w.add_wall(b.x, b.y, b.nx, b.ny, b.half_length);
+      w.set_wall_velocity(id, b.vx, b.vy);
+    } else {
+      id = w.add_disk(b.kind, b.x, b.y, b.radius, b.density);
+      w.set_mass(id, b.mass, b.inertia);
+      w.set_position(id, b.x, b.y, b.angle);
+      w.set_velocity(id, b.vx, b.vy, b.w);
+    }
+    (void)id;
+  }
+  a.grains = s.grains;
+  a.ring.beads = s.beads;
+  a.ring.bead_radius = s.bead_radius;
+  a.ring.link_length = s.link_length;
+  const int n = int(s.beads.size());
+  for (int i = 0; i < n; ++i) w.link(s.beads[i], s.beads[(i + 1) % n], s.link_length);
+  a.bottom = s.bottom;
+  a.top = s.top;
+  a.dt = dt;
+  w.refresh_pairs();
+  std::map<std::pair<int, int>, double> saved;
+  for (const auto& h : s.history) saved[{h.a, h.b}] = h.shear;
+  w.restore_histories([&](int i, int j) {
+    auto it = saved.find({std::min(i, j), std::max(i, j)});
+    return it == saved.end() ? 0.0 : it->second;
+  });
+  return a;
+}
+
+}  // namespace porebox

@@ -1,0 +1,113 @@
+#include "biaxial_test.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "measure.h"
+#include "run_guard.h"
+
+namespace porebox {
+
+namespace {
+
+constexpr int kCheckEvery = 100;
+
+// The curve as far as it has been written, for the summary.
+struct Curve {
+  std::vector<double> strain, sin_phi, deviator, e;
+  double at(const std::vector<double>& y, double s) const {
+    if (strain.empty()) return NAN;
+    if (s <= strain.front()) return y.front();
+    for (std::size_t i = 1; i < strain.size(); ++i)
+      if (strain[i] >= s) {
+        const double f = (s - strain[i - 1]) / (strain[i] - strain[i - 1]);
+        return y[i - 1] + f * (y[i] - y[i - 1]);
+      }
+    return y.back();
+  }
+};
+
+}  // namespace
+
+std::vector<std::string> series_columns() {
+  return {"step", "time_s", "axial_strain", "sigma1_Pa", "sigma3_Pa", "deviator_Pa", "pore_pressure_Pa",
+          "sigma1_eff_Pa", "sigma3_eff_Pa", "sin_phi", "void_ratio", "volumetric_strain", "contacts",
+          "coordination_number", "unbalanced_force_ratio", "width_m", "height_m", "top_wall_load_N",
+          "bottom_wall_load_N"};
+}
+
+void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double dt, SeriesWriter& series,
+                      std::ostream* progress, json& summary) {
+  const Shear& shear = *scene.shear;
+  const double sigma3 = specimen.sigma3;
+  Assembly a = build(specimen, scene, scene.grains.contact.friction, dt);
+  DemWorld& w = *a.world;
+  const double H0 = specimen_height(a), A0 = specimen_area(a), e0 = void_ratio(a);
+  const double v = shear.strain_rate * H0;
+  w.set_wall_velocity(a.top, 0, -v);
+  w.set_wall_velocity(a.bottom, 0, 0);
+  Curve curve;
+  Progress bar(progress, "shear " + shear.method);
+  double next_row = 0.0, strain = 0.0;
+  long long last_row_step = -1;
+  while (true) {
+    w.begin_step();
+    w.compute_contact_forces(dt);
+    apply_confining_pressure(w, a.ring, sigma3);
+    // Measured on this step's forces, at this step's positions.
+    const double H = specimen_height(a);
+    strain = (H0 - H) / H0;
+    const bool last = strain >= shear.axial_strain_end;
+    if (strain >= next_row || last || a.steps - last_row_step >= scene.output.series_every_steps) {
+      const double A = specimen_area(a);
+      const double s3 = sigma3, s1 = s3 + wall_deviator(a), u = 0.0;
+      const double s1e = s1 - u, s3e = s3 - u;
+      const double sin_phi = (s1e - s3e) / (s1e + s3e);
+      const double e = void_ratio(a);
+      series.row({double(a.steps), a.time, strain, s1, s3, s1 - s3, u, s1e, s3e, sin_phi, e, (A0 - A) / A0,
+                  double(w.contacts().size()), coordination_number(a), w.unbalanced_ratio(), A / H, H,
+                  wall_load(w, a.top), wall_load(w, a.bottom)});
+      curve.strain.push_back(strain);
+      curve.sin_phi.push_back(sin_phi);
+      curve.deviator.push_back(s1 - s3);
+      curve.e.push_back(e);
+      last_row_step = a.steps;
+      while (next_row <= strain) next_row += scene.output.series_strain_interval;
+    }
+    if (last) break;
+    w.integrate(dt);
+    a.time += dt;
+    ++a.steps;
+    if (a.steps % kCheckEvery == 0) {
+      check_stability(a, "shear");
+      std::ostringstream d;
+      d.precision(2);
+      d << std::fixed << "strain " << 100 * strain << "%";
+      bar.update(a.steps, strain / shear.axial_strain_end, d.str());
+    }
+  }
+  std::ostringstream d;
+  d.precision(2);
+  d << std::fixed << "reached " << 100 * strain << "% axial strain";
+  bar.done(d.str());
+
+  const auto peak = std::max_element(curve.sin_phi.begin(), curve.sin_phi.end()) - curve.sin_phi.begin();
+  summary["method"] = shear.method;
+  summary["void_ratio_initial"] = e0;
+  summary["sigma3_Pa"] = sigma3;
+  summary["friction"] = scene.grains.contact.friction;
+  summary["sin_phi_peak"] = curve.sin_phi[peak];
+  summary["axial_strain_at_peak"] = curve.strain[peak];
+  summary["sin_phi_at_1p6pct"] = curve.at(curve.sin_phi, 0.016);
+  summary["sin_phi_at_10pct"] = curve.at(curve.sin_phi, 0.10);
+  summary["deviator_peak_Pa"] = *std::max_element(curve.deviator.begin(), curve.deviator.end());
+  summary["void_ratio_min"] = *std::min_element(curve.e.begin(), curve.e.end());
+  summary["void_ratio_final"] = curve.e.back();
+  summary["axial_strain_final"] = strain;
+  summary["loading_velocity_m_per_s"] = v;
+  summary["steps"] = a.steps;
+  summary["dt_s"] = dt;
+}
+
+}  // namespace porebox

@@ -1,0 +1,99 @@
+#include "measure.h"
+
+#include <cmath>
+
+namespace porebox {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}
+
+double solid_area(const Assembly& a) {
+  double s = 0;
+  for (int id : a.grains) s += kPi * a.world->radius(id) * a.world->radius(id);
+  return s;
+}
+
+double specimen_height(const Assembly& a) {
+  const double gap = a.world->position(a.top).y - a.world->position(a.bottom).y;
+  return gap - 4.0 * a.ring.bead_radius;
+}
+
+double specimen_area(const Assembly& a) {
+  if (!a.ring.empty()) return enclosed_area(*a.world, a.ring);
+  const double w = a.world->position(a.right).x - a.world->position(a.left).x;
+  return w * specimen_height(a);
+}
+
+double void_ratio(const Assembly& a) {
+  const double solid = solid_area(a);
+  return (specimen_area(a) - solid) / solid;
+}
+
+double wall_load(const DemWorld& w, int wall) {
+  const b2Vec2 n = w.wall_normal(wall);
+  return -(w.force_x(wall) * n.x + w.force_y(wall) * n.y);
+}
+
+int wall_contacts(const DemWorld& w, int wall) {
+  int n = 0;
+  for (const auto& c : w.contacts()) n += (c.a == wall);
+  return n;
+}
+
+double wall_deviator(const Assembly& a) {
+  const double load = 0.5 * (wall_load(*a.world, a.top) + wall_load(*a.world, a.bottom));
+  return load * specimen_height(a) / specimen_area(a);
+}
+
+void box_stresses(const Assembly& a, double& sigma_x, double& sigma_y) {
+  const DemWorld& w = *a.world;
+  const double width = w.position(a.right).x - w.position(a.left).x;
+  const double height = w.position(a.top).y - w.position(a.bottom).y;
+  sigma_x = 0.5 * (wall_load(w, a.left) + wall_load(w, a.right)) / height;
+  sigma_y = 0.5 * (wall_load(w, a.top) + wall_load(w, a.bottom)) / width;
+}
+
+// sigma_ij = (1/A) sum_c f_i l_j over contacts touching a grain, l the branch from the
+// grain centre to the contact point (each grain-grain contact counted from both
+// sides, which is f (x) (branch vector between the centres)).
+void love_weber_stress(const Assembly& a, double& sxx, double& syy, double& sxy) {
+  const DemWorld& w = *a.world;
+  sxx = syy = sxy = 0;
+  for (const auto& c : w.contacts()) {
+    const double fx = c.fn * c.nx - c.fs * c.ny, fy = c.fn * c.ny + c.fs * c.nx;  // on b
+    auto add = [&](int id, double sign) {
+      if (w.kind(id) != Kind::grain) return;
+      const b2Vec2 p = w.position(id);
+      const double lx = c.cx - p.x, ly = c.cy - p.y;
+      // Force on this body: +f on b, -f on a; compressive stress positive: minus sign.
+      sxx -= sign * fx * lx;
+      syy -= sign * fy * ly;
+      sxy -= 0.5 * sign * (fx * ly + fy * lx);
+    };
+    add(c.b, 1.0);
+    add(c.a, -1.0);
+  }
+  const double area = specimen_area(a);
+  sxx /= area;
+  syy /= area;
+  sxy /= area;
+}
+
+double coordination_number(const Assembly& a) {
+  const DemWorld& w = *a.world;
+  std::vector<int> count(w.size(), 0);
+  for (const auto& c : w.contacts()) {
+    ++count[c.a];
+    ++count[c.b];
+  }
+  long long ends = 0, grains = 0;
+  for (int id : a.grains) {
+    if (count[id] < 2) continue;
+    ends += count[id];
+    ++grains;
+  }
+  return grains ? double(ends) / double(grains) : 0.0;
+}
+
+}  // namespace porebox

@@ -1,0 +1,68 @@
+#include "run_guard.h"
+
+#include <cmath>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+
+namespace porebox {
+
+void check_stability(const Assembly& a, const std::string& stage, const GuardLimits& limits) {
+  const DemWorld& w = *a.world;
+  auto where = [&](int id) {
+    std::ostringstream s;
+    s << (w.kind(id) == Kind::grain ? "grain" : w.kind(id) == Kind::bead ? "bead" : "wall") << " " << id;
+    return s.str();
+  };
+  auto when = [&]() {
+    std::ostringstream s;
+    s << " (stage " << stage << ", step " << a.steps << ", t = " << a.time << " s)";
+    return s.str();
+  };
+  for (int id = 0; id < w.size(); ++id) {
+    if (!w.alive(id)) continue;
+    const b2Vec2 p = w.position(id), v = w.velocity(id);
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(v.x) || !std::isfinite(v.y) ||
+        !std::isfinite(w.spin(id)))
+      throw UnstableRun("unstable: non-finite position or velocity of " + where(id) + when());
+  }
+  if (w.max_overlap_ratio() > limits.max_overlap_ratio) {
+    std::ostringstream s;
+    const ContactRecord* c = w.deepest_contact();
+    s << "unstable: the overlap of " << (c ? where(c->a) + " and " + where(c->b) : std::string("a contact"))
+      << (c ? " at (" + std::to_string(c->cx) + ", " + std::to_string(c->cy) + ") m" : std::string(""))
+      << " reached " << w.max_overlap_ratio() << " of the smaller radius (bound "
+      << limits.max_overlap_ratio << "): the time step or loading is too large for the stiffness" << when();
+    throw UnstableRun(s.str());
+  }
+}
+
+Progress::Progress(std::ostream* out, std::string label)
+    : out_(out), label_(std::move(label)), start_(std::chrono::steady_clock::now()), last_(start_) {}
+
+void Progress::update(long long steps, double fraction, const std::string& detail) {
+  if (!out_) return;
+  const auto now = std::chrono::steady_clock::now();
+  const double since = std::chrono::duration<double>(now - last_).count();
+  if (since < 0.5) return;
+  const double rate = double(steps - last_steps_) / since;
+  const double elapsed = std::chrono::duration<double>(now - start_).count();
+  last_ = now;
+  last_steps_ = steps;
+  std::ostringstream s;
+  s << "\r[" << label_ << "] " << detail << " | " << std::fixed << std::setprecision(0) << rate << " steps/s";
+  if (fraction > 1e-3 && fraction < 1) s << " | ETA " << std::setprecision(0) << elapsed * (1 - fraction) / fraction << " s";
+  s << "   ";
+  *out_ << s.str() << std::flush;
+}
+
+void Progress::done(const std::string& detail) {
+  if (!out_) return;
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  *out_ << "\r[" << label_ << "] " << detail << " (" << std::fixed << std::setprecision(1) << elapsed
+        << " s)                              \n"
+        << std::flush;
+}
+
+}  // namespace porebox
+

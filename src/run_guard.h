@@ -1,0 +1,46 @@
+#pragma once
+// Watching a run: the stability guard (NaN, overlap beyond a bound) and the
+// progress line on a terminal. A guard trip throws UnstableRun, which the CLI turns
+// into exit code 3 after the outputs so far are flushed.
+#include <chrono>
+#include <iosfwd>
+#include <stdexcept>
+#include <string>
+
+#include "assembly.h"
+
+namespace porebox {
+
+class UnstableRun : public std::runtime_error {
+ public:
+  explicit UnstableRun(const std::string& what) : std::runtime_error(what) {}
+};
+
+// A stage that cannot finish (no equilibrium within its time budget): exit code 1.
+class StageFailed : public std::runtime_error {
+ public:
+  explicit StageFailed(const std::string& what) : std::runtime_error(what) {}
+};
+
+struct GuardLimits {
+  double max_overlap_ratio = 0.5;  // overlap / smaller radius beyond which a run stops, -
+};
+
+// Throws UnstableRun naming what, where, the stage, step and time.
+void check_stability(const Assembly& a, const std::string& stage, const GuardLimits& limits = {});
+
+class Progress {
+ public:
+  Progress(std::ostream* out, std::string label);  // out == nullptr: quiet
+  // fraction in [0, 1] of the stage; `detail` e.g. "strain 3.20%".
+  void update(long long steps, double fraction, const std::string& detail);
+  void done(const std::string& detail);
+
+ private:
+  std::ostream* out_;
+  std::string label_;
+  std::chrono::steady_clock::time_point start_, last_;
+  long long last_steps_ = 0;
+};
+
+}  // namespace porebox
