@@ -43,7 +43,7 @@ double critical_time_step_of(const Scene& scene) {
     const double mean_d2 = g.distribution == "uniform_area" ? a * b : (a * a + a * b + b * b) / 3.0;
     const double area = g.count * kPi * 0.25 * mean_d2 * (1.0 + kHexagonalVoidRatio);
     const double w = std::sqrt(area / scene.generation.aspect_ratio), h = w * scene.generation.aspect_ratio;
-    const double rb = membrane_bead_radius(*scene.membrane, w, h) * 0.98;  // equal-chord spacing is a bit less
+    const double rb = membrane_bead_radius(*scene.membrane, w, h) * 0.97;  // the equal-chord spacing comes out a little shorter
     m_min = std::min(m_min, scene.membrane->density * kPi * rb * rb);
     kn = std::max(kn, scene.membrane->contact.kn);
     ks = std::max(ks, scene.membrane->contact.ks);
@@ -94,6 +94,7 @@ SpecimenState capture(const Assembly& a) {
   for (int id : a.grains) s.grains.push_back(index[id]);
   for (int id : a.ring.beads) s.beads.push_back(index[id]);
   s.bead_radius = a.ring.bead_radius;
+  s.spacing = a.ring.spacing;
   s.link_length = a.ring.link_length;
   s.bottom = a.bottom >= 0 ? index[a.bottom] : -1;
   s.top = a.top >= 0 ? index[a.top] : -1;
@@ -129,6 +130,7 @@ Assembly build(const SpecimenState& s, const Scene& scene, double grain_friction
   a.grains = s.grains;
   a.ring.beads = s.beads;
   a.ring.bead_radius = s.bead_radius;
+  a.ring.spacing = s.spacing;
   a.ring.link_length = s.link_length;
   const int n = int(s.beads.size());
   for (int i = 0; i < n; ++i) w.link(s.beads[i], s.beads[(i + 1) % n], s.link_length);

@@ -40,7 +40,7 @@ struct ContactHistory {
 struct SpecimenState {
   std::vector<BodyState> bodies;
   std::vector<int> grains, beads;        // indices into bodies; beads counter-clockwise
-  double bead_radius = 0, link_length = 0;  // m
+  double bead_radius = 0, spacing = 0, link_length = 0;  // m
   int bottom = -1, top = -1;             // wall indices
   std::vector<ContactHistory> history;
   // What the preparation reached (written to summary.json).

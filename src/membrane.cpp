@@ -12,7 +12,9 @@ constexpr double kPi = 3.14159265358979323846;
 
 double membrane_bead_radius(const Membrane& params, double width, double height) {
   if (params.bead_diameter > 0) return 0.5 * params.bead_diameter;
-  return 2.0 * (width + height) / (2.0 * params.beads - 2.0 * kPi);
+  // r = f s / 2 with N s = 2 (W + H) + 2 pi r (the path of the bead centres).
+  const double f = params.bead_fraction;
+  return f * (width + height) / (params.beads - kPi * f);
 }
 
 namespace {
@@ -77,8 +79,8 @@ MembraneRing build_membrane(DemWorld& world, const Membrane& params, double x0, 
   const int n = params.beads;
   double r = membrane_bead_radius(params, x1 - x0, y1 - y0);
   double s = 0, u0 = 0;
-  // With the default size the bead diameter is the spacing itself (neighbours just
-  // touch): iterate r = s(r)/2, a contraction that settles in a few rounds.
+  // With the default size the bead diameter is bead_fraction x spacing: iterate
+  // r = f s(r) / 2, a contraction that settles in a few rounds.
   for (int round = 0; round < (params.bead_diameter > 0 ? 1 : 50); ++round) {
     const RingPath path{x0, y0, x1, y1, r};
     u0 = 0.5 * path.length() / n;
@@ -93,15 +95,17 @@ MembraneRing build_membrane(DemWorld& world, const Membrane& params, double x0, 
       (end_of(mid) < u0 + path.length() ? lo : hi) = mid;
     }
     s = 0.5 * (lo + hi);
-    if (params.bead_diameter > 0 || std::fabs(0.5 * s - r) < 1e-12 * r) break;
-    r = 0.5 * s;
+    const double next_r = 0.5 * params.bead_fraction * s;
+    if (params.bead_diameter > 0 || std::fabs(next_r - r) < 1e-12 * r) break;
+    r = next_r;
   }
   if (s < 2.0 * r * (1.0 - 1e-9))
     throw std::invalid_argument("membrane.bead_diameter " + std::to_string(2 * r) +
                                 " m: beads would overlap their neighbours (spacing " + std::to_string(s) + " m)");
   const RingPath path{x0, y0, x1, y1, r};
   ring.bead_radius = r;
-  ring.link_length = s;
+  ring.spacing = s;
+  ring.link_length = (1.0 + params.link_slack) * s;
   double u = u0;
   for (int i = 0; i < n; ++i) {
     double x, y, nx, ny;
@@ -109,31 +113,41 @@ MembraneRing build_membrane(DemWorld& world, const Membrane& params, double x0, 
     ring.beads.push_back(world.add_disk(Kind::bead, x, y, r, params.density));
     u = path.next(u, s);
   }
-  for (int i = 0; i < n; ++i) world.link(ring.beads[i], ring.beads[(i + 1) % n], s);
+  for (int i = 0; i < n; ++i) world.link(ring.beads[i], ring.beads[(i + 1) % n], ring.link_length);
   return ring;
 }
 
-void apply_confining_pressure(DemWorld& world, const MembraneRing& ring, double p) {
+void inner_points(const DemWorld& world, const MembraneRing& ring, std::vector<b2Vec2>& q) {
   const int n = int(ring.beads.size());
+  q.resize(n);
+  const double r = ring.bead_radius;
   for (int i = 0; i < n; ++i) {
     const b2Vec2 prev = world.position(ring.beads[(i + n - 1) % n]);
     const b2Vec2 next = world.position(ring.beads[(i + 1) % n]);
     const b2Vec2 chord = next - prev;
+    const double len = chord.Length();
+    const b2Vec2 out(chord.y / len, -chord.x / len);  // outward for a counter-clockwise ring
+    q[i] = world.position(ring.beads[i]) - r * out;
+  }
+}
+
+void apply_confining_pressure(DemWorld& world, const MembraneRing& ring, double p) {
+  const int n = int(ring.beads.size());
+  std::vector<b2Vec2>& q = ring.scratch;
+  inner_points(world, ring, q);
+  for (int i = 0; i < n; ++i) {
+    const b2Vec2 chord = q[(i + 1) % n] - q[(i + n - 1) % n];
     world.add_force(ring.beads[i], -0.5 * p * chord.y, 0.5 * p * chord.x);
   }
 }
 
 double enclosed_area(const DemWorld& world, const MembraneRing& ring) {
   const int n = int(ring.beads.size());
-  double twice_area = 0, perimeter = 0;
-  for (int i = 0; i < n; ++i) {
-    const b2Vec2 a = world.position(ring.beads[i]);
-    const b2Vec2 b = world.position(ring.beads[(i + 1) % n]);
-    twice_area += a.x * b.y - a.y * b.x;
-    perimeter += (b - a).Length();
-  }
-  const double r = ring.bead_radius;
-  return 0.5 * twice_area - r * perimeter + kPi * r * r;
+  std::vector<b2Vec2>& q = ring.scratch;
+  inner_points(world, ring, q);
+  double twice_area = 0;
+  for (int i = 0; i < n; ++i) twice_area += q[i].x * q[(i + 1) % n].y - q[i].y * q[(i + 1) % n].x;
+  return 0.5 * twice_area;
 }
 
 void lateral_extent(const DemWorld& world, const MembraneRing& ring, double& x_min, double& x_max) {

@@ -12,31 +12,41 @@ namespace porebox {
 struct MembraneRing {
   std::vector<int> beads;          // body ids, counter-clockwise
   double bead_radius = 0;          // m
+  double spacing = 0;              // m, centre spacing the ring was built with
   double link_length = 0;          // m, centre spacing at which a link goes taut
   bool empty() const { return beads.empty(); }
+  mutable std::vector<b2Vec2> scratch;  // inner points, reused every step
 };
 
 // Beads of the ring around the rectangle [x0, x1] x [y0, y1] (the space of the
 // grains): bead centres on the rectangle offset outwards by one bead radius, with
 // quarter-circle corners, evenly spaced, so the beads' inner edges trace the
-// rectangle. With bead_diameter = 0 the beads just close the ring: for N beads
-// and perimeter 2(W + H) + 2 pi r, r = 2(W + H) / (2N - 2 pi).
+// rectangle. The N links (taut at spacing s) close the ring; with bead_diameter = 0
+// the beads are bead_fraction x s across, so neighbours start with a small gap: the
+// ring can shorten (up to 1 - fraction) as the specimen shortens, and cannot lengthen.
 MembraneRing build_membrane(DemWorld& world, const Membrane& params, double x0, double y0, double x1,
                             double y1);
 
 double membrane_bead_radius(const Membrane& params, double width, double height);
 
-// Follower forces of a cell pressure p acting from outside on every bead: each bead
-// gets p times its tributary length along the ring's inward normal,
-// F_i = p * rot90(x_{i+1} - x_{i-1}) / 2 (counter-clockwise ring: rot90 points in).
-// Over a closed ring they sum to zero exactly, whatever its shape. Beads between
+// The specimen's boundary: the polygon through the beads' inner points
+// q_i = x_i - r n_i, n_i the ring's outward unit normal at bead i (normal to
+// x_{i+1} - x_{i-1}): the line the beads' inner edges trace.
+void inner_points(const DemWorld& world, const MembraneRing& ring, std::vector<b2Vec2>& q);
+
+// Follower forces of a cell pressure p acting from outside on the specimen's
+// boundary, carried by the beads: each bead gets p times its tributary length of the
+// boundary along the inward normal, F_i = p * rot90(q_{i+1} - q_{i-1}) / 2
+// (counter-clockwise ring: rot90 points in). The boundary, not the line through the
+// bead centres, so that the grains carry sigma3 and not sigma3 * (1 + 2 r / L): at a
+// bead ring around a corner the centre line is longer than the boundary.
+// Over a closed ring the forces sum to zero exactly, whatever its shape. Beads between
 // the grains and a wall are pressed onto the grains too, as a triaxial cell's
 // pressure acts on the top cap: the walls then carry only the deviator,
 // sigma1 = p + (wall load) / W.
 void apply_confining_pressure(DemWorld& world, const MembraneRing& ring, double p);
 
-// Area enclosed by the beads' inner edges: the polygon through the bead centres
-// shrunk by one bead radius (Steiner: A - r P + pi r^2), m^2. The one definition of
+// Area of the specimen's boundary polygon (inner points), m^2. The one definition of
 // the specimen's area used for void ratio, width and volumetric strain.
 double enclosed_area(const DemWorld& world, const MembraneRing& ring);
 

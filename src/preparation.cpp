@@ -225,6 +225,10 @@ SpecimenState prepare_specimen(const Scene& scene, double dt, double generation_
   a.left = a.right = -1;
   a.ring = build_membrane(w, *scene.membrane, x0, y0, x1, y1);
   const double rb = a.ring.bead_radius;
+  if (a.ring.link_length - 2 * rb > 0.5 * scene.grains.diameter_min)
+    throw StageFailed("membrane: the widest gap between beads (" + format_number(a.ring.link_length - 2 * rb) +
+                      " m) would let grains of " + format_number(scene.grains.diameter_min) +
+                      " m through; raise membrane.beads or membrane.bead_fraction, or lower membrane.link_slack");
   const double wall_half = 0.5 * scene.walls->length_factor * (x1 - x0);
   a.bottom = w.add_wall(0.5 * (x0 + x1), y0 - 2 * rb, 0, 1, wall_half);
   a.top = w.add_wall(0.5 * (x0 + x1), y1 + 2 * rb, 0, -1, wall_half);

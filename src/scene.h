@@ -85,7 +85,7 @@ struct Generation {
   double target_void_ratio = 0;     // -, 0 = none; else the friction is tuned toward it
   double target_tolerance = 0.003;  // -, accepted |e - target|
   double growth_time = 0.01;        // s of simulated time to grow radii
-  double settle_unbalanced = 1e-3;  // settled when mean unbalanced / mean contact force below this, -
+  double settle_unbalanced = 1e-2;  // settled when mean unbalanced / mean contact force below this, -
   double max_time = 0.5;            // s of simulated time before giving up
 
   template <class V>
@@ -119,14 +119,21 @@ struct Walls {
 
 struct Membrane {
   int beads = 300;                         // boundary particles in the ring, -
-  double bead_diameter = 0;                // m; 0 = the size that closes the ring
+  double bead_diameter = 0;                // m; 0 = bead_fraction x link spacing
+  double bead_fraction = 0.8;              // bead diameter / link spacing when bead_diameter = 0, -
+  double link_slack = 0.3;                 // a link goes taut at (1 + slack) x the built spacing, -
   double density = 2500;                   // kg/m^3
   ContactMaterial contact{1e8, 1e8, 0.0};  // bead-grain and bead-bead contact
 
   template <class V>
   void fields(V& v) {
     v.integer("beads", beads, between(12, 1e6), "boundary particles in the ring");
-    v.number("bead_diameter", bead_diameter, "m", nonnegative(), "bead diameter; 0 = the diameter that closes the ring");
+    v.number("bead_diameter", bead_diameter, "m", nonnegative(), "bead diameter; 0 = bead_fraction x link spacing");
+    v.number("bead_fraction", bead_fraction, "-", above_up_to(0, 1),
+             "bead diameter / link spacing (the N links close the ring; gaps let the ring shorten)");
+    v.number("link_slack", link_slack, "-", between(0, 1),
+             "links go taut at (1 + link_slack) x the spacing they were built at, so the ring can follow the "
+             "grains' surface and bulge a little before it carries hoop tension");
     v.number("density", density, "kg/m^3", positive(), "bead density");
     v.object("contact", contact, "contact law of the beads");
   }

@@ -104,6 +104,7 @@ std::string encode_specimen(const SpecimenState& s) {
   ints(s.grains);
   ints(s.beads);
   w.put<double>(s.bead_radius);
+  w.put<double>(s.spacing);
   w.put<double>(s.link_length);
   w.put<std::int32_t>(s.bottom);
   w.put<std::int32_t>(s.top);
@@ -174,6 +175,7 @@ SpecimenState decode_specimen(const std::string& bytes, const std::string& name)
   ints(s.grains);
   ints(s.beads);
   s.bead_radius = r.get<double>();
+  s.spacing = r.get<double>();
   s.link_length = r.get<double>();
   s.bottom = r.index(n);
   s.top = r.index(n);

@@ -13,6 +13,8 @@ TEST_CASE("membrane ring loaded from inside by p rounds out; link tension = p R 
   w.set_local_damping(0.7);
   Membrane m;
   m.beads = 60;
+  m.bead_fraction = 1.0;  // touching beads, taut links
+  m.link_slack = 0.0;
   MembraneRing ring = build_membrane(w, m, -0.02, -0.04, 0.02, 0.04);
   w.refresh_pairs();
   const double p = 50e3, dt = 2e-6;
@@ -39,23 +41,25 @@ TEST_CASE("membrane ring loaded from inside by p rounds out; link tension = p R 
   CHECK(r_max == doctest::Approx(R).epsilon(0.01));
   double tension = 0;
   for (b2Joint* j : w.links()) tension += j->GetReactionForce(1.0 / dt).Length() / w.links().size();
-  CHECK(tension == doctest::Approx(p * R).epsilon(0.01));
+  // The pressure acts on the specimen's boundary, the beads' inner edges, at radius
+  // R - r: the hoop tension is p times that radius.
+  CHECK(tension == doctest::Approx(p * (R - ring.bead_radius)).epsilon(0.01));
 }
 
-TEST_CASE("default bead size closes the ring: 300 beads around 0.1 x 0.2 m are about 2 mm") {
+TEST_CASE("300 links close the ring around 0.1 x 0.2 m at about 2 mm; beads 0.8 of that") {
   Membrane m;
-  const double r = membrane_bead_radius(m, 0.1, 0.2);
-  CHECK(2 * r == doctest::Approx(2.0e-3).epsilon(0.02));
   DemWorld w(0, 0);
   MembraneRing ring = build_membrane(w, m, -0.05, -0.1, 0.05, 0.1);
-  // Touching neighbours (equal straight spacing, a little under the arc spacing 2r)
-  // and no overlap anywhere, corners included.
-  CHECK(ring.link_length == doctest::Approx(2 * r).epsilon(0.002));
-  CHECK(ring.link_length <= 2 * r);
+  const double r = ring.bead_radius;
+  CHECK(ring.spacing == doctest::Approx(2.0e-3).epsilon(0.01));
+  CHECK(2 * r == doctest::Approx(0.8 * ring.spacing).epsilon(1e-9));
+  CHECK(ring.link_length == doctest::Approx(1.3 * ring.spacing));
+  CHECK(membrane_bead_radius(m, 0.1, 0.2) == doctest::Approx(r).epsilon(0.01));  // the a-priori estimate
+  // No overlap anywhere, corners included.
   w.refresh_pairs();
   w.begin_step();
   w.compute_contact_forces(1e-6);
-  CHECK(w.max_overlap_ratio() < 2e-3);
+  CHECK(w.contacts().empty());
   CHECK(enclosed_area(w, ring) == doctest::Approx(0.1 * 0.2).epsilon(0.002));
   double x0, x1;
   lateral_extent(w, ring, x0, x1);
