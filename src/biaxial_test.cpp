@@ -12,6 +12,7 @@ namespace porebox {
 namespace {
 
 constexpr int kCheckEvery = 100;
+constexpr double kPeakWindow = 0.005;  // axial strain window of the smoothed peak, -
 
 // The curve as far as it has been written, for the summary.
 struct Curve {
@@ -25,6 +26,18 @@ struct Curve {
         return y[i - 1] + f * (y[i] - y[i - 1]);
       }
     return y.back();
+  }
+  // Mean of y over rows within +- window/2 of each row's strain.
+  std::vector<double> smoothed(const std::vector<double>& y, double window) const {
+    std::vector<double> out(y.size());
+    std::size_t lo = 0, hi = 0;
+    double sum = 0;
+    for (std::size_t i = 0; i < y.size(); ++i) {
+      while (hi < y.size() && strain[hi] <= strain[i] + 0.5 * window) sum += y[hi++];
+      while (strain[lo] < strain[i] - 0.5 * window) sum -= y[lo++];
+      out[i] = sum / double(hi - lo);
+    }
+    return out;
   }
 };
 
@@ -92,12 +105,18 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
   d << std::fixed << "reached " << 100 * strain << "% axial strain";
   bar.done(d.str());
 
-  const auto peak = std::max_element(curve.sin_phi.begin(), curve.sin_phi.end()) - curve.sin_phi.begin();
+  // Peak of the curve smoothed over a centred window of kPeakWindow axial strain: the
+  // wall force carries dynamic noise of a few percent, and a raw maximum would
+  // measure the noise (the raw one is reported too).
+  const std::vector<double> smooth = curve.smoothed(curve.sin_phi, kPeakWindow);
+  const auto peak = std::max_element(smooth.begin(), smooth.end()) - smooth.begin();
   summary["method"] = shear.method;
   summary["void_ratio_initial"] = e0;
   summary["sigma3_Pa"] = sigma3;
   summary["friction"] = scene.grains.contact.friction;
-  summary["sin_phi_peak"] = curve.sin_phi[peak];
+  summary["sin_phi_peak"] = smooth[peak];
+  summary["sin_phi_peak_window"] = kPeakWindow;
+  summary["sin_phi_peak_raw"] = *std::max_element(curve.sin_phi.begin(), curve.sin_phi.end());
   summary["axial_strain_at_peak"] = curve.strain[peak];
   summary["sin_phi_at_1p6pct"] = curve.at(curve.sin_phi, 0.016);
   summary["sin_phi_at_10pct"] = curve.at(curve.sin_phi, 0.10);
