@@ -1,0 +1,112 @@
+#include "pressure_solver.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace porebox {
+
+double face_conductance(double k_a, double k_b, double face_length, double distance, double unit_weight) {
+  if (k_a + k_b <= 0) return 0.0;
+  const double k_eq = 2.0 * k_a * k_b / (k_a + k_b);  // eq (8), harmonic mean
+  return k_eq * face_length / (distance * unit_weight);
+}
+
+namespace {
+
+// Calls f(i, j, T) for every interior face between cells i and j, and g(i, Tb) for
+// every face of cell i on a drained side.
+template <class Face, class Boundary>
+void for_each_face(const FlowCells& c, Face f, Boundary g) {
+  const double gw = c.unit_weight;
+  for (int row = 0; row < c.ny; ++row)
+    for (int col = 0; col < c.nx; ++col) {
+      const int i = row * c.nx + col;
+      const double k = c.conductivity[i];
+      if (col + 1 < c.nx) f(i, i + 1, face_conductance(k, c.conductivity[i + 1], c.dy, c.dx, gw));
+      if (row + 1 < c.ny) f(i, i + c.nx, face_conductance(k, c.conductivity[i + c.nx], c.dx, c.dy, gw));
+      // A drained side at u = 0, half a cell from the centre: T = k L / ((d/2) gamma_w).
+      if (col == 0 && c.drained_left) g(i, k * c.dy / (0.5 * c.dx * gw));
+      if (col == c.nx - 1 && c.drained_right) g(i, k * c.dy / (0.5 * c.dx * gw));
+      if (row == 0 && c.drained_bottom) g(i, k * c.dx / (0.5 * c.dy * gw));
+      if (row == c.ny - 1 && c.drained_top) g(i, k * c.dx / (0.5 * c.dy * gw));
+    }
+}
+
+}  // namespace
+
+void PressureSolver::assemble(const FlowCells& c, double dt, double alpha) {
+  const int n = c.nx * c.ny;
+  triplets_.clear();
+  for (int i = 0; i < n; ++i) triplets_.emplace_back(i, i, c.volume[i] / (c.modulus[i] * dt));
+  for_each_face(
+      c,
+      [&](int i, int j, double t) {
+        triplets_.emplace_back(i, i, alpha * t);
+        triplets_.emplace_back(j, j, alpha * t);
+        triplets_.emplace_back(i, j, -alpha * t);
+        triplets_.emplace_back(j, i, -alpha * t);
+      },
+      [&](int i, double t) { triplets_.emplace_back(i, i, alpha * t); });
+  matrix_.resize(n, n);
+  matrix_.setFromTriplets(triplets_.begin(), triplets_.end());
+}
+
+FlowResult PressureSolver::solve(const FlowCells& c, const std::vector<double>& u, double dt, double alpha,
+                                 const std::string& method, int iterations, std::vector<double>& u_star) {
+  const int n = c.nx * c.ny;
+  FlowResult result;
+  u_star.assign(u.begin(), u.end());
+  // Net inflow of each cell for a pressure field p (the right side of eq 7).
+  std::vector<double> flux(n);
+  double boundary = 0;  // inflow through drained sides for p
+  auto inflow = [&](const std::vector<double>& p) {
+    std::fill(flux.begin(), flux.end(), 0.0);
+    boundary = 0;
+    for_each_face(
+        c,
+        [&](int i, int j, double t) {
+          const double q = t * (p[j] - p[i]);
+          flux[i] += q;
+          flux[j] -= q;
+        },
+        [&](int i, double t) {
+          const double q = -t * p[i];
+          flux[i] += q;
+          boundary += q;
+        });
+  };
+  std::vector<double> ubar(n);
+  if (method == "direct") {
+    assemble(c, dt, alpha);
+    if (analysed_nx_ != c.nx || analysed_ny_ != c.ny) {
+      ldlt_.analyzePattern(matrix_);
+      analysed_nx_ = c.nx;
+      analysed_ny_ = c.ny;
+    }
+    ldlt_.factorize(matrix_);
+    if (ldlt_.info() != Eigen::Success) throw std::runtime_error("pore pressure: sparse factorisation failed");
+    inflow(u);
+    rhs_.resize(n);
+    for (int i = 0; i < n; ++i) rhs_[i] = c.volume[i] / (c.modulus[i] * dt) * u[i] + (1.0 - alpha) * flux[i];
+    x_ = ldlt_.solve(rhs_);
+    for (int i = 0; i < n; ++i) u_star[i] = x_[i];
+    result.iterations = 1;
+  } else {
+    // Paper: iterate (7)-(14) `iterations` times from u* = u.
+    for (int m = 0; m < iterations; ++m) {
+      for (int i = 0; i < n; ++i) ubar[i] = (1.0 - alpha) * u[i] + alpha * u_star[i];
+      inflow(ubar);
+      for (int i = 0; i < n; ++i) u_star[i] = u[i] + c.modulus[i] * dt / c.volume[i] * flux[i];
+    }
+    result.iterations = iterations;
+  }
+  for (int i = 0; i < n; ++i) {
+    ubar[i] = (1.0 - alpha) * u[i] + alpha * u_star[i];
+    result.storage += c.volume[i] * (u_star[i] - u[i]) / c.modulus[i];
+  }
+  inflow(ubar);
+  result.boundary_inflow = dt * boundary;
+  return result;
+}
+
+}  // namespace porebox

@@ -1,0 +1,59 @@
+#pragma once
+// The pore-pressure flow step between cells, eqs (7)-(14), solved implicitly.
+//
+// Per cell i (volume V_i, mixture modulus B_i), inflow from each neighbour j across
+// their shared face (eqs 9-12): q_ij = k_ij (u_j - u_i) / (d_ij gamma_w) * L_ij, with
+// the harmonic-mean conductivity k_ij = 2 k_i k_j / (k_i + k_j) (eq 8), d the centre
+// distance and L the face length. Eq (7) with the theta scheme (14) on the pressure:
+//   (V_i / (B_i dt)) (u*_i - u_i) = sum_j T_ij (ubar_j - ubar_i) + T_bi (u_b - ubar_i),
+//   ubar = (1 - alpha) u + alpha u*,  T_ij = k_ij L_ij / (d_ij gamma_w),
+// T_bi the conductance to a drained side at u_b = 0 (half a cell away). That is the
+// symmetric positive definite system
+//   [D + alpha (L + T_b)] u* = D u - (1 - alpha) (L + T_b) u,   D = diag(V / (B dt)),
+// L the graph Laplacian of the T_ij. "direct": Eigen's sparse Cholesky (LDLT), whose
+// symbolic analysis is kept while the grid size stays. "fixed_point": the paper's
+// iteration of (7)-(14), u*_(m+1) = u + D^-1 [flux of ubar(u*_m)], for comparison.
+#include <string>
+#include <vector>
+
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
+namespace porebox {
+
+struct FlowCells {
+  int nx = 0, ny = 0;             // columns, rows; cell (row j, column i) at index j * nx + i
+  double dx = 0, dy = 0;          // cell width and height, m
+  std::vector<double> volume;     // V: area of the cell inside the specimen (x 1 m), m^2
+  std::vector<double> modulus;    // B, Pa
+  std::vector<double> conductivity;  // k, m/s
+  double unit_weight = 9810;      // gamma_w, N/m^3
+  bool drained_left = false, drained_right = false, drained_bottom = false, drained_top = false;
+};
+
+struct FlowResult {
+  int iterations = 0;             // fixed point: iterations done; direct: 1
+  double storage = 0;             // sum V (u* - u) / B: fluid volume taken in by the cells, m^2
+  double boundary_inflow = 0;     // dt x flux in through drained sides, m^2
+};
+
+class PressureSolver {
+ public:
+  // u: pressures at the start of the step (Pa); returns u* in `u_star`.
+  FlowResult solve(const FlowCells& cells, const std::vector<double>& u, double dt, double alpha,
+                   const std::string& method, int iterations, std::vector<double>& u_star);
+
+ private:
+  void assemble(const FlowCells& c, double dt, double alpha);
+  Eigen::SparseMatrix<double> matrix_;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
+  int analysed_nx_ = -1, analysed_ny_ = -1;
+  std::vector<Eigen::Triplet<double>> triplets_;
+  Eigen::VectorXd rhs_, x_;
+};
+
+// Conductance of every face, as used by the solver (exposed for the fluid-velocity
+// and balance bookkeeping and for tests). Faces: east of (j, i) and north of (j, i).
+double face_conductance(double k_a, double k_b, double face_length, double distance, double unit_weight);
+
+}  // namespace porebox

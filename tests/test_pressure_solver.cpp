@@ -1,0 +1,127 @@
+// The implicit pore-pressure solve: Terzaghi's 1D consolidation against the series
+// solution, mass balance, and the paper's fixed-point iteration.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "pressure_solver.h"
+
+using namespace porebox;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Terzaghi: layer of height H drained at the top, impermeable at the bottom, initial
+// excess pressure u0. z = depth below the drained side, Tv = cv t / H^2.
+double terzaghi(double z, double H, double Tv, double u0) {
+  double u = 0;
+  for (int m = 0; m < 200; ++m) {
+    const double M = 0.5 * kPi * (2 * m + 1);
+    u += 2.0 * u0 / M * std::sin(M * z / H) * std::exp(-M * M * Tv);
+  }
+  return u;
+}
+
+double degree_of_consolidation(double Tv) {
+  double s = 0;
+  for (int m = 0; m < 200; ++m) {
+    const double M = 0.5 * kPi * (2 * m + 1);
+    s += 2.0 / (M * M) * std::exp(-M * M * Tv);
+  }
+  return 1.0 - s;
+}
+
+struct Column {
+  FlowCells cells;
+  double cv;  // consolidation coefficient k B / gamma_w, m^2/s
+};
+
+Column column(int ny, double H) {
+  Column c;
+  c.cells.nx = 1;
+  c.cells.ny = ny;
+  c.cells.dx = 0.05;
+  c.cells.dy = H / ny;
+  const double k = 1e-5, B = 1e8;
+  c.cells.volume.assign(ny, c.cells.dx * c.cells.dy);
+  c.cells.modulus.assign(ny, B);
+  c.cells.conductivity.assign(ny, k);
+  c.cells.drained_top = true;
+  c.cv = k * B / c.cells.unit_weight;
+  return c;
+}
+
+// Max error of the pressure profile over u0 at Tv, and the error in U.
+void terzaghi_errors(int ny, double alpha, int steps, double Tv_end, double& profile_error, double& u_error) {
+  const double H = 0.2, u0 = 1e5;
+  Column c = column(ny, H);
+  const double dt = Tv_end * H * H / c.cv / steps;
+  std::vector<double> u(ny, u0), next;
+  PressureSolver solver;
+  for (int s = 0; s < steps; ++s) {
+    solver.solve(c.cells, u, dt, alpha, "direct", 0, next);
+    u.swap(next);
+  }
+  profile_error = 0;
+  double mean = 0;
+  for (int row = 0; row < ny; ++row) {
+    const double depth = H - (row + 0.5) * c.cells.dy;  // row 0 at the bottom
+    profile_error = std::max(profile_error, std::fabs(u[row] - terzaghi(depth, H, Tv_end, u0)) / u0);
+    mean += u[row] / ny;
+  }
+  u_error = std::fabs((1.0 - mean / u0) - degree_of_consolidation(Tv_end));
+}
+
+}  // namespace
+
+TEST_CASE("Terzaghi 1D consolidation: profile and degree of consolidation within 1% at a fine grid") {
+  for (double Tv : {0.05, 0.2, 0.5}) {
+    double profile, degree;
+    terzaghi_errors(96, 0.6, 2000, Tv, profile, degree);
+    INFO("Tv = " << Tv << ": max profile error " << profile << ", error in U " << degree);
+    CHECK(profile < 0.01);
+    CHECK(degree < 0.01);
+  }
+}
+
+TEST_CASE("Terzaghi: the error falls as the grid is refined") {
+  double coarse, fine, d1, d2;
+  terzaghi_errors(6, 0.6, 2000, 0.2, coarse, d1);
+  terzaghi_errors(48, 0.6, 2000, 0.2, fine, d2);
+  INFO("6 rows: " << coarse << ", 48 rows: " << fine);
+  CHECK(fine < coarse / 4);
+}
+
+TEST_CASE("closed cells: the fluid taken in sums to zero (mass balance) for both solvers") {
+  FlowCells c;
+  c.nx = 3;
+  c.ny = 6;
+  c.dx = c.dy = 0.033;
+  for (int i = 0; i < 18; ++i) {
+    c.volume.push_back(c.dx * c.dy * (0.7 + 0.02 * i));
+    c.modulus.push_back(5e9 + 1e8 * i);
+    c.conductivity.push_back(1e-5 * (1 + 0.1 * (i % 4)));
+  }
+  std::vector<double> u, out;
+  for (int i = 0; i < 18; ++i) u.push_back(1e4 * std::sin(i));
+  PressureSolver s;
+  for (const char* method : {"direct", "fixed_point"}) {
+    const FlowResult r = s.solve(c, u, 2e-6, 0.6, method, 10, out);
+    double pore = 0;
+    for (double v : c.volume) pore += 0.2 * v;
+    INFO(method);
+    CHECK(std::fabs(r.storage) / pore < 1e-12);
+    CHECK(r.boundary_inflow == 0.0);
+  }
+}
+
+TEST_CASE("fixed-point iteration converges to the direct solution where it is stable") {
+  Column c = column(6, 0.2);
+  std::vector<double> u{0, 2e4, 5e4, 1e5, 1e5, 1e5}, direct, fixed;
+  PressureSolver s;
+  const double dt = 1e-4;
+  s.solve(c.cells, u, dt, 0.6, "direct", 0, direct);
+  s.solve(c.cells, u, dt, 0.6, "fixed_point", 60, fixed);
+  for (int i = 0; i < 6; ++i) CHECK(fixed[i] == doctest::Approx(direct[i]).epsilon(1e-9));
+}
