@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "measure.h"
+#include "pore_fluid.h"
 #include "run_guard.h"
 
 namespace porebox {
@@ -41,14 +42,67 @@ struct Curve {
   }
 };
 
+// Median grain diameter (eq 20's d50), m.
+double median_diameter(const Assembly& a) {
+  std::vector<double> d;
+  for (int id : a.grains) d.push_back(2.0 * a.world->radius(id));
+  std::sort(d.begin(), d.end());
+  return d.empty() ? 0.0 : d[d.size() / 2];
+}
+
+// The fluid's view of the specimen this step: grains, boundary polygon, grid box.
+struct FluidCoupling {
+  std::unique_ptr<PoreFluid> fluid;
+  std::vector<GrainView> grains;
+  std::vector<Point> boundary;
+  std::vector<double> bead_pressure;
+
+  void step(Assembly& a, double sigma3) {
+    DemWorld& w = *a.world;
+    grains.resize(a.grains.size());
+    for (std::size_t g = 0; g < a.grains.size(); ++g) {
+      const int id = a.grains[g];
+      const b2Vec2 p = w.position(id), v = w.velocity(id);
+      grains[g] = {p.x, p.y, v.x, v.y, w.radius(id)};
+    }
+    // The grid spans the bead disks: laterally the ring's extent, vertically the walls.
+    const std::size_t nb = a.ring.beads.size();
+    const double rb = a.ring.bead_radius;
+    boundary.resize(nb);
+    double x0 = INFINITY, x1 = -INFINITY;
+    for (std::size_t i = 0; i < nb; ++i) {
+      const b2Vec2 p = w.position(a.ring.beads[i]);
+      boundary[i] = {p.x, p.y};
+      x0 = std::min(x0, p.x - rb);
+      x1 = std::max(x1, p.x + rb);
+    }
+    const double y0 = w.position(a.bottom).y, y1 = w.position(a.top).y;
+    fluid->step(boundary, rb, x0, y0, x1, y1, grains, a.dt);
+    for (std::size_t g = 0; g < a.grains.size(); ++g) w.add_force(a.grains[g], fluid->grain_fx()[g], fluid->grain_fy()[g]);
+    // Cell pressure in, pore pressure of the bead's cell out: sigma3 - u on each bead.
+    inner_points(w, a.ring, a.ring.scratch);
+    bead_pressure.resize(nb);
+    for (std::size_t i = 0; i < nb; ++i) bead_pressure[i] = sigma3 - fluid->pressure_at(boundary[i].x, boundary[i].y);
+    apply_membrane_pressures(w, a.ring, bead_pressure);
+  }
+};
+
 }  // namespace
 
-std::vector<std::string> series_columns() {
-  return {"step", "time_s", "axial_strain", "sigma1_Pa", "sigma3_Pa", "deviator_Pa", "pore_pressure_Pa",
+std::vector<std::string> series_columns(const Scene& scene) {
+  std::vector<std::string> cols = {"step", "time_s", "axial_strain", "sigma1_Pa", "sigma3_Pa", "deviator_Pa", "pore_pressure_Pa",
           "sigma1_eff_Pa", "sigma3_eff_Pa", "sin_phi", "void_ratio", "volumetric_strain", "contacts",
           "coordination_number", "unbalanced_force_ratio", "width_m", "height_m", "top_wall_load_N",
           "bottom_wall_load_N"};
+  if (scene.fluid) {
+    cols.push_back("fluid_balance_rel_error");
+    for (int j = 0; j < scene.fluid->cells_y; ++j)
+      for (int i = 0; i < scene.fluid->cells_x; ++i)
+        cols.push_back("u_r" + std::to_string(j) + "_c" + std::to_string(i) + "_Pa");
+  }
+  return cols;
 }
+
 
 void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double dt, SeriesWriter& series,
                       std::ostream* progress, json& summary) {
@@ -60,27 +114,46 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
   const double v = shear.strain_rate * H0;
   w.set_wall_velocity(a.top, 0, -v);
   w.set_wall_velocity(a.bottom, 0, 0);
+  FluidCoupling coupling;
+  if (scene.fluid)
+    coupling.fluid = std::make_unique<PoreFluid>(*scene.fluid, scene.grains.bulk_modulus, median_diameter(a), e0);
+  double u_max = -INFINITY, u_min = INFINITY, strain_zero_u = NAN, u_prev = 0;
   Curve curve;
   Progress bar(progress, "shear " + shear.method);
   double next_row = 0.0, strain = 0.0;
+  std::vector<double> row;
   long long last_row_step = -1;
   while (true) {
     w.begin_step();
     w.compute_contact_forces(dt);
-    apply_confining_pressure(w, a.ring, sigma3);
+    if (coupling.fluid)
+      coupling.step(a, sigma3);
+    else
+      apply_confining_pressure(w, a.ring, sigma3);
     // Measured on this step's forces, at this step's positions.
     const double H = specimen_height(a);
     strain = (H0 - H) / H0;
     const bool last = strain >= shear.axial_strain_end;
     if (strain >= next_row || last || a.steps - last_row_step >= scene.output.series_every_steps) {
       const double A = specimen_area(a);
-      const double s3 = sigma3, s1 = s3 + wall_deviator(a), u = 0.0;
+      const double s3 = sigma3, s1 = s3 + wall_deviator(a);
+      const double u = coupling.fluid ? coupling.fluid->mean_pressure() : 0.0;
       const double s1e = s1 - u, s3e = s3 - u;
       const double sin_phi = (s1e - s3e) / (s1e + s3e);
       const double e = void_ratio(a);
-      series.row({double(a.steps), a.time, strain, s1, s3, s1 - s3, u, s1e, s3e, sin_phi, e, (A0 - A) / A0,
-                  double(w.contacts().size()), coordination_number(a), w.unbalanced_ratio(), A / H, H,
-                  wall_load(w, a.top), wall_load(w, a.bottom)});
+      std::vector<double>& r = row;
+      r = {double(a.steps), a.time, strain, s1, s3, s1 - s3, u, s1e, s3e, sin_phi, e, (A0 - A) / A0,
+           double(w.contacts().size()), coordination_number(a), w.unbalanced_ratio(), A / H, H,
+           wall_load(w, a.top), wall_load(w, a.bottom)};
+      if (coupling.fluid) {
+        r.push_back(coupling.fluid->balance_error());
+        for (double uc : coupling.fluid->pressure()) r.push_back(uc);
+        u_max = std::max(u_max, u);
+        u_min = std::min(u_min, u);
+        if (std::isnan(strain_zero_u) && u_prev > 0 && u <= 0) strain_zero_u = strain;
+        u_prev = u;
+      }
+      series.row(r);
       curve.strain.push_back(strain);
       curve.sin_phi.push_back(sin_phi);
       curve.deviator.push_back(s1 - s3);
@@ -125,6 +198,13 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
   summary["void_ratio_final"] = curve.e.back();
   summary["axial_strain_final"] = strain;
   summary["loading_velocity_m_per_s"] = v;
+  if (coupling.fluid) {
+    summary["pore_pressure_max_Pa"] = u_max;
+    summary["pore_pressure_min_Pa"] = u_min;
+    summary["axial_strain_at_zero_pore_pressure"] = std::isnan(strain_zero_u) ? json(nullptr) : json(strain_zero_u);
+    summary["fluid_balance_max_rel_error"] = coupling.fluid->max_balance_error();
+    summary["fluid_cells"] = scene.fluid->cells_x * scene.fluid->cells_y;
+  }
   summary["steps"] = a.steps;
   summary["dt_s"] = dt;
 }

@@ -10,7 +10,7 @@
 
 namespace porebox {
 
-std::vector<std::string> series_columns();
+std::vector<std::string> series_columns(const Scene& scene);
 
 // Runs the shear of `specimen` and writes into `summary` (a JSON object).
 void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double dt, SeriesWriter& series,

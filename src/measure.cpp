@@ -74,7 +74,7 @@ void love_weber_stress(const Assembly& a, double& sxx, double& syy, double& sxy)
     add(c.b, 1.0);
     add(c.a, -1.0);
   }
-  const double area = specimen_area(a);
+  const double area = a.ring.empty() ? specimen_area(a) : boundary_area(*a.world, a.ring);
   sxx /= area;
   syy /= area;
   sxy /= area;

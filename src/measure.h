@@ -22,7 +22,8 @@ double wall_deviator(const Assembly& a);     // Pa, mean load of top and bottom 
 // Generation box: mean stress on the side walls and on top/bottom, Pa.
 void box_stresses(const Assembly& a, double& sigma_x, double& sigma_y);
 // Mean stress from the contact forces (Love-Weber), sum over contacts of f (x) l / A,
-// for the grains' contacts (grain-grain, grain-bead, grain-wall), A the specimen area.
+// for the grains' contacts (grain-grain, grain-bead, grain-wall), A the area inside
+// the beads' inner edges (membrane.h: boundary_area), where the cell pressure acts.
 void love_weber_stress(const Assembly& a, double& sxx, double& syy, double& sxy);
 // Mechanical coordination: 2 * grain-grain contacts + grain-boundary contacts, per
 // grain with at least two contacts (rattlers excluded), -.

@@ -141,13 +141,33 @@ void apply_confining_pressure(DemWorld& world, const MembraneRing& ring, double 
   }
 }
 
-double enclosed_area(const DemWorld& world, const MembraneRing& ring) {
+void apply_membrane_pressures(DemWorld& world, const MembraneRing& ring, const std::vector<double>& p) {
+  const int n = int(ring.beads.size());
+  const std::vector<b2Vec2>& q = ring.scratch;
+  for (int i = 0; i < n; ++i) {
+    const b2Vec2 chord = q[(i + 1) % n] - q[(i + n - 1) % n];
+    world.add_force(ring.beads[i], -0.5 * p[i] * chord.y, 0.5 * p[i] * chord.x);
+  }
+}
+
+double boundary_area(const DemWorld& world, const MembraneRing& ring) {
   const int n = int(ring.beads.size());
   std::vector<b2Vec2>& q = ring.scratch;
   inner_points(world, ring, q);
   double twice_area = 0;
   for (int i = 0; i < n; ++i) twice_area += q[i].x * q[(i + 1) % n].y - q[i].y * q[(i + 1) % n].x;
   return 0.5 * twice_area;
+}
+
+double enclosed_area(const DemWorld& world, const MembraneRing& ring) {
+  const int n = int(ring.beads.size());
+  double twice_area = 0;
+  for (int i = 0; i < n; ++i) {
+    const b2Vec2 a = world.position(ring.beads[i]), b = world.position(ring.beads[(i + 1) % n]);
+    twice_area += a.x * b.y - a.y * b.x;
+  }
+  const double r = ring.bead_radius;
+  return 0.5 * twice_area - 0.5 * n * kPi * r * r;
 }
 
 void lateral_extent(const DemWorld& world, const MembraneRing& ring, double& x_min, double& x_max) {

@@ -45,10 +45,20 @@ void inner_points(const DemWorld& world, const MembraneRing& ring, std::vector<b
 // pressure acts on the top cap: the walls then carry only the deviator,
 // sigma1 = p + (wall load) / W.
 void apply_confining_pressure(DemWorld& world, const MembraneRing& ring, double p);
+// The same with a pressure per bead (the cell pressure less the pore pressure next
+// to it), Pa; the inner points are those `inner_points` gave this step (ring.scratch).
+void apply_membrane_pressures(DemWorld& world, const MembraneRing& ring, const std::vector<double>& p);
 
-// Area of the specimen's boundary polygon (inner points), m^2. The one definition of
-// the specimen's area used for void ratio, width and volumetric strain.
+// The specimen's area: the polygon through the bead centres less the beads' inner
+// halves, A = A_centres - N pi r^2 / 2, m^2 (spec's suggestion). The one definition
+// of the specimen's area, used for void ratio, width, volumetric strain and, cell by
+// cell, by the pore grid. It counts the water between the beads, which belongs to
+// the specimen, and stays well defined when the beads zig-zag into the grains' dips.
 double enclosed_area(const DemWorld& world, const MembraneRing& ring);
+
+// Area of the polygon through the inner points (where the cell pressure acts), m^2:
+// the region over which the grains' contact stress is averaged (Love-Weber).
+double boundary_area(const DemWorld& world, const MembraneRing& ring);
 
 // Horizontal extent of the beads' inner edges: [min x + r, max x - r], m.
 void lateral_extent(const DemWorld& world, const MembraneRing& ring, double& x_min, double& x_max);

@@ -132,6 +132,9 @@ std::string preparation_key(const Scene& scene) {
   s.grains.contact.friction = 0;  // the test's own friction is set for shear
   json full = resolved_json(s);
   json key = json::object();
+  // Bumped whenever preparation or the specimen's definition changes, so specimen
+  // files made by older code are prepared again rather than reused.
+  key["preparation_revision"] = 2;
   for (const char* k : {"seed", "gravity", "grains", "damping", "time", "generation", "walls", "membrane",
                         "consolidation"})
     if (full.contains(k)) key[k] = full[k];

@@ -98,7 +98,7 @@ int run_scene(const LoadedScene& loaded, const RunOptions& opt, std::ostream& ou
           std::fabs(specimen.void_ratio - scene.generation.target_void_ratio) <= scene.generation.target_tolerance;
     }
     if (scene.shear) {
-      series.open(dir + "/series.csv", series_columns());
+      series.open(dir + "/series.csv", series_columns(scene));
       run_biaxial_test(scene, specimen, dt, series, progress, summary);
     }
     finish("completed", "");

@@ -167,7 +167,8 @@ struct Shear {
 
   template <class V>
   void fields(V& v) {
-    v.choice("method", method, {"drained"}, "test method (Table 6)");
+    v.choice("method", method, {"drained", "undrained_coupled"},
+             "test method (Table 6): drained (no fluid) or undrained_coupled (needs fluid)");
     v.number("axial_strain_end", axial_strain_end, "-", above_up_to(0, 0.5), "axial strain at which shearing stops");
     v.number("strain_rate", strain_rate, "1/s", positive(), "axial strain rate (top wall velocity / height)");
   }
@@ -182,6 +183,48 @@ struct SpecimenCache {
     v.text("file", file,
            "prepared specimen file: loaded when it exists and was made from the same preparation "
            "settings, else prepared and saved there; \"\" = prepare in the run");
+  }
+};
+
+// The pore-pressure overlay of the coupled method (spec: "Pore-pressure overlay").
+struct Fluid {
+  int cells_x = 3;                       // grid columns, -
+  int cells_y = 6;                       // grid rows, -
+  double water_bulk_modulus = 2e9;       // Bw, Pa
+  double viscosity = 1e-3;               // mu_f, Pa s
+  double density = 1000;                 // rho_f, kg/m^3
+  double unit_weight = 9810;             // gamma_w, N/m^3
+  double permeability = 1e-5;            // k_initial, m/s
+  double alpha = 0.6;                    // theta scheme weight (eq 14), -
+  std::string solver = "direct";         // "direct" (Eigen LDLT) or "fixed_point" (the paper's)
+  int iterations = 3;                    // fixed-point iterations per step, -
+  std::string strain = "pore_volume";    // per-cell volumetric strain: "pore_volume" or "paper_eq3"
+  std::string left = "no_flow", right = "no_flow", bottom = "no_flow", top = "no_flow";
+  bool buoyancy = true;                  // eqs (18), (19)
+  bool drag = true;                      // eq (20)
+
+  template <class V>
+  void fields(V& v) {
+    v.integer("cells_x", cells_x, between(1, 4096), "grid columns (3 in the paper)");
+    v.integer("cells_y", cells_y, between(1, 4096), "grid rows (6 in the paper)");
+    v.number("water_bulk_modulus", water_bulk_modulus, "Pa", positive(), "water bulk modulus Bw (eq 4)");
+    v.number("viscosity", viscosity, "Pa s", positive(), "water viscosity mu_f (eq 20)");
+    v.number("density", density, "kg/m^3", positive(), "water density rho_f (eq 20)");
+    v.number("unit_weight", unit_weight, "N/m^3", positive(), "water unit weight gamma_w (Darcy)");
+    v.number("permeability", permeability, "m/s", positive(), "initial permeability k_initial (eq 13)");
+    v.number("alpha", alpha, "-", between(0.5, 1), "theta-scheme weight of the new pressure (eq 14)");
+    v.choice("solver", solver, {"direct", "fixed_point"},
+             "pressure solve: sparse Cholesky, or the paper's fixed-point iteration");
+    v.integer("iterations", iterations, between(1, 100000), "fixed-point iterations per step");
+    v.choice("strain", strain, {"pore_volume", "paper_eq3"},
+             "cell volumetric strain: pore_volume = -d(n V)/V, conserving the specimen's pore volume as grains "
+             "cross cells (default); paper_eq3 = (n1 - n2)/(1 - n2) as eq (3), which is not");
+    for (auto side : {std::pair<const char*, std::string*>{"left", &left}, {"right", &right},
+                      {"bottom", &bottom}, {"top", &top}})
+      v.choice(side.first, *side.second, {"no_flow", "drained"},
+               "boundary of that side: no flow (undrained membrane) or drained (u = 0)");
+    v.flag("buoyancy", buoyancy, "apply buoyancy -grad(u) Vp (eqs 18, 19)");
+    v.flag("drag", drag, "apply Ergun drag (eq 20)");
   }
 };
 
@@ -224,6 +267,7 @@ struct Scene {
   std::optional<Membrane> membrane;
   std::optional<Consolidation> consolidation;
   std::optional<Shear> shear;
+  std::optional<Fluid> fluid;
   SpecimenCache specimen{};
   Output output{};
   std::optional<Provenance> porebox;
@@ -242,6 +286,7 @@ struct Scene {
     v.component("membrane", membrane, "ring of boundary particles with tension-only links");
     v.component("consolidation", consolidation, "isotropic consolidation (needs walls and membrane)");
     v.component("shear", shear, "biaxial shear (needs consolidation)");
+    v.component("fluid", fluid, "pore-pressure overlay of the coupled undrained method (needs shear)");
     v.object("specimen", specimen, "sharing a prepared specimen between runs");
     v.object("output", output, "what is written and how often");
     v.component("porebox", porebox, "provenance written by porebox run (informational, ignored)");

@@ -86,6 +86,11 @@ void check_scene(const Scene& s, const std::string& file) {
          std::string(!s.walls ? "walls" : "membrane"));
   if (s.shear && !s.consolidation)
     fail("/shear", "consolidation declared too (shear starts from a consolidated specimen)", "no consolidation");
+  if (s.fluid && !s.shear) fail("/fluid", "shear declared too (the overlay runs during shear)", "no shear");
+  if (s.shear && s.shear->method == "undrained_coupled" && !s.fluid)
+    fail("/shear/method", "a fluid component for \"undrained_coupled\"", "no fluid");
+  if (s.shear && s.shear->method == "drained" && s.fluid)
+    fail("/fluid", "no fluid for a drained test (use shear.method \"undrained_coupled\")", "a fluid component");
   if (s.membrane && s.membrane->bead_diameter > 0 && s.membrane->bead_diameter > g.diameter_min)
     fail("/membrane/bead_diameter", "a bead no larger than the smallest grain (" + format_number(g.diameter_min) +
          " m), so beads keep grains in", format_number(s.membrane->bead_diameter));

@@ -57,7 +57,7 @@ TEST_CASE("wrong type") {
   CHECK(rejection(R"({"gravity": [0]})") ==
         "s.json: at /gravity: expected an array of 2 numbers (m/s^2), found array [0]");
   CHECK(rejection(R"({"shear": {"method": "fast"}, "consolidation": {}, "walls": {}, "membrane": {}})") ==
-        "s.json: at /shear/method: expected one of \"drained\", found string \"fast\"");
+        "s.json: at /shear/method: expected one of \"drained\", \"undrained_coupled\", found string \"fast\"");
 }
 
 TEST_CASE("out of range") {
@@ -78,6 +78,19 @@ TEST_CASE("inconsistent values") {
   CHECK(rejection(R"({"walls": {}, "membrane": {}, "shear": {}})") ==
         "s.json: at /shear: expected consolidation declared too (shear starts from a consolidated specimen), "
         "found no consolidation");
+}
+
+TEST_CASE("fluid: a grid of 0 cells, a method without its fluid, a fluid in a drained test") {
+  const std::string base = R"("walls": {}, "membrane": {}, "consolidation": {}, )";
+  CHECK(rejection("{" + base + R"("shear": {"method": "undrained_coupled"}, "fluid": {"cells_x": 0}})") ==
+        "s.json: at /fluid/cells_x: expected a whole number in [1, 4096], found 0");
+  CHECK(rejection("{" + base + R"("shear": {"method": "undrained_coupled"}})") ==
+        "s.json: at /shear/method: expected a fluid component for \"undrained_coupled\", found no fluid");
+  CHECK(rejection("{" + base + R"("shear": {"method": "drained"}, "fluid": {}})") ==
+        "s.json: at /fluid: expected no fluid for a drained test (use shear.method \"undrained_coupled\"), "
+        "found a fluid component");
+  CHECK(rejection("{" + base + R"("shear": {"method": "undrained_coupled"}, "fluid": {"top": "open"}})") ==
+        "s.json: at /fluid/top: expected one of \"no_flow\", \"drained\", found string \"open\"");
 }
 
 TEST_CASE("a target void ratio no packing of disks can reach") {

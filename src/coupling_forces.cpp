@@ -1,0 +1,65 @@
+#include "coupling_forces.h"
+
+#include <cmath>
+
+namespace porebox {
+
+void pressure_gradient(const PoreGrid& grid, const std::vector<double>& u, std::vector<double>& gx,
+                       std::vector<double>& gy) {
+  const int nx = grid.nx(), ny = grid.ny();
+  gx.assign(nx * ny, 0.0);
+  gy.assign(nx * ny, 0.0);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const int c = j * nx + i;
+      if (nx > 1) {
+        const int l = i > 0 ? c - 1 : c, r = i < nx - 1 ? c + 1 : c;
+        gx[c] = (u[r] - u[l]) / (double(r - l) * grid.dx());
+      }
+      if (ny > 1) {
+        const int b = j > 0 ? c - nx : c, t = j < ny - 1 ? c + nx : c;
+        gy[c] = (u[t] - u[b]) / (double((t - b) / nx) * grid.dy());
+      }
+    }
+}
+
+void ergun_drag(double n, double d50, double viscosity, double density, double wx, double wy, double& fx,
+                double& fy) {
+  const double w = std::hypot(wx, wy);
+  const double coeff = (1.0 - n) * (150.0 * viscosity * (1.0 - n) / (n * d50 * d50) + 1.75 * density * w / d50);
+  fx = coeff * wx;
+  fy = coeff * wy;
+}
+
+void grain_coupling_forces(const PoreGrid& grid, const std::vector<double>& gx, const std::vector<double>& gy,
+                           const std::vector<double>& conductivity, const CouplingParams& p,
+                           std::vector<double>& fx, std::vector<double>& fy) {
+  const int cells = grid.cells();
+  // Drag per unit solid area of each cell: f_d V / A_solid.
+  std::vector<double> dx(cells, 0.0), dy(cells, 0.0);
+  if (p.drag) {
+    for (int c = 0; c < cells; ++c) {
+      const double n = grid.porosity(c);
+      if (grid.solid(c) <= 0 || n <= 0) continue;
+      const double wx = -conductivity[c] * gx[c] / (n * p.unit_weight);
+      const double wy = -conductivity[c] * gy[c] / (n * p.unit_weight);
+      double fdx, fdy;
+      ergun_drag(n, p.d50, p.viscosity, p.density, wx, wy, fdx, fdy);
+      dx[c] = fdx * grid.volume(c) / grid.solid(c);
+      dy[c] = fdy * grid.volume(c) / grid.solid(c);
+    }
+  }
+  const int grains = int(fx.size());
+  for (int g = 0; g < grains; ++g)
+    for (int k = grid.first(g); k < grid.first(g + 1); ++k) {
+      const GrainPiece& piece = grid.pieces()[k];
+      if (p.buoyancy) {
+        fx[g] -= gx[piece.cell] * piece.area;
+        fy[g] -= gy[piece.cell] * piece.area;
+      }
+      fx[g] += dx[piece.cell] * piece.area;
+      fy[g] += dy[piece.cell] * piece.area;
+    }
+}
+
+}  // namespace porebox

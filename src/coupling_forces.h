@@ -1,0 +1,33 @@
+#pragma once
+// Forces of the pore fluid on the grains (spec, eqs 1, 2, 18-20), per cell of the
+// pore grid, shared among the grains by their solid area in the cell.
+#include <vector>
+
+#include "pore_grid.h"
+
+namespace porebox {
+
+// grad u per cell by central differences between neighbouring cell centres,
+// one-sided at the edges of the grid (eqs 18, 19), Pa/m.
+void pressure_gradient(const PoreGrid& grid, const std::vector<double>& u, std::vector<double>& gx,
+                       std::vector<double>& gy);
+
+// Ergun drag per unit volume of the cell (eq 20), N/m^3, along w = v_f - v_p:
+//   f_d = (1 - n) [150 mu (1 - n) / (n d50^2) + 1.75 rho |w| / d50] w.
+void ergun_drag(double n, double d50, double viscosity, double density, double wx, double wy, double& fx,
+                double& fy);
+
+struct CouplingParams {
+  double permeability_ratio_exponent = 2.0;  // eq (13): k = k0 (e / e0)^2
+  double viscosity = 1e-3, density = 1000, unit_weight = 9810, d50 = 4.59e-3;
+  bool buoyancy = true, drag = true;
+};
+
+// Forces on each grain: buoyancy -grad(u) A_piece and the cell's drag shared by
+// solid area. The relative fluid velocity of each cell comes from Darcy (eqs 1, 2):
+// n (v_f - v_p) = -(k / gamma_w) grad u. Adds into fx, fy (one per grain).
+void grain_coupling_forces(const PoreGrid& grid, const std::vector<double>& gx, const std::vector<double>& gy,
+                           const std::vector<double>& conductivity, const CouplingParams& p,
+                           std::vector<double>& fx, std::vector<double>& fy);
+
+}  // namespace porebox

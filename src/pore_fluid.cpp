@@ -1,0 +1,87 @@
+#include "pore_fluid.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace porebox {
+
+PoreFluid::PoreFluid(const Fluid& params, double grain_bulk_modulus, double d50, double e_initial)
+    : params_(params), bp_(grain_bulk_modulus), e0_(e_initial), grid_(params.cells_x, params.cells_y) {
+  coupling_.viscosity = params.viscosity;
+  coupling_.density = params.density;
+  coupling_.unit_weight = params.unit_weight;
+  coupling_.d50 = d50;
+  coupling_.buoyancy = params.buoyancy;
+  coupling_.drag = params.drag;
+  conservative_ = params.strain == "pore_volume";
+  const int n = grid_.cells();
+  cells_.nx = params.cells_x;
+  cells_.ny = params.cells_y;
+  cells_.unit_weight = params.unit_weight;
+  cells_.drained_left = params.left == "drained";
+  cells_.drained_right = params.right == "drained";
+  cells_.drained_bottom = params.bottom == "drained";
+  cells_.drained_top = params.top == "drained";
+  cells_.volume.assign(n, 0.0);
+  cells_.modulus.assign(n, 0.0);
+  cells_.conductivity.assign(n, 0.0);
+  u_.assign(n, 0.0);
+  du_.assign(n, 0.0);
+  n1_.assign(n, 0.0);
+  pore1_.assign(n, 0.0);
+}
+
+void PoreFluid::step(const std::vector<Point>& bead_centres, double bead_radius, double x0, double y0,
+                     double x1, double y1, const std::vector<GrainView>& grains, double dt) {
+  grid_.measure(bead_centres, bead_radius, x0, y0, x1, y1, grains);
+  const int n = grid_.cells();
+  cells_.dx = grid_.dx();
+  cells_.dy = grid_.dy();
+  const double v_min = 1e-6 * grid_.dx() * grid_.dy();  // a cell all but outside the specimen
+  double pore_volume = 0;
+  for (int c = 0; c < n; ++c) {
+    const double n2 = std::clamp(grid_.porosity(c), 1e-3, 1.0 - 1e-3);
+    const double volume = std::max(grid_.volume(c), v_min);
+    const double pore2 = std::max(grid_.volume(c) - grid_.solid(c), 0.0);
+    if (first_) {
+      n1_[c] = n2;
+      pore1_[c] = pore2;
+    }
+    const double n_av = 0.5 * (n1_[c] + n2);
+    const double B = 1.0 / (n_av / params_.water_bulk_modulus + (1.0 - n_av) / bp_);  // eqs (4), (5)
+    // Volumetric strain of the cell (contraction > 0). Eq (3) reads it off the
+    // porosities; on cells that grains cross, that does not conserve the specimen's
+    // pore volume (a grain moving from a loose cell into a dense one "compresses"
+    // both), so by default it is the change of the cell's pore volume over the cell:
+    // eps_v = -(n2 V2 - n1 V1) / V2, whose sum over cells is the specimen's.
+    const double eps_v = conservative_ ? (pore1_[c] - pore2) / volume : (n1_[c] - n2) / (1.0 - n2);
+    du_[c] = eps_v * B;                                                                 // eq (6)
+    pore1_[c] = pore2;
+    const double e = n2 / (1.0 - n2);
+    cells_.conductivity[c] = params_.permeability * (e / e0_) * (e / e0_);             // eq (13)
+    cells_.modulus[c] = B;
+    cells_.volume[c] = volume;
+    pore_volume += n2 * cells_.volume[c];
+    n1_[c] = n2;
+  }
+  first_ = false;
+  flow_ = solver_.solve(cells_, u_, dt, params_.alpha, params_.solver, params_.iterations, u_star_);
+  for (int c = 0; c < n; ++c) u_[c] = u_star_[c] + du_[c];  // eq (15)
+  balance_ = std::fabs(flow_.storage - flow_.boundary_inflow) / pore_volume;
+  max_balance_ = std::max(max_balance_, balance_);
+  pressure_gradient(grid_, u_, gx_, gy_);
+  fx_.assign(grains.size(), 0.0);
+  fy_.assign(grains.size(), 0.0);
+  grain_coupling_forces(grid_, gx_, gy_, cells_.conductivity, coupling_, fx_, fy_);
+}
+
+double PoreFluid::mean_pressure() const {
+  double sum = 0, vol = 0;
+  for (int c = 0; c < grid_.cells(); ++c) {
+    sum += u_[c] * grid_.volume(c);
+    vol += grid_.volume(c);
+  }
+  return vol > 0 ? sum / vol : 0.0;
+}
+
+}  // namespace porebox

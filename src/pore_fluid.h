@@ -1,0 +1,53 @@
+#pragma once
+// The pore-pressure overlay of the coupled undrained method, one step at a time:
+//   measure     the grid over the specimen: cell volumes, solid areas, porosity n2
+//   mechanics   eqs (3)-(6): eps_v = (n1 - n2) / (1 - n2), 1/B = n_av/Bw + (1 - n_av)/Bp,
+//               du = eps_v B; eq (13): k = k0 (e / e0)^2 per cell
+//   flow        eqs (7)-(14): u* from the implicit theta scheme (pressure_solver.h)
+//   total       eq (15): u(t + dt) = u* + du
+//   forces      buoyancy and drag on the grains (coupling_forces.h); the membrane beads
+//               read the pressure of their cell (pressure_at) to push outwards.
+// Built only when the scene declares `fluid`.
+#include <vector>
+
+#include "coupling_forces.h"
+#include "pore_grid.h"
+#include "pressure_solver.h"
+#include "scene.h"
+
+namespace porebox {
+
+class PoreFluid {
+ public:
+  // e_initial: the specimen's mean void ratio at the start of shearing (eq 13).
+  PoreFluid(const Fluid& params, double grain_bulk_modulus, double d50, double e_initial);
+
+  // bead_centres: the membrane (counter-clockwise); bead_radius 0 for a plain polygon.
+  void step(const std::vector<Point>& bead_centres, double bead_radius, double x0, double y0, double x1,
+            double y1, const std::vector<GrainView>& grains, double dt);
+
+  const std::vector<double>& grain_fx() const { return fx_; }
+  const std::vector<double>& grain_fy() const { return fy_; }
+  double pressure_at(double x, double y) const { return u_[grid_.cell_at(x, y)]; }
+  const std::vector<double>& pressure() const { return u_; }  // per cell, row-major from the bottom, Pa
+  double mean_pressure() const;                                // volume-weighted, Pa
+  double balance_error() const { return balance_; }            // |storage - boundary inflow| / pore volume, -
+  double max_balance_error() const { return max_balance_; }
+  const PoreGrid& grid() const { return grid_; }
+  const FlowResult& last_flow() const { return flow_; }
+
+ private:
+  Fluid params_;
+  double bp_, e0_;
+  CouplingParams coupling_;
+  PoreGrid grid_;
+  PressureSolver solver_;
+  FlowCells cells_;
+  std::vector<double> u_, u_star_, du_, n1_, pore1_, gx_, gy_, fx_, fy_;
+  FlowResult flow_;
+  bool first_ = true;
+  bool conservative_ = true;  // fluid.strain == "pore_volume"
+  double balance_ = 0, max_balance_ = 0;
+};
+
+}  // namespace porebox
