@@ -7,35 +7,17 @@
 #include "measure.h"
 #include "preparation.h"
 #include "scene_load.h"
+#include "small_specimen.h"
 #include "specimen_file.h"
 
 using namespace porebox;
 
-namespace {
-
-const Scene& small_scene() {
-  static const Scene s = load_scene_text(R"({
-      "grains": {"count": 150},
-      "membrane": {"beads": 80},
-      "walls": {},
-      "consolidation": {"sigma3": 100e3},
-      "generation": {"friction": 0.1}
-    })", "small.json").scene;
-  return s;
-}
-
-const SpecimenState& small_specimen() {
-  static const SpecimenState s = prepare_specimen(small_scene(), choose_time_step(small_scene(), "small.json"),
-                                                  0.1, StageIO{});
-  return s;
-}
-
-}  // namespace
+using namespace porebox::testing;
 
 TEST_CASE("isotropic compression of a small packing: Love-Weber stress = boundary stress within 2%") {
   const Scene& scene = small_scene();
   const SpecimenState& spec = small_specimen();
-  Assembly a = build(spec, scene, scene.consolidation->friction, choose_time_step(scene, "small.json"));
+  Assembly a = build(spec, scene, scene.consolidation->friction, small_dt());
   // One step of contact forces on the prepared positions.
   a.world->begin_step();
   a.world->compute_contact_forces(a.dt);
