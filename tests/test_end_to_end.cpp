@@ -1,0 +1,96 @@
+// Whole runs through the command line, on reduced scenes: outputs written, the
+// physics the spec asks for visible in them.
+#include <doctest/doctest.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "cli.h"
+#include "scene_fields.h"
+
+using namespace porebox;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+  int code;
+  json summary;
+  std::vector<std::vector<double>> rows;
+  std::vector<std::string> columns;
+  int column(const std::string& name) const {
+    for (std::size_t i = 0; i < columns.size(); ++i)
+      if (columns[i] == name) return int(i);
+    return -1;
+  }
+};
+
+Run run_scene(const std::string& scene, const std::string& tag, std::vector<std::string> extra = {}) {
+  const std::string out = (fs::temp_directory_path() / ("porebox_e2e_" + tag + "_" + std::to_string(::getpid()))).string();
+  fs::remove_all(out);
+  std::vector<std::string> args{"run", std::string(POREBOX_SOURCE_DIR) + "/" + scene, "--out", out, "--quiet"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  std::ostringstream o, e;
+  Run r;
+  r.code = cli_main(args, o, e);
+  std::ifstream s(out + "/summary.json");
+  if (s) r.summary = json::parse(s);
+  std::ifstream csv(out + "/series.csv");
+  std::string line;
+  if (std::getline(csv, line)) {
+    std::stringstream h(line);
+    std::string c;
+    while (std::getline(h, c, ',')) r.columns.push_back(c);
+  }
+  while (std::getline(csv, line)) {
+    std::vector<double> row;
+    std::stringstream l(line);
+    std::string v;
+    while (std::getline(l, v, ',')) row.push_back(std::stod(v));
+    r.rows.push_back(row);
+  }
+  fs::remove_all(out);
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("the default scene runs a drained biaxial test to its end") {
+  const Run r = run_scene("scenes/default.json", "default");
+  REQUIRE(r.code == 0);
+  CHECK(r.summary["status"] == "completed");
+  CHECK(r.summary["axial_strain_final"].get<double>() >= 0.05);
+  for (const char* k : {"test", "method", "particles", "void_ratio_initial", "sigma3_Pa", "friction", "sin_phi_peak",
+                        "axial_strain_at_peak", "sin_phi_at_1p6pct", "sin_phi_at_10pct", "deviator_peak_Pa",
+                        "void_ratio_min", "void_ratio_final", "steps", "dt_s", "wall_time_s"})
+    CHECK_MESSAGE(r.summary.contains(k), k);
+  for (const char* c : {"step", "time_s", "axial_strain", "sigma1_Pa", "sigma3_Pa", "deviator_Pa", "pore_pressure_Pa",
+                        "sin_phi", "void_ratio", "volumetric_strain", "contacts", "unbalanced_force_ratio"})
+    CHECK_MESSAGE(r.column(c) >= 0, c);
+  // The deviator builds up from (about) zero.
+  CHECK(r.rows.front()[r.column("deviator_Pa")] < r.summary["deviator_peak_Pa"].get<double>() / 3);
+  CHECK(r.summary["sin_phi_peak"].get<double>() > 0.2);
+}
+
+TEST_CASE("undrained coupled, reduced: void ratio near constant, pore pressure builds, fluid balance closed") {
+  const Run r = run_scene("scenes/verify/undrained_small.json", "undrained");
+  REQUIRE(r.code == 0);
+  const int e = r.column("void_ratio"), u = r.column("pore_pressure_Pa"), ev = r.column("volumetric_strain");
+  REQUIRE(e >= 0);
+  double max_ev = 0;
+  for (const auto& row : r.rows) max_ev = std::max(max_ev, std::fabs(row[ev]));
+  CHECK(max_ev < 1e-4);  // undrained: the specimen keeps its volume
+  CHECK(r.summary["pore_pressure_max_Pa"].get<double>() > 5e3);
+  CHECK(r.summary["fluid_balance_max_rel_error"].get<double>() < 1e-9);
+  CHECK(r.column("u_r5_c2_Pa") >= 0);
+  CHECK(r.column("sigma1_eff_Pa") >= 0);
+  // sin_phi uses effective stresses.
+  const auto& last = r.rows.back();
+  const double s1e = last[r.column("sigma1_eff_Pa")], s3e = last[r.column("sigma3_eff_Pa")];
+  CHECK(last[r.column("sin_phi")] == doctest::Approx((s1e - s3e) / (s1e + s3e)));
+  CHECK(s3e == doctest::Approx(100e3 - last[u]));
+}
