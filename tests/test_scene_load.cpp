@@ -2,6 +2,8 @@
 // file, the JSON path, what was expected and what was found.
 #include <doctest/doctest.h>
 
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "scene_load.h"
@@ -148,5 +150,16 @@ TEST_CASE("every key is documented with its unit") {
     INFO(k.path);
     CHECK_FALSE(k.help.empty());
     if (k.type == "number") CHECK_FALSE(k.unit.empty());
+  }
+}
+
+TEST_CASE("the README documents every scene key") {
+  std::ifstream f(std::string(POREBOX_SOURCE_DIR) + "/README.md");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  const std::string readme = ss.str();
+  for (const auto& k : scene_keys()) {
+    INFO(k.path);
+    CHECK(readme.find("| `" + k.path + "` |") != std::string::npos);
   }
 }
