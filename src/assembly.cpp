@@ -29,39 +29,65 @@ void configure_laws(DemWorld& world, const Scene& scene, double grain_friction) 
   world.set_local_damping(scene.damping.local);
 }
 
-double critical_time_step_of(const Scene& scene) {
+StableTimeSteps stable_time_steps(const Scene& scene) {
+  StableTimeSteps out;
   const Grains& g = scene.grains;
   double m_min = g.density * kPi * 0.25 * g.diameter_min * g.diameter_min;
   double kn = g.contact.kn, ks = g.contact.ks;
   const ContactMaterial wall = scene.walls ? scene.walls->contact : Walls{}.contact;
   kn = std::max(kn, wall.kn);
   ks = std::max(ks, wall.ks);
+  // The smallest box the grains could fill (void ratio of the densest disk packing),
+  // so the bounds below hold for any specimen they make.
+  const double a = g.diameter_min, b = g.diameter_max;
+  const double mean_d2 = g.distribution == "uniform_area" ? a * b : (a * a + a * b + b * b) / 3.0;
+  const double area = g.count * kPi * 0.25 * mean_d2 * (1.0 + kHexagonalVoidRatio);
+  const double w = std::sqrt(area / scene.generation.aspect_ratio), h = w * scene.generation.aspect_ratio;
+  double m_bead = INFINITY, spacing = 0;
   if (scene.membrane) {
-    // The lightest bead: the ring around the smallest box the grains could fill
-    // (void ratio of the densest disk packing), so the bound holds for any specimen.
-    const double a = g.diameter_min, b = g.diameter_max;
-    const double mean_d2 = g.distribution == "uniform_area" ? a * b : (a * a + a * b + b * b) / 3.0;
-    const double area = g.count * kPi * 0.25 * mean_d2 * (1.0 + kHexagonalVoidRatio);
-    const double w = std::sqrt(area / scene.generation.aspect_ratio), h = w * scene.generation.aspect_ratio;
-    const double rb = membrane_bead_radius(*scene.membrane, w, h) * 0.97;  // the equal-chord spacing comes out a little shorter
-    m_min = std::min(m_min, scene.membrane->density * kPi * rb * rb);
+    const double rb = membrane_bead_radius(*scene.membrane, w, h) * 0.97;  // equal-chord spacing is a bit shorter
+    m_bead = scene.membrane->density * kPi * rb * rb;
+    spacing = 2.0 * rb / scene.membrane->bead_fraction;
+    m_min = std::min(m_min, m_bead);
     kn = std::max(kn, scene.membrane->contact.kn);
     ks = std::max(ks, scene.membrane->contact.ks);
   }
-  return critical_time_step(m_min, kn, ks);
+  out.contact = critical_time_step(m_min, kn, ks);
+  if (scene.fluid && scene.membrane) {
+    // A cell's beads moving out by d change its volume by (dy/s) s d: its pressure by
+    // B dy d / V, pushing each bead back with that times s. For an edge cell (about
+    // half inside the specimen, V = dx dy / 2) each bead sits on a spring of
+    // k_f = 2 B s / dx, B the stiffest mixture modulus (porosity 0.1). The mode is a
+    // collective one already, so the limit is half its critical step:
+    // dt_f = 0.5 * 2 sqrt(m_bead / (kn + k_f)).
+    const Fluid& f = *scene.fluid;
+    const double n = 0.1;
+    const double B = 1.0 / (n / f.water_bulk_modulus + (1.0 - n) / g.bulk_modulus);
+    const double dx = w / f.cells_x;
+    const double k_f = 2.0 * B * spacing / dx;
+    out.fluid = std::sqrt(m_bead / (scene.membrane->contact.kn + k_f));
+  }
+  return out;
 }
 
+double critical_time_step_of(const Scene& scene) { return stable_time_steps(scene).limit(); }
+
 double choose_time_step(const Scene& scene, const std::string& file) {
-  const double crit = critical_time_step_of(scene);
+  const StableTimeSteps st = stable_time_steps(scene);
   if (scene.time.dt > 0) {
-    if (scene.time.dt > crit)
+    if (scene.time.dt > st.limit())
       throw SceneError(file, "/time/dt",
-                       "a time step below the critical one of the contact springs on the lightest disk (" +
-                           format_number(crit) + " s, 2 sqrt(m_min / (3 ks_max)) or 2 sqrt(m_min / kn_max))",
+                       "a time step below the stable one of the " + std::string(st.limited_by()) + " (" +
+                           format_number(st.limit()) + " s; contact springs on the lightest disk " +
+                           format_number(st.contact) + " s" +
+                           (std::isfinite(st.fluid) ? ", beads on the pore fluid " + format_number(st.fluid) + " s" : "") +
+                           ")",
                        format_number(scene.time.dt));
     return scene.time.dt;
   }
-  return scene.time.safety * crit;
+  // The safety factor covers a contact spring's neighbours; the fluid bound already
+  // carries its own factor.
+  return std::min(scene.time.safety * st.contact, st.fluid);
 }
 
 SpecimenState capture(const Assembly& a) {

@@ -5,6 +5,7 @@
 // every contact's history. Stages hand specimens to each other in this form: the
 // shear test always starts from a SpecimenState built into a fresh world, whether
 // it was prepared a moment ago or read from a file, so both give the same bits.
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -57,6 +58,15 @@ void configure_laws(DemWorld& world, const Scene& scene, double grain_friction);
 // The time step: scene.time.dt, or safety x the critical step of the lightest disk
 // on the stiffest spring. Throws SceneError if a given dt exceeds the critical one.
 double choose_time_step(const Scene& scene, const std::string& file);
+
+// The stable time step of each mechanism the scene has, s, and the smallest.
+struct StableTimeSteps {
+  double contact = 0;     // 2 sqrt(m_min / kn_max), 2 sqrt(m_min / (3 ks_max))
+  double fluid = INFINITY;  // a bead on the pore fluid of its cell (see assembly.cpp)
+  double limit() const { return std::min(contact, fluid); }
+  const char* limited_by() const { return fluid < contact ? "fluid coupling" : "contact springs"; }
+};
+StableTimeSteps stable_time_steps(const Scene& scene);
 double critical_time_step_of(const Scene& scene);
 
 SpecimenState capture(const Assembly& a);

@@ -74,7 +74,12 @@ int run_scene(const LoadedScene& loaded, const RunOptions& opt, std::ostream& ou
   summary["test"] = scene.name;
   summary["particles"] = scene.grains.count;
   summary["dt_s"] = dt;
-  summary["dt_critical_s"] = critical_time_step_of(scene);
+  const StableTimeSteps stable = stable_time_steps(scene);
+  summary["dt_critical_contact_s"] = stable.contact;
+  if (std::isfinite(stable.fluid)) summary["dt_stable_fluid_s"] = stable.fluid;
+  summary["dt_limited_by"] = scene.time.dt > 0                               ? "scene (time.dt)"
+                             : stable.fluid < scene.time.safety * stable.contact ? "fluid coupling"
+                                                                                 : "contact springs";
   std::ostream* progress = opt.progress ? &err : nullptr;
   auto finish = [&](const std::string& status, const std::string& message) {
     summary["status"] = status;

@@ -94,3 +94,18 @@ TEST_CASE("undrained coupled, reduced: void ratio near constant, pore pressure b
   CHECK(last[r.column("sin_phi")] == doctest::Approx((s1e - s3e) / (s1e + s3e)));
   CHECK(s3e == doctest::Approx(100e3 - last[u]));
 }
+
+TEST_CASE("determinism: the same scene and seed give bit-identical series and results") {
+  const std::vector<std::string> shorter{"--set", "shear.axial_strain_end=0.004", "--set", "grains.count=120",
+                                         "--set", "membrane.beads=80"};
+  const Run a = run_scene("scenes/verify/undrained_small.json", "det_a", shorter);
+  const Run b = run_scene("scenes/verify/undrained_small.json", "det_b", shorter);
+  REQUIRE(a.code == 0);
+  REQUIRE(b.code == 0);
+  CHECK(a.rows.size() > 10);
+  CHECK(a.rows == b.rows);  // every double, every row
+  json sa = a.summary, sb = b.summary;
+  sa.erase("wall_time_s");
+  sb.erase("wall_time_s");
+  CHECK(sa == sb);
+}
