@@ -1,12 +1,14 @@
 #include "biaxial_test.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
 #include "measure.h"
 #include "fluid_coupling.h"
 #include "run_guard.h"
+#include "servo.h"
 
 namespace porebox {
 
@@ -73,7 +75,12 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
   FluidCoupling coupling;
   if (scene.fluid)
     coupling.fluid = std::make_unique<PoreFluid>(*scene.fluid, scene.grains.bulk_modulus, median_diameter(a), e0);
+  // Constant volume: the membrane pressure is the servo's; u = sigma3 - sigma3'.
+  const bool constant_volume = shear.method == "constant_volume";
+  const AreaServo area_servo{shear.servo_stiffness, shear.servo_time};
+  double cell_pressure = sigma3, area_error_max = 0;
   double u_max = -INFINITY, u_min = INFINITY, strain_zero_u = NAN, u_prev = 0;
+  const auto t_start = std::chrono::steady_clock::now();
   Curve curve;
   Progress bar(progress, "shear " + shear.method);
   double next_row = 0.0, strain = 0.0;
@@ -82,10 +89,12 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
   while (true) {
     w.begin_step();
     w.compute_contact_forces(dt);
-    if (coupling.fluid)
+    if (coupling.fluid) {
       coupling.step(a, sigma3);
-    else
-      apply_confining_pressure(w, a.ring, sigma3);
+    } else {
+      if (constant_volume) cell_pressure = area_servo.update(cell_pressure, specimen_area(a), A0, dt);
+      apply_confining_pressure(w, a.ring, cell_pressure);
+    }
     // Measured on this step's forces, at this step's positions.
     const double H = specimen_height(a);
     strain = (H0 - H) / H0;
@@ -93,7 +102,8 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
     if (strain >= next_row || last || a.steps - last_row_step >= scene.output.series_every_steps) {
       const double A = specimen_area(a);
       const double s3 = sigma3, s1 = s3 + wall_deviator(a);
-      const double u = coupling.fluid ? coupling.fluid->mean_pressure() : 0.0;
+      const double u = coupling.fluid ? coupling.fluid->mean_pressure() : sigma3 - cell_pressure;
+      if (constant_volume) area_error_max = std::max(area_error_max, std::fabs(A - A0) / A0);
       const double s1e = s1 - u, s3e = s3 - u;
       const double sin_phi = (s1e - s3e) / (s1e + s3e);
       const double e = void_ratio(a);
@@ -104,6 +114,8 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
       if (coupling.fluid) {
         r.push_back(coupling.fluid->balance_error());
         for (double uc : coupling.fluid->pressure()) r.push_back(uc);
+      }
+      if (coupling.fluid || constant_volume) {
         u_max = std::max(u_max, u);
         u_min = std::min(u_min, u);
         if (std::isnan(strain_zero_u) && u_prev > 0 && u <= 0) strain_zero_u = strain;
@@ -154,13 +166,21 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
   summary["void_ratio_final"] = curve.e.back();
   summary["axial_strain_final"] = strain;
   summary["loading_velocity_m_per_s"] = v;
-  if (coupling.fluid) {
+  if (coupling.fluid || constant_volume) {
     summary["pore_pressure_max_Pa"] = u_max;
     summary["pore_pressure_min_Pa"] = u_min;
     summary["axial_strain_at_zero_pore_pressure"] = std::isnan(strain_zero_u) ? json(nullptr) : json(strain_zero_u);
+  }
+  if (coupling.fluid) {
     summary["fluid_balance_max_rel_error"] = coupling.fluid->max_balance_error();
     summary["fluid_cells"] = scene.fluid->cells_x * scene.fluid->cells_y;
   }
+  if (constant_volume) summary["area_error_max"] = area_error_max;
+  const double shear_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  int bodies = 0;
+  for (int id = 0; id < w.size(); ++id) bodies += w.alive(id) && w.kind(id) != Kind::wall;
+  summary["shear_wall_time_s"] = shear_seconds;
+  summary["ns_per_particle_step"] = 1e9 * shear_seconds / (double(a.steps) * bodies);
   summary["steps"] = a.steps;
   summary["dt_s"] = dt;
 }

@@ -109,6 +109,9 @@ b2Joint* DemWorld::link(int a, int b, double length) {
   links_.push_back(j);
   link_a_.push_back(a);
   link_b_.push_back(b);
+  // A new joint's reaction is undefined until a Step has solved it (Box2D leaves its
+  // axis m_u unset): no reactions are read before the next Step.
+  last_dt_ = 0.0;
   return j;
 }
 

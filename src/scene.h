@@ -164,11 +164,17 @@ struct Shear {
   std::string method = "drained";
   double axial_strain_end = 0.10;  // -, stop at this axial strain
   double strain_rate = 0.5;        // 1/s, top wall velocity / initial height
+  double servo_stiffness = 5e7;    // Pa, constant_volume: skeleton modulus estimate
+  double servo_time = 1e-3;        // s, constant_volume: servo time constant
 
   template <class V>
   void fields(V& v) {
-    v.choice("method", method, {"drained", "undrained_coupled"},
-             "test method (Table 6): drained (no fluid) or undrained_coupled (needs fluid)");
+    v.choice("method", method, {"drained", "undrained_coupled", "constant_volume"},
+             "test method (Table 6): drained (no fluid), undrained_coupled (needs fluid), or constant_volume "
+             "(no fluid; the membrane pressure holds the area, u = sigma3 - sigma3')");
+    v.number("servo_stiffness", servo_stiffness, "Pa", positive(),
+             "constant_volume: skeleton bulk modulus estimate of the area servo");
+    v.number("servo_time", servo_time, "s", positive(), "constant_volume: time constant of the area servo");
     v.number("axial_strain_end", axial_strain_end, "-", above_up_to(0, 0.5), "axial strain at which shearing stops");
     v.number("strain_rate", strain_rate, "1/s", positive(), "axial strain rate (top wall velocity / height)");
   }

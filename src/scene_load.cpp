@@ -89,6 +89,8 @@ void check_scene(const Scene& s, const std::string& file) {
   if (s.fluid && !s.shear) fail("/fluid", "shear declared too (the overlay runs during shear)", "no shear");
   if (s.shear && s.shear->method == "undrained_coupled" && !s.fluid)
     fail("/shear/method", "a fluid component for \"undrained_coupled\"", "no fluid");
+  if (s.shear && s.shear->method == "constant_volume" && s.fluid)
+    fail("/fluid", "no fluid for a constant-volume test (the membrane servo stands for the water)", "a fluid component");
   if (s.shear && s.shear->method == "drained" && s.fluid)
     fail("/fluid", "no fluid for a drained test (use shear.method \"undrained_coupled\")", "a fluid component");
   if (s.membrane && s.membrane->bead_diameter > 0 && s.membrane->bead_diameter > g.diameter_min)

@@ -19,4 +19,19 @@ struct WallServo {
   }
 };
 
+// Constant-volume servo (spec, test 8): the membrane pressure p is adjusted so the
+// specimen area stays at A0. An integral controller: per step
+//   p <- max(0, p + (dt / tau) K (A - A0) / A0),
+// K an estimate of the skeleton's bulk modulus (how much pressure a unit area strain
+// takes) and tau the time over which an area error is worked off (many steps, so the
+// specimen's response keeps up and the loop does not ring).
+struct AreaServo {
+  double stiffness = 5e7;   // K, Pa
+  double time_constant = 1e-3;  // tau, s
+
+  double update(double p, double area, double area0, double dt) const {
+    return std::max(0.0, p + dt / time_constant * stiffness * (area - area0) / area0);
+  }
+};
+
 }  // namespace porebox

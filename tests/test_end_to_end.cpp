@@ -105,7 +105,23 @@ TEST_CASE("determinism: the same scene and seed give bit-identical series and re
   CHECK(a.rows.size() > 10);
   CHECK(a.rows == b.rows);  // every double, every row
   json sa = a.summary, sb = b.summary;
-  sa.erase("wall_time_s");
-  sb.erase("wall_time_s");
+  for (const char* timing : {"wall_time_s", "shear_wall_time_s", "ns_per_particle_step"}) {  // machine time only
+    sa.erase(timing);
+    sb.erase(timing);
+  }
   CHECK(sa == sb);
+}
+
+TEST_CASE("constant volume, reduced: the servo holds the area within 0.1%; u = sigma3 - sigma3'") {
+  const Run r = run_scene("scenes/default.json", "cv", {"--set", "shear.method=constant_volume", "--set",
+                                                        "shear.axial_strain_end=0.02"});
+  REQUIRE(r.code == 0);
+  CHECK(r.summary["area_error_max"].get<double>() < 1e-3);
+  double max_ev = 0;
+  for (const auto& row : r.rows) max_ev = std::max(max_ev, std::fabs(row[r.column("volumetric_strain")]));
+  CHECK(max_ev < 1e-3);
+  const auto& last = r.rows.back();
+  // The membrane stress holding the area is sigma3' = sigma3 - u.
+  CHECK(last[r.column("sigma3_eff_Pa")] == doctest::Approx(100e3 - last[r.column("pore_pressure_Pa")]));
+  CHECK(std::fabs(r.summary["pore_pressure_max_Pa"].get<double>()) > 1e3);
 }

@@ -59,7 +59,7 @@ TEST_CASE("wrong type") {
   CHECK(rejection(R"({"gravity": [0]})") ==
         "s.json: at /gravity: expected an array of 2 numbers (m/s^2), found array [0]");
   CHECK(rejection(R"({"shear": {"method": "fast"}, "consolidation": {}, "walls": {}, "membrane": {}})") ==
-        "s.json: at /shear/method: expected one of \"drained\", \"undrained_coupled\", found string \"fast\"");
+        "s.json: at /shear/method: expected one of \"drained\", \"undrained_coupled\", \"constant_volume\", found string \"fast\"");
 }
 
 TEST_CASE("out of range") {
