@@ -85,6 +85,21 @@ TEST_CASE("Terzaghi 1D consolidation: profile and degree of consolidation within
   }
 }
 
+TEST_CASE("Terzaghi: the error for each grid size and time step (printed), falling with refinement") {
+  // Max profile error / u0 and error in U at Tv = 0.2, alpha = 0.6, for the grid
+  // sizes of the paper's 6 rows up to 96, and 200 or 2000 steps to Tv = 0.2.
+  double previous = 1.0;
+  for (int ny : {6, 12, 24, 48, 96}) {
+    double p200, d200, p2000, d2000;
+    terzaghi_errors(ny, 0.6, 200, 0.2, p200, d200);
+    terzaghi_errors(ny, 0.6, 2000, 0.2, p2000, d2000);
+    MESSAGE("Terzaghi rows " << ny << ": profile error " << p200 << " (200 steps), " << p2000
+                             << " (2000 steps); error in U " << d200 << ", " << d2000);
+    CHECK(p2000 <= previous);
+    previous = p2000;
+  }
+}
+
 TEST_CASE("Terzaghi: the error falls as the grid is refined") {
   double coarse, fine, d1, d2;
   terzaghi_errors(6, 0.6, 2000, 0.2, coarse, d1);
