@@ -7,6 +7,7 @@
 
 #include "measure.h"
 #include "fluid_coupling.h"
+#include "interrupt.h"
 #include "run_guard.h"
 #include "servo.h"
 
@@ -133,6 +134,7 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
     w.integrate(dt);
     a.time += dt;
     ++a.steps;
+    check_interrupt("shear", a.steps, a.time);
     if (a.steps % kCheckEvery == 0) {
       check_stability(a, "shear");
       std::ostringstream d;

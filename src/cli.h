@@ -1,6 +1,7 @@
 #pragma once
 // The `porebox` command line: subcommands, help, exit codes.
-//   0 done, 1 failed (I/O, internal), 2 bad input (scene, arguments), 3 run unstable.
+//   0 done, 1 failed (I/O, internal), 2 bad input (scene, arguments), 3 run unstable,
+//   130 / 143 interrupted by SIGINT / SIGTERM (outputs so far kept).
 #include <iosfwd>
 #include <string>
 #include <vector>

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "interrupt.h"
 #include "measure.h"
 #include "random.h"
 #include "run_guard.h"
@@ -29,6 +30,7 @@ void step(Assembly& a, double membrane_pressure) {
   w.integrate(a.dt);
   a.time += a.dt;
   ++a.steps;
+  check_interrupt("preparation", a.steps, a.time);
 }
 
 void row(const StageIO& io, int stage, const Assembly& a, double sx, double sy, double friction) {

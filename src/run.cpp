@@ -8,6 +8,7 @@
 #include "box2d_build.h"
 #include "cli.h"
 #include "output_files.h"
+#include "interrupt.h"
 #include "preparation.h"
 #include "run_guard.h"
 #include "specimen_file.h"
@@ -70,6 +71,7 @@ int run_scene(const LoadedScene& loaded, const RunOptions& opt, std::ostream& ou
   }
   const auto t0 = std::chrono::steady_clock::now();
   const std::string dir = opt.out_dir;
+  install_interrupt_handlers();
   json summary = json::object();
   summary["test"] = scene.name;
   summary["particles"] = scene.grains.count;
@@ -107,6 +109,11 @@ int run_scene(const LoadedScene& loaded, const RunOptions& opt, std::ostream& ou
       run_biaxial_test(scene, specimen, dt, series, progress, summary);
     }
     finish("completed", "");
+  } catch (const Interrupted& e) {
+    err << "\nporebox: " << e.what() << "\nporebox: outputs so far kept in " << dir
+        << " (series.csv up to the last row; no checkpoint/resume yet: run the scene again to redo it)\n";
+    finish("interrupted", e.what());
+    return 128 + e.signal();
   } catch (const UnstableRun& e) {
     err << "\nporebox: " << e.what() << "\nporebox: outputs so far kept in " << dir << "\n";
     finish("unstable", e.what());

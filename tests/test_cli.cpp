@@ -104,3 +104,23 @@ TEST_CASE("the real binary's exit code for a bad scene is 2") {
   CHECK(line == "porebox: " + scene + ": at /grains/count: expected a whole number in [1, 5000000], found -3");
   fs::remove_all(dir);
 }
+
+TEST_CASE("SIGINT ends a run cleanly: exit 130, outputs kept, summary says interrupted") {
+  const std::string dir = temp_dir("sigint");
+  const std::string scene = std::string(POREBOX_SOURCE_DIR) + "/scenes/default.json";
+  const std::string cmd = std::string(POREBOX_BINARY) + " run " + scene + " --out " + dir + "/out --quiet > " + dir + "/log 2>&1 & pid=$!; sleep 2; kill -INT $pid; wait $pid; echo $? > " +
+                          dir + "/code";
+  std::system(("mkdir -p " + dir + " && sh -c '" + cmd + "'").c_str());
+  std::ifstream c(dir + "/code");
+  int code = -1;
+  c >> code;
+  CHECK(code == 130);
+  std::ifstream s(dir + "/out/summary.json");
+  REQUIRE(s);
+  const auto summary = json::parse(s);
+  CHECK(summary["status"] == "interrupted");
+  CHECK(summary["message"].get<std::string>().find("interrupted by SIGINT in stage") == 0);
+  CHECK(fs::exists(dir + "/out/scene.json"));
+  CHECK(fs::exists(dir + "/out/preparation.csv"));
+  fs::remove_all(dir);
+}
