@@ -32,3 +32,7 @@ if(POREBOX_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# Benchmarks (bench/README.md): built on request only.
+add_executable(bench_pressure_solve EXCLUDE_FROM_ALL bench/pressure_solve.cpp)
+target_link_libraries(bench_pressure_solve PRIVATE porebox_core)

@@ -76,7 +76,20 @@ FlowResult PressureSolver::solve(const FlowCells& c, const std::vector<double>& 
         });
   };
   std::vector<double> ubar(n);
-  if (method == "direct") {
+  if (method == "cg") {
+    assemble(c, dt, alpha);
+    inflow(u);
+    rhs_.resize(n);
+    for (int i = 0; i < n; ++i) rhs_[i] = c.volume[i] / (c.modulus[i] * dt) * u[i] + (1.0 - alpha) * flux[i];
+    cg_.setTolerance(1e-13);
+    cg_.compute(matrix_);
+    Eigen::VectorXd guess(n);
+    for (int i = 0; i < n; ++i) guess[i] = u[i];
+    x_ = cg_.solveWithGuess(rhs_, guess);
+    if (cg_.info() != Eigen::Success) throw std::runtime_error("pore pressure: conjugate gradients did not converge");
+    for (int i = 0; i < n; ++i) u_star[i] = x_[i];
+    result.iterations = int(cg_.iterations());
+  } else if (method == "direct") {
     assemble(c, dt, alpha);
     if (analysed_nx_ != c.nx || analysed_ny_ != c.ny) {
       ldlt_.analyzePattern(matrix_);

@@ -13,9 +13,12 @@
 // L the graph Laplacian of the T_ij. "direct": Eigen's sparse Cholesky (LDLT), whose
 // symbolic analysis is kept while the grid size stays. "fixed_point": the paper's
 // iteration of (7)-(14), u*_(m+1) = u + D^-1 [flux of ubar(u*_m)], for comparison.
+// "cg": Jacobi-preconditioned conjugate gradients from u, to a relative residual of
+// 1e-13 (bench/pressure_solve.cpp compares the three).
 #include <string>
 #include <vector>
 
+#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
@@ -47,6 +50,7 @@ class PressureSolver {
   void assemble(const FlowCells& c, double dt, double alpha);
   Eigen::SparseMatrix<double> matrix_;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> cg_;
   int analysed_nx_ = -1, analysed_ny_ = -1;
   std::vector<Eigen::Triplet<double>> triplets_;
   Eigen::VectorXd rhs_, x_;

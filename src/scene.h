@@ -202,7 +202,7 @@ struct Fluid {
   double unit_weight = 9810;             // gamma_w, N/m^3
   double permeability = 1e-5;            // k_initial, m/s
   double alpha = 0.6;                    // theta scheme weight (eq 14), -
-  std::string solver = "direct";         // "direct" (Eigen LDLT) or "fixed_point" (the paper's)
+  std::string solver = "cg";             // "cg", "direct" (Eigen LDLT) or "fixed_point" (the paper's)
   int iterations = 3;                    // fixed-point iterations per step, -
   std::string strain = "pore_volume";    // per-cell volumetric strain: "pore_volume" or "paper_eq3"
   std::string left = "no_flow", right = "no_flow", bottom = "no_flow", top = "no_flow";
@@ -219,8 +219,8 @@ struct Fluid {
     v.number("unit_weight", unit_weight, "N/m^3", positive(), "water unit weight gamma_w (Darcy)");
     v.number("permeability", permeability, "m/s", positive(), "initial permeability k_initial (eq 13)");
     v.number("alpha", alpha, "-", between(0.5, 1), "theta-scheme weight of the new pressure (eq 14)");
-    v.choice("solver", solver, {"direct", "fixed_point"},
-             "pressure solve: sparse Cholesky, or the paper's fixed-point iteration");
+    v.choice("solver", solver, {"direct", "cg", "fixed_point"},
+             "pressure solve: sparse Cholesky, conjugate gradients, or the paper's fixed-point iteration");
     v.integer("iterations", iterations, between(1, 100000), "fixed-point iterations per step");
     v.choice("strain", strain, {"pore_volume", "paper_eq3"},
              "cell volumetric strain: pore_volume = -d(n V)/V, conserving the specimen's pore volume as grains "

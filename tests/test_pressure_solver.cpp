@@ -121,7 +121,7 @@ TEST_CASE("closed cells: the fluid taken in sums to zero (mass balance) for both
   std::vector<double> u, out;
   for (int i = 0; i < 18; ++i) u.push_back(1e4 * std::sin(i));
   PressureSolver s;
-  for (const char* method : {"direct", "fixed_point"}) {
+  for (const char* method : {"direct", "cg", "fixed_point"}) {
     const FlowResult r = s.solve(c, u, 2e-6, 0.6, method, 10, out);
     double pore = 0;
     for (double v : c.volume) pore += 0.2 * v;
@@ -139,4 +139,7 @@ TEST_CASE("fixed-point iteration converges to the direct solution where it is st
   s.solve(c.cells, u, dt, 0.6, "direct", 0, direct);
   s.solve(c.cells, u, dt, 0.6, "fixed_point", 60, fixed);
   for (int i = 0; i < 6; ++i) CHECK(fixed[i] == doctest::Approx(direct[i]).epsilon(1e-9));
+  std::vector<double> cg;
+  s.solve(c.cells, u, dt, 0.6, "cg", 0, cg);
+  for (int i = 0; i < 6; ++i) CHECK(cg[i] == doctest::Approx(direct[i]).epsilon(1e-9));
 }
