@@ -36,3 +36,5 @@ endif()
 # Benchmarks (bench/README.md): built on request only.
 add_executable(bench_pressure_solve EXCLUDE_FROM_ALL bench/pressure_solve.cpp)
 target_link_libraries(bench_pressure_solve PRIVATE porebox_core)
+add_executable(bench_dem EXCLUDE_FROM_ALL bench/dem_step.cpp)
+target_link_libraries(bench_dem PRIVATE porebox_core)
