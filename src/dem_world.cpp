@@ -172,6 +172,7 @@ void DemWorld::begin_step() {
     }
   }
   contacts_.clear();
+  contact_count_.assign(body_.size(), 0);
   max_overlap_ratio_ = 0.0;
 }
 
@@ -210,6 +211,8 @@ void DemWorld::disk_contact(b2Contact* c, int a, int b, double dt) {
   tq_[b] -= lb * f.fs;
   const b2Vec2 cp = pa + la * n;
   contacts_.push_back({a, b, n.x, n.y, cp.x, cp.y, f.fn, f.fs, overlap, f.sliding});
+  ++contact_count_[a];
+  ++contact_count_[b];
   max_overlap_ratio_ = std::max(max_overlap_ratio_, overlap / std::min(ra, rb));
 }
 
@@ -241,6 +244,8 @@ void DemWorld::wall_contact(b2Contact* c, int w, int b, double dt) {
   tq_[b] -= lb * f.fs;
   const b2Vec2 cp = pb - lb * n;
   contacts_.push_back({w, b, n.x, n.y, cp.x, cp.y, f.fn, f.fs, overlap, f.sliding});
+  ++contact_count_[w];
+  ++contact_count_[b];
   max_overlap_ratio_ = std::max(max_overlap_ratio_, overlap / rb);
 }
 

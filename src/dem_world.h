@@ -89,6 +89,7 @@ class DemWorld {
   double force_y(int id) const { return fy_[id]; }
   double torque(int id) const { return tq_[id]; }
   const std::vector<ContactRecord>& contacts() const { return contacts_; }
+  int contact_count(int id) const { return contact_count_[id]; }  // touching pairs of a body this step
   // Mean |net force| on dynamic disks over mean contact force (this step), -.
   double unbalanced_ratio() const;
   double max_overlap_ratio() const { return max_overlap_ratio_; }  // overlap / smaller radius
@@ -125,6 +126,7 @@ class DemWorld {
   std::vector<double> jx_, jy_;  // joint reaction on each body in the last step, N
   double last_dt_ = 0.0;
   std::vector<ContactRecord> contacts_;
+  std::vector<int> contact_count_;
   PairLaw laws_[kKinds][kKinds];
   double gx_ = 0.0, gy_ = 0.0;  // gravity, m/s^2 (applied by us, so damping sees it)
   double alpha_ = 0.0;

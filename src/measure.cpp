@@ -35,11 +35,7 @@ double wall_load(const DemWorld& w, int wall) {
   return -(w.force_x(wall) * n.x + w.force_y(wall) * n.y);
 }
 
-int wall_contacts(const DemWorld& w, int wall) {
-  int n = 0;
-  for (const auto& c : w.contacts()) n += (c.a == wall);
-  return n;
-}
+int wall_contacts(const DemWorld& w, int wall) { return w.contact_count(wall); }
 
 double wall_deviator(const Assembly& a) {
   const double load = 0.5 * (wall_load(*a.world, a.top) + wall_load(*a.world, a.bottom));
@@ -82,15 +78,10 @@ void love_weber_stress(const Assembly& a, double& sxx, double& syy, double& sxy)
 
 double coordination_number(const Assembly& a) {
   const DemWorld& w = *a.world;
-  std::vector<int> count(w.size(), 0);
-  for (const auto& c : w.contacts()) {
-    ++count[c.a];
-    ++count[c.b];
-  }
   long long ends = 0, grains = 0;
   for (int id : a.grains) {
-    if (count[id] < 2) continue;
-    ends += count[id];
+    if (w.contact_count(id) < 2) continue;
+    ends += w.contact_count(id);
     ++grains;
   }
   return grains ? double(ends) / double(grains) : 0.0;
