@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <ostream>
 
+#include "assembly.h"
 #include "box2d_build.h"
 #include "run.h"
 #include "scene_load.h"
@@ -103,6 +104,12 @@ int cli_main(const std::vector<std::string>& argv, std::ostream& out, std::ostre
     return kExitBadInput;
   }
   if (a.command == "check") {
+    try {
+      choose_time_step(loaded.scene, a.scene);  // a scene dt above the stable one is bad input too
+    } catch (const SceneError& e) {
+      err << "porebox: " << e.what() << "\n";
+      return kExitBadInput;
+    }
     out << loaded.resolved.dump(2) << "\n";
     return kExitOk;
   }

@@ -124,3 +124,12 @@ TEST_CASE("SIGINT ends a run cleanly: exit 130, outputs kept, summary says inter
   CHECK(fs::exists(dir + "/out/preparation.csv"));
   fs::remove_all(dir);
 }
+
+TEST_CASE("a time step above the stable one is refused with the mechanism named, exit 2") {
+  const std::string scene = std::string(POREBOX_SOURCE_DIR) + "/scenes/paper/test1_undrained_coupled.json";
+  const auto r = cli({"check", scene, "--set", "time.dt=1e-4"});
+  CHECK(r.code == kExitBadInput);
+  CHECK(r.err.find("at /time/dt: expected a time step below the stable one of the fluid coupling") != std::string::npos);
+  CHECK(r.err.find("found 0.0001") != std::string::npos);
+  CHECK(cli({"check", scene, "--set", "time.dt=1e-6"}).code == 0);
+}
