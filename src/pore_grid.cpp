@@ -45,11 +45,41 @@ void PoreGrid::measure(const std::vector<Point>& boundary, double bead_radius, d
   y0_ = y0;
   dx_ = (x1 - x0) / nx_;
   dy_ = (y1 - y0) / ny_;
-  // Cell areas inside the specimen: the boundary polygon clipped to each cell.
-  for (int j = 0; j < ny_; ++j)
-    for (int i = 0; i < nx_; ++i)
-      volume_[j * nx_ + i] = polygon_rectangle_area(boundary, x0 + i * dx_, y0 + j * dy_, x0 + (i + 1) * dx_,
-                                                    y0 + (j + 1) * dy_, clip_a_, clip_b_);
+  // Cell areas inside the specimen. Cells the boundary passes through: the polygon
+  // clipped to the cell, exactly. The others are wholly inside or outside: decided by
+  // the crossings of the polygon with the row's centre line (even-odd rule).
+  const int cells_n = nx_ * ny_;
+  touched_.assign(cells_n, 0);
+  const std::size_t nb = boundary.size();
+  auto col = [&](double x) { return std::clamp(int(std::floor((x - x0) / dx_)), 0, nx_ - 1); };
+  auto row = [&](double y) { return std::clamp(int(std::floor((y - y0) / dy_)), 0, ny_ - 1); };
+  for (std::size_t k = 0; k < nb; ++k) {
+    const Point& a = boundary[k];
+    const Point& b = boundary[(k + 1) % nb];
+    for (int j = row(std::min(a.y, b.y)); j <= row(std::max(a.y, b.y)); ++j)
+      for (int i = col(std::min(a.x, b.x)); i <= col(std::max(a.x, b.x)); ++i) touched_[j * nx_ + i] = 1;
+  }
+  for (int j = 0; j < ny_; ++j) {
+    const double yc = y0 + (j + 0.5) * dy_;
+    crossings_.clear();
+    for (std::size_t k = 0; k < nb; ++k) {
+      const Point& a = boundary[k];
+      const Point& b = boundary[(k + 1) % nb];
+      if ((a.y <= yc) != (b.y <= yc)) crossings_.push_back(a.x + (yc - a.y) * (b.x - a.x) / (b.y - a.y));
+    }
+    std::sort(crossings_.begin(), crossings_.end());
+    for (int i = 0; i < nx_; ++i) {
+      const int c = j * nx_ + i;
+      const double cx0 = x0 + i * dx_, cy0 = y0 + j * dy_;
+      if (touched_[c]) {
+        volume_[c] = polygon_rectangle_area(boundary, cx0, cy0, cx0 + dx_, cy0 + dy_, clip_a_, clip_b_);
+      } else {
+        const double xc = cx0 + 0.5 * dx_;
+        const auto left = std::lower_bound(crossings_.begin(), crossings_.end(), xc) - crossings_.begin();
+        volume_[c] = (left % 2 == 1) ? dx_ * dy_ : 0.0;
+      }
+    }
+  }
   // Less the beads' inner halves, split over the cells as their disks are.
   if (bead_radius > 0)
     for (const Point& b : boundary)

@@ -60,6 +60,8 @@ class PoreGrid {
   std::vector<GrainPiece> pieces_;
   std::vector<int> first_;
   std::vector<Point> clip_a_, clip_b_;
+  std::vector<unsigned char> touched_;  // cells the boundary passes through
+  std::vector<double> crossings_;       // of a row's centre line with the boundary
 };
 
 }  // namespace porebox

@@ -78,3 +78,31 @@ TEST_CASE("polygon in rectangle") {
                                     -0.05 + (j + 1) * 0.1 / 3, a, b);
   CHECK(sum == doctest::Approx(polygon_area(circle)).epsilon(1e-12));
 }
+
+#include "pore_grid.h"
+
+TEST_CASE("pore grid cell volumes: clipping only the cells the boundary crosses is exact") {
+  // A wavy ring (bulging, 300 vertices) over a 24 x 48 and a 3 x 6 grid: every cell's
+  // volume equals the brute-force clip of the whole polygon.
+  std::vector<Point> ring;
+  for (int k = 0; k < 300; ++k) {
+    const double t = 2 * kPi * k / 300;
+    const double r = 1.0 + 0.03 * std::sin(7 * t) + 0.01 * std::sin(53 * t);
+    ring.push_back({0.05 * r * std::cos(t), 0.1 * r * std::sin(t)});
+  }
+  std::vector<Point> a, b;
+  for (int nx : {3, 24}) {
+    PoreGrid grid(nx, 2 * nx);
+    const double x0 = -0.056, x1 = 0.056, y0 = -0.112, y1 = 0.112;
+    grid.measure(ring, 0.0, x0, y0, x1, y1, {});
+    double total = 0;
+    for (int j = 0; j < 2 * nx; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const double dx = (x1 - x0) / nx, dy = (y1 - y0) / (2 * nx);
+        const double brute = polygon_rectangle_area(ring, x0 + i * dx, y0 + j * dy, x0 + (i + 1) * dx, y0 + (j + 1) * dy, a, b);
+        CHECK(grid.volume(j * nx + i) == doctest::Approx(brute).epsilon(1e-12));
+        total += grid.volume(j * nx + i);
+      }
+    CHECK(total == doctest::Approx(polygon_area(ring)).epsilon(1e-12));
+  }
+}
