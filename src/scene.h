@@ -202,7 +202,7 @@ struct Fluid {
   double unit_weight = 9810;             // gamma_w, N/m^3
   double permeability = 1e-5;            // k_initial, m/s
   double alpha = 0.6;                    // theta scheme weight (eq 14), -
-  std::string solver = "cg";             // "cg", "direct" (Eigen LDLT) or "fixed_point" (the paper's)
+  std::string solver = "direct";         // "direct" (Eigen LDLT), "cg" or "fixed_point" (the paper's)
   int iterations = 3;                    // fixed-point iterations per step, -
   std::string strain = "pore_volume";    // per-cell volumetric strain: "pore_volume" or "paper_eq3"
   std::string left = "no_flow", right = "no_flow", bottom = "no_flow", top = "no_flow";
