@@ -4,6 +4,8 @@
 
 #include <unistd.h>
 
+#include <cstdlib>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -95,21 +97,29 @@ TEST_CASE("undrained coupled, reduced: void ratio near constant, pore pressure b
   CHECK(s3e == doctest::Approx(100e3 - last[u]));
 }
 
+// Two runs of the porebox binary (two processes, as a user reruns a figure).
 TEST_CASE("determinism: the same scene and seed give bit-identical series and results") {
-  const std::vector<std::string> shorter{"--set", "shear.axial_strain_end=0.004", "--set", "grains.count=120",
-                                         "--set", "membrane.beads=80"};
-  const Run a = run_scene("scenes/verify/undrained_small.json", "det_a", shorter);
-  const Run b = run_scene("scenes/verify/undrained_small.json", "det_b", shorter);
-  REQUIRE(a.code == 0);
-  REQUIRE(b.code == 0);
-  CHECK(a.rows.size() > 10);
-  CHECK(a.rows == b.rows);  // every double, every row
-  json sa = a.summary, sb = b.summary;
-  for (const char* timing : {"wall_time_s", "shear_wall_time_s", "ns_per_particle_step"}) {  // machine time only
-    sa.erase(timing);
-    sb.erase(timing);
-  }
-  CHECK(sa == sb);
+  const std::string base = (fs::temp_directory_path() / ("porebox_det_" + std::to_string(::getpid()))).string();
+  fs::remove_all(base);
+  auto run = [&](const std::string& tag) {
+    const std::string out = base + "/" + tag;
+    const std::string cmd = std::string(POREBOX_BINARY) + " run " + POREBOX_SOURCE_DIR +
+                            "/scenes/verify/undrained_small.json --quiet --out " + out +
+                            " --set shear.axial_strain_end=0.004 --set grains.count=120 --set membrane.beads=80 > /dev/null";
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    std::ifstream f(out + "/series.csv");
+    std::stringstream ss;
+    ss << f.rdbuf();
+    std::ifstream s(out + "/summary.json");
+    json summary = json::parse(s);
+    for (const char* timing : {"wall_time_s", "shear_wall_time_s", "ns_per_particle_step"}) summary.erase(timing);
+    return std::make_pair(ss.str(), summary);
+  };
+  const auto a = run("a"), b = run("b");
+  CHECK(a.first.size() > 1000);
+  CHECK(a.first == b.first);  // every byte of series.csv
+  CHECK(a.second == b.second);
+  fs::remove_all(base);
 }
 
 TEST_CASE("constant volume, reduced: the servo holds the area within 0.1%; u = sigma3 - sigma3'") {
