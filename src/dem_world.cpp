@@ -60,6 +60,7 @@ int DemWorld::add_disk(Kind kind, double x, double y, double radius, double dens
   tq_.push_back(0);
   wall_n_.push_back(b2Vec2(0, 0));
   wall_half_.push_back(0);
+  contact_count_.push_back(0);
   return id;
 }
 
@@ -87,6 +88,7 @@ int DemWorld::add_wall(double x, double y, double nx, double ny, double half_len
   tq_.push_back(0);
   wall_n_.push_back(n);
   wall_half_.push_back(half_length);
+  contact_count_.push_back(0);  // a body added since the last contact pass has none yet
   return id;
 }
 

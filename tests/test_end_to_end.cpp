@@ -135,3 +135,14 @@ TEST_CASE("constant volume, reduced: the servo holds the area within 0.1%; u = s
   CHECK(last[r.column("sigma3_eff_Pa")] == doctest::Approx(100e3 - last[r.column("pore_pressure_Pa")]));
   CHECK(std::fabs(r.summary["pore_pressure_max_Pa"].get<double>()) > 1e3);
 }
+
+TEST_CASE("determinism inside one process: a second run of the same scene gives the same rows") {
+  const std::vector<std::string> shorter{"--set", "shear.axial_strain_end=0.004", "--set", "grains.count=120",
+                                         "--set", "membrane.beads=80"};
+  const Run a = run_scene("scenes/verify/undrained_small.json", "inproc_a", shorter);
+  const Run b = run_scene("scenes/verify/undrained_small.json", "inproc_b", shorter);
+  REQUIRE(a.code == 0);
+  REQUIRE(b.code == 0);
+  CHECK(a.rows.size() > 10);
+  CHECK(a.rows == b.rows);
+}
