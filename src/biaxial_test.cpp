@@ -5,8 +5,11 @@
 #include <cmath>
 #include <sstream>
 
-#include "measure.h"
+#include "fabric.h"
 #include "fluid_coupling.h"
+#include "local_strain.h"
+#include "measure.h"
+#include "snapshots.h"
 #include "interrupt.h"
 #include "run_guard.h"
 #include "servo.h"
@@ -52,7 +55,8 @@ std::vector<std::string> series_columns(const Scene& scene) {
   std::vector<std::string> cols = {"step", "time_s", "axial_strain", "sigma1_Pa", "sigma3_Pa", "deviator_Pa", "pore_pressure_Pa",
           "sigma1_eff_Pa", "sigma3_eff_Pa", "sin_phi", "void_ratio", "volumetric_strain", "contacts",
           "coordination_number", "unbalanced_force_ratio", "width_m", "height_m", "top_wall_load_N",
-          "bottom_wall_load_N"};
+          "bottom_wall_load_N", "fabric_anisotropy", "fabric_direction_deg", "force_anisotropy",
+          "force_direction_deg"};
   if (scene.fluid) {
     cols.push_back("fluid_balance_rel_error");
     for (int j = 0; j < scene.fluid->cells_y; ++j)
@@ -63,8 +67,8 @@ std::vector<std::string> series_columns(const Scene& scene) {
 }
 
 
-void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double dt, SeriesWriter& series,
-                      std::ostream* progress, json& summary) {
+void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double dt, const std::string& dir,
+                      SeriesWriter& series, std::ostream* progress, json& summary) {
   const Shear& shear = *scene.shear;
   const double sigma3 = specimen.sigma3;
   Assembly a = build(specimen, scene, scene.grains.contact.friction, dt);
@@ -82,6 +86,7 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
   double cell_pressure = sigma3, area_error_max = 0;
   double u_max = -INFINITY, u_min = INFINITY, strain_zero_u = NAN, u_prev = 0;
   const auto t_start = std::chrono::steady_clock::now();
+  Snapshots snapshots(scene, dir, poses(w));
   Curve curve;
   Progress bar(progress, "shear " + shear.method);
   double next_row = 0.0, strain = 0.0;
@@ -100,6 +105,7 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
     const double H = specimen_height(a);
     strain = (H0 - H) / H0;
     const bool last = strain >= shear.axial_strain_end;
+    snapshots.take(a, coupling.fluid.get(), strain, last);
     if (strain >= next_row || last || a.steps - last_row_step >= scene.output.series_every_steps) {
       const double A = specimen_area(a);
       const double s3 = sigma3, s1 = s3 + wall_deviator(a);
@@ -108,10 +114,12 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
       const double s1e = s1 - u, s3e = s3 - u;
       const double sin_phi = (s1e - s3e) / (s1e + s3e);
       const double e = void_ratio(a);
+      const Fabric fabric = measure_fabric(w);
       std::vector<double>& r = row;
       r = {double(a.steps), a.time, strain, s1, s3, s1 - s3, u, s1e, s3e, sin_phi, e, (A0 - A) / A0,
            double(w.contacts().size()), coordination_number(a), w.unbalanced_ratio(), A / H, H,
-           wall_load(w, a.top), wall_load(w, a.bottom)};
+           wall_load(w, a.top), wall_load(w, a.bottom), fabric.orientation.a, fabric.orientation.direction_deg,
+           fabric.force.a, fabric.force.direction_deg};
       if (coupling.fluid) {
         r.push_back(coupling.fluid->balance_error());
         for (double uc : coupling.fluid->pressure()) r.push_back(uc);
@@ -178,6 +186,14 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
     summary["fluid_cells"] = scene.fluid->cells_x * scene.fluid->cells_y;
   }
   if (constant_volume) summary["area_error_max"] = area_error_max;
+  // How the specimen failed: a shear band concentrates the local shear strain, bulging
+  // widens the middle.
+  summary["shear_localisation_index"] = localisation_index(local_shear_strain(w, snapshots.reference()));
+  summary["bulge_ratio"] = bulge_ratio(a);
+  summary["contacts_final"] = w.contacts().size();
+  const json snaps = snapshots.record();
+  summary["fabric"] = snaps["fabric"];
+  summary["frames"] = snaps["frames"];
   const double shear_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   int bodies = 0;
   for (int id = 0; id < w.size(); ++id) bodies += w.alive(id) && w.kind(id) != Kind::wall;

@@ -12,8 +12,9 @@ namespace porebox {
 
 std::vector<std::string> series_columns(const Scene& scene);
 
-// Runs the shear of `specimen` and writes into `summary` (a JSON object).
-void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double dt, SeriesWriter& series,
-                      std::ostream* progress, json& summary);
+// Runs the shear of `specimen` and writes into `summary` (a JSON object); fabric
+// roses and frames go under `dir` (snapshots.h).
+void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double dt, const std::string& dir,
+                      SeriesWriter& series, std::ostream* progress, json& summary);
 
 }  // namespace porebox

@@ -1,5 +1,6 @@
 #include "measure.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace porebox {
@@ -85,6 +86,23 @@ double coordination_number(const Assembly& a) {
     ++grains;
   }
   return grains ? double(ends) / double(grains) : 0.0;
+}
+
+double bulge_ratio(const Assembly& a) {
+  const DemWorld& w = *a.world;
+  const double y0 = w.position(a.bottom).y, H = w.position(a.top).y - y0;
+  auto width = [&](double lo, double hi) {
+    double x0 = INFINITY, x1 = -INFINITY;
+    for (int id : a.ring.beads) {
+      const double t = (w.position(id).y - y0) / H;
+      if (t < lo || t > hi) continue;
+      x0 = std::min(x0, w.position(id).x);
+      x1 = std::max(x1, w.position(id).x);
+    }
+    return x1 - x0;
+  };
+  const double ends = 0.5 * (width(0.1, 0.3) + width(0.7, 0.9));
+  return ends > 0 ? width(0.4, 0.6) / ends : NAN;
 }
 
 }  // namespace porebox

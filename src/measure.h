@@ -28,5 +28,9 @@ void love_weber_stress(const Assembly& a, double& sxx, double& syy, double& sxy)
 // Mechanical coordination: 2 * grain-grain contacts + grain-boundary contacts, per
 // grain with at least two contacts (rattlers excluded), -.
 double coordination_number(const Assembly& a);
+// Width of the membrane in the middle fifth of the height over the mean width in the
+// fifths next to the walls' bands (10-30% and 70-90% of the height), from the beads'
+// extent: > 1 when the specimen bulges, -.
+double bulge_ratio(const Assembly& a);
 
 }  // namespace porebox

@@ -1,5 +1,6 @@
 #include "run.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <ostream>
@@ -8,6 +9,7 @@
 #include "box2d_build.h"
 #include "cli.h"
 #include "output_files.h"
+#include "plot_scripts.h"
 #include "interrupt.h"
 #include "preparation.h"
 #include "run_guard.h"
@@ -106,9 +108,21 @@ int run_scene(const LoadedScene& loaded, const RunOptions& opt, std::ostream& ou
     }
     if (scene.shear) {
       series.open(dir + "/series.csv", series_columns(scene));
-      run_biaxial_test(scene, specimen, dt, series, progress, summary);
+      run_biaxial_test(scene, specimen, dt, dir, series, progress, summary);
     }
     finish("completed", "");
+    if (scene.shear && scene.output.plots) {
+      const std::vector<std::string> cols = series_columns(scene);
+      const auto first = std::find(cols.begin(), cols.end(), "u_r0_c0_Pa");
+      const int cells = scene.fluid ? scene.fluid->cells_x * scene.fluid->cells_y : 0;
+      std::string note;
+      try {
+        note = write_and_plot(dir, "plots.gp", curves_script(scene.name, int(first - cols.begin()) + 1, cells));
+      } catch (const std::exception& e) {
+        note = std::string("plots not made: ") + e.what();  // the results stand without them
+      }
+      if (!note.empty()) out << "porebox: " << note << "\n";
+    }
   } catch (const Interrupted& e) {
     err << "\nporebox: " << e.what() << "\nporebox: outputs so far kept in " << dir
         << " (series.csv up to the last row; no checkpoint/resume yet: run the scene again to redo it)\n";

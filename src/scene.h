@@ -237,6 +237,8 @@ struct Fluid {
 struct Output {
   double series_strain_interval = 1e-4;  // -, a series row per this much axial strain (shear)
   int series_every_steps = 1000;         // -, a series row at least every this many steps
+  std::vector<double> fabric_strains{0.0, 0.01, 0.061, 0.10};  // -, axial strains of the fabric roses (Figs. 12-14)
+  bool plots = true;                     // write plots.gp and run gnuplot on it
 
   template <class V>
   void fields(V& v) {
@@ -244,6 +246,39 @@ struct Output {
              "axial strain between rows of series.csv while shearing");
     v.integer("series_every_steps", series_every_steps, between(1, 1e9),
               "steps between rows of series.csv at the latest");
+    v.numbers("fabric_strains", fabric_strains, "-", between(0, 0.5), 0, 100,
+              "axial strains at which fabric/ gets the contact orientation and force roses (CSV and PNG)");
+    v.flag("plots", plots,
+           "write plots.gp next to series.csv and run gnuplot on it (curves.png); without gnuplot the script is "
+           "still written");
+  }
+};
+
+// Frames rendered headlessly to PNG during shear (render_frame.h). Built only when
+// the scene declares `frames`.
+struct Frames {
+  double interval_strain = 0.0;           // -, a frame every this much axial strain; 0 = only at_strains
+  std::vector<double> at_strains{0.10};   // -, axial strains that get a frame
+  int width = 900;                        // px, image width (height follows the specimen)
+  std::string field = "displacement";     // colour of the grains
+  bool force_network = true;              // contact force lines, width proportional to force
+  bool pressure_grid = true;              // translucent heat map of the pore grid (with fluid)
+  bool displacement_vectors = false;      // arrows from the start of shear
+  double vector_scale = 1.0;              // -, arrow length / displacement
+
+  template <class V>
+  void fields(V& v) {
+    v.number("interval_strain", interval_strain, "-", between(0, 0.5),
+             "axial strain between frames; 0 = only at_strains");
+    v.numbers("at_strains", at_strains, "-", between(0, 0.5), 0, 1000, "axial strains that get a frame");
+    v.integer("width", width, between(200, 8000), "image width in pixels (height follows the specimen)");
+    v.choice("field", field, {"displacement", "pore_pressure", "rotation", "shear_strain", "none"},
+             "grain colour: displacement magnitude since shear began, pore pressure of the grain's cell, "
+             "rotation since shear began, local shear strain (shear-band indicator), or none");
+    v.flag("force_network", force_network, "draw contact forces as lines of width proportional to the force");
+    v.flag("pressure_grid", pressure_grid, "draw the pore grid as a translucent heat map (needs fluid)");
+    v.flag("displacement_vectors", displacement_vectors, "draw displacement arrows since shear began");
+    v.number("vector_scale", vector_scale, "-", positive(), "arrow length / displacement");
   }
 };
 
@@ -276,6 +311,7 @@ struct Scene {
   std::optional<Fluid> fluid;
   SpecimenCache specimen{};
   Output output{};
+  std::optional<Frames> frames;
   std::optional<Provenance> porebox;
 
   template <class V>
@@ -295,6 +331,7 @@ struct Scene {
     v.component("fluid", fluid, "pore-pressure overlay of the coupled undrained method (needs shear)");
     v.object("specimen", specimen, "sharing a prepared specimen between runs");
     v.object("output", output, "what is written and how often");
+    v.component("frames", frames, "PNG frames of the specimen during shear");
     v.component("porebox", porebox, "provenance written by porebox run (informational, ignored)");
   }
 };

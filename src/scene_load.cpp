@@ -93,6 +93,9 @@ void check_scene(const Scene& s, const std::string& file) {
     fail("/fluid", "no fluid for a constant-volume test (the membrane servo stands for the water)", "a fluid component");
   if (s.shear && s.shear->method == "drained" && s.fluid)
     fail("/fluid", "no fluid for a drained test (use shear.method \"undrained_coupled\")", "a fluid component");
+  if (s.frames && !s.shear) fail("/frames", "shear declared too (frames are taken while shearing)", "no shear");
+  if (s.frames && s.frames->field == "pore_pressure" && !s.fluid)
+    fail("/frames/field", "a field the scene has (pore_pressure needs a fluid component)", "\"pore_pressure\"");
   if (s.membrane && s.membrane->bead_diameter > 0 && s.membrane->bead_diameter > g.diameter_min)
     fail("/membrane/bead_diameter", "a bead no larger than the smallest grain (" + format_number(g.diameter_min) +
          " m), so beads keep grains in", format_number(s.membrane->bead_diameter));

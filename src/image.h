@@ -1,0 +1,52 @@
+#pragma once
+// A small RGB canvas for headless pictures: filled disks, thick lines, polygons,
+// translucent rectangles, text (stb_easy_font's bitmap strokes) and PNG output
+// (stb_image_write). Coordinates are pixels, y down; shapes are antialiased by
+// 4x4 supersampling of their coverage at the edge pixels.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace porebox {
+
+struct Rgb {
+  double r = 0, g = 0, b = 0;  // each in [0, 1]
+};
+
+// Colour maps over t in [0, 1].
+Rgb viridis(double t);
+Rgb diverging(double t);  // blue - white - red, white at 0.5
+
+class Image {
+ public:
+  Image(int width, int height, Rgb background = {1, 1, 1});
+  int width() const { return w_; }
+  int height() const { return h_; }
+
+  void disk(double cx, double cy, double r, Rgb c, double alpha = 1.0);
+  void ring(double cx, double cy, double r, double thickness, Rgb c, double alpha = 1.0);
+  // A segment with round caps of full width `width`.
+  void line(double x0, double y0, double x1, double y1, double width, Rgb c, double alpha = 1.0);
+  void arrow(double x0, double y0, double x1, double y1, double width, Rgb c);
+  void rect(double x0, double y0, double x1, double y1, Rgb c, double alpha = 1.0);
+  // Filled simple polygon (even-odd), vertices in pixels.
+  void polygon(const std::vector<double>& xy, Rgb c, double alpha = 1.0);
+  // Text with its top-left corner at (x, y); `scale` multiplies stb_easy_font's ~7 px glyphs.
+  void text(double x, double y, const std::string& s, double scale, Rgb c);
+  static double text_width(const std::string& s, double scale);
+
+  Rgb pixel(int x, int y) const;
+  // Writes a PNG; throws std::runtime_error naming the path when it cannot.
+  void save_png(const std::string& path) const;
+
+ private:
+  void blend(int x, int y, Rgb c, double a);
+  // Covers pixels of the box with `inside(x, y)` coverage (supersampled on edges).
+  template <class F>
+  void fill(double x0, double y0, double x1, double y1, Rgb c, double alpha, F inside);
+
+  int w_, h_;
+  std::vector<double> px_;  // linear rgb, row-major
+};
+
+}  // namespace porebox
