@@ -170,7 +170,9 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
   summary["sin_phi_peak_raw"] = *std::max_element(curve.sin_phi.begin(), curve.sin_phi.end());
   summary["axial_strain_at_peak"] = curve.strain[peak];
   summary["sin_phi_at_1p6pct"] = curve.at(curve.sin_phi, 0.016);
-  summary["sin_phi_at_10pct"] = curve.at(curve.sin_phi, 0.10);
+  // null when the test stops short of 10% (a shorter scene): not the end value in disguise.
+  summary["sin_phi_at_10pct"] = strain >= 0.10 - 1e-9 ? json(curve.at(curve.sin_phi, 0.10)) : json(nullptr);
+  summary["sin_phi_final"] = curve.sin_phi.back();
   summary["deviator_peak_Pa"] = *std::max_element(curve.deviator.begin(), curve.deviator.end());
   summary["void_ratio_min"] = *std::min_element(curve.e.begin(), curve.e.end());
   summary["void_ratio_final"] = curve.e.back();

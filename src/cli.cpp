@@ -2,11 +2,13 @@
 
 #include <unistd.h>
 
+#include <cstdlib>
 #include <iomanip>
 #include <ostream>
 
 #include "assembly.h"
 #include "box2d_build.h"
+#include "reproduce.h"
 #include "run.h"
 #include "scene_load.h"
 #include "version.h"
@@ -24,15 +26,22 @@ const char* kUsage =
     "        (DIR defaults to runs/<scene name>)\n"
     "  check SCENE [--set path=value]...\n"
     "        validate a scene and print it fully resolved\n"
+    "  reproduce [--out DIR] [--jobs N] [--quick] [--scenes DIR] [--quiet] [--force] [--report-only]\n"
+    "        Table 6: prepares the specimens once, runs the nine tests of scenes/paper\n"
+    "        N at a time (default: the cores), writes comparison plots and\n"
+    "        DIR/report.md + report.json (DIR defaults to runs/reproduce[_quick]);\n"
+    "        --quick: 400-grain specimens sheared to 4% (a smoke test);\n"
+    "        --report-only: rebuild plots and report from the runs in DIR\n"
     "  keys  list every scene key with its type, default, unit and meaning\n"
     "  --version, help\n"
     "\n"
     "exit codes: 0 done, 1 failed, 2 bad input, 3 run stopped as unstable\n";
 
 struct Args {
-  std::string command, scene, out;
+  std::string command, scene, out, scenes;
   std::vector<std::string> sets;
-  bool quiet = false, force = false;
+  bool quiet = false, force = false, quick = false, report_only = false;
+  int jobs = 0;
 };
 
 // Returns an error message, or "" when the arguments parse.
@@ -51,6 +60,16 @@ std::string parse(const std::vector<std::string>& a, Args& r) {
     else if (s.rfind("--out=", 0) == 0) r.out = s.substr(6);
     else if (s == "--quiet") r.quiet = true;
     else if (s == "--force") r.force = true;
+    else if (s == "--quick" && r.command == "reproduce") r.quick = true;
+    else if (s == "--report-only" && r.command == "reproduce") r.report_only = true;
+    else if (s == "--scenes" && r.command == "reproduce") r.scenes = value("--scenes");
+    else if (s == "--jobs" && r.command == "reproduce") {
+      const std::string v = value("--jobs");
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end || n < 1 || n > 256) throw std::string("--jobs needs a whole number in [1, 256], found \"") + v + "\"";
+      r.jobs = int(n);
+    }
     else if (!s.empty() && s[0] == '-') return "unknown option " + s;
     else if (r.scene.empty()) r.scene = s;
     else return "unexpected argument " + s;
@@ -87,6 +106,21 @@ int cli_main(const std::vector<std::string>& argv, std::ostream& out, std::ostre
       out << "| `" << k.path << "` | " << k.type << " | " << k.default_value << " | " << k.unit << " | "
           << k.allowed << " | " << k.help << " |\n";
     return kExitOk;
+  }
+  if (a.command == "reproduce") {
+    if (!a.scene.empty() || !a.sets.empty()) {
+      err << "porebox reproduce: takes no scene and no --set (it runs scenes/paper; see --scenes)\n";
+      return kExitBadInput;
+    }
+    ReproduceOptions o;
+    o.quick = a.quick;
+    o.report_only = a.report_only;
+    o.out_dir = a.out.empty() ? (a.quick ? "runs/reproduce_quick" : "runs/reproduce") : a.out;
+    if (!a.scenes.empty()) o.scenes_dir = a.scenes;
+    o.jobs = a.jobs;
+    o.force = a.force;
+    o.progress = !a.quiet && isatty(STDERR_FILENO);
+    return reproduce(o, out, err);
   }
   if (a.command != "run" && a.command != "check") {
     err << "porebox: unknown command '" << a.command << "'\n" << kUsage;

@@ -73,6 +73,16 @@ TEST_CASE("the default scene runs a drained biaxial test to its end") {
   for (const char* c : {"step", "time_s", "axial_strain", "sigma1_Pa", "sigma3_Pa", "deviator_Pa", "pore_pressure_Pa",
                         "sin_phi", "void_ratio", "volumetric_strain", "contacts", "unbalanced_force_ratio"})
     CHECK_MESSAGE(r.column(c) >= 0, c);
+  // 5% < 10%: not reached, so null rather than the end value.
+  CHECK(r.summary["sin_phi_at_10pct"].is_null());
+  CHECK(r.summary["sin_phi_final"].is_number());
+  // Fabric at the default strains that the test reaches (0 and 1%), in series.csv too.
+  REQUIRE(r.summary["fabric"].size() == 2);
+  CHECK(r.summary["fabric"][0]["orientation_anisotropy"].get<double>() < 0.2);
+  CHECK(r.summary["fabric"][1]["force_anisotropy"].get<double>() > r.summary["fabric"][0]["force_anisotropy"].get<double>());
+  CHECK(r.column("fabric_anisotropy") >= 0);
+  CHECK(r.column("force_direction_deg") >= 0);
+  CHECK(r.summary["frames"].empty());  // no frames declared: no renderer
   // The deviator builds up from (about) zero.
   CHECK(r.rows.front()[r.column("deviator_Pa")] < r.summary["deviator_peak_Pa"].get<double>() / 3);
   CHECK(r.summary["sin_phi_peak"].get<double>() > 0.2);
@@ -145,4 +155,32 @@ TEST_CASE("determinism inside one process: a second run of the same scene gives 
   REQUIRE(b.code == 0);
   CHECK(a.rows.size() > 10);
   CHECK(a.rows == b.rows);
+}
+
+TEST_CASE("frames: declared frames are rendered at their strains, fabric roses at output.fabric_strains") {
+  const std::string out = (fs::temp_directory_path() / ("porebox_frames_" + std::to_string(::getpid()))).string();
+  fs::remove_all(out);
+  std::ostringstream o, e;
+  const int code = cli_main({"run", std::string(POREBOX_SOURCE_DIR) + "/scenes/verify/undrained_small.json", "--out", out,
+                             "--quiet", "--set", "grains.count=120", "--set", "membrane.beads=80", "--set",
+                             "shear.axial_strain_end=0.006", "--set",
+                             R"(frames={"at_strains":[0.003,0.006],"field":"pore_pressure","width":400})", "--set",
+                             "output.fabric_strains=[0.002]", "--set", "output.plots=false"},
+                            o, e);
+  REQUIRE(code == 0);
+  for (const char* f : {"frames/frame_00.30pct.png", "frames/frame_00.60pct.png", "fabric/rose_00.20pct.png",
+                        "fabric/fabric_00.20pct.csv"})
+    CHECK_MESSAGE(fs::exists(out + "/" + f), f);
+  // A PNG of the declared width: bytes 16-19 of the IHDR hold it, big-endian.
+  std::ifstream png(out + "/frames/frame_00.60pct.png", std::ios::binary);
+  unsigned char h[24] = {};
+  png.read(reinterpret_cast<char*>(h), 24);
+  CHECK((h[16] << 24 | h[17] << 16 | h[18] << 8 | h[19]) == 400);
+  CHECK_FALSE(fs::exists(out + "/plots.gp"));  // output.plots = false
+  std::ifstream csv(out + "/fabric/fabric_00.20pct.csv");
+  std::string line;
+  int rows = -1;
+  while (std::getline(csv, line)) ++rows;
+  CHECK(rows == 36);  // 5-degree bins over [0, 180)
+  fs::remove_all(out);
 }

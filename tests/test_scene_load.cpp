@@ -95,6 +95,19 @@ TEST_CASE("fluid: a grid of 0 cells, a method without its fluid, a fluid in a dr
         "s.json: at /fluid/top: expected one of \"no_flow\", \"drained\", found string \"open\"");
 }
 
+TEST_CASE("frames: only with shear, a pore-pressure field only with fluid, a known field") {
+  const std::string base = R"("walls": {}, "membrane": {}, "consolidation": {}, )";
+  CHECK(rejection("{" + base + R"("frames": {}})") ==
+        "s.json: at /frames: expected shear declared too (frames are taken while shearing), found no shear");
+  CHECK(rejection("{" + base + R"("shear": {}, "frames": {"field": "pore_pressure"}})") ==
+        "s.json: at /frames/field: expected a field the scene has (pore_pressure needs a fluid component), "
+        "found \"pore_pressure\"");
+  CHECK(rejection("{" + base + R"("shear": {}, "frames": {"field": "colour"}})").rfind(
+            "s.json: at /frames/field: expected one of \"displacement\"", 0) == 0);
+  CHECK(rejection("{" + base + R"("shear": {}, "output": {"fabric_strains": [0.01, 2]}})") ==
+        "s.json: at /output/fabric_strains/1: expected a number in [0, 0.5] (-), found 2");
+}
+
 TEST_CASE("a target void ratio no packing of disks can reach") {
   CHECK(rejection(R"({"generation": {"target_void_ratio": 0.05}})") ==
         "s.json: at /generation/target_void_ratio: expected a void ratio some packing of disks can reach "

@@ -1,0 +1,27 @@
+#pragma once
+// `porebox reproduce`: Table 6 in one command.
+//   1. load the nine scenes (scenes/paper/test<N>_*.json) and check them;
+//   2. prepare each distinct specimen once (tests naming the same specimen file share
+//      it), N at a time, into OUT/specimens/;
+//   3. run the nine tests, N at a time, each as its own `porebox run` process into
+//      OUT/<test name>/ (log in OUT/logs/);
+//   4. write the comparison plots (OUT/plots/), OUT/report.json and OUT/report.md.
+// --quick scales the specimens down (400 grains) and shears to 4%: a smoke test.
+#include <iosfwd>
+#include <string>
+
+namespace porebox {
+
+struct ReproduceOptions {
+  std::string out_dir = "runs/reproduce";
+  std::string scenes_dir = "scenes/paper";
+  bool report_only = false;  // rebuild plots and report from the runs already in out_dir
+  int jobs = 0;          // 0 = the number of cores
+  bool quick = false;
+  bool force = false;    // write into an existing non-empty out_dir (specimens there are reused)
+  bool progress = false;
+};
+
+int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err);
+
+}  // namespace porebox
