@@ -1,6 +1,8 @@
 #include "dem_world.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 namespace porebox {
@@ -13,6 +15,23 @@ struct DemWorld::DisableContacts : b2ContactListener {
 
 namespace {
 int id_of(b2Fixture* f) { return int(f->GetUserData().pointer) - 1; }
+
+// Contact forces are summed per body in 64-bit fixed point (quantum 2^-32 N, or N m):
+// integer addition is associative, so a body's total does not depend on the order
+// Box2D lists its contacts in. That order follows the broad phase's history, which a
+// world rebuilt from a checkpoint does not share; with fixed point a resumed run
+// integrates the same bits as the uninterrupted one. (OpenMM sums forces the same
+// way for deterministic parallel runs.) |F| beyond kFixedLimit is flagged unstable.
+constexpr double kFixedScale = 4294967296.0;  // 2^32 per N
+constexpr double kFixedLimit = 1e9;           // N; 2^63 / 2^32 = 2.1e9 N is the range of a sum
+inline std::int64_t fixed(double f, bool& overflow) {
+  if (!(std::fabs(f) < kFixedLimit)) {
+    overflow = true;
+    return 0;
+  }
+  return static_cast<std::int64_t>(f * kFixedScale);
+}
+inline double unfixed(std::int64_t q) { return double(q) / kFixedScale; }
 }  // namespace
 
 double critical_time_step(double m_min, double kn_max, double ks_max) {
@@ -58,6 +77,9 @@ int DemWorld::add_disk(Kind kind, double x, double y, double radius, double dens
   fx_.push_back(0);
   fy_.push_back(0);
   tq_.push_back(0);
+  qx_.push_back(0);
+  qy_.push_back(0);
+  qt_.push_back(0);
   wall_n_.push_back(b2Vec2(0, 0));
   wall_half_.push_back(0);
   contact_count_.push_back(0);
@@ -86,6 +108,9 @@ int DemWorld::add_wall(double x, double y, double nx, double ny, double half_len
   fx_.push_back(0);
   fy_.push_back(0);
   tq_.push_back(0);
+  qx_.push_back(0);
+  qy_.push_back(0);
+  qt_.push_back(0);
   wall_n_.push_back(n);
   wall_half_.push_back(half_length);
   contact_count_.push_back(0);  // a body added since the last contact pass has none yet
@@ -173,6 +198,10 @@ void DemWorld::begin_step() {
       fy_[i] += mass_[i] * gy_;
     }
   }
+  std::fill(qx_.begin(), qx_.end(), 0);
+  std::fill(qy_.begin(), qy_.end(), 0);
+  std::fill(qt_.begin(), qt_.end(), 0);
+  contact_magnitude_ = 0;
   contacts_.clear();
   contact_count_.assign(body_.size(), 0);
   max_overlap_ratio_ = 0.0;
@@ -205,12 +234,14 @@ void DemWorld::disk_contact(b2Contact* c, int a, int b, double dt) {
       contact_force(laws_[int(kind_[a])][int(kind_[b])], overlap, -b2Dot(rel, n), b2Dot(rel, t),
                     ma * mb / (ma + mb), dt, shear);
   const b2Vec2 F = f.fn * n + f.fs * t;  // on b
-  fx_[b] += F.x;
-  fy_[b] += F.y;
-  fx_[a] -= F.x;
-  fy_[a] -= F.y;
-  tq_[a] -= la * f.fs;
-  tq_[b] -= lb * f.fs;
+  const std::int64_t qx = fixed(F.x, force_overflow_), qy = fixed(F.y, force_overflow_);
+  qx_[b] += qx;
+  qy_[b] += qy;
+  qx_[a] -= qx;
+  qy_[a] -= qy;
+  qt_[a] -= fixed(la * f.fs, force_overflow_);
+  qt_[b] -= fixed(lb * f.fs, force_overflow_);
+  contact_magnitude_ += fixed(std::hypot(f.fn, f.fs), force_overflow_);
   const b2Vec2 cp = pa + la * n;
   contacts_.push_back({a, b, n.x, n.y, cp.x, cp.y, f.fn, f.fs, overlap, f.sliding});
   ++contact_count_[a];
@@ -239,11 +270,13 @@ void DemWorld::wall_contact(b2Contact* c, int w, int b, double dt) {
   const ContactForce f = contact_force(laws_[int(Kind::wall)][int(kind_[b])], overlap, -b2Dot(rel, n),
                                        b2Dot(rel, t), mass_[b], dt, shear);
   const b2Vec2 F = f.fn * n + f.fs * t;
-  fx_[b] += F.x;
-  fy_[b] += F.y;
-  fx_[w] -= F.x;  // the reaction: what the wall carries
-  fy_[w] -= F.y;
-  tq_[b] -= lb * f.fs;
+  const std::int64_t qx = fixed(F.x, force_overflow_), qy = fixed(F.y, force_overflow_);
+  qx_[b] += qx;
+  qy_[b] += qy;
+  qx_[w] -= qx;  // the reaction: what the wall carries
+  qy_[w] -= qy;
+  qt_[b] -= fixed(lb * f.fs, force_overflow_);
+  contact_magnitude_ += fixed(std::hypot(f.fn, f.fs), force_overflow_);
   const b2Vec2 cp = pb - lb * n;
   contacts_.push_back({w, b, n.x, n.y, cp.x, cp.y, f.fn, f.fs, overlap, f.sliding});
   ++contact_count_[w];
@@ -262,6 +295,19 @@ void DemWorld::compute_contact_forces(double dt) {
     if (a > b) std::swap(a, b);
     disk_contact(c, a, b, dt);
   }
+  for (std::size_t i = 0; i < fx_.size(); ++i) {
+    fx_[i] += unfixed(qx_[i]);
+    fy_[i] += unfixed(qy_[i]);
+    tq_[i] += unfixed(qt_[i]);
+  }
+}
+
+std::vector<ContactRecord> DemWorld::contacts_in_pair_order() const {
+  std::vector<ContactRecord> c = contacts_;
+  std::sort(c.begin(), c.end(), [](const ContactRecord& x, const ContactRecord& y) {
+    return x.a != y.a ? x.a < y.a : x.b < y.b;
+  });
+  return c;
 }
 
 void DemWorld::integrate(double dt) {
@@ -330,7 +376,7 @@ double DemWorld::unbalanced_ratio() const {
     net += std::hypot(fx_[i], fy_[i]);
     ++grains;
   }
-  for (const auto& c : contacts_) contact += std::hypot(c.fn, c.fs);
+  contact = unfixed(contact_magnitude_);  // the sum in fixed point: independent of the contacts' order
   if (grains == 0 || contacts_.empty() || contact == 0) return contacts_.empty() ? 1.0 : 0.0;
   return (net / grains) / (contact / double(contacts_.size()));
 }

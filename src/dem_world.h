@@ -88,7 +88,13 @@ class DemWorld {
   double force_x(int id) const { return fx_[id]; }
   double force_y(int id) const { return fy_[id]; }
   double torque(int id) const { return tq_[id]; }
+  // This step's touching pairs, in Box2D's list order (which depends on the broad
+  // phase's history): for counts and maxima. Sums that reach the outputs use
+  // contacts_in_pair_order(), so they are the same in a run resumed from a checkpoint.
   const std::vector<ContactRecord>& contacts() const { return contacts_; }
+  std::vector<ContactRecord> contacts_in_pair_order() const;  // sorted by (a, b)
+  // A contact force beyond the fixed-point range (1e9 N) was seen: the run is unstable.
+  bool force_overflow() const { return force_overflow_; }
   int contact_count(int id) const { return contact_count_[id]; }  // touching pairs of a body this step
   // Mean |net force| on dynamic disks over mean contact force (this step), -.
   double unbalanced_ratio() const;
@@ -119,6 +125,9 @@ class DemWorld {
   std::vector<Kind> kind_;
   std::vector<double> radius_, density_, mass_;
   std::vector<double> fx_, fy_, tq_;
+  std::vector<std::int64_t> qx_, qy_, qt_;  // contact forces in fixed point (dem_world.cpp)
+  std::int64_t contact_magnitude_ = 0;      // sum of |contact force|, fixed point
+  bool force_overflow_ = false;
   std::vector<b2Vec2> wall_n_;
   std::vector<double> wall_half_;
   std::vector<b2Joint*> links_;

@@ -28,7 +28,7 @@ Anisotropy anisotropy_of(double xx, double yy, double xy) {
 Fabric measure_fabric(const DemWorld& w) {
   Fabric f;
   double pxx = 0, pyy = 0, pxy = 0, cxx = 0, cyy = 0, cxy = 0, fsum = 0;
-  for (const ContactRecord& c : w.contacts()) {
+  for (const ContactRecord& c : w.contacts_in_pair_order()) {
     if (w.kind(c.a) != Kind::grain || w.kind(c.b) != Kind::grain || !(c.fn > 0)) continue;
     double deg = std::atan2(c.ny, c.nx) * 180.0 / kPi;
     if (deg < 0) deg += 180.0;

@@ -36,7 +36,7 @@ std::vector<double> local_shear_strain(const DemWorld& w, const std::vector<Body
     t.vy += dv * dY;
     ++t.count;
   };
-  for (const ContactRecord& c : w.contacts()) {
+  for (const ContactRecord& c : w.contacts_in_pair_order()) {
     if (w.kind(c.a) == Kind::wall || w.kind(c.b) == Kind::wall) continue;
     if (c.a >= int(ref.size()) || c.b >= int(ref.size())) continue;
     add(c.a, c.b);

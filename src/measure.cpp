@@ -57,7 +57,7 @@ void box_stresses(const Assembly& a, double& sigma_x, double& sigma_y) {
 void love_weber_stress(const Assembly& a, double& sxx, double& syy, double& sxy) {
   const DemWorld& w = *a.world;
   sxx = syy = sxy = 0;
-  for (const auto& c : w.contacts()) {
+  for (const auto& c : w.contacts_in_pair_order()) {
     const double fx = c.fn * c.nx - c.fs * c.ny, fy = c.fn * c.ny + c.fs * c.nx;  // on b
     auto add = [&](int id, double sign) {
       if (w.kind(id) != Kind::grain) return;

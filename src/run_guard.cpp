@@ -26,6 +26,9 @@ void check_stability(const Assembly& a, const std::string& stage, const GuardLim
         !std::isfinite(w.spin(id)))
       throw UnstableRun("unstable: non-finite position or velocity of " + where(id) + when());
   }
+  if (w.force_overflow())
+    throw UnstableRun("unstable: a contact force beyond 1e9 N (the range of the force sums): the stiffness or "
+                      "loading is far beyond what the time step resolves" + when());
   if (w.max_overlap_ratio() > limits.max_overlap_ratio) {
     std::ostringstream s;
     const ContactRecord* c = w.deepest_contact();
