@@ -138,7 +138,7 @@ b2Joint* DemWorld::link(int a, int b, double length) {
   link_b_.push_back(b);
   // A new joint's reaction is undefined until a Step has solved it (Box2D leaves its
   // axis m_u unset): no reactions are read before the next Step.
-  last_dt_ = 0.0;
+  link_force_.clear();
   return j;
 }
 
@@ -314,10 +314,10 @@ void DemWorld::integrate(double dt) {
   if (!links_.empty() && alpha_ > 0) {
     jx_.assign(body_.size(), 0.0);
     jy_.assign(body_.size(), 0.0);
-    if (last_dt_ > 0) {
+    if (link_force_.size() == links_.size()) {
       for (std::size_t k = 0; k < links_.size(); ++k) {
         if (!body_[link_a_[k]] || !body_[link_b_[k]]) continue;
-        const b2Vec2 f = links_[k]->GetReactionForce(1.0 / last_dt_);  // on body b
+        const b2Vec2 f = link_force_[k];  // on body b
         jx_[link_b_[k]] += f.x;
         jy_[link_b_[k]] += f.y;
         jx_[link_a_[k]] -= f.x;
@@ -343,7 +343,36 @@ void DemWorld::integrate(double dt) {
   }
   // Contacts are disabled, so iterations only serve the membrane's joints.
   world_->Step(dt, 8, 3);
-  last_dt_ = dt;
+  if (!links_.empty()) {
+    link_force_.resize(links_.size());
+    for (std::size_t k = 0; k < links_.size(); ++k)
+      link_force_[k] = body_[link_a_[k]] && body_[link_b_[k]] ? links_[k]->GetReactionForce(1.0 / dt) : b2Vec2(0, 0);
+  }
+}
+
+DemWorld::SolverState DemWorld::solver_state() const {
+  SolverState s;
+  s.inv_dt0 = world_->GetInverseDt0();
+  for (b2Joint* j : links_) {
+    double imp[3];
+    static_cast<b2DistanceJoint*>(j)->GetSolverState(imp);
+    s.link_impulses.insert(s.link_impulses.end(), imp, imp + 3);
+  }
+  for (const b2Vec2& f : link_force_) {
+    s.link_forces.push_back(f.x);
+    s.link_forces.push_back(f.y);
+  }
+  return s;
+}
+
+void DemWorld::set_solver_state(const SolverState& s) {
+  if (s.link_impulses.size() != 3 * links_.size() || (!s.link_forces.empty() && s.link_forces.size() != 2 * links_.size()))
+    throw std::runtime_error("solver state for " + std::to_string(s.link_impulses.size() / 3) + " links; the world has " +
+                             std::to_string(links_.size()));
+  world_->SetInverseDt0(s.inv_dt0);
+  for (std::size_t k = 0; k < links_.size(); ++k) static_cast<b2DistanceJoint*>(links_[k])->SetSolverState(&s.link_impulses[3 * k]);
+  link_force_.clear();
+  for (std::size_t k = 0; k < s.link_forces.size() / 2; ++k) link_force_.push_back(b2Vec2(s.link_forces[2 * k], s.link_forces[2 * k + 1]));
 }
 
 const ContactRecord* DemWorld::deepest_contact() const {

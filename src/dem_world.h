@@ -116,6 +116,19 @@ class DemWorld {
   }
   const std::vector<b2Joint*>& links() const { return links_; }
 
+  // What the step carries to the next besides the bodies and the contact histories
+  // (patch 06): the links' accumulated impulses (Box2D's warm start), the previous
+  // 1/dt (which scales them), and the links' reactions of the last step (local damping
+  // of the beads reads them). A checkpoint holds it; with the bodies and histories it
+  // makes the next step the same bits as the uninterrupted run's.
+  struct SolverState {
+    double inv_dt0 = 0;                  // 1/s
+    std::vector<double> link_impulses;   // 3 per link, N s
+    std::vector<double> link_forces;     // 2 per link (on body b), N; empty = none yet
+  };
+  SolverState solver_state() const;
+  void set_solver_state(const SolverState& s);  // after the links exist
+
  private:
   void wall_contact(b2Contact* c, int wall, int disk, double dt);
   void disk_contact(b2Contact* c, int a, int b, double dt);
@@ -133,7 +146,7 @@ class DemWorld {
   std::vector<b2Joint*> links_;
   std::vector<int> link_a_, link_b_;
   std::vector<double> jx_, jy_;  // joint reaction on each body in the last step, N
-  double last_dt_ = 0.0;
+  std::vector<b2Vec2> link_force_;  // each link's reaction in the last step (on b), N; empty = none yet
   std::vector<ContactRecord> contacts_;
   std::vector<int> contact_count_;
   PairLaw laws_[kKinds][kKinds];
