@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "checkpoint.h"
 #include "fabric.h"
 #include "fluid_coupling.h"
 #include "local_strain.h"
@@ -68,55 +69,88 @@ std::vector<std::string> series_columns(const Scene& scene) {
 
 
 void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double dt, const std::string& dir,
-                      SeriesWriter& series, std::ostream* progress, json& summary) {
+                      SeriesWriter& series, std::ostream* progress, json& summary, const ShearOptions& opt) {
   const Shear& shear = *scene.shear;
   const double sigma3 = specimen.sigma3;
-  Assembly a = build(specimen, scene, scene.grains.contact.friction, dt);
+  const Checkpoint* resumed = opt.resume;
+  // A resumed run rebuilds the world from the checkpoint's bodies (same bodies, links
+  // and order as the original) and puts back what Box2D carries between steps.
+  Assembly a = build(resumed ? resumed->bodies : specimen, scene, scene.grains.contact.friction, dt);
   DemWorld& w = *a.world;
-  const double H0 = specimen_height(a), A0 = specimen_area(a), e0 = void_ratio(a);
-  const double v = shear.strain_rate * H0;
-  w.set_wall_velocity(a.top, 0, -v);
-  w.set_wall_velocity(a.bottom, 0, 0);
+  ShearLoopState L;
+  if (resumed) {
+    L = resumed->loop;
+    w.set_solver_state(resumed->solver);
+    a.steps = L.steps;
+    a.time = L.time;
+  } else {
+    L.H0 = specimen_height(a);
+    L.A0 = specimen_area(a);
+    L.e0 = void_ratio(a);
+    L.v = shear.strain_rate * L.H0;
+    L.cell_pressure = sigma3;
+    w.set_wall_velocity(a.top, 0, -L.v);
+    w.set_wall_velocity(a.bottom, 0, 0);
+  }
   FluidCoupling coupling;
-  if (scene.fluid)
-    coupling.fluid = std::make_unique<PoreFluid>(*scene.fluid, scene.grains.bulk_modulus, median_diameter(a), e0);
+  if (scene.fluid) {
+    coupling.fluid = std::make_unique<PoreFluid>(*scene.fluid, scene.grains.bulk_modulus, median_diameter(a), L.e0);
+    if (resumed) coupling.fluid->set_state(resumed->fluid);
+  }
   // Constant volume: the membrane pressure is the servo's; u = sigma3 - sigma3'.
   const bool constant_volume = shear.method == "constant_volume";
   const AreaServo area_servo{shear.servo_stiffness, shear.servo_time};
-  double cell_pressure = sigma3, area_error_max = 0;
-  double u_max = -INFINITY, u_min = INFINITY, strain_zero_u = NAN, u_prev = 0;
   const auto t_start = std::chrono::steady_clock::now();
-  Snapshots snapshots(scene, dir, poses(w));
-  Curve curve;
+  Snapshots snapshots = resumed ? Snapshots(scene, dir, resumed->snapshots) : Snapshots(scene, dir, poses(w));
   Progress bar(progress, "shear " + shear.method);
-  double next_row = 0.0, strain = 0.0;
+  double strain = 0.0;
   std::vector<double> row;
-  long long last_row_step = -1;
+  const json summary_before = summary;
+  auto checkpoint = [&]() {
+    if (opt.checkpoint_path.empty()) return;
+    Checkpoint c;
+    c.scene_hash = scene_hash(scene);
+    c.written_by = opt.written_by;
+    c.dt = dt;
+    c.bodies = capture(a);
+    c.bodies.sigma3 = sigma3;
+    c.solver = w.solver_state();
+    c.loop = L;
+    c.loop.steps = a.steps;
+    c.loop.time = a.time;
+    c.loop.shear_wall_time = L.shear_wall_time + std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+    c.snapshots = snapshots.state();
+    if (coupling.fluid) c.fluid = coupling.fluid->state();
+    c.summary = summary_before.dump();
+    c.series_bytes = series.bytes();
+    c.wall_time = opt.wall_time_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - opt.run_start).count();
+    save_checkpoint(opt.checkpoint_path, c);
+  };
   while (true) {
     w.begin_step();
     w.compute_contact_forces(dt);
     if (coupling.fluid) {
       coupling.step(a, sigma3);
     } else {
-      if (constant_volume) cell_pressure = area_servo.update(cell_pressure, specimen_area(a), A0, dt);
-      apply_confining_pressure(w, a.ring, cell_pressure);
+      if (constant_volume) L.cell_pressure = area_servo.update(L.cell_pressure, specimen_area(a), L.A0, dt);
+      apply_confining_pressure(w, a.ring, L.cell_pressure);
     }
     // Measured on this step's forces, at this step's positions.
     const double H = specimen_height(a);
-    strain = (H0 - H) / H0;
+    strain = (L.H0 - H) / L.H0;
     const bool last = strain >= shear.axial_strain_end;
     snapshots.take(a, coupling.fluid.get(), strain, last);
-    if (strain >= next_row || last || a.steps - last_row_step >= scene.output.series_every_steps) {
+    if (strain >= L.next_row || last || a.steps - L.last_row_step >= scene.output.series_every_steps) {
       const double A = specimen_area(a);
       const double s3 = sigma3, s1 = s3 + wall_deviator(a);
-      const double u = coupling.fluid ? coupling.fluid->mean_pressure() : sigma3 - cell_pressure;
-      if (constant_volume) area_error_max = std::max(area_error_max, std::fabs(A - A0) / A0);
+      const double u = coupling.fluid ? coupling.fluid->mean_pressure() : sigma3 - L.cell_pressure;
+      if (constant_volume) L.area_error_max = std::max(L.area_error_max, std::fabs(A - L.A0) / L.A0);
       const double s1e = s1 - u, s3e = s3 - u;
       const double sin_phi = (s1e - s3e) / (s1e + s3e);
       const double e = void_ratio(a);
       const Fabric fabric = measure_fabric(w);
       std::vector<double>& r = row;
-      r = {double(a.steps), a.time, strain, s1, s3, s1 - s3, u, s1e, s3e, sin_phi, e, (A0 - A) / A0,
+      r = {double(a.steps), a.time, strain, s1, s3, s1 - s3, u, s1e, s3e, sin_phi, e, (L.A0 - A) / L.A0,
            double(w.contacts().size()), coordination_number(a), w.unbalanced_ratio(), A / H, H,
            wall_load(w, a.top), wall_load(w, a.bottom), fabric.orientation.a, fabric.orientation.direction_deg,
            fabric.force.a, fabric.force.direction_deg};
@@ -125,24 +159,23 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
         for (double uc : coupling.fluid->pressure()) r.push_back(uc);
       }
       if (coupling.fluid || constant_volume) {
-        u_max = std::max(u_max, u);
-        u_min = std::min(u_min, u);
-        if (std::isnan(strain_zero_u) && u_prev > 0 && u <= 0) strain_zero_u = strain;
-        u_prev = u;
+        L.u_max = std::max(L.u_max, u);
+        L.u_min = std::min(L.u_min, u);
+        if (std::isnan(L.strain_zero_u) && L.u_prev > 0 && u <= 0) L.strain_zero_u = strain;
+        L.u_prev = u;
       }
       series.row(r);
-      curve.strain.push_back(strain);
-      curve.sin_phi.push_back(sin_phi);
-      curve.deviator.push_back(s1 - s3);
-      curve.e.push_back(e);
-      last_row_step = a.steps;
-      while (next_row <= strain) next_row += scene.output.series_strain_interval;
+      L.strain.push_back(strain);
+      L.sin_phi.push_back(sin_phi);
+      L.deviator.push_back(s1 - s3);
+      L.e.push_back(e);
+      L.last_row_step = a.steps;
+      while (L.next_row <= strain) L.next_row += scene.output.series_strain_interval;
     }
     if (last) break;
     w.integrate(dt);
     a.time += dt;
     ++a.steps;
-    check_interrupt("shear", a.steps, a.time);
     if (a.steps % kCheckEvery == 0) {
       check_stability(a, "shear");
       std::ostringstream d;
@@ -150,6 +183,11 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
       d << std::fixed << "strain " << 100 * strain << "%";
       bar.update(a.steps, strain / shear.axial_strain_end, d.str());
     }
+    // Between steps: the state is whole here, so checkpoints are taken here.
+    const bool stopping = pending_signal() != 0;
+    if (stopping || (opt.checkpoint_every > 0 && a.steps % opt.checkpoint_every == 0)) checkpoint();
+    if (stopping) summary["checkpoint_step"] = a.steps;
+    check_interrupt("shear", a.steps, a.time);
   }
   std::ostringstream d;
   d.precision(2);
@@ -159,10 +197,11 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
   // Peak of the curve smoothed over a centred window of kPeakWindow axial strain: the
   // wall force carries dynamic noise of a few percent, and a raw maximum would
   // measure the noise (the raw one is reported too).
+  Curve curve{L.strain, L.sin_phi, L.deviator, L.e};
   const std::vector<double> smooth = curve.smoothed(curve.sin_phi, kPeakWindow);
   const auto peak = std::max_element(smooth.begin(), smooth.end()) - smooth.begin();
   summary["method"] = shear.method;
-  summary["void_ratio_initial"] = e0;
+  summary["void_ratio_initial"] = L.e0;
   summary["sigma3_Pa"] = sigma3;
   summary["friction"] = scene.grains.contact.friction;
   summary["sin_phi_peak"] = smooth[peak];
@@ -177,17 +216,17 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
   summary["void_ratio_min"] = *std::min_element(curve.e.begin(), curve.e.end());
   summary["void_ratio_final"] = curve.e.back();
   summary["axial_strain_final"] = strain;
-  summary["loading_velocity_m_per_s"] = v;
+  summary["loading_velocity_m_per_s"] = L.v;
   if (coupling.fluid || constant_volume) {
-    summary["pore_pressure_max_Pa"] = u_max;
-    summary["pore_pressure_min_Pa"] = u_min;
-    summary["axial_strain_at_zero_pore_pressure"] = std::isnan(strain_zero_u) ? json(nullptr) : json(strain_zero_u);
+    summary["pore_pressure_max_Pa"] = L.u_max;
+    summary["pore_pressure_min_Pa"] = L.u_min;
+    summary["axial_strain_at_zero_pore_pressure"] = std::isnan(L.strain_zero_u) ? json(nullptr) : json(L.strain_zero_u);
   }
   if (coupling.fluid) {
     summary["fluid_balance_max_rel_error"] = coupling.fluid->max_balance_error();
     summary["fluid_cells"] = scene.fluid->cells_x * scene.fluid->cells_y;
   }
-  if (constant_volume) summary["area_error_max"] = area_error_max;
+  if (constant_volume) summary["area_error_max"] = L.area_error_max;
   // How the specimen failed: a shear band concentrates the local shear strain, bulging
   // widens the middle.
   summary["shear_localisation_index"] = localisation_index(local_shear_strain(w, snapshots.reference()));
@@ -196,7 +235,8 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
   const json snaps = snapshots.record();
   summary["fabric"] = snaps["fabric"];
   summary["frames"] = snaps["frames"];
-  const double shear_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  const double shear_seconds =
+      L.shear_wall_time + std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   int bodies = 0;
   for (int id = 0; id < w.size(); ++id) bodies += w.alive(id) && w.kind(id) != Kind::wall;
   summary["shear_wall_time_s"] = shear_seconds;

@@ -21,9 +21,13 @@ const char* kUsage =
     "usage: porebox <command> [options]\n"
     "\n"
     "commands:\n"
-    "  run SCENE [--out DIR] [--quiet] [--force] [--set path=value]...\n"
+    "  run SCENE [--out DIR] [--quiet] [--force] [--checkpoint-every N] [--set path=value]...\n"
     "        run a scene; writes DIR/scene.json, DIR/series.csv, DIR/summary.json\n"
-    "        (DIR defaults to runs/<scene name>)\n"
+    "        (DIR defaults to runs/<scene name>); while shearing, a checkpoint every\n"
+    "        N steps and on SIGINT/SIGTERM (DIR/checkpoint.pbox)\n"
+    "  resume DIR [--quiet] [--checkpoint-every N]\n"
+    "        continue a stopped run from DIR/checkpoint.pbox; the outputs equal\n"
+    "        those of the run had it not stopped\n"
     "  check SCENE [--set path=value]...\n"
     "        validate a scene and print it fully resolved\n"
     "  reproduce [--out DIR] [--jobs N] [--quick] [--scenes DIR] [--quiet] [--force] [--report-only]\n"
@@ -35,13 +39,15 @@ const char* kUsage =
     "  keys  list every scene key with its type, default, unit and meaning\n"
     "  --version, help\n"
     "\n"
-    "exit codes: 0 done, 1 failed, 2 bad input, 3 run stopped as unstable\n";
+    "exit codes: 0 done, 1 failed, 2 bad input, 3 run stopped as unstable,\n"
+    "            130/143 stopped by SIGINT/SIGTERM (resumable when it says so)\n";
 
 struct Args {
   std::string command, scene, out, scenes;
   std::vector<std::string> sets;
   bool quiet = false, force = false, quick = false, report_only = false;
   int jobs = 0;
+  long long checkpoint_every = 0;
 };
 
 // Returns an error message, or "" when the arguments parse.
@@ -60,6 +66,14 @@ std::string parse(const std::vector<std::string>& a, Args& r) {
     else if (s.rfind("--out=", 0) == 0) r.out = s.substr(6);
     else if (s == "--quiet") r.quiet = true;
     else if (s == "--force") r.force = true;
+    else if (s == "--checkpoint-every" && (r.command == "run" || r.command == "resume")) {
+      const std::string v = value("--checkpoint-every");
+      char* end = nullptr;
+      const long long n = std::strtoll(v.c_str(), &end, 10);
+      if (v.empty() || *end || n < 1)
+        throw std::string("--checkpoint-every needs a whole number of steps >= 1, found \"") + v + "\"";
+      r.checkpoint_every = n;
+    }
     else if (s == "--quick" && r.command == "reproduce") r.quick = true;
     else if (s == "--report-only" && r.command == "reproduce") r.report_only = true;
     else if (s == "--scenes" && r.command == "reproduce") r.scenes = value("--scenes");
@@ -122,6 +136,20 @@ int cli_main(const std::vector<std::string>& argv, std::ostream& out, std::ostre
     o.progress = !a.quiet && isatty(STDERR_FILENO);
     return reproduce(o, out, err);
   }
+  if (a.command == "resume") {
+    if (a.scene.empty()) {
+      err << "porebox resume: which run? (porebox resume DIR, DIR as given to run --out)\n";
+      return kExitBadInput;
+    }
+    if (!a.sets.empty() || a.force || !a.out.empty()) {
+      err << "porebox resume: takes no --set, --out or --force (the run continues as it was)\n";
+      return kExitBadInput;
+    }
+    RunOptions opt;
+    opt.progress = !a.quiet && isatty(STDERR_FILENO);
+    opt.checkpoint_every = a.checkpoint_every;
+    return resume_run(a.scene, opt, out, err);
+  }
   if (a.command != "run" && a.command != "check") {
     err << "porebox: unknown command '" << a.command << "'\n" << kUsage;
     return kExitBadInput;
@@ -151,6 +179,7 @@ int cli_main(const std::vector<std::string>& argv, std::ostream& out, std::ostre
   opt.scene_file = a.scene;
   opt.out_dir = a.out.empty() ? "runs/" + loaded.scene.name : a.out;
   opt.force = a.force;
+  opt.checkpoint_every = a.checkpoint_every;
   opt.progress = !a.quiet && isatty(STDERR_FILENO);
   return run_scene(loaded, opt, out, err);
 }

@@ -61,6 +61,26 @@ void SeriesWriter::open(const std::string& path, const std::vector<std::string>&
   std::fflush(file_);
 }
 
+void SeriesWriter::reopen(const std::string& path, std::size_t columns, std::uint64_t bytes) {
+  std::error_code ec;
+  const auto size = fs::file_size(path, ec);
+  if (ec || size < bytes)
+    throw std::runtime_error(path + " is shorter (" + std::to_string(ec ? 0 : size) + " bytes) than at the checkpoint (" +
+                             std::to_string(bytes) + "): it was changed since");
+  fs::resize_file(path, bytes);
+  file_ = std::fopen(path.c_str(), "a");
+  if (!file_) throw std::runtime_error("cannot append to " + path + ": " + std::strerror(errno));
+  std::fseek(file_, 0, SEEK_END);
+  path_ = path;
+  columns_ = columns;
+}
+
+std::uint64_t SeriesWriter::bytes() const {
+  if (!file_) return 0;
+  const long pos = std::ftell(file_);
+  return pos < 0 ? 0 : std::uint64_t(pos);
+}
+
 void SeriesWriter::row(const std::vector<double>& values) {
   if (!file_) return;
   if (values.size() != columns_) throw std::logic_error(path_ + ": row has the wrong number of values");

@@ -2,6 +2,7 @@
 // Files a run writes. Whole files (summary.json, scene.json) are written atomically:
 // temp file, fsync, rename, so a reader never sees half of one. series.csv grows a
 // row at a time and is flushed after each row, so an interrupted run keeps its rows.
+#include <cstdint>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -22,7 +23,10 @@ class SeriesWriter {
   ~SeriesWriter();
   // Opens `path` and writes the header row.
   void open(const std::string& path, const std::vector<std::string>& columns);
+  // Reopens a series written before (a resumed run): cut to `bytes`, then appended to.
+  void reopen(const std::string& path, std::size_t columns, std::uint64_t bytes);
   void row(const std::vector<double>& values);  // one value per column
+  std::uint64_t bytes() const;                  // length written so far (all flushed)
   bool is_open() const { return file_ != nullptr; }
   std::size_t columns() const { return columns_; }
 

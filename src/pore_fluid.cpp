@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace porebox {
 
@@ -73,6 +74,21 @@ void PoreFluid::step(const std::vector<Point>& bead_centres, double bead_radius,
   fx_.assign(grains.size(), 0.0);
   fy_.assign(grains.size(), 0.0);
   grain_coupling_forces(grid_, gx_, gy_, cells_.conductivity, coupling_, fx_, fy_);
+}
+
+FluidState PoreFluid::state() const { return {true, u_, u_star_, n1_, pore1_, first_, max_balance_}; }
+
+void PoreFluid::set_state(const FluidState& s) {
+  const std::size_t n = std::size_t(grid_.cells());
+  if (s.u.size() != n || s.n1.size() != n || s.pore1.size() != n || (!s.u_star.empty() && s.u_star.size() != n))
+    throw std::runtime_error("pore fluid state of " + std::to_string(s.u.size()) + " cells; the grid has " +
+                             std::to_string(n));
+  u_ = s.u;
+  u_star_ = s.u_star;
+  n1_ = s.n1;
+  pore1_ = s.pore1;
+  first_ = s.first;
+  max_balance_ = s.max_balance;
 }
 
 double PoreFluid::mean_pressure() const {

@@ -10,6 +10,7 @@
 // Built only when the scene declares `fluid`.
 #include <vector>
 
+#include "checkpoint.h"
 #include "coupling_forces.h"
 #include "pore_grid.h"
 #include "pressure_solver.h"
@@ -35,6 +36,9 @@ class PoreFluid {
   double max_balance_error() const { return max_balance_; }
   const PoreGrid& grid() const { return grid_; }
   const FlowResult& last_flow() const { return flow_; }
+  // What one step carries to the next (checkpoint.h).
+  FluidState state() const;
+  void set_state(const FluidState& s);
 
  private:
   Fluid params_;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "assembly.h"
+#include "checkpoint.h"
 #include "local_strain.h"
 #include "pore_fluid.h"
 #include "scene_fields.h"
@@ -18,6 +19,8 @@ namespace porebox {
 class Snapshots {
  public:
   Snapshots(const Scene& scene, std::string dir, std::vector<BodyPose> reference);
+  Snapshots(const Scene& scene, std::string dir, const SnapshotState& saved);  // resumed
+  SnapshotState state() const;
   // At this step's positions and forces; `last`: the final step of the test.
   void take(const Assembly& a, const PoreFluid* fluid, double strain, bool last);
   // Written into summary.json: the fabric at each target and the files made.

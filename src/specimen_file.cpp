@@ -6,90 +6,20 @@
 #include <fstream>
 #include <sstream>
 
+#include "binary_file.h"
 #include "output_files.h"
 
 namespace porebox {
 
 namespace {
 
-constexpr char kMagic[8] = {'P', 'B', 'O', 'X', 'S', 'P', 'E', 'C'};
-
-std::uint64_t fnv1a(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : s) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return h;
-}
-
-class Writer {
- public:
-  template <class T>
-  void put(T v) {
-    char b[sizeof(T)];
-    std::memcpy(b, &v, sizeof(T));
-    out_.append(b, sizeof(T));
-  }
-  void str(const std::string& s) {
-    put<std::uint64_t>(s.size());
-    out_ += s;
-  }
-  std::string& bytes() { return out_; }
-
- private:
-  std::string out_;
-};
-
-class Reader {
- public:
-  Reader(const std::string& bytes, std::size_t begin, std::size_t end, const std::string& name)
-      : b_(bytes), pos_(begin), end_(end), name_(name) {}
-  template <class T>
-  T get() {
-    need(sizeof(T));
-    T v;
-    std::memcpy(&v, b_.data() + pos_, sizeof(T));
-    pos_ += sizeof(T);
-    return v;
-  }
-  // A count of records of `record_bytes` each: never more than the bytes left.
-  std::size_t count(std::size_t record_bytes) {
-    const std::uint64_t n = get<std::uint64_t>();
-    if (record_bytes > 0 && n > (end_ - pos_) / record_bytes) fail("a count larger than the file");
-    return std::size_t(n);
-  }
-  std::string str() {
-    const std::size_t n = count(1);
-    std::string s = b_.substr(pos_, n);
-    pos_ += n;
-    return s;
-  }
-  int index(std::size_t limit) {
-    const std::int32_t i = get<std::int32_t>();
-    if (i < -1 || (i >= 0 && std::size_t(i) >= limit)) fail("a body index out of range");
-    return i;
-  }
-  bool at_end() const { return pos_ == end_; }
-  [[noreturn]] void fail(const std::string& what) const {
-    throw SpecimenFileError(name_ + ": corrupted specimen file (" + what + " at byte " + std::to_string(pos_) + ")");
-  }
-
- private:
-  void need(std::size_t n) const {
-    if (end_ - pos_ < n) fail("data ends early");
-  }
-  const std::string& b_;
-  std::size_t pos_, end_;
-  const std::string& name_;
-};
-
+constexpr char kMagic[9] = "PBOXSPEC";
 constexpr std::size_t kBodyBytes = 1 + 13 * 8;
 
 }  // namespace
 
-std::string encode_specimen(const SpecimenState& s) {
-  Writer w;
+std::string encode_specimen_payload(const SpecimenState& s) {
+  BinaryWriter w;
   w.put<std::uint64_t>(s.bodies.size());
   for (const BodyState& b : s.bodies) {
     w.put<std::uint8_t>(std::uint8_t(b.kind));
@@ -116,39 +46,22 @@ std::string encode_specimen(const SpecimenState& s) {
   }
   for (double v : {s.void_ratio, s.sigma3, s.generation_friction, s.generation_void_ratio}) w.put<double>(v);
   w.str(s.preparation_key);
-  const std::string payload = w.bytes();
-  Writer file;
-  file.bytes().append(kMagic, sizeof kMagic);
-  file.put<std::uint32_t>(kSpecimenFormatVersion);
-  file.put<std::uint64_t>(payload.size());
-  file.bytes() += payload;
-  file.put<std::uint64_t>(fnv1a(payload));
-  return file.bytes();
+  return w.bytes();
+}
+
+std::string encode_specimen(const SpecimenState& s) {
+  return wrap_state(kMagic, kSpecimenFormatVersion, encode_specimen_payload(s));
 }
 
 SpecimenState decode_specimen(const std::string& bytes, const std::string& name) {
-  const std::size_t header = sizeof kMagic + 4 + 8;
-  if (bytes.size() < header || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
-    throw SpecimenFileError(name + ": not a porebox specimen file (no PBOXSPEC header)");
-  std::uint32_t version;
-  std::memcpy(&version, bytes.data() + 8, 4);
-  if (version != kSpecimenFormatVersion)
-    throw SpecimenFileError(name + ": specimen file format version " + std::to_string(version) +
-                            "; this porebox reads version " + std::to_string(kSpecimenFormatVersion) +
-                            " (prepare the specimen again)");
-  std::uint64_t payload;
-  std::memcpy(&payload, bytes.data() + 12, 8);
-  if (payload > bytes.size() || bytes.size() - header - 8 < payload || bytes.size() < header + 8)
-    throw SpecimenFileError(name + ": truncated specimen file (" + std::to_string(bytes.size()) +
-                            " bytes; the header promises " + std::to_string(payload + header + 8) + ")");
-  if (bytes.size() != header + payload + 8)
-    throw SpecimenFileError(name + ": specimen file has " + std::to_string(bytes.size() - header - payload - 8) +
-                            " bytes after its end");
-  std::uint64_t sum;
-  std::memcpy(&sum, bytes.data() + header + payload, 8);
-  if (sum != fnv1a(bytes.substr(header, payload)))
-    throw SpecimenFileError(name + ": corrupted specimen file (checksum mismatch)");
-  Reader r(bytes, header, header + payload, name);
+  const auto range = unwrap_state(bytes, kMagic, kSpecimenFormatVersion, name, "specimen file", "prepare the specimen again");
+  BinaryReader r(bytes, range.first, range.second, name, "specimen file");
+  SpecimenState s = decode_specimen_payload(r);
+  if (!r.at_end()) r.fail("data after the last field");
+  return s;
+}
+
+SpecimenState decode_specimen_payload(BinaryReader& r) {
   SpecimenState s;
   s.bodies.resize(r.count(kBodyBytes));
   for (BodyState& b : s.bodies) {
@@ -187,7 +100,6 @@ SpecimenState decode_specimen(const std::string& bytes, const std::string& name)
   }
   for (double* v : {&s.void_ratio, &s.sigma3, &s.generation_friction, &s.generation_void_ratio}) *v = r.get<double>();
   s.preparation_key = r.str();
-  if (!r.at_end()) r.fail("data after the last field");
   for (int i : s.grains)
     if (i < 0 || s.bodies[i].kind != Kind::grain) r.fail("a grain index that is not a grain");
   for (int i : s.beads)
@@ -200,11 +112,7 @@ SpecimenState decode_specimen(const std::string& bytes, const std::string& name)
 void save_specimen(const std::string& path, const SpecimenState& s) { write_file_atomic(path, encode_specimen(s)); }
 
 SpecimenState load_specimen(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SpecimenFileError(path + ": cannot open the specimen file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return decode_specimen(ss.str(), path);
+  return decode_specimen(read_whole_file(path, "specimen file"), path);
 }
 
 }  // namespace porebox
