@@ -9,6 +9,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(POREBOX_TESTS "Build the doctest unit tests" ON)
+option(POREBOX_FUZZ "Build the libFuzzer targets (clang; tests/fuzz/run)" OFF)
 
 include(cmake/Box2DFromSource.cmake)
 
@@ -38,3 +39,13 @@ add_executable(bench_pressure_solve EXCLUDE_FROM_ALL bench/pressure_solve.cpp)
 target_link_libraries(bench_pressure_solve PRIVATE porebox_core)
 add_executable(bench_dem EXCLUDE_FROM_ALL bench/dem_step.cpp)
 target_link_libraries(bench_dem PRIVATE porebox_core)
+
+# libFuzzer targets (tests/fuzz/run configures a clang build with them).
+if(POREBOX_FUZZ)
+  foreach(t fuzz_scene fuzz_state_file)
+    add_executable(${t} tests/fuzz/${t}.cpp)
+    target_include_directories(${t} PRIVATE tests/fuzz)
+    target_link_libraries(${t} PRIVATE porebox_core)
+    target_link_options(${t} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+endif()

@@ -8,6 +8,20 @@ namespace porebox {
 
 namespace {
 
+// Scenes nest a few levels; deeper input is refused while parsing (the JSON library
+// parses iteratively but prints and compares recursively: a stack overflow otherwise).
+constexpr int kMaxDepth = 64;
+struct TooDeep {};
+json parse_limited(const std::string& text, bool allow_exceptions) {
+  return json::parse(
+      text,
+      [](int depth, json::parse_event_t, json&) {
+        if (depth > kMaxDepth) throw TooDeep{};
+        return true;
+      },
+      allow_exceptions);
+}
+
 // "a.b.c" or "/a/b/c" -> JSON pointer "/a/b/c".
 std::string pointer_of(const std::string& path) {
   if (!path.empty() && path[0] == '/') return path;
@@ -22,10 +36,22 @@ void apply_override(json& root, const std::string& assignment) {
     throw SceneError("--set", "", "path=value (e.g. consolidation.sigma3=200e3)", "\"" + assignment + "\"");
   const std::string path = pointer_of(assignment.substr(0, eq));
   const std::string text = assignment.substr(eq + 1);
-  json value = json::parse(text, nullptr, /*allow_exceptions=*/false);
+  json value;
+  try {
+    value = parse_limited(text, /*allow_exceptions=*/false);
+  } catch (const TooDeep&) {
+    throw SceneError("--set " + assignment.substr(0, eq), "", "a value nested at most " + std::to_string(kMaxDepth) +
+                     " levels deep", "deeper nesting");
+  }
   if (value.is_discarded()) value = text;  // a bare word is a string
   // Create intermediate objects, so `--set walls.contact.kn=1e9` declares `walls`.
-  json::json_pointer ptr(path);
+  json::json_pointer ptr;
+  try {
+    ptr = json::json_pointer(path);
+  } catch (const json::exception&) {
+    throw SceneError("--set " + assignment, "", "a key path like a.b.c or /a/b/c (JSON pointer escapes ~0 and ~1 only)",
+                     "\"" + assignment.substr(0, eq) + "\"");
+  }
   json* node = &root;
   std::string walked;
   std::vector<std::string> parts;
@@ -105,12 +131,17 @@ LoadedScene load_scene_text(const std::string& text, const std::string& file,
                             const std::vector<std::string>& overrides) {
   json root;
   try {
-    root = json::parse(text);
-  } catch (const json::parse_error& e) {
+    root = parse_limited(text, true);
+  } catch (const TooDeep&) {
+    throw SceneError(file, "", "JSON nested at most " + std::to_string(kMaxDepth) + " levels deep", "deeper nesting");
+  } catch (const json::exception& e) {
+    // parse_error (syntax) and out_of_range (a number beyond double, e.g. 1e999).
     // nlohmann's message carries line and column; keep it, but say it our way.
     std::string what = e.what();
     const auto pos = what.find("parse error");
-    throw SceneError(file, "", "valid JSON", pos == std::string::npos ? what : what.substr(pos));
+    const auto num = what.find("number overflow");
+    throw SceneError(file, "", "valid JSON",
+                     pos != std::string::npos ? what.substr(pos) : num != std::string::npos ? what.substr(num) : what);
   }
   if (!root.is_object()) throw SceneError(file, "", "a JSON object at the top", describe_json(root));
   for (const auto& o : overrides) apply_override(root, o);

@@ -122,6 +122,19 @@ TEST_CASE("malformed JSON names the file and the place") {
   CHECK(rejection("[1, 2]") == "s.json: at /: expected a JSON object at the top, found array [1,2]");
 }
 
+TEST_CASE("a number beyond double and a bad --set path are errors, not crashes (found by the fuzzer)") {
+  CHECK(rejection(std::string(100000, '[') + std::string(100000, ']')) ==
+        "s.json: at /: expected JSON nested at most 64 levels deep, found deeper nesting");
+  CHECK(rejection(R"({"seed": -44444e4466})").rfind("s.json: at /: expected valid JSON, found number overflow", 0) == 0);
+  try {
+    load_scene_text("{}", "s.json", {"a~2=1"});
+    FAIL("accepted");
+  } catch (const SceneError& e) {
+    CHECK(std::string(e.what()) ==
+          "--set a~2=1: at /: expected a key path like a.b.c or /a/b/c (JSON pointer escapes ~0 and ~1 only), found \"a~2\"");
+  }
+}
+
 TEST_CASE("a missing file") {
   try {
     load_scene_file("/nonexistent/scene.json");
