@@ -9,6 +9,7 @@
 #include "assembly.h"
 #include "box2d_build.h"
 #include "reproduce.h"
+#include "resources.h"
 #include "run.h"
 #include "scene_load.h"
 #include "version.h"
@@ -161,6 +162,12 @@ int cli_main(const std::vector<std::string>& argv, std::ostream& out, std::ostre
   LoadedScene loaded;
   try {
     loaded = load_scene_file(a.scene, a.sets);
+  } catch (const SceneError& e) {
+    err << "porebox: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  try {
+    check_resources(loaded.scene, a.scene, available_memory());  // refused up front, with the estimate
   } catch (const SceneError& e) {
     err << "porebox: " << e.what() << "\n";
     return kExitBadInput;

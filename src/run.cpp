@@ -1,5 +1,7 @@
 #include "run.h"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
@@ -103,6 +105,8 @@ int execute(const LoadedScene& loaded, const RunOptions& opt, const Checkpoint* 
     summary["status"] = status;
     if (!message.empty()) summary["message"] = message;
     summary["wall_time_s"] = before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    struct rusage ru {};
+    if (::getrusage(RUSAGE_SELF, &ru) == 0) summary["peak_memory_MB"] = double(ru.ru_maxrss) / 1024.0;  // this process
     write_file_atomic(dir + "/summary.json", summary.dump(2) + "\n");
   };
   bool shearing = false;

@@ -48,7 +48,7 @@ int lines(const std::string& path) {
 // summary.json without what differs between any two runs (wall times) or says it resumed.
 json comparable_summary(const std::string& dir) {
   json s = json::parse(slurp(dir + "/summary.json"));
-  for (const char* k : {"wall_time_s", "shear_wall_time_s", "ns_per_particle_step", "resumed_from_step"}) s.erase(k);
+  for (const char* k : {"wall_time_s", "shear_wall_time_s", "ns_per_particle_step", "resumed_from_step", "peak_memory_MB"}) s.erase(k);
   return s;
 }
 

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "cli.h"
+#include "resources.h"
 #include "scene_load.h"
 
 using namespace porebox;
@@ -132,4 +133,39 @@ TEST_CASE("a time step above the stable one is refused with the mechanism named,
   CHECK(r.err.find("at /time/dt: expected a time step below the stable one of the fluid coupling") != std::string::npos);
   CHECK(r.err.find("found 0.0001") != std::string::npos);
   CHECK(cli({"check", scene, "--set", "time.dt=1e-6"}).code == 0);
+}
+
+TEST_CASE("a scene larger than the machine's memory is refused up front with the estimate") {
+  Scene s;
+  s.grains.count = 5000000;
+  const MemoryEstimate m = estimate_memory(s);
+  CHECK(m.bytes > 20e9);  // 2 x 2.2 KB per body
+  try {
+    check_resources(s, "big.json", 8e9);
+    FAIL("accepted");
+  } catch (const SceneError& e) {
+    CHECK(std::string(e.what()) ==
+          "big.json: at /grains/count: expected a scene that fits in this machine's memory (it needs about 22.0 GB; "
+          "8.0 GB is available, and porebox uses at most 80% of it), found 5000000 grains");
+  }
+  Scene paper;
+  paper.membrane.emplace();
+  paper.fluid.emplace();
+  CHECK(estimate_memory(paper).bytes < 100e6);  // a paper-scale test: well under 100 MB
+  CHECK_NOTHROW(check_resources(paper, "paper.json", 8e9));
+  Scene grid = paper;
+  grid.fluid->cells_x = grid.fluid->cells_y = 4096;
+  try {
+    check_resources(grid, "grid.json", 8e9);
+    FAIL("accepted");
+  } catch (const SceneError& e) {
+    CHECK(std::string(e.what()).find("grid.json: at /fluid/cells_x: expected a scene that fits") == 0);
+    CHECK(std::string(e.what()).find("found 4096 x 4096 cells") != std::string::npos);
+  }
+  // Through the command line, with the limit a job scheduler would set.
+  setenv("POREBOX_MEMORY_LIMIT_MB", "100", 1);
+  const auto r = cli({"check", std::string(POREBOX_SOURCE_DIR) + "/scenes/default.json", "--set", "grains.count=100000"});
+  unsetenv("POREBOX_MEMORY_LIMIT_MB");
+  CHECK(r.code == kExitBadInput);
+  CHECK(r.err.find("at /grains/count: expected a scene that fits in this machine's memory") != std::string::npos);
 }

@@ -122,7 +122,7 @@ TEST_CASE("determinism: the same scene and seed give bit-identical series and re
     ss << f.rdbuf();
     std::ifstream s(out + "/summary.json");
     json summary = json::parse(s);
-    for (const char* timing : {"wall_time_s", "shear_wall_time_s", "ns_per_particle_step"}) summary.erase(timing);
+    for (const char* timing : {"wall_time_s", "shear_wall_time_s", "ns_per_particle_step", "peak_memory_MB"}) summary.erase(timing);
     return std::make_pair(ss.str(), summary);
   };
   const auto a = run("a"), b = run("b");
