@@ -43,12 +43,13 @@ struct Job {
   int pid = -1;
   int code = -1;
   double fraction = 0;
+  double last_step = 0, last_poll = -1, rate = 0;  // steps/s between progress polls
 };
 
-// Last complete line's axial strain (3rd column) of a growing series.csv.
-double last_strain(const std::string& csv) {
+// Step (1st column) and axial strain (3rd) of the last complete line of a growing series.csv.
+std::pair<double, double> last_row(const std::string& csv) {
   std::ifstream in(csv, std::ios::binary);
-  if (!in) return 0;
+  if (!in) return {0, 0};
   in.seekg(0, std::ios::end);
   const std::streamoff size = in.tellg();
   const std::streamoff back = std::min<std::streamoff>(size, 4096);
@@ -56,16 +57,15 @@ double last_strain(const std::string& csv) {
   std::string tail(std::size_t(back), '\0');
   in.read(&tail[0], back);
   const auto end = tail.rfind('\n');
-  if (end == std::string::npos || end == 0) return 0;
+  if (end == std::string::npos || end == 0) return {0, 0};
   const auto start = tail.rfind('\n', end - 1);
-  const std::string line = tail.substr(start == std::string::npos ? 0 : start + 1, end - (start == std::string::npos ? 0 : start + 1));
-  std::stringstream ls(line);
-  std::string v;
-  for (int i = 0; i < 3 && std::getline(ls, v, ','); ++i) {
+  const std::size_t from = start == std::string::npos ? 0 : start + 1;
+  std::stringstream ls(tail.substr(from, end - from));
+  std::string v[3];
+  for (int i = 0; i < 3 && std::getline(ls, v[i], ','); ++i) {
   }
-  char* stop = nullptr;
-  const double s = std::strtod(v.c_str(), &stop);
-  return stop && stop != v.c_str() ? s : 0;
+  const double step = std::strtod(v[0].c_str(), nullptr), strain = std::strtod(v[2].c_str(), nullptr);
+  return {std::isfinite(step) ? step : 0, std::isfinite(strain) ? strain : 0};
 }
 
 std::string clock(double s) {
@@ -122,14 +122,23 @@ bool run_all(std::vector<Job*>& jobs, int parallel, const std::string& stage, co
       std::ostringstream line;
       line << "\r\033[K[" << stage << " " << done << "/" << jobs.size() << "]";
       for (Job* j : running) {
-        j->fraction = std::clamp(fraction_of(*j), 0.0, 1.0);
+        const auto [step, fraction] = fraction_of(*j);
+        if (!std::isfinite(fraction)) {  // preparation: no measure of how far it is
+          line << " " << j->name.substr(0, j->name.find('_'));
+          continue;
+        }
+        j->fraction = std::clamp(fraction, 0.0, 1.0);
+        if (j->last_poll >= 0 && step > j->last_step) j->rate = (step - j->last_step) / (now() - j->last_poll);
+        j->last_step = step;
+        j->last_poll = now();
         total += j->fraction;
         line << " " << j->name.substr(0, j->name.find('_')) << " " << std::fixed << std::setprecision(0)
              << 100 * j->fraction << "%";
+        if (j->rate > 0) line << " " << std::setprecision(0) << j->rate << " steps/s";
       }
       const double frac = total / double(jobs.size());
       line << " | " << clock(now());
-      if (frac > 0.02) line << " | ETA " << clock(now() * (1 - frac) / frac);
+      if (frac > 0.02 && frac < 1) line << " | ETA " << clock(now() * (1 - frac) / frac);
       err << line.str() << std::flush;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
@@ -224,8 +233,8 @@ int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err)
     a.insert(a.end(), {"--set", "shear=null", "--set", "fluid=null", "--set", "frames=null"});
     return a;
   };
-  bool finished = opt.report_only ||
-                  run_all(prep, parallel, "prepare", logs, prep_argv, [](const Job&) { return 0.0; }, opt, out, err);
+  bool finished = opt.report_only || run_all(prep, parallel, "prepare", logs, prep_argv,
+                                             [](const Job&) { return std::pair<double, double>(0, NAN); }, opt, out, err);
   if (opt.report_only)
     for (Job& j : jobs) j.code = 0;
   std::vector<Job*> runs;
@@ -239,7 +248,10 @@ int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err)
     for (const auto& s : j.sets) a.insert(a.end(), {"--set", s});
     return a;
   };
-  auto fraction = [&](const Job& j) { return last_strain(dir + "/" + j.name + "/series.csv") / j.end_strain; };
+  auto fraction = [&](const Job& j) {
+    const auto r = last_row(dir + "/" + j.name + "/series.csv");
+    return std::pair<double, double>(r.first, r.second / j.end_strain);
+  };
   if (finished && !opt.report_only) finished = run_all(runs, parallel, "run", logs, run_argv, fraction, opt, out, err);
 
   // 4. Comparisons and the report.
@@ -277,7 +289,12 @@ int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err)
       {"compare_1_6_7", "Tests 6, 1, 7: interparticle friction mu", {{label(6, "mu 0.4"), csv(6)}, {label(1, "mu 0.5"), csv(1)}, {label(7, "mu 0.6"), csv(7)}}},
       {"compare_1_8", "Tests 1 and 8: coupled vs constant volume", {{label(1, "coupled"), csv(1)}, {label(8, "constant volume"), csv(8)}}}};
   std::string plot_note;
-  for (const auto& f : figures) {
+  for (Figure f : figures) {
+    // Only the tests that wrote a series (a failed or unfinished test is left out).
+    f.series.erase(std::remove_if(f.series.begin(), f.series.end(),
+                                  [&](const CompareSeries& c) { return !fs::exists(dir + "/plots/" + c.csv); }),
+                   f.series.end());
+    if (f.series.size() < 2) continue;
     const std::string note =
         write_and_plot(dir + "/plots", f.file + ".gp", compare_script(f.title, f.file + ".png", f.series));
     if (!note.empty() && plot_note.empty()) plot_note = note;
