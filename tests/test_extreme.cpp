@@ -1,0 +1,116 @@
+// The extreme scenes (scenes/extreme/, reduced): each either completes with finite,
+// bounded results, or is refused / stopped with the message meant for it: never a
+// crash, never a NaN in the outputs. README "Extreme cases" says what each does and why.
+#include <doctest/doctest.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "cli.h"
+#include "scene_fields.h"
+
+using namespace porebox;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Outcome {
+  int code = -1;
+  std::string err;
+  json summary;
+  bool finite_series = true;
+  int rows = 0;
+};
+
+Outcome run_extreme(const std::string& name) {
+  const std::string out = (fs::temp_directory_path() / ("porebox_extreme_" + name + "_" + std::to_string(::getpid()))).string();
+  fs::remove_all(out);
+  std::ostringstream o, e;
+  Outcome r;
+  r.code = cli_main({"run", std::string(POREBOX_SOURCE_DIR) + "/scenes/extreme/" + name + ".json", "--out", out, "--quiet"}, o, e);
+  r.err = e.str();
+  std::ifstream s(out + "/summary.json");
+  if (s) r.summary = json::parse(s);
+  std::ifstream csv(out + "/series.csv");
+  std::string line;
+  std::getline(csv, line);  // header
+  while (std::getline(csv, line)) {
+    ++r.rows;
+    std::stringstream l(line);
+    for (std::string v; std::getline(l, v, ',');)
+      if (!std::isfinite(std::strtod(v.c_str(), nullptr))) r.finite_series = false;
+  }
+  fs::remove_all(out);
+  return r;
+}
+
+void completes(const Outcome& r) {
+  INFO(r.err);
+  REQUIRE(r.code == kExitOk);
+  CHECK(r.summary["status"] == "completed");
+  CHECK(r.finite_series);
+  CHECK(r.rows > 10);
+  const double s = r.summary["sin_phi_peak"].get<double>();
+  CHECK(std::isfinite(s));
+  CHECK(s > 0.0);
+  CHECK(s < 1.0);
+}
+
+void stops_unstable(const Outcome& r, const std::string& stage) {
+  INFO(r.err);
+  CHECK(r.code == kExitUnstable);
+  CHECK(r.summary["status"] == "unstable");
+  CHECK(r.summary["message"].get<std::string>().find("unstable: ") == 0);
+  CHECK(r.summary["message"].get<std::string>().find("(stage " + stage) != std::string::npos);
+  CHECK(r.finite_series);  // what was written before the stop is finite
+}
+
+}  // namespace
+
+TEST_CASE("extreme: kn = 1e10 N/m completes (dt follows the stiffness)") {
+  const Outcome r = run_extreme("kn_1e10");
+  completes(r);
+  CHECK(r.summary["dt_s"].get<double>() < 3e-7);
+}
+TEST_CASE("extreme: Bw = 2e11 Pa completes (dt from the fluid coupling)") {
+  const Outcome r = run_extreme("bw_2e11");
+  completes(r);
+  CHECK(r.summary["dt_limited_by"] == "fluid coupling");
+}
+TEST_CASE("extreme: permeability 1e-12 m/s completes") { completes(run_extreme("permeability_1e-12")); }
+TEST_CASE("extreme: permeability 1 m/s stops as unstable in shear (open: README Extreme cases)") {
+  stops_unstable(run_extreme("permeability_1"), "shear");
+}
+TEST_CASE("extreme: one pore cell completes") { completes(run_extreme("cells_1x1")); }
+TEST_CASE("extreme: 64 x 128 cells (smaller than the grains) stops as unstable in shear (open)") {
+  stops_unstable(run_extreme("cells_64x128"), "shear");
+}
+TEST_CASE("extreme: sigma3 = 1 kPa fails consolidation with its equilibrium numbers") {
+  const Outcome r = run_extreme("sigma3_1kPa");
+  CHECK(r.code == kExitFailed);
+  CHECK(r.summary["status"] == "failed");
+  CHECK(r.summary["message"].get<std::string>().find("consolidation did not reach equilibrium within consolidation.max_time") == 0);
+}
+TEST_CASE("extreme: sigma3 = 10 MPa stops as unstable while consolidating (overlap beyond half a radius)") {
+  const Outcome r = run_extreme("sigma3_10MPa");
+  stops_unstable(r, "consolidation");
+  CHECK(r.summary["message"].get<std::string>().find("of the smaller radius (bound 0.5)") != std::string::npos);
+}
+TEST_CASE("extreme: a loose specimen (target e = 0.30) completes at the loosest e reached") {
+  const Outcome r = run_extreme("loose_e030");
+  completes(r);
+  CHECK(r.summary["void_ratio_initial"].get<double>() > 0.23);
+}
+TEST_CASE("extreme: loading 100x faster completes") { completes(run_extreme("fast_100x")); }
+TEST_CASE("extreme: theta-scheme alpha = 0.5 completes") { completes(run_extreme("theta_0p5")); }
+TEST_CASE("extreme: theta-scheme alpha = 1 completes") { completes(run_extreme("theta_1")); }
+TEST_CASE("extreme: a time step 10x above the critical one is refused before anything is built") {
+  const Outcome r = run_extreme("dt_10x_critical");
+  CHECK(r.code == kExitBadInput);
+  CHECK(r.err.find("at /time/dt: expected a time step below the stable one of the fluid coupling") != std::string::npos);
+  CHECK(r.summary.is_null());  // nothing written
+}
