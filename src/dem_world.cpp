@@ -69,21 +69,24 @@ int DemWorld::add_disk(Kind kind, double x, double y, double radius, double dens
   const int id = size();
   fd.userData.pointer = uintptr_t(id + 1);
   body->CreateFixture(&fd);
+  return append_body(body, kind, radius, density, body->GetMass(), b2Vec2(0, 0), 0);
+}
+
+// Every per-body array grows together; the new body has no contacts yet (a body
+// added since the last contact pass has none).
+int DemWorld::append_body(b2Body* body, Kind kind, double radius, double density, double mass, b2Vec2 normal,
+                          double half_length) {
   body_.push_back(body);
   kind_.push_back(kind);
   radius_.push_back(radius);
   density_.push_back(density);
-  mass_.push_back(body->GetMass());
-  fx_.push_back(0);
-  fy_.push_back(0);
-  tq_.push_back(0);
-  qx_.push_back(0);
-  qy_.push_back(0);
-  qt_.push_back(0);
-  wall_n_.push_back(b2Vec2(0, 0));
-  wall_half_.push_back(0);
+  mass_.push_back(mass);
+  for (auto* v : {&fx_, &fy_, &tq_}) v->push_back(0.0);
+  for (auto* v : {&qx_, &qy_, &qt_}) v->push_back(0);
+  wall_n_.push_back(normal);
+  wall_half_.push_back(half_length);
   contact_count_.push_back(0);
-  return id;
+  return size() - 1;
 }
 
 int DemWorld::add_wall(double x, double y, double nx, double ny, double half_length) {
@@ -100,21 +103,7 @@ int DemWorld::add_wall(double x, double y, double nx, double ny, double half_len
   const int id = size();
   fd.userData.pointer = uintptr_t(id + 1);
   body->CreateFixture(&fd);
-  body_.push_back(body);
-  kind_.push_back(Kind::wall);
-  radius_.push_back(0);
-  density_.push_back(0);
-  mass_.push_back(0);
-  fx_.push_back(0);
-  fy_.push_back(0);
-  tq_.push_back(0);
-  qx_.push_back(0);
-  qy_.push_back(0);
-  qt_.push_back(0);
-  wall_n_.push_back(n);
-  wall_half_.push_back(half_length);
-  contact_count_.push_back(0);  // a body added since the last contact pass has none yet
-  return id;
+  return append_body(body, Kind::wall, 0, 0, 0, n, half_length);
 }
 
 void DemWorld::remove_body(int id) {

@@ -130,6 +130,8 @@ class DemWorld {
   void set_solver_state(const SolverState& s);  // after the links exist
 
  private:
+  int append_body(b2Body* body, Kind kind, double radius, double density, double mass, b2Vec2 normal,
+                  double half_length);
   void wall_contact(b2Contact* c, int wall, int disk, double dt);
   void disk_contact(b2Contact* c, int a, int b, double dt);
 
