@@ -156,13 +156,14 @@ Image render_frame(const FrameInput& in, const Frames& p) {
     for (int id : a.grains) {
       const b2Vec2 c = w.position(id);
       const double dx = (c.x - ref[id].x) * p.vector_scale, dy = (c.y - ref[id].y) * p.vector_scale;
-      img.arrow(px(ref[id].x), py(ref[id].y), px(ref[id].x + dx), py(ref[id].y + dy), 1.2, kArrow);
+      // Ending at the grain's current centre (so arrows stay over the specimen).
+      img.arrow(px(c.x - dx), py(c.y - dy), px(c.x), py(c.y), 1.2, kArrow);
     }
   // Colour bars and caption.
   const double bar_x = p.width - bar_w + 20, bar_h = 0.38 * draw_h;
   if (coloured) colour_bar(img, bar_x, margin + 40, bar_h, cs);
   if (grid) colour_bar(img, bar_x, margin + 40 + bar_h + 70, bar_h, us);
-  img.text(margin, draw_h + 2 * margin, in.caption, 2.0, kText);
+  img.text(margin, draw_h + 2 * margin, in.caption, std::min(2.0, (p.width - 2.0 * margin) / std::max(1.0, Image::text_width(in.caption, 1.0))), kText);
   std::vector<std::string> legend{std::string("grains: ") + (coloured ? cs.title : "plain") +
                                   (p.field == "shear_strain" ? " (tan: fewer than two spanning neighbours)" : "") +
                                   ";  membrane beads grey"};
