@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "checkpoint.h"
+#include "curve.h"
 #include "fabric.h"
 #include "fluid_coupling.h"
 #include "local_strain.h"
@@ -25,27 +26,9 @@ constexpr double kPeakWindow = 0.005;  // axial strain window of the smoothed pe
 // The curve as far as it has been written, for the summary.
 struct Curve {
   std::vector<double> strain, sin_phi, deviator, e;
-  double at(const std::vector<double>& y, double s) const {
-    if (strain.empty()) return NAN;
-    if (s <= strain.front()) return y.front();
-    for (std::size_t i = 1; i < strain.size(); ++i)
-      if (strain[i] >= s) {
-        const double f = (s - strain[i - 1]) / (strain[i] - strain[i - 1]);
-        return y[i - 1] + f * (y[i] - y[i - 1]);
-      }
-    return y.back();
-  }
-  // Mean of y over rows within +- window/2 of each row's strain.
+  double at(const std::vector<double>& y, double s) const { return interpolate(strain, y, s); }
   std::vector<double> smoothed(const std::vector<double>& y, double window) const {
-    std::vector<double> out(y.size());
-    std::size_t lo = 0, hi = 0;
-    double sum = 0;
-    for (std::size_t i = 0; i < y.size(); ++i) {
-      while (hi < y.size() && strain[hi] <= strain[i] + 0.5 * window) sum += y[hi++];
-      while (strain[lo] < strain[i] - 0.5 * window) sum -= y[lo++];
-      out[i] = sum / double(hi - lo);
-    }
-    return out;
+    return porebox::smoothed(strain, y, window);
   }
 };
 
@@ -130,7 +113,13 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
     w.begin_step();
     w.compute_contact_forces(dt);
     if (coupling.fluid) {
-      coupling.step(a, sigma3);
+      try {
+        coupling.step(a, sigma3);
+      } catch (const SolverDiverged& e) {
+        std::ostringstream m;
+        m << "unstable: " << e.what() << " (stage shear, step " << a.steps << ", t = " << a.time << " s)";
+        throw UnstableRun(m.str());
+      }
     } else {
       if (constant_volume) L.cell_pressure = area_servo.update(L.cell_pressure, specimen_area(a), L.A0, dt);
       apply_confining_pressure(w, a.ring, L.cell_pressure);

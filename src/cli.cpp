@@ -35,7 +35,7 @@ const char* kUsage =
     "        Table 6: prepares the specimens once, runs the nine tests of scenes/paper\n"
     "        N at a time (default: the cores), writes comparison plots and\n"
     "        DIR/report.md + report.json (DIR defaults to runs/reproduce[_quick]);\n"
-    "        --quick: 400-grain specimens sheared to 4% (a smoke test);\n"
+    "        --quick: 300-grain specimens sheared to 4% (a smoke test);\n"
     "        --report-only: rebuild plots and report from the runs in DIR\n"
     "  keys  list every scene key with its type, default, unit and meaning\n"
     "  --version, help\n"

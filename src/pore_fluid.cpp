@@ -68,6 +68,11 @@ void PoreFluid::step(const std::vector<Point>& bead_centres, double bead_radius,
   first_ = false;
   flow_ = solver_.solve(cells_, u_, dt, params_.alpha, params_.solver, params_.iterations, u_star_);
   for (int c = 0; c < n; ++c) u_[c] = u_star_[c] + du_[c];  // eq (15)
+  for (int c = 0; c < n; ++c)
+    if (!std::isfinite(u_[c]))
+      throw SolverDiverged("pore pressure not finite in cell " + std::to_string(c) + " (row " + std::to_string(c / grid_.nx()) +
+                           ", column " + std::to_string(c % grid_.nx()) + ")" +
+                           (params_.solver == "fixed_point" ? ": the fixed-point iteration diverged (use solver \"direct\")" : ""));
   balance_ = std::fabs(flow_.storage - flow_.boundary_inflow) / pore_volume;
   max_balance_ = std::max(max_balance_, balance_);
   pressure_gradient(grid_, u_, gx_, gy_);

@@ -86,7 +86,9 @@ FlowResult PressureSolver::solve(const FlowCells& c, const std::vector<double>& 
     Eigen::VectorXd guess(n);
     for (int i = 0; i < n; ++i) guess[i] = u[i];
     x_ = cg_.solveWithGuess(rhs_, guess);
-    if (cg_.info() != Eigen::Success) throw std::runtime_error("pore pressure: conjugate gradients did not converge");
+    if (cg_.info() != Eigen::Success)
+      throw SolverDiverged("pore pressure: conjugate gradients did not converge in " + std::to_string(cg_.iterations()) +
+                           " iterations (error " + std::to_string(cg_.error()) + ")");
     for (int i = 0; i < n; ++i) u_star[i] = x_[i];
     result.iterations = int(cg_.iterations());
   } else if (method == "direct") {
@@ -97,7 +99,8 @@ FlowResult PressureSolver::solve(const FlowCells& c, const std::vector<double>& 
       analysed_ny_ = c.ny;
     }
     ldlt_.factorize(matrix_);
-    if (ldlt_.info() != Eigen::Success) throw std::runtime_error("pore pressure: sparse factorisation failed");
+    if (ldlt_.info() != Eigen::Success)
+      throw SolverDiverged("pore pressure: the sparse factorisation failed (a cell with no volume or modulus?)");
     inflow(u);
     rhs_.resize(n);
     for (int i = 0; i < n; ++i) rhs_[i] = c.volume[i] / (c.modulus[i] * dt) * u[i] + (1.0 - alpha) * flux[i];

@@ -15,6 +15,7 @@
 // iteration of (7)-(14), u*_(m+1) = u + D^-1 [flux of ubar(u*_m)], for comparison.
 // "cg": Jacobi-preconditioned conjugate gradients from u, to a relative residual of
 // 1e-13 (bench/pressure_solve.cpp compares the three).
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,13 @@
 #include <Eigen/SparseCore>
 
 namespace porebox {
+
+// The pressure solve failed (no convergence, a failed factorisation, a non-finite
+// pressure): the run stops as unstable (exit 3) with the stage, step and time.
+class SolverDiverged : public std::runtime_error {
+ public:
+  explicit SolverDiverged(const std::string& what) : std::runtime_error(what) {}
+};
 
 struct FlowCells {
   int nx = 0, ny = 0;             // columns, rows; cell (row j, column i) at index j * nx + i

@@ -1,5 +1,7 @@
 #include "report.h"
 
+#include "curve.h"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -18,13 +20,7 @@ double deg(double sin_phi) { return std::asin(std::clamp(sin_phi, -1.0, 1.0)) * 
 struct Curve {
   std::vector<double> x, y;
   bool ok() const { return x.size() >= 2; }
-  double at(double s) const {
-    if (!ok()) return NAN;
-    if (s <= x.front()) return y.front();
-    for (std::size_t i = 1; i < x.size(); ++i)
-      if (x[i] >= s) return y[i - 1] + (s - x[i - 1]) / (x[i] - x[i - 1]) * (y[i] - y[i - 1]);
-    return y.back();
-  }
+  double at(double s) const { return ok() ? interpolate(x, y, s) : NAN; }
   double max() const { return ok() ? *std::max_element(y.begin(), y.end()) : NAN; }
   double min() const { return ok() ? *std::min_element(y.begin(), y.end()) : NAN; }
   double argmax() const { return ok() ? x[std::size_t(std::max_element(y.begin(), y.end()) - y.begin())] : NAN; }
@@ -48,14 +44,8 @@ Curve curve(const TestResult* t, const std::string& column, double scale = 1.0) 
   const auto& x = t->series["axial_strain"];
   const auto& y = t->series[column];
   c.x = x;
-  c.y.resize(y.size());
-  std::size_t lo = 0, hi = 0;
-  double sum = 0;
-  for (std::size_t i = 0; i < y.size(); ++i) {
-    while (hi < y.size() && x[hi] <= x[i] + 0.5 * kWindow) sum += y[hi++];
-    while (x[lo] < x[i] - 0.5 * kWindow) sum -= y[lo++];
-    c.y[i] = scale * sum / double(hi - lo);
-  }
+  c.y = smoothed(x, y, kWindow);
+  for (double& v : c.y) v *= scale;
   return c;
 }
 

@@ -30,8 +30,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr int kQuickGrains = 400;      // of 1228
-constexpr int kQuickBeads = 170;       // 300 x sqrt(400 / 1228), so beads keep their size
+constexpr int kQuickGrains = 300;      // of 1228
+constexpr int kQuickBeads = 150;       // 300 x sqrt(300 / 1228), so beads keep their size
 constexpr double kQuickStrain = 0.04;  // shear end, -
 
 struct Job {

@@ -6,7 +6,7 @@
 //   3. run the nine tests, N at a time, each as its own `porebox run` process into
 //      OUT/<test name>/ (log in OUT/logs/);
 //   4. write the comparison plots (OUT/plots/), OUT/report.json and OUT/report.md.
-// --quick scales the specimens down (400 grains) and shears to 4%: a smoke test.
+// --quick scales the specimens down (300 grains) and shears to 4%: a smoke test.
 #include <iosfwd>
 #include <string>
 

@@ -169,3 +169,23 @@ TEST_CASE("a scene larger than the machine's memory is refused up front with the
   CHECK(r.code == kExitBadInput);
   CHECK(r.err.find("at /grains/count: expected a scene that fits in this machine's memory") != std::string::npos);
 }
+
+TEST_CASE("every test case name is one CTest entry (no semicolon, which CTest splits a name on)") {
+  // A name with ';' became two CTest entries that matched no doctest case, so the case
+  // never ran (five did, until this check).
+  int names = 0;
+  for (const auto& e : fs::directory_iterator(std::string(POREBOX_SOURCE_DIR) + "/tests")) {
+    if (e.path().extension() != ".cpp") continue;
+    std::ifstream in(e.path());
+    std::string line;
+    while (std::getline(in, line)) {
+      const auto at = line.find("TEST_CASE(\"");
+      if (at == std::string::npos || line.find("line.find") != std::string::npos) continue;
+      const auto end = line.find("\")", at);
+      const std::string name = line.substr(at + 11, end == std::string::npos ? std::string::npos : end - at - 11);
+      ++names;
+      CHECK_MESSAGE(name.find(';') == std::string::npos, e.path().filename().string() << ": " << name);
+    }
+  }
+  CHECK(names > 50);
+}

@@ -28,7 +28,7 @@ PoreGrid lattice_grid(std::vector<GrainView>& grains) {
 
 }  // namespace
 
-TEST_CASE("buoyancy: uniform pressure gives no force; a linear field gives -grad(u) Vp exactly") {
+TEST_CASE("buoyancy: uniform pressure gives no force, a linear field gives -grad(u) Vp exactly") {
   std::vector<GrainView> grains;
   PoreGrid grid = lattice_grid(grains);
   CouplingParams p;

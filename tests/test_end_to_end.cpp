@@ -132,7 +132,7 @@ TEST_CASE("determinism: the same scene and seed give bit-identical series and re
   fs::remove_all(base);
 }
 
-TEST_CASE("constant volume, reduced: the servo holds the area within 0.1%; u = sigma3 - sigma3'") {
+TEST_CASE("constant volume, reduced: the servo holds the area within 0.1%, u = sigma3 - sigma3'") {
   const Run r = run_scene("scenes/default.json", "cv", {"--set", "shear.method=constant_volume", "--set",
                                                         "shear.axial_strain_end=0.02"});
   REQUIRE(r.code == 0);

@@ -114,3 +114,20 @@ TEST_CASE("extreme: a time step 10x above the critical one is refused before any
   CHECK(r.err.find("at /time/dt: expected a time step below the stable one of the fluid coupling") != std::string::npos);
   CHECK(r.summary.is_null());  // nothing written
 }
+
+TEST_CASE("extreme: the paper's fixed-point solve diverges on a 12 x 24 grid and stops the run as unstable, naming it") {
+  const std::string out = (fs::temp_directory_path() / ("porebox_extreme_fp_" + std::to_string(::getpid()))).string();
+  fs::remove_all(out);
+  std::ostringstream o, e;
+  const int code = cli_main({"run", std::string(POREBOX_SOURCE_DIR) + "/scenes/extreme/theta_1.json", "--out", out,
+                             "--quiet", "--set", "fluid.solver=fixed_point", "--set", "fluid.cells_x=12", "--set",
+                             "fluid.cells_y=24"},
+                            o, e);
+  std::ifstream s(out + "/summary.json");
+  const json summary = json::parse(s);
+  CHECK(code == kExitUnstable);
+  CHECK(summary["message"].get<std::string>().find("unstable: pore pressure not finite in cell") == 0);
+  CHECK(summary["message"].get<std::string>().find("the fixed-point iteration diverged (use solver \"direct\")") !=
+        std::string::npos);
+  fs::remove_all(out);
+}

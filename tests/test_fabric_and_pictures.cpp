@@ -2,12 +2,14 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 
 #include "dem_world.h"
 #include "fabric.h"
 #include "image.h"
 #include "local_strain.h"
+#include "plot_scripts.h"
 
 using namespace porebox;
 
@@ -44,7 +46,7 @@ TEST_CASE("anisotropy of a trace-1 tensor: a = 2 (lambda1 - lambda2), direction 
   CHECK(one.direction_deg == doctest::Approx(30.0));
 }
 
-TEST_CASE("fabric of a row of disks: every normal at 0 deg, a = 2; of a square lattice: a = 0") {
+TEST_CASE("fabric of a row of disks: every normal at 0 deg, a = 2, of a square lattice: a = 0") {
   const double r = 2e-3;
   Lattice row(5, 1, 1.999 * r, 1.0, r);
   const Fabric f = measure_fabric(row.w);
@@ -113,4 +115,20 @@ TEST_CASE("image: a disk covers pi r^2 pixels, a line w L, text draws ink, PNG w
   CHECK(std::filesystem::file_size(path) > 100);
   CHECK_FALSE(std::filesystem::exists(path + ".tmp"));
   std::filesystem::remove(path);
+}
+
+TEST_CASE("plots without gnuplot: the script is written and the message says how to get the PNG") {
+  const std::string dir = (std::filesystem::temp_directory_path() / "porebox_test_plots").string();
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const char* old = std::getenv("PATH");
+  const std::string saved = old ? old : "";
+  setenv("PATH", "/nonexistent", 1);
+  const std::string note = write_and_plot(dir, "plots.gp", curves_script("t", 0, 0));
+  setenv("PATH", saved.c_str(), 1);
+  CHECK(note.find("gnuplot not found: " + dir + "/plots.gp is written") == 0);
+  CHECK(note.find("apt-get install gnuplot-nox, then cd " + dir + " && gnuplot plots.gp") != std::string::npos);
+  CHECK(std::filesystem::exists(dir + "/plots.gp"));
+  CHECK_FALSE(std::filesystem::exists(dir + "/curves.png"));
+  std::filesystem::remove_all(dir);
 }

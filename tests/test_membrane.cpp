@@ -7,7 +7,7 @@
 
 using namespace porebox;
 
-TEST_CASE("membrane ring loaded from inside by p rounds out; link tension = p R (hoop) within 1%") {
+TEST_CASE("membrane ring loaded from inside by p rounds out, link tension = p R (hoop) within 1%") {
   DemWorld w(0, 0);
   w.set_law(Kind::bead, Kind::bead, {1e8, 1e8, 0.0, 0.0});
   w.set_local_damping(0.7);
@@ -46,7 +46,7 @@ TEST_CASE("membrane ring loaded from inside by p rounds out; link tension = p R 
   CHECK(tension == doctest::Approx(p * (R - ring.bead_radius)).epsilon(0.01));
 }
 
-TEST_CASE("300 links close the ring around 0.1 x 0.2 m at about 2 mm; beads 0.8 of that") {
+TEST_CASE("300 links close the ring around 0.1 x 0.2 m at about 2 mm, beads 0.8 of that") {
   Membrane m;
   DemWorld w(0, 0);
   MembraneRing ring = build_membrane(w, m, -0.05, -0.1, 0.05, 0.1);

@@ -44,7 +44,7 @@ TEST_CASE("a prepared specimen is consolidated, and its void ratio is the measur
   CHECK(a.grains.size() == 150);
 }
 
-TEST_CASE("specimen file: exact round trip; truncated, foreign and other-version files are clear errors") {
+TEST_CASE("specimen file: exact round trip, truncated, foreign and other-version files are clear errors") {
   const SpecimenState& spec = small_specimen();
   const std::string bytes = encode_specimen(spec);
   const SpecimenState back = decode_specimen(bytes, "s.specimen");
