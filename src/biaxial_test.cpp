@@ -40,7 +40,7 @@ std::vector<std::string> series_columns(const Scene& scene) {
           "sigma1_eff_Pa", "sigma3_eff_Pa", "sin_phi", "void_ratio", "volumetric_strain", "contacts",
           "coordination_number", "unbalanced_force_ratio", "width_m", "height_m", "top_wall_load_N",
           "bottom_wall_load_N", "fabric_anisotropy", "fabric_direction_deg", "force_anisotropy",
-          "force_direction_deg"};
+          "force_direction_deg", "sigma_xx_grains_Pa", "sigma_yy_grains_Pa"};
   if (scene.fluid) {
     cols.push_back("fluid_balance_rel_error");
     for (int j = 0; j < scene.fluid->cells_y; ++j)
@@ -138,11 +138,15 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
       const double sin_phi = (s1e - s3e) / (s1e + s3e);
       const double e = void_ratio(a);
       const Fabric fabric = measure_fabric(w);
+      // The grains' own stress (Love-Weber, compression positive): against the walls'
+      // sigma1 and the cell's sigma3 it shows what the boundary adds (inertia, beads).
+      double lw_xx = 0, lw_yy = 0, lw_xy = 0;
+      love_weber_stress(a, lw_xx, lw_yy, lw_xy);
       std::vector<double>& r = row;
       r = {double(a.steps), a.time, strain, s1, s3, s1 - s3, u, s1e, s3e, sin_phi, e, (L.A0 - A) / L.A0,
            double(w.contacts().size()), coordination_number(a), w.unbalanced_ratio(), A / H, H,
            wall_load(w, a.top), wall_load(w, a.bottom), fabric.orientation.a, fabric.orientation.direction_deg,
-           fabric.force.a, fabric.force.direction_deg};
+           fabric.force.a, fabric.force.direction_deg, lw_xx, lw_yy};
       if (coupling.fluid) {
         r.push_back(coupling.fluid->balance_error());
         for (double uc : coupling.fluid->pressure()) r.push_back(uc);
