@@ -21,7 +21,6 @@ namespace porebox {
 namespace {
 
 constexpr int kCheckEvery = 100;
-constexpr double kPeakWindow = 0.005;  // axial strain window of the smoothed peak, -
 
 // The curve as far as it has been written, for the summary.
 struct Curve {
@@ -109,6 +108,7 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
     c.wall_time = opt.wall_time_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - opt.run_start).count();
     save_checkpoint(opt.checkpoint_path, c);
   };
+  const bool damp_in_mean_frame = scene.damping.shear_frame == "mean_deformation";
   while (true) {
     w.begin_step();
     w.compute_contact_forces(dt);
@@ -166,6 +166,7 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
       while (L.next_row <= strain) L.next_row += scene.output.series_strain_interval;
     }
     if (last) break;
+    if (damp_in_mean_frame) w.set_damping_frame(mean_deformation(a));
     w.integrate(dt);
     a.time += dt;
     ++a.steps;
@@ -182,6 +183,7 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
     if (stopping) summary["checkpoint_step"] = a.steps;
     check_interrupt("shear", a.steps, a.time);
   }
+  w.set_damping_frame({});
   std::ostringstream d;
   d.precision(2);
   d << std::fixed << "reached " << 100 * strain << "% axial strain";

@@ -12,6 +12,7 @@
 #include "resources.h"
 #include "run.h"
 #include "scene_load.h"
+#include "study.h"
 #include "version.h"
 
 namespace porebox {
@@ -37,6 +38,14 @@ const char* kUsage =
     "        DIR/report.md + report.json (DIR defaults to runs/reproduce[_quick]);\n"
     "        --quick: 300-grain specimens sheared to 4% (a smoke test);\n"
     "        --report-only: rebuild plots and report from the runs in DIR\n"
+    "  study STUDY [--out DIR] [--jobs N] [--quiet] [--force]\n"
+    "        run a study's variants N at a time and write DIR/study.csv, study.json and\n"
+    "        study.png: each variant's error (against the closed form, or its curve's\n"
+    "        reference run) against its wall time (DIR defaults to runs/study_<name>)\n"
+    "  study STUDY --emit-jobs [--out DIR]\n"
+    "        write DIR/jobs.txt, one self-contained command per variant (GNU parallel,\n"
+    "        a Slurm array); then: study STUDY --collect DIR\n"
+    "  study STUDY --variant ID [--out DIR]    run one variant (what jobs.txt holds)\n"
     "  keys  list every scene key with its type, default, unit and meaning\n"
     "  --version, help\n"
     "\n"
@@ -44,7 +53,8 @@ const char* kUsage =
     "            130/143 stopped by SIGINT/SIGTERM (resumable when it says so)\n";
 
 struct Args {
-  std::string command, scene, out, scenes;
+  std::string command, scene, out, scenes, collect, variant;
+  bool emit_jobs = false;
   std::vector<std::string> sets;
   bool quiet = false, force = false, quick = false, report_only = false;
   int jobs = 0;
@@ -78,7 +88,10 @@ std::string parse(const std::vector<std::string>& a, Args& r) {
     else if (s == "--quick" && r.command == "reproduce") r.quick = true;
     else if (s == "--report-only" && r.command == "reproduce") r.report_only = true;
     else if (s == "--scenes" && r.command == "reproduce") r.scenes = value("--scenes");
-    else if (s == "--jobs" && r.command == "reproduce") {
+    else if (s == "--emit-jobs" && r.command == "study") r.emit_jobs = true;
+    else if (s == "--collect" && r.command == "study") r.collect = value("--collect");
+    else if (s == "--variant" && r.command == "study") r.variant = value("--variant");
+    else if (s == "--jobs" && (r.command == "reproduce" || r.command == "study")) {
       const std::string v = value("--jobs");
       char* end = nullptr;
       const long n = std::strtol(v.c_str(), &end, 10);
@@ -136,6 +149,30 @@ int cli_main(const std::vector<std::string>& argv, std::ostream& out, std::ostre
     o.force = a.force;
     o.progress = !a.quiet && isatty(STDERR_FILENO);
     return reproduce(o, out, err);
+  }
+  if (a.command == "study") {
+    if (a.scene.empty()) {
+      err << "porebox study: which study? (porebox study STUDY.json; examples in scenes/studies)\n";
+      return kExitBadInput;
+    }
+    if (!a.sets.empty()) {
+      err << "porebox study: takes no --set (a study's settings are in its file: base and each curve's with)\n";
+      return kExitBadInput;
+    }
+    if (int(a.emit_jobs) + int(!a.collect.empty()) + int(!a.variant.empty()) > 1) {
+      err << "porebox study: --emit-jobs, --collect and --variant go one at a time\n";
+      return kExitBadInput;
+    }
+    StudyOptions o;
+    o.file = a.scene;
+    o.out_dir = a.out;
+    o.collect_dir = a.collect;
+    o.variant = a.variant;
+    o.emit_jobs = a.emit_jobs;
+    o.force = a.force;
+    o.jobs = a.jobs;
+    o.progress = !a.quiet && isatty(STDERR_FILENO);
+    return run_study(o, out, err);
   }
   if (a.command == "resume") {
     if (a.scene.empty()) {

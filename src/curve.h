@@ -6,6 +6,10 @@
 
 namespace porebox {
 
+// Axial strain window of the smoothed curves the peaks and curve errors are read from
+// (the wall force carries dynamic noise of a few percent), -.
+constexpr double kPeakWindow = 0.005;
+
 // y at x = s by linear interpolation; the end values beyond the ends; NaN if empty.
 inline double interpolate(const std::vector<double>& x, const std::vector<double>& y, double s) {
   if (x.empty()) return NAN;

@@ -320,7 +320,12 @@ void DemWorld::integrate(double dt) {
     if (!body || kind_[i] == Kind::wall) continue;
     double fx = fx_[i], fy = fy_[i], tq = tq_[i];
     if (alpha_ > 0) {
-      const b2Vec2 v = body->GetLinearVelocity();
+      b2Vec2 v = body->GetLinearVelocity();
+      if (frame_.moving) {
+        const b2Vec2 p = body->GetPosition();
+        v.x -= frame_.vx0 + frame_.exx * (p.x - frame_.x0);
+        v.y -= frame_.vy0 + frame_.eyy * (p.y - frame_.y0);
+      }
       // Damping -alpha |F_total| sign(v) with F_total = ours + the links' (last step).
       const double tx = joints ? fx + jx_[i] : fx, ty = joints ? fy + jy_[i] : fy;
       fx += locally_damped(tx, v.x, alpha_) - tx;

@@ -57,6 +57,16 @@ class DemWorld {
   void set_radius_keep_mass(int id, double radius);
   void set_mass(int id, double mass, double inertia);  // kg, kg m^2 (about the centre)
   void set_local_damping(double alpha) { alpha_ = alpha; }
+  // The velocity local damping resists (issue 3): by default a body's own velocity
+  // (damping against rest); during shear, its velocity relative to the specimen's mean
+  // homogeneous deformation, so damping dissipates the fluctuations but does not resist
+  // the imposed strain (YADE damps the fluctuation about the homogeneous field in the
+  // same way). v_ref(x, y) = (vx0 + exx (x - x0), vy0 + eyy (y - y0)), m/s and 1/s.
+  struct DampingFrame {
+    bool moving = false;
+    double x0 = 0, y0 = 0, vx0 = 0, vy0 = 0, exx = 0, eyy = 0;
+  };
+  void set_damping_frame(const DampingFrame& f) { frame_ = f; }
   void set_velocity(int id, double vx, double vy, double w);
   void set_position(int id, double x, double y, double angle);
   void set_wall_velocity(int id, double vx, double vy);
@@ -154,6 +164,7 @@ class DemWorld {
   PairLaw laws_[kKinds][kKinds];
   double gx_ = 0.0, gy_ = 0.0;  // gravity, m/s^2 (applied by us, so damping sees it)
   double alpha_ = 0.0;
+  DampingFrame frame_;
   double max_overlap_ratio_ = 0.0;
   struct DisableContacts;
   std::unique_ptr<DisableContacts> listener_;

@@ -140,6 +140,7 @@ std::string preparation_key(const Scene& scene) {
   for (const char* k : {"seed", "gravity", "grains", "damping", "time", "generation", "walls", "membrane",
                         "consolidation"})
     if (full.contains(k)) key[k] = full[k];
+  key["damping"].erase("shear_frame");  // acts in shear only
   return key.dump();
 }
 

@@ -1,5 +1,7 @@
 #include "pressure_solver.h"
 
+#include <algorithm>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -33,6 +35,21 @@ void for_each_face(const FlowCells& c, Face f, Boundary g) {
 }
 
 }  // namespace
+
+double fixed_point_bound(const FlowCells& c, double dt, double alpha) {
+  std::vector<double> row_sum(std::size_t(c.nx) * std::size_t(c.ny), 0.0);
+  for_each_face(
+      c,
+      [&](int i, int j, double t) {
+        row_sum[i] += 2 * t;
+        row_sum[j] += 2 * t;
+      },
+      [&](int i, double t) { row_sum[i] += t; });
+  double rho = 0;
+  for (std::size_t i = 0; i < row_sum.size(); ++i)
+    if (c.volume[i] > 0) rho = std::max(rho, alpha * c.modulus[i] * dt / c.volume[i] * row_sum[i]);
+  return rho;
+}
 
 void PressureSolver::assemble(const FlowCells& c, double dt, double alpha) {
   const int n = c.nx * c.ny;
@@ -97,10 +114,20 @@ FlowResult PressureSolver::solve(const FlowCells& c, const std::vector<double>& 
       ldlt_.analyzePattern(matrix_);
       analysed_nx_ = c.nx;
       analysed_ny_ = c.ny;
+      factored_values_.clear();
     }
-    ldlt_.factorize(matrix_);
-    if (ldlt_.info() != Eigen::Success)
-      throw SolverDiverged("pore pressure: the sparse factorisation failed (a cell with no volume or modulus?)");
+    // The factorisation is kept while the matrix stays the same (same grid, dt, alpha,
+    // volumes, moduli and conductivities: a consolidation test, a fluid at rest).
+    const double* v = matrix_.valuePtr();
+    const std::size_t nnz = std::size_t(matrix_.nonZeros());
+    if (factored_values_.size() != nnz || !std::equal(v, v + nnz, factored_values_.begin())) {
+      ldlt_.factorize(matrix_);
+      if (ldlt_.info() != Eigen::Success) {
+        factored_values_.clear();
+        throw SolverDiverged("pore pressure: the sparse factorisation failed (a cell with no volume or modulus?)");
+      }
+      factored_values_.assign(v, v + nnz);
+    }
     inflow(u);
     rhs_.resize(n);
     for (int i = 0; i < n; ++i) rhs_[i] = c.volume[i] / (c.modulus[i] * dt) * u[i] + (1.0 - alpha) * flux[i];

@@ -60,6 +60,7 @@ class PressureSolver {
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
   Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> cg_;
   int analysed_nx_ = -1, analysed_ny_ = -1;
+  std::vector<double> factored_values_;  // the matrix ldlt_ holds the factors of
   std::vector<Eigen::Triplet<double>> triplets_;
   Eigen::VectorXd rhs_, x_;
 };
@@ -67,5 +68,12 @@ class PressureSolver {
 // Conductance of every face, as used by the solver (exposed for the fluid-velocity
 // and balance bookkeeping and for tests). Faces: east of (j, i) and north of (j, i).
 double face_conductance(double k_a, double k_b, double face_length, double distance, double unit_weight);
+
+// Bound on the spectral radius of the paper's fixed-point map u*_(m+1) = u + D^-1 F(ubar(u*_m)),
+// whose error contracts by alpha D^-1 (L + T_b) per iteration: by Gershgorin,
+// rho <= alpha max_i (B_i dt / V_i) 2 sum_j T_ij (+ T_bi). Below 1 the iteration
+// converges; on a uniform grid it is 4 alpha cv dt (1/dx^2 + 1/dy^2), the explicit
+// diffusion limit. (Cells with no volume are skipped.)
+double fixed_point_bound(const FlowCells& cells, double dt, double alpha);
 
 }  // namespace porebox

@@ -1,8 +1,5 @@
 #include "reproduce.h"
 
-#include <unistd.h>
-#include <signal.h>
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <chrono>
@@ -18,6 +15,7 @@
 
 #include "cli.h"
 #include "interrupt.h"
+#include "job_pool.h"
 #include "output_files.h"
 #include "plot_scripts.h"
 #include "report.h"
@@ -40,111 +38,8 @@ struct Job {
   std::vector<std::string> sets;  // --set for its run
   bool has_frames = false;
   double end_strain = 0.1;
-  int pid = -1;
-  int code = -1;
-  double fraction = 0;
-  double last_step = 0, last_poll = -1, rate = 0;  // steps/s between progress polls
+  PoolJob prepare, run;
 };
-
-// Step (1st column) and axial strain (3rd) of the last complete line of a growing series.csv.
-std::pair<double, double> last_row(const std::string& csv) {
-  std::ifstream in(csv, std::ios::binary);
-  if (!in) return {0, 0};
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  const std::streamoff back = std::min<std::streamoff>(size, 4096);
-  in.seekg(size - back);
-  std::string tail(std::size_t(back), '\0');
-  in.read(&tail[0], back);
-  const auto end = tail.rfind('\n');
-  if (end == std::string::npos || end == 0) return {0, 0};
-  const auto start = tail.rfind('\n', end - 1);
-  const std::size_t from = start == std::string::npos ? 0 : start + 1;
-  std::stringstream ls(tail.substr(from, end - from));
-  std::string v[3];
-  for (int i = 0; i < 3 && std::getline(ls, v[i], ','); ++i) {
-  }
-  const double step = std::strtod(v[0].c_str(), nullptr), strain = std::strtod(v[2].c_str(), nullptr);
-  return {std::isfinite(step) ? step : 0, std::isfinite(strain) ? strain : 0};
-}
-
-std::string clock(double s) {
-  std::ostringstream o;
-  const long t = std::lround(std::max(0.0, s));
-  o << t / 60 << "m" << std::setw(2) << std::setfill('0') << t % 60 << "s";
-  return o.str();
-}
-
-// Runs jobs N at a time; `argv_of` gives each its command. Returns false if interrupted.
-template <class ArgvOf, class Fraction>
-bool run_all(std::vector<Job*>& jobs, int parallel, const std::string& stage, const std::string& logs, ArgvOf argv_of,
-             Fraction fraction_of, const ReproduceOptions& opt, std::ostream& out, std::ostream& err) {
-  const auto t0 = std::chrono::steady_clock::now();
-  std::size_t next = 0, done = 0;
-  std::vector<Job*> running;
-  auto now = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
-  double last_draw = -1;
-  while (done < jobs.size()) {
-    if (pending_signal()) {
-      for (Job* j : running) ::kill(j->pid, SIGTERM);
-      for (Job* j : running) j->code = wait_child(j->pid);
-      if (opt.progress) err << "\n";
-      return false;
-    }
-    while (running.size() < std::size_t(parallel) && next < jobs.size()) {
-      Job* j = jobs[next++];
-      j->pid = spawn(argv_of(*j), "", logs + "/" + j->name + "." + stage + ".log");
-      running.push_back(j);
-      if (!opt.progress) out << "porebox reproduce: " << stage << " " << j->name << " started\n" << std::flush;
-    }
-    // Reap whoever finished.
-    for (auto it = running.begin(); it != running.end();) {
-      int status = 0;
-      const pid_t r = ::waitpid((*it)->pid, &status, WNOHANG);
-      if (r == (*it)->pid) {
-        (*it)->code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-        (*it)->fraction = 1;
-        ++done;
-        if (opt.progress) err << "\r\033[K";
-        out << "porebox reproduce: " << stage << " " << (*it)->name
-            << ((*it)->code == 0 ? " done" : " FAILED (exit " + std::to_string((*it)->code) + ", see " + logs + "/" +
-                                                 (*it)->name + "." + stage + ".log)")
-            << " [" << clock(now()) << "]\n"
-            << std::flush;
-        it = running.erase(it);
-      } else {
-        ++it;
-      }
-    }
-    if (opt.progress && now() - last_draw >= 1.0) {
-      last_draw = now();
-      double total = double(done);
-      std::ostringstream line;
-      line << "\r\033[K[" << stage << " " << done << "/" << jobs.size() << "]";
-      for (Job* j : running) {
-        const auto [step, fraction] = fraction_of(*j);
-        if (!std::isfinite(fraction)) {  // preparation: no measure of how far it is
-          line << " " << j->name.substr(0, j->name.find('_'));
-          continue;
-        }
-        j->fraction = std::clamp(fraction, 0.0, 1.0);
-        if (j->last_poll >= 0 && step > j->last_step) j->rate = (step - j->last_step) / (now() - j->last_poll);
-        j->last_step = step;
-        j->last_poll = now();
-        total += j->fraction;
-        line << " " << j->name.substr(0, j->name.find('_')) << " " << std::fixed << std::setprecision(0)
-             << 100 * j->fraction << "%";
-        if (j->rate > 0) line << " " << std::setprecision(0) << j->rate << " steps/s";
-      }
-      const double frac = total / double(jobs.size());
-      line << " | " << clock(now());
-      if (frac > 0.02 && frac < 1) line << " | ETA " << clock(now() * (1 - frac) / frac);
-      err << line.str() << std::flush;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  }
-  return true;
-}
 
 }  // namespace
 
@@ -227,32 +122,37 @@ int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err)
       first_of[j.specimen] = &j;
       prep.push_back(&j);
     }
-  auto prep_argv = [&](const Job& j) {
-    std::vector<std::string> a{self, "run", j.scene_file, "--out", dir + "/prepare/" + j.name, "--force", "--quiet"};
-    for (const auto& s : j.sets) a.insert(a.end(), {"--set", s});
-    a.insert(a.end(), {"--set", "shear=null", "--set", "fluid=null", "--set", "frames=null"});
-    return a;
-  };
-  bool finished = opt.report_only || run_all(prep, parallel, "prepare", logs, prep_argv,
-                                             [](const Job&) { return std::pair<double, double>(0, NAN); }, opt, out, err);
+  std::vector<PoolJob*> prep_pool;
+  for (Job* j : prep) {
+    PoolJob& p = j->prepare;
+    p.name = j->name;
+    p.label = j->name.substr(0, j->name.find('_'));
+    p.argv = {self, "run", j->scene_file, "--out", dir + "/prepare/" + j->name, "--force", "--quiet"};
+    for (const auto& s : j->sets) p.argv.insert(p.argv.end(), {"--set", s});
+    p.argv.insert(p.argv.end(), {"--set", "shear=null", "--set", "fluid=null", "--set", "frames=null"});
+    prep_pool.push_back(&p);
+  }
+  PoolOptions pool{"porebox reproduce", "prepare", logs, opt.progress};
+  bool finished = opt.report_only || run_pool(prep_pool, parallel, pool, out, err);
   if (opt.report_only)
-    for (Job& j : jobs) j.code = 0;
-  std::vector<Job*> runs;
+    for (Job& j : jobs) j.run.code = 0;
+  std::vector<PoolJob*> runs;
   for (Job& j : jobs)
-    if (first_of[j.specimen]->code == 0) runs.push_back(&j);
-    else j.code = first_of[j.specimen]->code;
+    if (opt.report_only || first_of[j.specimen]->prepare.code == 0) runs.push_back(&j.run);
+    else j.run.code = first_of[j.specimen]->prepare.code;
 
   // 3. The tests.
-  auto run_argv = [&](const Job& j) {
-    std::vector<std::string> a{self, "run", j.scene_file, "--out", dir + "/" + j.name, "--force", "--quiet"};
-    for (const auto& s : j.sets) a.insert(a.end(), {"--set", s});
-    return a;
-  };
-  auto fraction = [&](const Job& j) {
-    const auto r = last_row(dir + "/" + j.name + "/series.csv");
-    return std::pair<double, double>(r.first, r.second / j.end_strain);
-  };
-  if (finished && !opt.report_only) finished = run_all(runs, parallel, "run", logs, run_argv, fraction, opt, out, err);
+  for (Job& j : jobs) {
+    PoolJob& r = j.run;
+    r.name = j.name;
+    r.label = j.name.substr(0, j.name.find('_'));
+    r.argv = {self, "run", j.scene_file, "--out", dir + "/" + j.name, "--force", "--quiet"};
+    for (const auto& s : j.sets) r.argv.insert(r.argv.end(), {"--set", s});
+    r.series_csv = dir + "/" + j.name + "/series.csv";
+    r.end_strain = j.end_strain;
+  }
+  pool.stage = "run";
+  if (finished && !opt.report_only) finished = run_pool(runs, parallel, pool, out, err);
 
   // 4. Comparisons and the report.
   std::vector<TestResult> results;
@@ -270,7 +170,7 @@ int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err)
         t.status = "unreadable summary.json";
       }
     } else {
-      t.status = j.code < 0 ? "not run" : "failed before its summary (exit " + std::to_string(j.code) + ")";
+      t.status = j.run.code < 0 ? "not run" : "failed before its summary (exit " + std::to_string(j.run.code) + ")";
     }
     t.series = read_series(dir + "/" + j.name + "/series.csv");
     results.push_back(std::move(t));

@@ -37,9 +37,12 @@ SpecimenState obtain_specimen(const Scene& scene, double dt, const StageIO& io, 
   const std::string key = preparation_key(scene);
   if (!cache.empty() && std::filesystem::exists(cache)) {
     SpecimenState s = load_specimen(cache);
-    if (s.preparation_key == key) {
-      out << "porebox: specimen from " << cache << " (e = " << s.void_ratio << ")\n";
+    if (s.preparation_key == key || !scene.specimen.same_preparation) {
+      out << "porebox: specimen from " << cache << " (e = " << s.void_ratio << ")"
+          << (s.preparation_key == key ? "" : ", prepared with other settings (specimen.same_preparation false)")
+          << "\n";
       summary["specimen_source"] = cache;
+      if (s.preparation_key != key) summary["specimen_prepared_with_other_settings"] = true;
       return s;
     }
     out << "porebox: " << cache << " was prepared with other settings; preparing a new specimen\n";

@@ -53,12 +53,18 @@ struct Grains {
 struct Damping {
   double local = 0.7;           // alpha, -
   double normal_viscous = 0.0;  // fraction of critical damping of the normal spring, -
+  std::string shear_frame = "mean_deformation";  // velocity local damping resists in shear
 
   template <class V>
   void fields(V& v) {
     v.number("local", local, "-", between(0, 1), "PFC local (non-viscous) damping alpha");
     v.number("normal_viscous", normal_viscous, "-", between(0, 1),
              "viscous normal dashpot, fraction of critical damping");
+    v.choice("shear_frame", shear_frame, {"mean_deformation", "rest"},
+             "during shear, local damping acts on each body's velocity relative to the "
+             "specimen's mean homogeneous deformation (default), or on its own velocity (PFC's "
+             "classic form, which resists the imposed strain and makes strength rate-dependent); "
+             "preparation always damps against rest");
   }
 };
 
@@ -183,12 +189,16 @@ struct Shear {
 // Where a prepared (consolidated) specimen is kept, so tests share one.
 struct SpecimenCache {
   std::string file;  // path (relative to the working directory); "" = prepare in the run only
+  bool same_preparation = true;  // load the file only if made from this scene's preparation settings
 
   template <class V>
   void fields(V& v) {
     v.text("file", file,
            "prepared specimen file: loaded when it exists and was made from the same preparation "
            "settings, else prepared and saved there; \"\" = prepare in the run");
+    v.flag("same_preparation", same_preparation,
+           "false: shear the file's specimen even if it was prepared with other settings (one specimen "
+           "sheared at several time steps, as `porebox study` does); the summary says so");
   }
 };
 

@@ -71,6 +71,22 @@ void apply_override(json& root, const std::string& assignment) {
 
 }  // namespace
 
+json parse_json_file_text(const std::string& text, const std::string& file) {
+  try {
+    return parse_limited(text, true);
+  } catch (const TooDeep&) {
+    throw SceneError(file, "", "JSON nested at most " + std::to_string(kMaxDepth) + " levels deep", "deeper nesting");
+  } catch (const json::exception& e) {
+    // parse_error (syntax) and out_of_range (a number beyond double, e.g. 1e999).
+    // nlohmann's message carries line and column; keep it, but say it our way.
+    std::string what = e.what();
+    const auto pos = what.find("parse error");
+    const auto num = what.find("number overflow");
+    throw SceneError(file, "", "valid JSON",
+                     pos != std::string::npos ? what.substr(pos) : num != std::string::npos ? what.substr(num) : what);
+  }
+}
+
 json resolved_json(Scene s) {
   json out = json::object();
   JsonWriter w(out);
@@ -129,20 +145,7 @@ void check_scene(const Scene& s, const std::string& file) {
 
 LoadedScene load_scene_text(const std::string& text, const std::string& file,
                             const std::vector<std::string>& overrides) {
-  json root;
-  try {
-    root = parse_limited(text, true);
-  } catch (const TooDeep&) {
-    throw SceneError(file, "", "JSON nested at most " + std::to_string(kMaxDepth) + " levels deep", "deeper nesting");
-  } catch (const json::exception& e) {
-    // parse_error (syntax) and out_of_range (a number beyond double, e.g. 1e999).
-    // nlohmann's message carries line and column; keep it, but say it our way.
-    std::string what = e.what();
-    const auto pos = what.find("parse error");
-    const auto num = what.find("number overflow");
-    throw SceneError(file, "", "valid JSON",
-                     pos != std::string::npos ? what.substr(pos) : num != std::string::npos ? what.substr(num) : what);
-  }
+  json root = parse_json_file_text(text, file);
   if (!root.is_object()) throw SceneError(file, "", "a JSON object at the top", describe_json(root));
   for (const auto& o : overrides) apply_override(root, o);
   LoadedScene out;

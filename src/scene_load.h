@@ -25,6 +25,9 @@ LoadedScene load_scene_file(const std::string& file, const std::vector<std::stri
 void check_scene(const Scene& s, const std::string& file);
 
 json resolved_json(Scene s);
+
+// `text` (the contents of `file`) as JSON, nested at most 64 levels; SceneError otherwise.
+json parse_json_file_text(const std::string& text, const std::string& file);
 std::vector<KeyDoc> scene_keys();
 
 // Densest packing of equal disks (hexagonal, packing fraction pi/sqrt(12)):

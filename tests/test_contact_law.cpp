@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "dem_world.h"
+#include "verification_cases.h"
 
 using namespace porebox;
 
@@ -11,36 +12,14 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-struct Collision {
-  double duration = 0;     // s, time in contact
-  double restitution = 0;  // separation speed / approach speed
-};
-
-// Two equal disks approaching head-on at +-v0 along x; steps until they separate.
-Collision head_on(double alpha, double dt, double v0 = 0.1) {
-  DemWorld w(0, 0);
-  PairLaw law{1e8, 1e8, 0.5, 0.0};
-  w.set_law(Kind::grain, Kind::grain, law);
-  w.set_local_damping(alpha);
-  const double r = 2.3e-3;
-  const int a = w.add_disk(Kind::grain, -r - 1e-6, 0, r, 2500);
-  const int b = w.add_disk(Kind::grain, r + 1e-6, 0, r, 2500);
-  w.set_velocity(a, v0, 0, 0);
-  w.set_velocity(b, -v0, 0, 0);
-  w.refresh_pairs();
-  Collision out;
-  bool touched = false;
-  for (int step = 0; step < 200000; ++step) {
-    w.begin_step();
-    w.compute_contact_forces(dt);
-    const bool touching = !w.contacts().empty();
-    if (touching) out.duration += dt;
-    if (touched && !touching) break;
-    touched = touched || touching;
-    w.integrate(dt);
-  }
-  out.restitution = (w.velocity(b).x - w.velocity(a).x) / (2 * v0);
-  return out;
+// Two equal disks (r 2.3 mm, 2500 kg/m^3, kn 1e8 N/m) approaching head-on at +-v0.
+CollisionResult head_on(double alpha, double dt, double v0 = 0.1) {
+  CollisionCase c;
+  c.alpha = alpha;
+  c.speed = v0;
+  const double m = c.density * kPi * c.radius * c.radius;
+  c.dt_fraction = dt / critical_time_step(m, c.kn, 0.0);
+  return head_on_collision(c);
 }
 
 }  // namespace
@@ -48,7 +27,7 @@ Collision head_on(double alpha, double dt, double v0 = 0.1) {
 TEST_CASE("two disks colliding head-on, undamped: duration pi sqrt(m_eff/kn), restitution 1") {
   const double r = 2.3e-3, m = 2500 * kPi * r * r, m_eff = m / 2;
   const double t_contact = kPi * std::sqrt(m_eff / 1e8);
-  const Collision c = head_on(0.0, t_contact / 400);
+  const CollisionResult c = head_on(0.0, t_contact / 400);
   CHECK(c.duration == doctest::Approx(t_contact).epsilon(0.01));
   CHECK(c.restitution == doctest::Approx(1.0).epsilon(0.01));
 }
@@ -61,7 +40,7 @@ TEST_CASE("local damping alpha: restitution sqrt((1 - alpha)/(1 + alpha))") {
   for (double alpha : {0.1, 0.3, 0.7}) {
     INFO("alpha = " << alpha);
     const double t0 = kPi * std::sqrt(m_eff / 1e8);
-    const Collision c = head_on(alpha, t0 / 1000);
+    const CollisionResult c = head_on(alpha, t0 / 1000);
     CHECK(c.restitution == doctest::Approx(std::sqrt((1 - alpha) / (1 + alpha))).epsilon(0.01));
     const double t = 0.5 * t0 * (1 / std::sqrt(1 + alpha) + 1 / std::sqrt(1 - alpha));
     CHECK(c.duration == doctest::Approx(t).epsilon(0.01));

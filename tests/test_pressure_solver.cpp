@@ -5,32 +5,12 @@
 #include <cmath>
 
 #include "pressure_solver.h"
+#include "verification_cases.h"
 
 using namespace porebox;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-// Terzaghi: layer of height H drained at the top, impermeable at the bottom, initial
-// excess pressure u0. z = depth below the drained side, Tv = cv t / H^2.
-double terzaghi(double z, double H, double Tv, double u0) {
-  double u = 0;
-  for (int m = 0; m < 200; ++m) {
-    const double M = 0.5 * kPi * (2 * m + 1);
-    u += 2.0 * u0 / M * std::sin(M * z / H) * std::exp(-M * M * Tv);
-  }
-  return u;
-}
-
-double degree_of_consolidation(double Tv) {
-  double s = 0;
-  for (int m = 0; m < 200; ++m) {
-    const double M = 0.5 * kPi * (2 * m + 1);
-    s += 2.0 / (M * M) * std::exp(-M * M * Tv);
-  }
-  return 1.0 - s;
-}
 
 struct Column {
   FlowCells cells;
@@ -54,23 +34,17 @@ Column column(int ny, double H) {
 
 // Max error of the pressure profile over u0 at Tv, and the error in U.
 void terzaghi_errors(int ny, double alpha, int steps, double Tv_end, double& profile_error, double& u_error) {
-  const double H = 0.2, u0 = 1e5;
-  Column c = column(ny, H);
-  const double dt = Tv_end * H * H / c.cv / steps;
-  std::vector<double> u(ny, u0), next;
-  PressureSolver solver;
-  for (int s = 0; s < steps; ++s) {
-    solver.solve(c.cells, u, dt, alpha, "direct", 0, next);
-    u.swap(next);
-  }
-  profile_error = 0;
-  double mean = 0;
-  for (int row = 0; row < ny; ++row) {
-    const double depth = H - (row + 0.5) * c.cells.dy;  // row 0 at the bottom
-    profile_error = std::max(profile_error, std::fabs(u[row] - terzaghi(depth, H, Tv_end, u0)) / u0);
-    mean += u[row] / ny;
-  }
-  u_error = std::fabs((1.0 - mean / u0) - degree_of_consolidation(Tv_end));
+  TerzaghiCase c;
+  c.cells_x = 1;
+  c.cells_y = ny;
+  c.width = 0.05;
+  c.alpha = alpha;
+  c.steps = steps;
+  c.time_factor = Tv_end;
+  const TerzaghiResult r = terzaghi_consolidation(c);
+  REQUIRE_FALSE(r.diverged);
+  profile_error = r.max_error;
+  u_error = r.degree_error;
 }
 
 }  // namespace
