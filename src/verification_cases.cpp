@@ -33,21 +33,25 @@ CollisionResult head_on_collision(const CollisionCase& c) {
   w.refresh_pairs();
   CollisionResult out;
   out.dt = c.dt_fraction * critical_time_step(w.mass(a), c.kn, 0.0);
-  bool touched = false;
+  // Contact from the step the gap turns negative to the step it turns positive again,
+  // each crossing placed by linear interpolation of the gap between the two steps
+  // (a count of steps would quantise the duration to dt).
   const double limit = 100 * (collision_duration_exact(c) + 2 * gap / c.speed) / out.dt;
+  double g_prev = w.position(b).x - w.position(a).x - 2 * r, t = 0, t_in = NAN;
   for (long long step = 0; step < limit; ++step) {
     w.begin_step();
     w.compute_contact_forces(out.dt);
-    const bool touching = !w.contacts().empty() && w.contacts().front().fn > 0;
-    if (touching) {
-      out.duration += out.dt;
-      const double overlap = 2 * r - (w.position(b).x - w.position(a).x);
-      out.max_overlap = std::max(out.max_overlap, overlap);
-    }
-    if (touched && !touching) break;
-    touched = touched || touching;
     w.integrate(out.dt);
     ++out.steps;
+    t += out.dt;
+    const double g = w.position(b).x - w.position(a).x - 2 * r;
+    out.max_overlap = std::max(out.max_overlap, -g);
+    if (g < 0 && g_prev >= 0) t_in = t - out.dt * g / (g - g_prev);
+    if (g >= 0 && g_prev < 0) {
+      out.duration = t - out.dt * g / (g - g_prev) - t_in;
+      break;
+    }
+    g_prev = g;
   }
   out.restitution = (w.velocity(b).x - w.velocity(a).x) / (2 * c.speed);
   return out;
