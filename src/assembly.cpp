@@ -67,6 +67,38 @@ StableTimeSteps stable_time_steps(const Scene& scene) {
     const double k_f = 2.0 * B * spacing / dx;
     out.fluid = std::sqrt(m_bead / (scene.membrane->contact.kn + k_f));
   }
+  if (scene.fluid) {
+    // A grain of radius r straddling a cell face, moved by d across it, moves up to
+    // 2 r d of pore area from one cell to the other: each cell's pressure changes by
+    // B 2 r d / V (eq 6, V = dx dy) and the pressure gradient at the grain by up to
+    // 2 B 2 r d / (V dx); buoyancy (eq 18) on its area pi r^2 is then a spring
+    //   k_g = 4 pi B r^3 / (dx^2 dy)  on  m = rho pi r^2,
+    // critical step 2 sqrt(m / k_g) = sqrt(rho dx^2 dy / (B r)), for the largest grain
+    // and, as for the beads, half of it for the collective modes of a cell's grains.
+    // It matters for cells smaller than the grains: at 0.5 mm cells it is 5e-8 s.
+    const Fluid& f = *scene.fluid;
+    const double n = 0.1;
+    const double B = 1.0 / (n / f.water_bulk_modulus + (1.0 - n) / g.bulk_modulus);
+    const double dx = w / f.cells_x, dy = h / f.cells_y, r = 0.5 * g.diameter_max;
+    out.grains_fluid = 0.5 * std::sqrt(g.density * dx * dx * dy / (B * r));
+    // Cells that drain within a step (diffusion number cv dt / dx^2 above 1/2, cv =
+    // k B / gamma_w) no longer hold the pressure as a spring: the grains feel only
+    // the last step's increment, a force on their last displacement. For
+    // m x'' = -k (x_n - x_(n-1)) the explicit step is stable for dt^2 k / m <= 2,
+    // against 4 for the spring: both fluid bounds shrink by sqrt(2).
+    const double dt = std::min(out.fluid, out.grains_fluid);
+    const double cv = f.permeability * B / f.unit_weight;
+    if (cv * dt / (std::min(dx, dy) * std::min(dx, dy)) > 0.5) {
+      out.fluid /= std::sqrt(2.0);
+      out.grains_fluid /= std::sqrt(2.0);
+    }
+    // The paper's fixed-point iteration contracts by alpha (B dt / V) sum of 2 T per
+    // iteration (pressure_solver.h); it converges for dt below the step where that is 1.
+    if (f.solver == "fixed_point") {
+      const double T = f.permeability / f.unit_weight * (dy / dx + dx / dy);  // a face each way
+      out.fixed_point = 1.0 / (f.alpha * B / (dx * dy) * 2.0 * 2.0 * T);
+    }
+  }
   return out;
 }
 
@@ -75,19 +107,21 @@ double critical_time_step_of(const Scene& scene) { return stable_time_steps(scen
 double choose_time_step(const Scene& scene, const std::string& file) {
   const StableTimeSteps st = stable_time_steps(scene);
   if (scene.time.dt > 0) {
-    if (scene.time.dt > st.limit())
+    if (scene.time.dt > st.limit()) {
+      std::string each = "contact springs on the lightest disk " + format_number(st.contact) + " s";
+      if (std::isfinite(st.fluid)) each += ", membrane beads on the pore fluid " + format_number(st.fluid) + " s";
+      if (std::isfinite(st.grains_fluid)) each += ", grains on the pore fluid " + format_number(st.grains_fluid) + " s";
+      if (std::isfinite(st.fixed_point)) each += ", fixed-point convergence " + format_number(st.fixed_point) + " s";
       throw SceneError(file, "/time/dt",
                        "a time step below the stable one of the " + std::string(st.limited_by()) + " (" +
-                           format_number(st.limit()) + " s; contact springs on the lightest disk " +
-                           format_number(st.contact) + " s" +
-                           (std::isfinite(st.fluid) ? ", beads on the pore fluid " + format_number(st.fluid) + " s" : "") +
-                           ")",
+                           format_number(st.limit()) + " s; " + each + ")",
                        format_number(scene.time.dt));
+    }
     return scene.time.dt;
   }
   // The safety factor covers a contact spring's neighbours; the fluid bound already
   // carries its own factor.
-  return std::min(scene.time.safety * st.contact, st.fluid);
+  return std::min(scene.time.safety * st.contact, st.fluid_limit());
 }
 
 SpecimenState capture(const Assembly& a) {

@@ -60,11 +60,22 @@ void configure_laws(DemWorld& world, const Scene& scene, double grain_friction);
 double choose_time_step(const Scene& scene, const std::string& file);
 
 // The stable time step of each mechanism the scene has, s, and the smallest.
+// The stable time step of each mechanism (issue 6), s. The contact springs' is the
+// critical step itself (the scene's safety factor applies to it); the others already
+// carry their own factors.
 struct StableTimeSteps {
-  double contact = 0;     // 2 sqrt(m_min / kn_max), 2 sqrt(m_min / (3 ks_max))
-  double fluid = INFINITY;  // a bead on the pore fluid of its cell (see assembly.cpp)
-  double limit() const { return std::min(contact, fluid); }
-  const char* limited_by() const { return fluid < contact ? "fluid coupling" : "contact springs"; }
+  double contact = 0;           // 2 sqrt(m_min / kn_max), 2 sqrt(m_min / (3 ks_max))
+  double fluid = INFINITY;      // a membrane bead on the pore fluid of its cell
+  double grains_fluid = INFINITY;  // a grain on the pressure increment of the cells it straddles
+  double fixed_point = INFINITY;   // the paper's fixed-point iteration converging (bound < 1)
+  double fluid_limit() const { return std::min({fluid, grains_fluid, fixed_point}); }
+  double limit() const { return std::min(contact, fluid_limit()); }
+  const char* limited_by(double safety = 1.0) const {
+    const double c = safety * contact;
+    if (c <= fluid_limit()) return "contact springs";
+    if (fluid <= grains_fluid && fluid <= fixed_point) return "fluid coupling (membrane beads)";
+    return grains_fluid <= fixed_point ? "fluid coupling (grains)" : "fixed-point convergence";
+  }
 };
 StableTimeSteps stable_time_steps(const Scene& scene);
 double critical_time_step_of(const Scene& scene);

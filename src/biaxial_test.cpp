@@ -108,7 +108,8 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
     c.wall_time = opt.wall_time_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - opt.run_start).count();
     save_checkpoint(opt.checkpoint_path, c);
   };
-  const bool damp_in_mean_frame = scene.damping.shear_frame == "mean_deformation";
+  w.set_damping_relative_to_neighbours(scene.damping.shear_frame == "neighbours");
+  EnergyGuard energy;
   while (true) {
     w.begin_step();
     w.compute_contact_forces(dt);
@@ -166,12 +167,11 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
       while (L.next_row <= strain) L.next_row += scene.output.series_strain_interval;
     }
     if (last) break;
-    if (damp_in_mean_frame) w.set_damping_frame(mean_deformation(a));
     w.integrate(dt);
     a.time += dt;
     ++a.steps;
     if (a.steps % kCheckEvery == 0) {
-      check_stability(a, "shear");
+      check_stability(a, "shear", {}, &energy);
       std::ostringstream d;
       d.precision(2);
       d << std::fixed << "strain " << 100 * strain << "%";
@@ -183,7 +183,7 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
     if (stopping) summary["checkpoint_step"] = a.steps;
     check_interrupt("shear", a.steps, a.time);
   }
-  w.set_damping_frame({});
+  w.set_damping_relative_to_neighbours(false);
   std::ostringstream d;
   d.precision(2);
   d << std::fixed << "reached " << 100 * strain << "% axial strain";

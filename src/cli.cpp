@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <iomanip>
 #include <ostream>
@@ -211,7 +212,15 @@ int cli_main(const std::vector<std::string>& argv, std::ostream& out, std::ostre
   }
   if (a.command == "check") {
     try {
-      choose_time_step(loaded.scene, a.scene);  // a scene dt above the stable one is bad input too
+      const double dt = choose_time_step(loaded.scene, a.scene);  // a scene dt above the stable one is bad input too
+      const StableTimeSteps st = stable_time_steps(loaded.scene);
+      err << "porebox: time step " << dt << " s, limited by "
+          << (loaded.scene.time.dt > 0 ? "the scene (time.dt)" : st.limited_by(loaded.scene.time.safety))
+          << "; stable steps: contact springs " << st.contact << " s (x safety " << loaded.scene.time.safety << ")";
+      if (std::isfinite(st.fluid)) err << ", membrane beads on the fluid " << st.fluid << " s";
+      if (std::isfinite(st.grains_fluid)) err << ", grains on the fluid " << st.grains_fluid << " s";
+      if (std::isfinite(st.fixed_point)) err << ", fixed-point convergence " << st.fixed_point << " s";
+      err << "\n";
     } catch (const SceneError& e) {
       err << "porebox: " << e.what() << "\n";
       return kExitBadInput;

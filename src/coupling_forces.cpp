@@ -1,5 +1,6 @@
 #include "coupling_forces.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace porebox {
@@ -32,6 +33,7 @@ void ergun_drag(double n, double d50, double viscosity, double density, double w
 }
 
 void grain_coupling_forces(const PoreGrid& grid, const std::vector<double>& gx, const std::vector<double>& gy,
+                           const std::vector<double>& flow_gx, const std::vector<double>& flow_gy,
                            const std::vector<double>& conductivity, const CouplingParams& p,
                            std::vector<double>& fx, std::vector<double>& fy) {
   const int cells = grid.cells();
@@ -39,12 +41,23 @@ void grain_coupling_forces(const PoreGrid& grid, const std::vector<double>& gx, 
   std::vector<double> dx(cells, 0.0), dy(cells, 0.0);
   if (p.drag) {
     for (int c = 0; c < cells; ++c) {
-      const double n = grid.porosity(c);
-      if (grid.solid(c) <= 0 || n <= 0) continue;
-      const double wx = -conductivity[c] * gx[c] / (n * p.unit_weight);
-      const double wy = -conductivity[c] * gy[c] / (n * p.unit_weight);
+      const double n = std::clamp(grid.porosity(c), 1e-3, 1.0 - 1e-3);
+      if (grid.solid(c) <= 0) continue;
+      const double wx = -conductivity[c] * flow_gx[c] / (n * p.unit_weight);
+      const double wy = -conductivity[c] * flow_gy[c] / (n * p.unit_weight);
       double fdx, fdy;
       ergun_drag(n, p.d50, p.viscosity, p.density, wx, wy, fdx, fdy);
+      // The drag cannot exceed what drives the flow: in steady seepage the fluid's
+      // momentum balance is n grad u + f_d = 0 (fluid inertia neglected). Ergun with
+      // the permeability of eq (13) stays far below that for these grains at the
+      // paper's k (2e-4 of it); it would exceed it where the two disagree: at a k
+      // far above the grains' own (k = 1 m/s: 20x), and in cells a grain all but
+      // fills or all but misses, where porosity is outside Ergun's range.
+      const double cap = n * std::hypot(flow_gx[c], flow_gy[c]), fd = std::hypot(fdx, fdy);
+      if (fd > cap) {
+        fdx *= cap / fd;
+        fdy *= cap / fd;
+      }
       dx[c] = fdx * grid.volume(c) / grid.solid(c);
       dy[c] = fdy * grid.volume(c) / grid.solid(c);
     }

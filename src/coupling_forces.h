@@ -23,10 +23,16 @@ struct CouplingParams {
   bool buoyancy = true, drag = true;
 };
 
-// Forces on each grain: buoyancy -grad(u) A_piece and the cell's drag shared by
-// solid area. The relative fluid velocity of each cell comes from Darcy (eqs 1, 2):
-// n (v_f - v_p) = -(k / gamma_w) grad u. Adds into fx, fy (one per grain).
+// Forces on each grain: buoyancy -grad(u) A_piece (gx, gy: the gradient of the
+// pressure at the end of the step) and the cell's drag shared by solid area. The
+// relative fluid velocity of each cell comes from Darcy (eqs 1, 2),
+// n (v_f - v_p) = -(k / gamma_w) grad u, on the gradient the flow solve moved fluid
+// with (flow_gx, flow_gy: of ubar, eq 14), so the drag is that of the flux that
+// flowed. (The pressure increment of eq 6 is added after the solve and has not driven
+// any flow yet; at high k it would imply flows of km/s that no step carries.)
+// Adds into fx, fy (one per grain).
 void grain_coupling_forces(const PoreGrid& grid, const std::vector<double>& gx, const std::vector<double>& gy,
+                           const std::vector<double>& flow_gx, const std::vector<double>& flow_gy,
                            const std::vector<double>& conductivity, const CouplingParams& p,
                            std::vector<double>& fx, std::vector<double>& fy);
 

@@ -315,16 +315,41 @@ void DemWorld::integrate(double dt) {
     }
   }
   const bool joints = !jx_.empty();
+  if (damp_relative_) {
+    // Mean velocity of each grain with the bodies it touches (walls included), summed
+    // in fixed point so that the order of the contact list does not matter.
+    const std::size_t nb = body_.size();
+    nvx_.assign(nb, 0);
+    nvy_.assign(nb, 0);
+    nn_.assign(nb, 1);
+    bool overflow = false;
+    for (int i = 0, n = size(); i < n; ++i)
+      if (body_[i]) {
+        const b2Vec2 v = body_[i]->GetLinearVelocity();
+        nvx_[i] = fixed(v.x, overflow);
+        nvy_[i] = fixed(v.y, overflow);
+      }
+    own_vx_ = nvx_;  // (assign into kept capacity: no allocation per step)
+    own_vy_ = nvy_;
+    for (const ContactRecord& c : contacts_) {
+      nvx_[c.a] += own_vx_[c.b];
+      nvy_[c.a] += own_vy_[c.b];
+      nvx_[c.b] += own_vx_[c.a];
+      nvy_[c.b] += own_vy_[c.a];
+      ++nn_[c.a];
+      ++nn_[c.b];
+    }
+  }
+  double power = 0;  // |P| of the non-contact forces, W per metre
   for (int i = 0, n = size(); i < n; ++i) {
     b2Body* body = body_[i];
     if (!body || kind_[i] == Kind::wall) continue;
     double fx = fx_[i], fy = fy_[i], tq = tq_[i];
     if (alpha_ > 0) {
       b2Vec2 v = body->GetLinearVelocity();
-      if (frame_.moving) {
-        const b2Vec2 p = body->GetPosition();
-        v.x -= frame_.vx0 + frame_.exx * (p.x - frame_.x0);
-        v.y -= frame_.vy0 + frame_.eyy * (p.y - frame_.y0);
+      if (damp_relative_ && kind_[i] == Kind::grain) {
+        v.x -= unfixed(nvx_[i]) / nn_[i];
+        v.y -= unfixed(nvy_[i]) / nn_[i];
       }
       // Damping -alpha |F_total| sign(v) with F_total = ours + the links' (last step).
       const double tx = joints ? fx + jx_[i] : fx, ty = joints ? fy + jy_[i] : fy;
@@ -332,9 +357,18 @@ void DemWorld::integrate(double dt) {
       fy += locally_damped(ty, v.y, alpha_) - ty;
       tq = locally_damped(tq, body->GetAngularVelocity(), alpha_);
     }
+    const b2Vec2 v = body->GetLinearVelocity();
+    power += std::fabs((fx - unfixed(qx_[i])) * v.x + (fy - unfixed(qy_[i])) * v.y) +
+             std::fabs((tq - unfixed(qt_[i])) * body->GetAngularVelocity());
     body->ApplyForceToCenter(b2Vec2(fx, fy), false);
     body->ApplyTorque(tq, false);
   }
+  for (int i = 0, n = size(); i < n; ++i)  // moving walls: their contact force times their velocity
+    if (body_[i] && kind_[i] == Kind::wall) {
+      const b2Vec2 v = body_[i]->GetLinearVelocity();
+      power += std::fabs(fx_[i] * v.x + fy_[i] * v.y);
+    }
+  work_in_ += power * dt;
   // Contacts are disabled, so iterations only serve the membrane's joints.
   world_->Step(dt, 8, 3);
   if (!links_.empty()) {
@@ -342,6 +376,27 @@ void DemWorld::integrate(double dt) {
     for (std::size_t k = 0; k < links_.size(); ++k)
       link_force_[k] = body_[link_a_[k]] && body_[link_b_[k]] ? links_[k]->GetReactionForce(1.0 / dt) : b2Vec2(0, 0);
   }
+}
+
+double DemWorld::kinetic_energy() const {
+  double e = 0;
+  for (int i = 0, n = size(); i < n; ++i) {
+    if (!body_[i] || kind_[i] == Kind::wall) continue;
+    const b2Vec2 v = body_[i]->GetLinearVelocity();
+    const double w = body_[i]->GetAngularVelocity();
+    e += 0.5 * (body_[i]->GetMass() * (v.x * v.x + v.y * v.y) + body_[i]->GetInertia() * w * w);
+  }
+  return e;
+}
+
+double DemWorld::elastic_energy() const {
+  double e = 0;
+  for (const ContactRecord& c : contacts_) {
+    const PairLaw& l = laws_[int(kind_[c.a])][int(kind_[c.b])];
+    if (l.kn > 0) e += 0.5 * c.fn * c.fn / l.kn;
+    if (l.ks > 0) e += 0.5 * c.fs * c.fs / l.ks;
+  }
+  return e;
 }
 
 DemWorld::SolverState DemWorld::solver_state() const {

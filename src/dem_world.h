@@ -57,16 +57,28 @@ class DemWorld {
   void set_radius_keep_mass(int id, double radius);
   void set_mass(int id, double mass, double inertia);  // kg, kg m^2 (about the centre)
   void set_local_damping(double alpha) { alpha_ = alpha; }
-  // The velocity local damping resists (issue 3): by default a body's own velocity
-  // (damping against rest); during shear, its velocity relative to the specimen's mean
-  // homogeneous deformation, so damping dissipates the fluctuations but does not resist
-  // the imposed strain (YADE damps the fluctuation about the homogeneous field in the
-  // same way). v_ref(x, y) = (vx0 + exx (x - x0), vy0 + eyy (y - y0)), m/s and 1/s.
-  struct DampingFrame {
-    bool moving = false;
-    double x0 = 0, y0 = 0, vx0 = 0, vy0 = 0, exx = 0, eyy = 0;
-  };
-  void set_damping_frame(const DampingFrame& f) { frame_ = f; }
+  // The velocity local damping resists (issue 3): by default each body's own velocity
+  // (damping against rest, PFC's form); during shear, a grain's velocity relative to
+  // the mean velocity of itself and the bodies it touches (walls included), so damping
+  // dissipates the grains' fluctuations without resisting the deformation the
+  // assembly is made to follow. Against rest it does resist it: the walls then carry
+  // 10-25 kPa more than the grains at 0.5/s and sin phi' peak falls 0.02-0.04 per
+  // halving of the loading rate. (An affine frame from the walls and the mean lateral
+  // strain rate was tried too: near the rough platens the true field is not affine and
+  // damping pushed the end grains outwards until they extruded along the walls.)
+  // Beads are damped against rest in either case.
+  void set_damping_relative_to_neighbours(bool on) { damp_relative_ = on; }
+
+  // --- energy (the run guard's blow-up check) --------------------------------------
+  // Kinetic energy of every moving body and the elastic energy of the contact springs
+  // (fn^2 / 2kn + fs^2 / 2ks), J per metre of thickness.
+  double kinetic_energy() const;
+  double elastic_energy() const;
+  // Running sum of |power| of every force that is not a contact between bodies (walls
+  // moving, cell and pore pressure, fluid forces, gravity, local damping), J per metre:
+  // what could have fed the kinetic energy. Damping is counted because in the mean
+  // deformation frame it can push a body along.
+  double work_in() const { return work_in_; }
   void set_velocity(int id, double vx, double vy, double w);
   void set_position(int id, double x, double y, double angle);
   void set_wall_velocity(int id, double vx, double vy);
@@ -164,7 +176,10 @@ class DemWorld {
   PairLaw laws_[kKinds][kKinds];
   double gx_ = 0.0, gy_ = 0.0;  // gravity, m/s^2 (applied by us, so damping sees it)
   double alpha_ = 0.0;
-  DampingFrame frame_;
+  bool damp_relative_ = false;
+  double work_in_ = 0.0;
+  std::vector<std::int64_t> nvx_, nvy_, own_vx_, own_vy_;  // neighbour velocity sums, fixed point (order-free)
+  std::vector<int> nn_;
   double max_overlap_ratio_ = 0.0;
   struct DisableContacts;
   std::unique_ptr<DisableContacts> listener_;

@@ -105,35 +105,4 @@ double bulge_ratio(const Assembly& a) {
   return ends > 0 ? width(0.4, 0.6) / ends : NAN;
 }
 
-DemWorld::DampingFrame mean_deformation(const Assembly& a) {
-  const DemWorld& w = *a.world;
-  DemWorld::DampingFrame f;
-  f.moving = true;
-  const b2Vec2 pb = w.position(a.bottom), pt = w.position(a.top);
-  f.y0 = pb.y;
-  f.vy0 = w.velocity(a.bottom).y;
-  f.eyy = (w.velocity(a.top).y - f.vy0) / (pt.y - pb.y);
-  double n = 0, sx = 0, sv = 0;
-  auto each = [&](auto&& fn) {
-    for (int id : a.grains) fn(id);
-    for (int id : a.ring.beads) fn(id);
-  };
-  each([&](int id) {
-    n += 1;
-    sx += w.position(id).x;
-    sv += w.velocity(id).x;
-  });
-  if (n < 2) return f;
-  f.x0 = sx / n;
-  f.vx0 = sv / n;
-  double sxx = 0, sxv = 0;
-  each([&](int id) {
-    const double dx = w.position(id).x - f.x0;
-    sxx += dx * dx;
-    sxv += dx * (w.velocity(id).x - f.vx0);
-  });
-  f.exx = sxx > 0 ? sxv / sxx : 0.0;
-  return f;
-}
-
 }  // namespace porebox

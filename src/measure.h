@@ -33,9 +33,4 @@ double coordination_number(const Assembly& a);
 // extent: > 1 when the specimen bulges, -.
 double bulge_ratio(const Assembly& a);
 
-// The specimen's mean homogeneous deformation, the frame local damping acts in during
-// shear: vertically the walls' (bottom velocity, (v_top - v_bottom) / gap); horizontally
-// the least-squares fit vx = vx0 + exx (x - x0) over grains and beads.
-DemWorld::DampingFrame mean_deformation(const Assembly& a);
-
 }  // namespace porebox

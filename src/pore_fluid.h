@@ -48,6 +48,11 @@ class PoreFluid {
   PressureSolver solver_;
   FlowCells cells_;
   std::vector<double> u_, u_star_, du_, n1_, pore1_, gx_, gy_, fx_, fy_;
+  std::vector<double> ubar_, flow_gx_, flow_gy_;
+  // Cut-cell groups (merge_small_cells) and the per-cell and per-group sums of a step.
+  void merge_small_cells();
+  std::vector<int> root_, order_, group_size_;
+  std::vector<double> n2_, vol_, pore2_, g_vol_, g_pore1_, g_pore2_, g_n1v_;  // theta-weighted pressure of the flow solve and its gradient
   FlowResult flow_;
   bool first_ = true;
   bool conservative_ = true;  // fluid.strain == "pore_volume"

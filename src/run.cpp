@@ -98,9 +98,9 @@ int execute(const LoadedScene& loaded, const RunOptions& opt, const Checkpoint* 
     const StableTimeSteps stable = stable_time_steps(scene);
     summary["dt_critical_contact_s"] = stable.contact;
     if (std::isfinite(stable.fluid)) summary["dt_stable_fluid_s"] = stable.fluid;
-    summary["dt_limited_by"] = scene.time.dt > 0                               ? "scene (time.dt)"
-                               : stable.fluid < scene.time.safety * stable.contact ? "fluid coupling"
-                                                                                   : "contact springs";
+    if (std::isfinite(stable.grains_fluid)) summary["dt_stable_grains_fluid_s"] = stable.grains_fluid;
+    if (std::isfinite(stable.fixed_point)) summary["dt_stable_fixed_point_s"] = stable.fixed_point;
+    summary["dt_limited_by"] = scene.time.dt > 0 ? "scene (time.dt)" : stable.limited_by(scene.time.safety);
   }
   const double before = resume ? resume->wall_time : 0.0;
   std::ostream* progress = opt.progress ? &err : nullptr;

@@ -7,7 +7,26 @@
 
 namespace porebox {
 
-void check_stability(const Assembly& a, const std::string& stage, const GuardLimits& limits) {
+void EnergyGuard::check(DemWorld& w, const std::string& when) {
+  const double ke = w.kinetic_energy();
+  if (checks_ >= 0) {
+    const double budget = start_energy_ + (w.work_in() - start_work_);
+    if (ke > 2.0 * budget + 1e-9) {
+      std::ostringstream s;
+      s << "unstable: kinetic energy " << ke << " J/m beyond twice what could have fed it (" << budget
+        << " J/m: kinetic + elastic energy " << checks_ << " checks ago + the work of the walls, pressures, fluid "
+        << "and damping since): energy is being created, the time step is too large for a stiffness" << when;
+      throw UnstableRun(s.str());
+    }
+  }
+  if (checks_ < 0 || ++checks_ >= window_) {
+    checks_ = 0;
+    start_energy_ = ke + w.elastic_energy();
+    start_work_ = w.work_in();
+  }
+}
+
+void check_stability(const Assembly& a, const std::string& stage, const GuardLimits& limits, EnergyGuard* energy) {
   const DemWorld& w = *a.world;
   auto where = [&](int id) {
     std::ostringstream s;
@@ -38,6 +57,7 @@ void check_stability(const Assembly& a, const std::string& stage, const GuardLim
       << limits.max_overlap_ratio << "): the time step or loading is too large for the stiffness" << when();
     throw UnstableRun(s.str());
   }
+  if (energy) energy->check(*a.world, when());
 }
 
 Progress::Progress(std::ostream* out, std::string label)

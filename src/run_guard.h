@@ -26,8 +26,25 @@ struct GuardLimits {
   double max_overlap_ratio = 0.5;  // overlap / smaller radius beyond which a run stops, -
 };
 
+// Energy blow-up: over a window of checks, the kinetic energy may not exceed twice what
+// could have fed it, (kinetic + elastic energy at the window's start) + the work of the
+// non-contact forces since (DemWorld::work_in), plus a floor of 1e-9 J/m. A stable run
+// stays far below (damping and friction dissipate); an instability grows
+// exponentially and crosses it within a few checks, often before any overlap bound.
+class EnergyGuard {
+ public:
+  explicit EnergyGuard(int window_checks = 10) : window_(window_checks) {}
+  // Throws UnstableRun (with `when` appended) when the kinetic energy is beyond the budget.
+  void check(DemWorld& w, const std::string& when);
+
+ private:
+  int window_, checks_ = -1;
+  double start_energy_ = 0, start_work_ = 0;
+};
+
 // Throws UnstableRun naming what, where, the stage, step and time.
-void check_stability(const Assembly& a, const std::string& stage, const GuardLimits& limits = {});
+void check_stability(const Assembly& a, const std::string& stage, const GuardLimits& limits = {},
+                     EnergyGuard* energy = nullptr);
 
 class Progress {
  public:

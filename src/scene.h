@@ -53,18 +53,18 @@ struct Grains {
 struct Damping {
   double local = 0.7;           // alpha, -
   double normal_viscous = 0.0;  // fraction of critical damping of the normal spring, -
-  std::string shear_frame = "mean_deformation";  // velocity local damping resists in shear
+  std::string shear_frame = "neighbours";  // velocity local damping resists in shear
 
   template <class V>
   void fields(V& v) {
     v.number("local", local, "-", between(0, 1), "PFC local (non-viscous) damping alpha");
     v.number("normal_viscous", normal_viscous, "-", between(0, 1),
              "viscous normal dashpot, fraction of critical damping");
-    v.choice("shear_frame", shear_frame, {"mean_deformation", "rest"},
-             "during shear, local damping acts on each body's velocity relative to the "
-             "specimen's mean homogeneous deformation (default), or on its own velocity (PFC's "
-             "classic form, which resists the imposed strain and makes strength rate-dependent); "
-             "preparation always damps against rest");
+    v.choice("shear_frame", shear_frame, {"neighbours", "rest"},
+             "during shear, local damping acts on a grain's velocity relative to the mean velocity of the "
+             "bodies it touches (default: it damps fluctuations, not the deformation), or on its own velocity "
+             "(PFC's classic form, which resists the imposed strain and makes strength rate-dependent); beads "
+             "and preparation are always damped against rest");
   }
 };
 

@@ -36,7 +36,7 @@ TEST_CASE("buoyancy: uniform pressure gives no force, a linear field gives -grad
   std::vector<double> k(grid.cells(), 1e-5), gx, gy, fx(grains.size()), fy(grains.size());
   std::vector<double> uniform(grid.cells(), 3e5);
   pressure_gradient(grid, uniform, gx, gy);
-  grain_coupling_forces(grid, gx, gy, k, p, fx, fy);
+  grain_coupling_forces(grid, gx, gy, gx, gy, k, p, fx, fy);
   for (std::size_t g = 0; g < grains.size(); ++g) {
     CHECK(fx[g] == 0.0);
     CHECK(fy[g] == 0.0);
@@ -50,7 +50,7 @@ TEST_CASE("buoyancy: uniform pressure gives no force, a linear field gives -grad
   pressure_gradient(grid, linear, gx, gy);
   std::fill(fx.begin(), fx.end(), 0.0);
   std::fill(fy.begin(), fy.end(), 0.0);
-  grain_coupling_forces(grid, gx, gy, k, p, fx, fy);
+  grain_coupling_forces(grid, gx, gy, gx, gy, k, p, fx, fy);
   const double vp = kPi * 0.002 * 0.002;
   for (std::size_t g = 0; g < grains.size(); ++g) {
     CHECK(fx[g] == doctest::Approx(-a * vp).epsilon(1e-12));
@@ -86,7 +86,7 @@ TEST_CASE("Ergun drag: with buoyancy, a fixed bed carries the Ergun pressure dro
   p.d50 = d;
   std::vector<double> k(grid.cells(), U * p.unit_weight / G);  // n w = U = k G / gamma_w
   pressure_gradient(grid, u, gx, gy);
-  grain_coupling_forces(grid, gx, gy, k, p, fx, fy);
+  grain_coupling_forces(grid, gx, gy, gx, gy, k, p, fx, fy);
   double total = 0;
   for (std::size_t g = 0; g < grains.size(); ++g)
     for (int q = grid.first(g); q < grid.first(g + 1); ++q)

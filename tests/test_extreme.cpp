@@ -79,15 +79,20 @@ TEST_CASE("extreme: kn = 1e10 N/m completes (dt follows the stiffness)") {
 TEST_CASE("extreme: Bw = 2e11 Pa completes (dt from the fluid coupling)") {
   const Outcome r = run_extreme("bw_2e11");
   completes(r);
-  CHECK(r.summary["dt_limited_by"] == "fluid coupling");
+  CHECK(r.summary["dt_limited_by"] == "fluid coupling (membrane beads)");
 }
 TEST_CASE("extreme: permeability 1e-12 m/s completes") { completes(run_extreme("permeability_1e-12")); }
-TEST_CASE("extreme: permeability 1 m/s stops as unstable in shear (open: README Extreme cases)") {
-  stops_unstable(run_extreme("permeability_1"), "shear");
+TEST_CASE("extreme: permeability 1 m/s completes (drained-cell bound on dt, drag capped by the gradient)") {
+  const Outcome r = run_extreme("permeability_1");
+  completes(r);
+  CHECK(r.summary["dt_limited_by"] == "fluid coupling (membrane beads)");
 }
 TEST_CASE("extreme: one pore cell completes") { completes(run_extreme("cells_1x1")); }
-TEST_CASE("extreme: 64 x 128 cells (smaller than the grains) stops as unstable in shear (open)") {
-  stops_unstable(run_extreme("cells_64x128"), "shear");
+TEST_CASE("extreme: 64 x 128 cells (smaller than the grains) complete at the grains' fluid-coupling time step") {
+  const Outcome r = run_extreme("cells_64x128");
+  completes(r);
+  CHECK(r.summary["dt_limited_by"] == "fluid coupling (grains)");
+  CHECK(r.summary["dt_s"].get<double>() < 0.01 * r.summary["dt_critical_contact_s"].get<double>());
 }
 TEST_CASE("extreme: sigma3 = 1 kPa fails consolidation with its equilibrium numbers") {
   const Outcome r = run_extreme("sigma3_1kPa");

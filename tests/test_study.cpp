@@ -70,7 +70,7 @@ const char* kTerzaghi = R"({
 
 }  // namespace
 
-TEST_CASE("study terzaghi: errors against the series solution fall with the grid; the fixed point diverges where the direct solve does not") {
+TEST_CASE("study terzaghi: errors against the series solution fall with the grid, and the fixed point diverges where the direct solve does not") {
   const std::string dir = temp_dir("terzaghi");
   const std::string file = write(dir + "/study.json", kTerzaghi);
   std::string out;
