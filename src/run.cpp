@@ -129,7 +129,13 @@ int execute(const LoadedScene& loaded, const RunOptions& opt, const Checkpoint* 
       SeriesWriter prep_csv;
       prep_csv.open(dir + "/preparation.csv", preparation_columns());
       StageIO io{&prep_csv, progress};
-      specimen = obtain_specimen(scene, dt, io, out, summary);
+      // Preparation has no pore fluid: its step is the dry one (the fluid bounds, which
+      // can be 100x smaller on fine grids, apply from shear on).
+      Scene dry = scene;
+      dry.fluid.reset();
+      const double prep_dt = scene.time.dt > 0 ? dt : choose_time_step(dry, opt.scene_file);
+      if (prep_dt != dt) summary["dt_preparation_s"] = prep_dt;
+      specimen = obtain_specimen(scene, prep_dt, io, out, summary);
       save_specimen(dir + "/specimen.bin", specimen);
       summary["void_ratio_prepared"] = specimen.void_ratio;
       summary["void_ratio_generation"] = specimen.generation_void_ratio;
