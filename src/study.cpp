@@ -262,7 +262,8 @@ void compute_errors(const Study& s, const std::string& out, std::vector<json>& r
     const json* ref = nullptr;
     for (const json& q : results)
       if (q["curve"] == r["curve"] && q["index"].get<int>() == curve.reference) ref = &q;
-    r["reference"] = curve.reference == r["index"].get<int>();
+    const bool is_reference = curve.reference == r["index"].get<int>();
+    r["reference"] = is_reference;
     if (!ref || ref->value("status", "") != "completed") {
       r["message"] = "its curve's reference variant did not complete";
       continue;
@@ -278,6 +279,11 @@ void compute_errors(const Study& s, const std::string& out, std::vector<json>& r
       r["deviator_curve_error"] = curve_error(a, a.deviator, b, b.deviator);
       r["pore_pressure_curve_error"] = curve_error(a, a.u, b, b.u);
     }
+    // The reference against itself is 0, not the rounding of interpolating a curve at
+    // its own points; and so is a variant that reproduced the reference to 1e-12.
+    for (const Measure& m : measures_of(s.kind))
+      if (r.contains(m.name) && r[m.name].is_number() && (is_reference || std::fabs(r[m.name].get<double>()) < 1e-12))
+        r[m.name] = 0.0;
   }
 }
 
