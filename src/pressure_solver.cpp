@@ -98,7 +98,7 @@ FlowResult PressureSolver::solve(const FlowCells& c, const std::vector<double>& 
     inflow(u);
     rhs_.resize(n);
     for (int i = 0; i < n; ++i) rhs_[i] = c.volume[i] / (c.modulus[i] * dt) * u[i] + (1.0 - alpha) * flux[i];
-    cg_.setTolerance(1e-13);
+    cg_.setTolerance(1e-10);
     cg_.compute(matrix_);
     Eigen::VectorXd guess(n);
     for (int i = 0; i < n; ++i) guess[i] = u[i];

@@ -14,7 +14,7 @@
 // symbolic analysis is kept while the grid size stays. "fixed_point": the paper's
 // iteration of (7)-(14), u*_(m+1) = u + D^-1 [flux of ubar(u*_m)], for comparison.
 // "cg": Jacobi-preconditioned conjugate gradients from u, to a relative residual of
-// 1e-13 (bench/pressure_solve.cpp compares the three).
+// 1e-10 (bench/pressure_solve.cpp compares the three; at 1e-13 it stalled on 8192 cells).
 #include <stdexcept>
 #include <string>
 #include <vector>
