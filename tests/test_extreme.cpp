@@ -94,15 +94,14 @@ TEST_CASE("extreme: 64 x 128 cells (smaller than the grains) complete at the gra
   CHECK(r.summary["dt_limited_by"] == "fluid coupling (grains)");
   CHECK(r.summary["dt_s"].get<double>() < 0.01 * r.summary["dt_critical_contact_s"].get<double>());
 }
-TEST_CASE("extreme: sigma3 = 1 kPa fails consolidation with its equilibrium numbers") {
+TEST_CASE("extreme: sigma3 = 1 kPa completes (consolidated at the dry preparation step)") {
   const Outcome r = run_extreme("sigma3_1kPa");
-  CHECK(r.code == kExitFailed);
-  CHECK(r.summary["status"] == "failed");
-  CHECK(r.summary["message"].get<std::string>().find("consolidation did not reach equilibrium within consolidation.max_time") == 0);
+  completes(r);
+  CHECK(r.summary["dt_preparation_s"].get<double>() > r.summary["dt_s"].get<double>());
 }
-TEST_CASE("extreme: sigma3 = 10 MPa stops as unstable while consolidating (overlap beyond half a radius)") {
+TEST_CASE("extreme: sigma3 = 10 MPa stops as unstable (overlap beyond half a radius)") {
   const Outcome r = run_extreme("sigma3_10MPa");
-  stops_unstable(r, "consolidation");
+  stops_unstable(r, "shear");  // consolidated at the dry step; the first shear steps overlap
   CHECK(r.summary["message"].get<std::string>().find("of the smaller radius (bound 0.5)") != std::string::npos);
 }
 TEST_CASE("extreme: a loose specimen (target e = 0.30) completes at the loosest e reached") {
