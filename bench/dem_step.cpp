@@ -1,6 +1,7 @@
 // Cost of one porebox step on a prepared specimen, and the same packing exported for
 // LAMMPS. Used by bench/run.
-//   bench_dem SPECIMEN SCENE STEPS REPEATS LAMMPS_DATA_OUT
+//   bench_dem SPECIMEN SCENE STEPS REPEATS LAMMPS_DATA_OUT [CASE]
+// (CASE: run only that case, e.g. dry_shear, for perf record.)
 // Prints one line per case: "case <name> ns_per_particle_step min <x> median <y>".
 #include <algorithm>
 #include <chrono>
@@ -81,6 +82,7 @@ int main(int argc, char** argv) {
   struct Case { const char* name; bool shear; const Fluid* fluid; };
   for (const Case& c : {Case{"dry_static", false, nullptr}, Case{"dry_shear", true, nullptr},
                         Case{"fluid_3x6_shear", true, &paper}, Case{"fluid_24x48_shear", true, &fine}}) {
+    if (argc > 6 && std::string(argv[6]) != c.name) continue;
     std::vector<double> t;
     for (int r = 0; r < repeats; ++r) t.push_back(run_case(scene, spec, dt, steps, c.shear, c.fluid));
     std::sort(t.begin(), t.end());

@@ -7,12 +7,6 @@
 
 namespace porebox {
 
-// Box2D finds the pairs and calls PreSolve for each touching one; its rigid
-// response is switched off there, every step, so only our springs act.
-struct DemWorld::DisableContacts : b2ContactListener {
-  void PreSolve(b2Contact* contact, const b2Manifold*) override { contact->SetEnabled(false); }
-};
-
 namespace {
 int id_of(b2Fixture* f) { return int(f->GetUserData().pointer) - 1; }
 
@@ -42,16 +36,15 @@ double critical_time_step(double m_min, double kn_max, double ks_max) {
 
 DemWorld::DemWorld(double gx, double gy)
     : world_(std::make_unique<b2World>(b2Vec2(0, 0))),
-      gx_(gx), gy_(gy),
-      listener_(std::make_unique<DisableContacts>()) {
+      gx_(gx), gy_(gy) {
   world_->SetAllowSleeping(false);
   world_->SetContinuousPhysics(false);  // no time-of-impact sub-steps: contacts are soft
-  world_->SetContactListener(listener_.get());
+  // Box2D's broad phase finds the pairs; its contacts stay proximity records (patch
+  // 07: no manifold, no rigid response) and our spring law evaluates each of them.
+  world_->SetContactEvaluation(false);
 }
 
-DemWorld::~DemWorld() {
-  world_->SetContactListener(nullptr);
-}
+DemWorld::~DemWorld() = default;
 
 int DemWorld::add_disk(Kind kind, double x, double y, double radius, double density) {
   b2BodyDef def;
@@ -59,6 +52,7 @@ int DemWorld::add_disk(Kind kind, double x, double y, double radius, double dens
   def.position.Set(x, y);
   def.allowSleep = false;
   def.bullet = false;
+  def.fixedRotation = true;  // rotation is integrated by DemWorld (see the header)
   b2Body* body = world_->CreateBody(&def);
   b2CircleShape circle;
   circle.m_radius = radius;
@@ -69,20 +63,27 @@ int DemWorld::add_disk(Kind kind, double x, double y, double radius, double dens
   const int id = size();
   fd.userData.pointer = uintptr_t(id + 1);
   body->CreateFixture(&fd);
-  return append_body(body, kind, radius, density, body->GetMass(), b2Vec2(0, 0), 0);
+  const double mass = body->GetMass();
+  return append_body(body, kind, radius, density, mass, mass * (0.5 * radius * radius), b2Vec2(0, 0), 0);
 }
 
 // Every per-body array grows together; the new body has no contacts yet (a body
 // added since the last contact pass has none).
-int DemWorld::append_body(b2Body* body, Kind kind, double radius, double density, double mass, b2Vec2 normal,
-                          double half_length) {
+int DemWorld::append_body(b2Body* body, Kind kind, double radius, double density, double mass, double inertia,
+                          b2Vec2 normal, double half_length) {
   body_.push_back(body);
   kind_.push_back(kind);
-  radius_.push_back(radius);
+  BodyState st;
+  st.x = body->GetPosition().x;
+  st.y = body->GetPosition().y;
+  st.radius = radius;
+  st.mass = mass;
+  state_.push_back(st);
   density_.push_back(density);
-  mass_.push_back(mass);
+  inertia_.push_back(inertia);
+  fixed_rotation_.push_back(0);
   for (auto* v : {&fx_, &fy_, &tq_}) v->push_back(0.0);
-  for (auto* v : {&qx_, &qy_, &qt_}) v->push_back(0);
+  q_.push_back(FixedForce());
   wall_n_.push_back(normal);
   wall_half_.push_back(half_length);
   contact_count_.push_back(0);
@@ -103,7 +104,7 @@ int DemWorld::add_wall(double x, double y, double nx, double ny, double half_len
   const int id = size();
   fd.userData.pointer = uintptr_t(id + 1);
   body->CreateFixture(&fd);
-  return append_body(body, Kind::wall, 0, 0, 0, n, half_length);
+  return append_body(body, Kind::wall, 0, 0, 0, 0, n, half_length);
 }
 
 void DemWorld::remove_body(int id) {
@@ -139,16 +140,17 @@ void DemWorld::set_law(Kind a, Kind b, const PairLaw& law) {
 void DemWorld::set_radius(int id, double radius) {
   b2Fixture* f = body_[id]->GetFixtureList();
   static_cast<b2CircleShape*>(f->GetShape())->m_radius = radius;
-  radius_[id] = radius;
+  state_[id].radius = radius;
   body_[id]->ResetMassData();
-  mass_[id] = body_[id]->GetMass();
+  state_[id].mass = body_[id]->GetMass();
+  inertia_[id] = state_[id].mass * (0.5 * radius * radius);
 }
 
 void DemWorld::set_radius_keep_mass(int id, double radius) {
   b2MassData md;
   body_[id]->GetMassData(&md);
   static_cast<b2CircleShape*>(body_[id]->GetFixtureList()->GetShape())->m_radius = radius;
-  radius_[id] = radius;
+  state_[id].radius = radius;
   body_[id]->SetMassData(&md);
 }
 
@@ -156,25 +158,50 @@ void DemWorld::set_mass(int id, double mass, double inertia) {
   b2MassData md;
   md.mass = mass;
   md.center.SetZero();
-  md.I = inertia;
+  md.I = 0;  // Box2D does not turn disks (fixed rotation); the inertia is ours
   body_[id]->SetMassData(&md);
-  mass_[id] = mass;
+  state_[id].mass = mass;
+  inertia_[id] = inertia;
+}
+
+void DemWorld::set_fixed_rotation(int id, bool fixed) {
+  fixed_rotation_[id] = fixed;
+  if (fixed) state_[id].w = 0;
 }
 
 void DemWorld::set_velocity(int id, double vx, double vy, double w) {
   body_[id]->SetLinearVelocity(b2Vec2(vx, vy));
-  body_[id]->SetAngularVelocity(w);
+  state_[id].vx = vx;
+  state_[id].vy = vy;
+  if (!fixed_rotation_[id] && kind_[id] != Kind::wall) state_[id].w = w;
 }
 
 void DemWorld::set_position(int id, double x, double y, double angle) {
-  body_[id]->SetTransform(b2Vec2(x, y), angle);
+  body_[id]->SetTransform(b2Vec2(x, y), 0.0);  // Box2D's angle stays 0 (ours is in state_)
+  state_[id].x = x;
+  state_[id].y = y;
+  state_[id].angle = angle;
 }
 
 void DemWorld::set_wall_velocity(int id, double vx, double vy) {
   body_[id]->SetLinearVelocity(b2Vec2(vx, vy));
+  state_[id].vx = vx;
+  state_[id].vy = vy;
 }
 
 void DemWorld::refresh_pairs() { world_->Step(0.0, 0, 0); }
+
+void DemWorld::copy_state_from_box2d() {
+  for (int i = 0, n = size(); i < n; ++i) {
+    const b2Body* b = body_[i];
+    if (!b) continue;
+    const b2Vec2 p = b->GetPosition(), v = b->GetLinearVelocity();
+    state_[i].x = p.x;
+    state_[i].y = p.y;
+    state_[i].vx = v.x;
+    state_[i].vy = v.y;
+  }
+}
 
 void DemWorld::begin_step() {
   std::fill(fx_.begin(), fx_.end(), 0.0);
@@ -183,13 +210,11 @@ void DemWorld::begin_step() {
   if (gx_ != 0.0 || gy_ != 0.0) {
     for (int i = 0, n = size(); i < n; ++i) {
       if (!body_[i] || kind_[i] == Kind::wall) continue;
-      fx_[i] += mass_[i] * gx_;
-      fy_[i] += mass_[i] * gy_;
+      fx_[i] += state_[i].mass * gx_;
+      fy_[i] += state_[i].mass * gy_;
     }
   }
-  std::fill(qx_.begin(), qx_.end(), 0);
-  std::fill(qy_.begin(), qy_.end(), 0);
-  std::fill(qt_.begin(), qt_.end(), 0);
+  std::fill(q_.begin(), q_.end(), FixedForce());
   contact_magnitude_ = 0;
   contacts_.clear();
   contact_count_.assign(body_.size(), 0);
@@ -198,96 +223,108 @@ void DemWorld::begin_step() {
 
 // Disk-disk contact on the current positions. n from A to B, lever arms to the
 // middle of the overlap, l = r - delta/2.
-void DemWorld::disk_contact(b2Contact* c, int a, int b, double dt) {
-  const b2Vec2 pa = body_[a]->GetPosition(), pb = body_[b]->GetPosition();
-  const b2Vec2 d = pb - pa;
-  const double ra = radius_[a], rb = radius_[b];
-  const double dist2 = d.LengthSquared(), reach = ra + rb;
-  double& shear = c->GetUserData().value[0];
+bool DemWorld::disk_contact(double& shear, int a, int b, double dt) {
+  const BodyState& A = state_[a];
+  const BodyState& B = state_[b];
+  const double dx = B.x - A.x, dy = B.y - A.y;
+  const double ra = A.radius, rb = B.radius;
+  const double dist2 = dx * dx + dy * dy, reach = ra + rb;
   if (dist2 >= reach * reach || dist2 == 0.0) {
     shear = 0.0;  // apart: history dropped
-    return;
+    return false;
   }
   const double dist = std::sqrt(dist2);
   const double overlap = reach - dist;
-  const b2Vec2 n = (1.0 / dist) * d, t(-n.y, n.x);
+  const b2Vec2 n(dx / dist, dy / dist), t(-n.y, n.x);
   const double la = ra - 0.5 * overlap, lb = rb - 0.5 * overlap;
-  const b2Vec2 va = body_[a]->GetLinearVelocity(), vb = body_[b]->GetLinearVelocity();
-  const double wa = body_[a]->GetAngularVelocity(), wb = body_[b]->GetAngularVelocity();
   // Velocity of each body's material point at the contact: v + w x r.
-  const b2Vec2 ua = va + b2Vec2(-wa * la * n.y, wa * la * n.x);
-  const b2Vec2 ub = vb + b2Vec2(wb * lb * n.y, -wb * lb * n.x);
+  const b2Vec2 ua(A.vx - A.w * la * n.y, A.vy + A.w * la * n.x);
+  const b2Vec2 ub(B.vx + B.w * lb * n.y, B.vy - B.w * lb * n.x);
   const b2Vec2 rel = ub - ua;
-  const double ma = mass_[a], mb = mass_[b];
+  const double ma = A.mass, mb = B.mass;
   const ContactForce f =
       contact_force(laws_[int(kind_[a])][int(kind_[b])], overlap, -b2Dot(rel, n), b2Dot(rel, t),
                     ma * mb / (ma + mb), dt, shear);
   const b2Vec2 F = f.fn * n + f.fs * t;  // on b
   const std::int64_t qx = fixed(F.x, force_overflow_), qy = fixed(F.y, force_overflow_);
-  qx_[b] += qx;
-  qy_[b] += qy;
-  qx_[a] -= qx;
-  qy_[a] -= qy;
-  qt_[a] -= fixed(la * f.fs, force_overflow_);
-  qt_[b] -= fixed(lb * f.fs, force_overflow_);
-  contact_magnitude_ += fixed(std::hypot(f.fn, f.fs), force_overflow_);
-  const b2Vec2 cp = pa + la * n;
-  contacts_.push_back({a, b, n.x, n.y, cp.x, cp.y, f.fn, f.fs, overlap, f.sliding});
+  FixedForce& qa = q_[a];
+  FixedForce& qb = q_[b];
+  qb.x += qx;
+  qb.y += qy;
+  qa.x -= qx;
+  qa.y -= qy;
+  qa.torque -= fixed(la * f.fs, force_overflow_);
+  qb.torque -= fixed(lb * f.fs, force_overflow_);
+  contact_magnitude_ += fixed(std::sqrt(f.fn * f.fn + f.fs * f.fs), force_overflow_);
+  contacts_.push_back({a, b, n.x, n.y, A.x + la * n.x, A.y + la * n.y, f.fn, f.fs, overlap, f.sliding});
   ++contact_count_[a];
   ++contact_count_[b];
   max_overlap_ratio_ = std::max(max_overlap_ratio_, overlap / std::min(ra, rb));
+  return true;
 }
 
 // Disk-wall contact: the wall is a line through its body position with a fixed
 // normal pointing at the disks it holds.
-void DemWorld::wall_contact(b2Contact* c, int w, int b, double dt) {
-  const b2Vec2 pw = body_[w]->GetPosition(), pb = body_[b]->GetPosition();
+bool DemWorld::wall_contact(double& shear, int w, int b, double dt) {
+  const BodyState& W = state_[w];
+  const BodyState& B = state_[b];
   const b2Vec2 n = wall_n_[w], t(-n.y, n.x);
-  const double rb = radius_[b];
-  const double dist = b2Dot(pb - pw, n);
-  double& shear = c->GetUserData().value[0];
-  if (dist >= rb || dist <= -rb || std::fabs(b2Dot(pb - pw, t)) > wall_half_[w]) {
+  const b2Vec2 d(B.x - W.x, B.y - W.y);
+  const double rb = B.radius;
+  const double dist = b2Dot(d, n);
+  if (dist >= rb || dist <= -rb || std::fabs(b2Dot(d, t)) > wall_half_[w]) {
     shear = 0.0;
-    return;
+    return false;
   }
   const double overlap = rb - dist;
   const double lb = rb - 0.5 * overlap;
-  const b2Vec2 vb = body_[b]->GetLinearVelocity();
-  const double wb = body_[b]->GetAngularVelocity();
-  const b2Vec2 ub = vb + b2Vec2(wb * lb * n.y, -wb * lb * n.x);
-  const b2Vec2 rel = ub - body_[w]->GetLinearVelocity();
+  const b2Vec2 ub(B.vx + B.w * lb * n.y, B.vy - B.w * lb * n.x);
+  const b2Vec2 rel = ub - b2Vec2(W.vx, W.vy);
   const ContactForce f = contact_force(laws_[int(Kind::wall)][int(kind_[b])], overlap, -b2Dot(rel, n),
-                                       b2Dot(rel, t), mass_[b], dt, shear);
+                                       b2Dot(rel, t), B.mass, dt, shear);
   const b2Vec2 F = f.fn * n + f.fs * t;
   const std::int64_t qx = fixed(F.x, force_overflow_), qy = fixed(F.y, force_overflow_);
-  qx_[b] += qx;
-  qy_[b] += qy;
-  qx_[w] -= qx;  // the reaction: what the wall carries
-  qy_[w] -= qy;
-  qt_[b] -= fixed(lb * f.fs, force_overflow_);
-  contact_magnitude_ += fixed(std::hypot(f.fn, f.fs), force_overflow_);
-  const b2Vec2 cp = pb - lb * n;
-  contacts_.push_back({w, b, n.x, n.y, cp.x, cp.y, f.fn, f.fs, overlap, f.sliding});
+  q_[b].x += qx;
+  q_[b].y += qy;
+  q_[w].x -= qx;  // the reaction: what the wall carries
+  q_[w].y -= qy;
+  q_[b].torque -= fixed(lb * f.fs, force_overflow_);
+  contact_magnitude_ += fixed(std::sqrt(f.fn * f.fn + f.fs * f.fs), force_overflow_);
+  contacts_.push_back({w, b, n.x, n.y, B.x - lb * n.x, B.y - lb * n.y, f.fn, f.fs, overlap, f.sliding});
   ++contact_count_[w];
   ++contact_count_[b];
   max_overlap_ratio_ = std::max(max_overlap_ratio_, overlap / rb);
+  return true;
+}
+
+// The pair's body ids are cached in the contact (patch 03) on its first evaluation,
+// ordered as the law wants them: the wall first, else the smaller id first.
+bool DemWorld::evaluate_contact(b2Contact* c, double dt) {
+  b2ContactUserData& u = c->GetUserData();
+  if (u.index[0] == 0) {
+    int a = id_of(c->GetFixtureA()), b = id_of(c->GetFixtureB());
+    if (kind_[b] == Kind::wall || (kind_[a] != Kind::wall && a > b)) std::swap(a, b);
+    u.index[0] = a + 1;
+    u.index[1] = b + 1;
+  }
+  const int a = u.index[0] - 1, b = u.index[1] - 1;
+  if (kind_[a] == Kind::wall) return kind_[b] != Kind::wall && wall_contact(u.value[0], a, b, dt);
+  return disk_contact(u.value[0], a, b, dt);
 }
 
 void DemWorld::compute_contact_forces(double dt) {
-  for (b2Contact* c = world_->GetContactList(); c; c = c->GetNext()) {
-    int a = id_of(c->GetFixtureA()), b = id_of(c->GetFixtureB());
-    if (kind_[b] == Kind::wall) std::swap(a, b);
-    if (kind_[a] == Kind::wall) {
-      if (kind_[b] != Kind::wall) wall_contact(c, a, b, dt);
-      continue;
-    }
-    if (a > b) std::swap(a, b);
-    disk_contact(c, a, b, dt);
-  }
+  struct Pass : b2ProximityCallback {
+    DemWorld* world;
+    double dt;
+    bool Evaluate(b2Contact* c) override { return world->evaluate_contact(c, dt); }
+  } pass;
+  pass.world = this;
+  pass.dt = dt;
+  world_->UpdateProximity(&pass);
   for (std::size_t i = 0; i < fx_.size(); ++i) {
-    fx_[i] += unfixed(qx_[i]);
-    fy_[i] += unfixed(qy_[i]);
-    tq_[i] += unfixed(qt_[i]);
+    fx_[i] += unfixed(q_[i].x);
+    fy_[i] += unfixed(q_[i].y);
+    tq_[i] += unfixed(q_[i].torque);
   }
 }
 
@@ -325,9 +362,8 @@ void DemWorld::integrate(double dt) {
     bool overflow = false;
     for (int i = 0, n = size(); i < n; ++i)
       if (body_[i]) {
-        const b2Vec2 v = body_[i]->GetLinearVelocity();
-        nvx_[i] = fixed(v.x, overflow);
-        nvy_[i] = fixed(v.y, overflow);
+        nvx_[i] = fixed(state_[i].vx, overflow);
+        nvy_[i] = fixed(state_[i].vy, overflow);
       }
     own_vx_ = nvx_;  // (assign into kept capacity: no allocation per step)
     own_vy_ = nvy_;
@@ -344,9 +380,10 @@ void DemWorld::integrate(double dt) {
   for (int i = 0, n = size(); i < n; ++i) {
     b2Body* body = body_[i];
     if (!body || kind_[i] == Kind::wall) continue;
+    BodyState& st = state_[i];
     double fx = fx_[i], fy = fy_[i], tq = tq_[i];
     if (alpha_ > 0) {
-      b2Vec2 v = body->GetLinearVelocity();
+      b2Vec2 v(st.vx, st.vy);
       if (damp_relative_ && kind_[i] == Kind::grain) {
         v.x -= unfixed(nvx_[i]) / nn_[i];
         v.y -= unfixed(nvy_[i]) / nn_[i];
@@ -355,22 +392,22 @@ void DemWorld::integrate(double dt) {
       const double tx = joints ? fx + jx_[i] : fx, ty = joints ? fy + jy_[i] : fy;
       fx += locally_damped(tx, v.x, alpha_) - tx;
       fy += locally_damped(ty, v.y, alpha_) - ty;
-      tq = locally_damped(tq, body->GetAngularVelocity(), alpha_);
+      tq = locally_damped(tq, st.w, alpha_);
     }
-    const b2Vec2 v = body->GetLinearVelocity();
-    power += std::fabs((fx - unfixed(qx_[i])) * v.x + (fy - unfixed(qy_[i])) * v.y) +
-             std::fabs((tq - unfixed(qt_[i])) * body->GetAngularVelocity());
+    power += std::fabs((fx - unfixed(q_[i].x)) * st.vx + (fy - unfixed(q_[i].y)) * st.vy) +
+             std::fabs((tq - unfixed(q_[i].torque)) * st.w);
     body->ApplyForceToCenter(b2Vec2(fx, fy), false);
-    body->ApplyTorque(tq, false);
+    // Rotation, as Box2D would integrate it (symplectic Euler, b2Island::Solve):
+    // w += dt tq / I, then angle += dt w.
+    if (!fixed_rotation_[i] && inertia_[i] > 0) st.w += dt * (1.0 / inertia_[i]) * tq;
+    st.angle += dt * st.w;
   }
   for (int i = 0, n = size(); i < n; ++i)  // moving walls: their contact force times their velocity
-    if (body_[i] && kind_[i] == Kind::wall) {
-      const b2Vec2 v = body_[i]->GetLinearVelocity();
-      power += std::fabs(fx_[i] * v.x + fy_[i] * v.y);
-    }
+    if (body_[i] && kind_[i] == Kind::wall) power += std::fabs(fx_[i] * state_[i].vx + fy_[i] * state_[i].vy);
   work_in_ += power * dt;
-  // Contacts are disabled, so iterations only serve the membrane's joints.
+  // Box2D's contacts are proximity records, so iterations only serve the membrane's joints.
   world_->Step(dt, 8, 3);
+  copy_state_from_box2d();
   if (!links_.empty()) {
     link_force_.resize(links_.size());
     for (std::size_t k = 0; k < links_.size(); ++k)
@@ -382,9 +419,8 @@ double DemWorld::kinetic_energy() const {
   double e = 0;
   for (int i = 0, n = size(); i < n; ++i) {
     if (!body_[i] || kind_[i] == Kind::wall) continue;
-    const b2Vec2 v = body_[i]->GetLinearVelocity();
-    const double w = body_[i]->GetAngularVelocity();
-    e += 0.5 * (body_[i]->GetMass() * (v.x * v.x + v.y * v.y) + body_[i]->GetInertia() * w * w);
+    const BodyState& b = state_[i];
+    e += 0.5 * (b.mass * (b.vx * b.vx + b.vy * b.vy) + inertia_[i] * b.w * b.w);
   }
   return e;
 }
@@ -428,7 +464,7 @@ const ContactRecord* DemWorld::deepest_contact() const {
   const ContactRecord* best = nullptr;
   double worst = -1;
   for (const auto& c : contacts_) {
-    const double r = kind_[c.a] == Kind::wall ? radius_[c.b] : std::min(radius_[c.a], radius_[c.b]);
+    const double r = kind_[c.a] == Kind::wall ? state_[c.b].radius : std::min(state_[c.a].radius, state_[c.b].radius);
     if (c.overlap / r > worst) {
       worst = c.overlap / r;
       best = &c;
@@ -451,7 +487,7 @@ double DemWorld::unbalanced_ratio() const {
   int grains = 0;
   for (int i = 0, n = size(); i < n; ++i) {
     if (!body_[i] || kind_[i] != Kind::grain) continue;
-    net += std::hypot(fx_[i], fy_[i]);
+    net += std::sqrt(fx_[i] * fx_[i] + fy_[i] * fy_[i]);
     ++grains;
   }
   contact = unfixed(contact_magnitude_);  // the sum in fixed point: independent of the contacts' order

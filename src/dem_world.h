@@ -11,7 +11,12 @@
 //   integrate()                local damping on each body's total force, b2World::Step
 // A bead's total force includes its links' tension, which Box2D solves inside Step;
 // local damping sees it through the links' reactions of the previous step.
-// Body data is kept in contiguous arrays indexed by our body id (fixture user data).
+// Body data is kept in contiguous arrays indexed by our body id (fixture user data);
+// the state the contact pass reads is one cache line per body (BodyState), copied
+// from Box2D after each Step. Box2D integrates translation; a disk's rotation, which
+// no Box2D shape sees (circles centred on their bodies), is integrated here with
+// Box2D's own scheme, so Box2D does not evaluate sin and cos of every body's angle
+// twice a step.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -56,6 +61,7 @@ class DemWorld {
   // the final masses).
   void set_radius_keep_mass(int id, double radius);
   void set_mass(int id, double mass, double inertia);  // kg, kg m^2 (about the centre)
+  void set_fixed_rotation(int id, bool fixed);          // true: the body does not turn
   void set_local_damping(double alpha) { alpha_ = alpha; }
   // The velocity local damping resists (issue 3): by default each body's own velocity
   // (damping against rest, PFC's form); during shear, a grain's velocity relative to
@@ -96,15 +102,15 @@ class DemWorld {
   int size() const { return int(body_.size()); }
   bool alive(int id) const { return body_[id] != nullptr; }
   Kind kind(int id) const { return kind_[id]; }
-  double radius(int id) const { return radius_[id]; }
-  double mass(int id) const { return mass_[id]; }
-  double inertia(int id) const { return body_[id]->GetInertia(); }
+  double radius(int id) const { return state_[id].radius; }
+  double mass(int id) const { return state_[id].mass; }
+  double inertia(int id) const { return inertia_[id]; }
   double density(int id) const { return density_[id]; }
   double wall_half_length(int id) const { return wall_half_[id]; }
-  b2Vec2 position(int id) const { return body_[id]->GetPosition(); }
-  double angle(int id) const { return body_[id]->GetAngle(); }
-  b2Vec2 velocity(int id) const { return body_[id]->GetLinearVelocity(); }
-  double spin(int id) const { return body_[id]->GetAngularVelocity(); }
+  b2Vec2 position(int id) const { return b2Vec2(state_[id].x, state_[id].y); }
+  double angle(int id) const { return state_[id].angle; }
+  b2Vec2 velocity(int id) const { return b2Vec2(state_[id].vx, state_[id].vy); }
+  double spin(int id) const { return state_[id].w; }
   b2Vec2 wall_normal(int id) const { return wall_n_[id]; }
   // Total force of this step on a body before damping: contacts + external, N.
   double force_x(int id) const { return fx_[id]; }
@@ -152,17 +158,36 @@ class DemWorld {
   void set_solver_state(const SolverState& s);  // after the links exist
 
  private:
-  int append_body(b2Body* body, Kind kind, double radius, double density, double mass, b2Vec2 normal,
+  int append_body(b2Body* body, Kind kind, double radius, double density, double mass, double inertia, b2Vec2 normal,
                   double half_length);
-  void wall_contact(b2Contact* c, int wall, int disk, double dt);
-  void disk_contact(b2Contact* c, int a, int b, double dt);
+  // The contact law on one of Box2D's proximity records (patch 07); true if touching.
+  bool evaluate_contact(b2Contact* c, double dt);
+  bool wall_contact(double& shear, int wall, int disk, double dt);
+  bool disk_contact(double& shear, int a, int b, double dt);
+  void copy_state_from_box2d();
+
+  // What the contact pass reads of a body: one cache line.
+  struct BodyState {
+    double x = 0, y = 0;    // position, m
+    double vx = 0, vy = 0;  // velocity, m/s
+    double w = 0;           // angular velocity, rad/s (integrated here, not by Box2D)
+    double angle = 0;       // rad (integrated here)
+    double radius = 0;      // m (0 for walls)
+    double mass = 0;        // kg (0 for walls)
+  };
+  // Contact forces on a body this step in 64-bit fixed point (dem_world.cpp).
+  struct FixedForce {
+    std::int64_t x = 0, y = 0, torque = 0;
+  };
 
   std::unique_ptr<b2World> world_;
   std::vector<b2Body*> body_;
   std::vector<Kind> kind_;
-  std::vector<double> radius_, density_, mass_;
+  std::vector<BodyState> state_;
+  std::vector<double> density_, inertia_;
+  std::vector<std::uint8_t> fixed_rotation_;
   std::vector<double> fx_, fy_, tq_;
-  std::vector<std::int64_t> qx_, qy_, qt_;  // contact forces in fixed point (dem_world.cpp)
+  std::vector<FixedForce> q_;
   std::int64_t contact_magnitude_ = 0;      // sum of |contact force|, fixed point
   bool force_overflow_ = false;
   std::vector<b2Vec2> wall_n_;
@@ -181,8 +206,6 @@ class DemWorld {
   std::vector<std::int64_t> nvx_, nvy_, own_vx_, own_vy_;  // neighbour velocity sums, fixed point (order-free)
   std::vector<int> nn_;
   double max_overlap_ratio_ = 0.0;
-  struct DisableContacts;
-  std::unique_ptr<DisableContacts> listener_;
 };
 
 // Time step of the stiffest spring on the lightest disk (issue: stability).

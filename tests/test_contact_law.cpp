@@ -102,8 +102,7 @@ TEST_CASE("a disk on a wall: sticks below mu Fn, slides above it with (T - mu N)
     w.set_local_damping(stick ? 0.7 : 0.0);
     w.add_wall(0, 0, 0, 1, 1.0);
     const int d = w.add_disk(Kind::grain, 0, r - N / 1e8, r, 2500);
-    for (b2Body* body = w.box2d().GetBodyList(); body; body = body->GetNext())
-      if (body->GetType() == b2_dynamicBody) body->SetFixedRotation(true);
+    w.set_fixed_rotation(d, true);
     w.refresh_pairs();
     const double m = w.mass(d);
     for (int i = 0; i < 20000; ++i) {
