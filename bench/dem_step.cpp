@@ -3,6 +3,10 @@
 //   bench_dem SPECIMEN SCENE STEPS REPEATS LAMMPS_DATA_OUT [CASE]
 // (CASE: run only that case, e.g. dry_shear, for perf record.)
 // Prints one line per case: "case <name> ns_per_particle_step min <x> median <y>".
+//   bench_dem SPECIMEN SCENE STEPS REPEATS - scaling
+// The dry shear of 1, 12 and 120 copies of the specimen side by side (1.5k, 18k and
+// 183k particles): "scaling <particles> ns_per_particle_step min <x> median <y>
+// contacts_per_particle <z>".
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -23,6 +27,7 @@ double run_case(const Scene& scene, const SpecimenState& spec, double dt, int st
   Assembly a = build(spec, scene, scene.grains.contact.friction, dt);
   DemWorld& w = *a.world;
   if (shear) w.set_wall_velocity(a.top, 0, -0.5 * specimen_height(a));
+  w.set_damping_relative_to_neighbours(shear && scene.damping.shear_frame == "neighbours");  // as biaxial_test
   FluidCoupling coupling;
   if (fluid) coupling.fluid = std::make_unique<PoreFluid>(*fluid, scene.grains.bulk_modulus, median_diameter(a), void_ratio(a));
   int bodies = 0;
@@ -64,6 +69,97 @@ void export_lammps(const SpecimenState& spec, const std::string& path) {
   std::printf("walls y %.17g %.17g\n", spec.bodies[spec.bottom].y, spec.bodies[spec.top].y);
 }
 
+// The whole specimen (grains, beads and their ring) copied n times side by side, a
+// bead diameter apart, between one pair of platens: n independent specimens in one
+// world, each under its own cell pressure, so the cost per particle-step is measured
+// on exactly the loading of the real test. Bodies are created specimen by specimen
+// (each one's bodies together in memory, as in a single specimen).
+struct Tiled {
+  SpecimenState state;                           // walls + every copy's bodies, no ring
+  std::vector<std::vector<int>> rings;           // each copy's beads, counter-clockwise
+};
+
+Tiled tiled(const SpecimenState& spec, int n) {
+  double x0 = 1e9, x1 = -1e9;
+  for (const auto& b : spec.bodies)
+    if (b.kind != Kind::wall) {
+      x0 = std::min(x0, b.x - b.radius);
+      x1 = std::max(x1, b.x + b.radius);
+    }
+  const double pitch = x1 - x0 + 2 * spec.bead_radius;
+  Tiled t;
+  SpecimenState& s = t.state;
+  s.bead_radius = spec.bead_radius;
+  s.spacing = spec.spacing;
+  s.link_length = spec.link_length;
+  BodyState bottom = spec.bodies[spec.bottom], top = spec.bodies[spec.top];
+  bottom.x = top.x = x0 + 0.5 * n * pitch;
+  bottom.half_length = top.half_length = 0.5 * n * pitch + 0.01;
+  s.bottom = 0;
+  s.top = 1;
+  s.bodies = {bottom, top};
+  std::vector<int> index(spec.bodies.size(), -1);
+  for (int i = 0; i < n; ++i) {
+    for (std::size_t k = 0; k < spec.bodies.size(); ++k) {
+      if (spec.bodies[k].kind == Kind::wall) continue;
+      BodyState b = spec.bodies[k];
+      b.x += i * pitch;
+      index[k] = int(s.bodies.size());
+      s.bodies.push_back(b);
+    }
+    index[spec.bottom] = s.bottom;
+    index[spec.top] = s.top;
+    for (int g : spec.grains) s.grains.push_back(index[g]);
+    std::vector<int> ring;
+    for (int b : spec.beads) ring.push_back(index[b]);
+    t.rings.push_back(ring);
+    for (const auto& h : spec.history) s.history.push_back({index[h.a], index[h.b], h.shear});
+  }
+  return t;
+}
+
+void scaling(const SpecimenState& spec, const Scene& scene, double dt, int steps, int repeats) {
+  for (int n : {1, 12, 120}) {
+    const Tiled t = tiled(spec, n);
+    std::vector<double> ns;
+    double contacts_per_particle = 0;
+    int particles = 0;
+    for (int r = 0; r < repeats; ++r) {
+      Assembly a = build(t.state, scene, scene.grains.contact.friction, dt);
+      DemWorld& w = *a.world;
+      std::vector<MembraneRing> rings;
+      for (const auto& beads : t.rings) {
+        MembraneRing ring;
+        ring.beads = beads;
+        ring.bead_radius = t.state.bead_radius;
+        ring.spacing = t.state.spacing;
+        ring.link_length = t.state.link_length;
+        const int nb = int(beads.size());
+        for (int k = 0; k < nb; ++k) w.link(beads[k], beads[(k + 1) % nb], ring.link_length);
+        rings.push_back(ring);
+      }
+      w.set_wall_velocity(a.top, 0, -0.5 * (w.position(a.top).y - w.position(a.bottom).y));
+      w.set_damping_relative_to_neighbours(scene.damping.shear_frame == "neighbours");
+      particles = 0;
+      for (int id = 0; id < w.size(); ++id) particles += w.alive(id) && w.kind(id) != Kind::wall;
+      const auto t0 = std::chrono::steady_clock::now();
+      for (int s = 0; s < steps; ++s) {
+        w.begin_step();
+        w.compute_contact_forces(dt);
+        for (const MembraneRing& ring : rings) apply_confining_pressure(w, ring, 100e3);
+        w.integrate(dt);
+      }
+      const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      ns.push_back(1e9 * secs / (double(steps) * particles));
+      contacts_per_particle = double(w.contacts().size()) / particles;
+    }
+    std::sort(ns.begin(), ns.end());
+    std::printf("scaling %d ns_per_particle_step min %.1f median %.1f contacts_per_particle %.2f\n", particles,
+                ns.front(), ns[ns.size() / 2], contacts_per_particle);
+    std::fflush(stdout);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -75,6 +171,10 @@ int main(int argc, char** argv) {
   const Scene scene = load_scene_file(argv[2]).scene;
   const int steps = std::atoi(argv[3]), repeats = std::atoi(argv[4]);
   const double dt = 2e-6;  // the LAMMPS peer's step, for a like-for-like cost
+  if (argc > 6 && std::string(argv[6]) == "scaling") {
+    scaling(spec, scene, dt, steps, repeats);
+    return 0;
+  }
   export_lammps(spec, argv[5]);
   Fluid paper, fine;
   fine.cells_x = 24;

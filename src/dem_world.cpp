@@ -84,6 +84,7 @@ int DemWorld::append_body(b2Body* body, Kind kind, double radius, double density
   fixed_rotation_.push_back(0);
   for (auto* v : {&fx_, &fy_, &tq_}) v->push_back(0.0);
   q_.push_back(FixedForce());
+  fixed_v_.push_back(FixedVelocity());
   wall_n_.push_back(normal);
   wall_half_.push_back(half_length);
   contact_count_.push_back(0);
@@ -173,6 +174,7 @@ void DemWorld::set_velocity(int id, double vx, double vy, double w) {
   body_[id]->SetLinearVelocity(b2Vec2(vx, vy));
   state_[id].vx = vx;
   state_[id].vy = vy;
+  set_fixed_velocity(id);
   if (!fixed_rotation_[id] && kind_[id] != Kind::wall) state_[id].w = w;
 }
 
@@ -187,6 +189,7 @@ void DemWorld::set_wall_velocity(int id, double vx, double vy) {
   body_[id]->SetLinearVelocity(b2Vec2(vx, vy));
   state_[id].vx = vx;
   state_[id].vy = vy;
+  set_fixed_velocity(id);
 }
 
 void DemWorld::refresh_pairs() { world_->Step(0.0, 0, 0); }
@@ -200,7 +203,14 @@ void DemWorld::copy_state_from_box2d() {
     state_[i].y = p.y;
     state_[i].vx = v.x;
     state_[i].vy = v.y;
+    set_fixed_velocity(i);
   }
+}
+
+void DemWorld::set_fixed_velocity(int id) {
+  bool overflow = false;  // |v| beyond 1e9 m/s: the energy and overlap guards stop such a run
+  fixed_v_[id].x = fixed(state_[id].vx, overflow);
+  fixed_v_[id].y = fixed(state_[id].vy, overflow);
 }
 
 void DemWorld::begin_step() {
@@ -219,6 +229,23 @@ void DemWorld::begin_step() {
   contacts_.clear();
   contact_count_.assign(body_.size(), 0);
   max_overlap_ratio_ = 0.0;
+}
+
+// Written field by field into the vector's own storage: a record built on the stack
+// and copied in stalled the store-to-load forwarding (its bool is a narrow store read
+// back as part of a wide copy), 17% of the contact pass (perf annotate).
+void DemWorld::record_contact(int a, int b, b2Vec2 n, b2Vec2 point, const ContactForce& f, double overlap) {
+  ContactRecord& r = contacts_.emplace_back();
+  r.a = a;
+  r.b = b;
+  r.nx = n.x;
+  r.ny = n.y;
+  r.cx = point.x;
+  r.cy = point.y;
+  r.fn = f.fn;
+  r.fs = f.fs;
+  r.overlap = overlap;
+  r.sliding = f.sliding;
 }
 
 // Disk-disk contact on the current positions. n from A to B, lever arms to the
@@ -255,8 +282,14 @@ bool DemWorld::disk_contact(double& shear, int a, int b, double dt) {
   qa.y -= qy;
   qa.torque -= fixed(la * f.fs, force_overflow_);
   qb.torque -= fixed(lb * f.fs, force_overflow_);
+  if (damp_relative_) {
+    qa.vx += fixed_v_[b].x;
+    qa.vy += fixed_v_[b].y;
+    qb.vx += fixed_v_[a].x;
+    qb.vy += fixed_v_[a].y;
+  }
   contact_magnitude_ += fixed(std::sqrt(f.fn * f.fn + f.fs * f.fs), force_overflow_);
-  contacts_.push_back({a, b, n.x, n.y, A.x + la * n.x, A.y + la * n.y, f.fn, f.fs, overlap, f.sliding});
+  record_contact(a, b, n, b2Vec2(A.x + la * n.x, A.y + la * n.y), f, overlap);
   ++contact_count_[a];
   ++contact_count_[b];
   max_overlap_ratio_ = std::max(max_overlap_ratio_, overlap / std::min(ra, rb));
@@ -289,8 +322,14 @@ bool DemWorld::wall_contact(double& shear, int w, int b, double dt) {
   q_[w].x -= qx;  // the reaction: what the wall carries
   q_[w].y -= qy;
   q_[b].torque -= fixed(lb * f.fs, force_overflow_);
+  if (damp_relative_) {
+    q_[b].vx += fixed_v_[w].x;
+    q_[b].vy += fixed_v_[w].y;
+    q_[w].vx += fixed_v_[b].x;
+    q_[w].vy += fixed_v_[b].y;
+  }
   contact_magnitude_ += fixed(std::sqrt(f.fn * f.fn + f.fs * f.fs), force_overflow_);
-  contacts_.push_back({w, b, n.x, n.y, B.x - lb * n.x, B.y - lb * n.y, f.fn, f.fs, overlap, f.sliding});
+  record_contact(w, b, n, b2Vec2(B.x - lb * n.x, B.y - lb * n.y), f, overlap);
   ++contact_count_[w];
   ++contact_count_[b];
   max_overlap_ratio_ = std::max(max_overlap_ratio_, overlap / rb);
@@ -308,8 +347,14 @@ bool DemWorld::evaluate_contact(b2Contact* c, double dt) {
     u.index[1] = b + 1;
   }
   const int a = u.index[0] - 1, b = u.index[1] - 1;
-  if (kind_[a] == Kind::wall) return kind_[b] != Kind::wall && wall_contact(u.value[0], a, b, dt);
-  return disk_contact(u.value[0], a, b, dt);
+  const bool touching = kind_[a] == Kind::wall ? kind_[b] != Kind::wall && wall_contact(u.value[0], a, b, dt)
+                                               : disk_contact(u.value[0], a, b, dt);
+  // A pair that does not touch is kept without Box2D's AABB test except every
+  // kProximityTestEvery steps: the test reads two fixtures and two tree nodes, four
+  // cache misses on a large specimen (27% of a step with 183k bodies, perf), and a
+  // pair kept a few steps after its boxes parted costs only its evaluation (its force
+  // is zero and its history already dropped).
+  return touching || proximity_pass_ % kProximityTestEvery != 0;
 }
 
 void DemWorld::compute_contact_forces(double dt) {
@@ -321,6 +366,7 @@ void DemWorld::compute_contact_forces(double dt) {
   pass.world = this;
   pass.dt = dt;
   world_->UpdateProximity(&pass);
+  ++proximity_pass_;
   for (std::size_t i = 0; i < fx_.size(); ++i) {
     fx_[i] += unfixed(q_[i].x);
     fy_[i] += unfixed(q_[i].y);
@@ -352,30 +398,9 @@ void DemWorld::integrate(double dt) {
     }
   }
   const bool joints = !jx_.empty();
-  if (damp_relative_) {
-    // Mean velocity of each grain with the bodies it touches (walls included), summed
-    // in fixed point so that the order of the contact list does not matter.
-    const std::size_t nb = body_.size();
-    nvx_.assign(nb, 0);
-    nvy_.assign(nb, 0);
-    nn_.assign(nb, 1);
-    bool overflow = false;
-    for (int i = 0, n = size(); i < n; ++i)
-      if (body_[i]) {
-        nvx_[i] = fixed(state_[i].vx, overflow);
-        nvy_[i] = fixed(state_[i].vy, overflow);
-      }
-    own_vx_ = nvx_;  // (assign into kept capacity: no allocation per step)
-    own_vy_ = nvy_;
-    for (const ContactRecord& c : contacts_) {
-      nvx_[c.a] += own_vx_[c.b];
-      nvy_[c.a] += own_vy_[c.b];
-      nvx_[c.b] += own_vx_[c.a];
-      nvy_[c.b] += own_vy_[c.a];
-      ++nn_[c.a];
-      ++nn_[c.b];
-    }
-  }
+  // damp_relative_: the mean velocity of each grain with the bodies it touches (walls
+  // included) is (own + q_.vx) / (1 + contacts), the neighbours' velocities summed in
+  // fixed point by the contact pass (so the order of the contact list does not matter).
   double power = 0;  // |P| of the non-contact forces, W per metre
   for (int i = 0, n = size(); i < n; ++i) {
     b2Body* body = body_[i];
@@ -385,8 +410,9 @@ void DemWorld::integrate(double dt) {
     if (alpha_ > 0) {
       b2Vec2 v(st.vx, st.vy);
       if (damp_relative_ && kind_[i] == Kind::grain) {
-        v.x -= unfixed(nvx_[i]) / nn_[i];
-        v.y -= unfixed(nvy_[i]) / nn_[i];
+        const double n = 1.0 + contact_count_[i];
+        v.x -= unfixed(fixed_v_[i].x + q_[i].vx) / n;
+        v.y -= unfixed(fixed_v_[i].y + q_[i].vy) / n;
       }
       // Damping -alpha |F_total| sign(v) with F_total = ours + the links' (last step).
       const double tx = joints ? fx + jx_[i] : fx, ty = joints ? fy + jy_[i] : fy;

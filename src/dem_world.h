@@ -164,7 +164,9 @@ class DemWorld {
   bool evaluate_contact(b2Contact* c, double dt);
   bool wall_contact(double& shear, int wall, int disk, double dt);
   bool disk_contact(double& shear, int a, int b, double dt);
+  void record_contact(int a, int b, b2Vec2 n, b2Vec2 point, const ContactForce& f, double overlap);
   void copy_state_from_box2d();
+  void set_fixed_velocity(int id);
 
   // What the contact pass reads of a body: one cache line.
   struct BodyState {
@@ -175,9 +177,14 @@ class DemWorld {
     double radius = 0;      // m (0 for walls)
     double mass = 0;        // kg (0 for walls)
   };
-  // Contact forces on a body this step in 64-bit fixed point (dem_world.cpp).
+  // Contact forces on a body this step in 64-bit fixed point (dem_world.cpp), and the
+  // sum of the velocities of the bodies it touches (damping relative to neighbours).
   struct FixedForce {
     std::int64_t x = 0, y = 0, torque = 0;
+    std::int64_t vx = 0, vy = 0;
+  };
+  struct FixedVelocity {
+    std::int64_t x = 0, y = 0;  // the body's velocity in fixed point, refreshed with state_
   };
 
   std::unique_ptr<b2World> world_;
@@ -188,6 +195,7 @@ class DemWorld {
   std::vector<std::uint8_t> fixed_rotation_;
   std::vector<double> fx_, fy_, tq_;
   std::vector<FixedForce> q_;
+  std::vector<FixedVelocity> fixed_v_;
   std::int64_t contact_magnitude_ = 0;      // sum of |contact force|, fixed point
   bool force_overflow_ = false;
   std::vector<b2Vec2> wall_n_;
@@ -203,9 +211,9 @@ class DemWorld {
   double alpha_ = 0.0;
   bool damp_relative_ = false;
   double work_in_ = 0.0;
-  std::vector<std::int64_t> nvx_, nvy_, own_vx_, own_vy_;  // neighbour velocity sums, fixed point (order-free)
-  std::vector<int> nn_;
   double max_overlap_ratio_ = 0.0;
+  static constexpr int kProximityTestEvery = 16;  // steps between AABB tests of pairs apart
+  unsigned proximity_pass_ = 0;
 };
 
 // Time step of the stiffest spring on the lightest disk (issue: stability).

@@ -87,4 +87,78 @@ double polygon_rectangle_area(const std::vector<Point>& poly, double x0, double 
   return std::fabs(polygon_area(b));
 }
 
+double disk_left_of_area(double cx, double r, double x) {
+  const double h = x - cx;
+  if (h <= -r) return 0.0;
+  if (h >= r) return kPi * r * r;
+  // Segment beyond distance d = |h| from the centre: r^2 acos(d / r) - d sqrt(r^2 - d^2).
+  const double d = std::fabs(h);
+  const double segment = r * r * std::acos(d / r) - d * std::sqrt(std::max(0.0, r * r - d * d));
+  return h < 0 ? segment : kPi * r * r - segment;
+}
+
+namespace {
+
+// Integral of g(y) = clamp(y, 0, h) from 0 to y (the cell's rows shifted to [0, h]).
+inline double clamped_integral(double y, double h) {
+  if (y <= 0) return 0.0;
+  if (y <= h) return 0.5 * y * y;
+  return 0.5 * h * h + h * (y - h);
+}
+
+}  // namespace
+
+void polygon_grid_areas(const std::vector<Point>& poly, double x0, double y0, double dx, double dy, int nx, int ny,
+                        std::vector<double>& area, std::vector<double>& full) {
+  area.assign(std::size_t(nx) * ny, 0.0);
+  // full[j * nx + i]: width times dy of the edge pieces in column i that rows 0 .. j-1
+  // lie wholly under; summed down each column at the end.
+  full.assign(std::size_t(nx) * (ny + 1), 0.0);
+  const double orientation = polygon_area(poly) >= 0 ? 1.0 : -1.0;
+  const std::size_t n = poly.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const Point& a = poly[k];
+    const Point& b = poly[(k + 1) % n];
+    if (a.x == b.x) continue;  // vertical edges span no width
+    // Counter-clockwise, the lower boundary runs towards +x and is subtracted, the upper
+    // one runs towards -x and is added.
+    const double w = (b.x > a.x ? -1.0 : 1.0) * orientation;
+    const Point& l = a.x < b.x ? a : b;
+    const Point& r = a.x < b.x ? b : a;
+    const double slope = (r.y - l.y) / (r.x - l.x);
+    const int i0 = std::max(0, int(std::floor((l.x - x0) / dx)));
+    const int i1 = std::min(nx - 1, int(std::floor((r.x - x0) / dx)));
+    for (int i = i0; i <= i1; ++i) {
+      const double u0 = std::max(l.x, x0 + i * dx), u1 = std::min(r.x, x0 + (i + 1) * dx);
+      const double du = u1 - u0;
+      if (du <= 0) continue;
+      const double ya = l.y + slope * (u0 - l.x), yb = l.y + slope * (u1 - l.x);
+      const double lo = std::min(ya, yb), hi = std::max(ya, yb);
+      const int jlo = int(std::floor((lo - y0) / dy)), jhi = int(std::floor((hi - y0) / dy));
+      // Rows wholly below the piece: full height.
+      const int below = std::min(std::max(jlo, 0), ny);
+      if (below > 0) full[std::size_t(below) * nx + i] += w * du * dy;
+      // Rows the piece passes through: the clamped height, integrated exactly along it.
+      for (int j = std::max(jlo, 0); j <= std::min(jhi, ny - 1); ++j) {
+        const double base = y0 + j * dy;
+        double integral;
+        if (hi - lo <= 1e-12 * dy)
+          integral = std::clamp(0.5 * (ya + yb) - base, 0.0, dy) * du;
+        else
+          integral = du * (clamped_integral(yb - base, dy) - clamped_integral(ya - base, dy)) / (yb - ya);
+        area[std::size_t(j) * nx + i] += w * integral;
+      }
+    }
+  }
+  // full[below * nx + i] covers rows 0 .. below - 1 of column i.
+  for (int i = 0; i < nx; ++i) {
+    double sum = 0;
+    for (int j = ny; j >= 1; --j) {
+      sum += full[std::size_t(j) * nx + i];
+      area[std::size_t(j - 1) * nx + i] += sum;
+    }
+  }
+  for (double& v : area) v = std::max(v, 0.0);  // round-off of cells the polygon all but misses
+}
+
 }  // namespace porebox

@@ -20,5 +20,19 @@ double polygon_rectangle_area(const std::vector<Point>& poly, double x0, double 
                               std::vector<Point>& scratch_a, std::vector<Point>& scratch_b);
 
 double polygon_area(const std::vector<Point>& poly);  // signed: > 0 counter-clockwise
+// Area of the disk (cx, r) left of the vertical line X = x (any direction works by
+// symmetry: pass the signed distance along the axis), m^2: a circular segment, one acos.
+double disk_left_of_area(double cx, double r, double x);
+// Area of the simple polygon `poly` (either orientation) inside every cell of the grid
+// of nx x ny cells of dx x dy from (x0, y0), m^2, row-major into `area` (resized).
+// Exact, all cells at once in O(edges x cells each edge crosses + cells): on a
+// vertical line the polygon covers the spans between its crossings, so the area in a
+// cell is the sum over edges of the signed integral of the edge's height, clamped to
+// the cell's rows, over the cell's columns (Green's theorem on vertical strips). The
+// rows wholly below an edge piece get its full width times dy, summed down each column
+// once at the end. Parts of the polygon outside the grid are not counted. `scratch`
+// is reused.
+void polygon_grid_areas(const std::vector<Point>& poly, double x0, double y0, double dx, double dy, int nx, int ny,
+                        std::vector<double>& area, std::vector<double>& scratch);
 
 }  // namespace porebox

@@ -11,12 +11,25 @@ constexpr double kPi = 3.14159265358979323846;
 
 template <class F>
 void PoreGrid::for_each_piece(double x, double y, double r, F f) const {
-  const int i0 = std::clamp(int(std::floor((x - r - x0_) / dx_)), 0, nx_ - 1);
-  const int i1 = std::clamp(int(std::floor((x + r - x0_) / dx_)), 0, nx_ - 1);
-  const int j0 = std::clamp(int(std::floor((y - r - y0_) / dy_)), 0, ny_ - 1);
-  const int j1 = std::clamp(int(std::floor((y + r - y0_) / dy_)), 0, ny_ - 1);
+  const int i0 = std::clamp(int(std::floor((x - r - x0_) * inv_dx_)), 0, nx_ - 1);
+  const int i1 = std::clamp(int(std::floor((x + r - x0_) * inv_dx_)), 0, nx_ - 1);
+  const int j0 = std::clamp(int(std::floor((y - r - y0_) * inv_dy_)), 0, ny_ - 1);
+  const int j1 = std::clamp(int(std::floor((y + r - y0_) * inv_dy_)), 0, ny_ - 1);
   if (i0 == i1 && j0 == j1) {
     f(j0 * nx_ + i0, kPi * r * r);
+    return;
+  }
+  // Across one grid line only (most straddling grains): two circular segments.
+  if (j0 == j1 && i1 == i0 + 1) {
+    const double left = disk_left_of_area(x, r, x0_ + i1 * dx_);
+    if (left > 0) f(j0 * nx_ + i0, left);
+    if (kPi * r * r - left > 0) f(j0 * nx_ + i1, kPi * r * r - left);
+    return;
+  }
+  if (i0 == i1 && j1 == j0 + 1) {
+    const double below = disk_left_of_area(y, r, y0_ + j1 * dy_);
+    if (below > 0) f(j0 * nx_ + i0, below);
+    if (kPi * r * r - below > 0) f(j1 * nx_ + i0, kPi * r * r - below);
     return;
   }
   for (int j = j0; j <= j1; ++j)
@@ -45,41 +58,10 @@ void PoreGrid::measure(const std::vector<Point>& boundary, double bead_radius, d
   y0_ = y0;
   dx_ = (x1 - x0) / nx_;
   dy_ = (y1 - y0) / ny_;
-  // Cell areas inside the specimen. Cells the boundary passes through: the polygon
-  // clipped to the cell, exactly. The others are wholly inside or outside: decided by
-  // the crossings of the polygon with the row's centre line (even-odd rule).
-  const int cells_n = nx_ * ny_;
-  touched_.assign(cells_n, 0);
-  const std::size_t nb = boundary.size();
-  auto col = [&](double x) { return std::clamp(int(std::floor((x - x0) / dx_)), 0, nx_ - 1); };
-  auto row = [&](double y) { return std::clamp(int(std::floor((y - y0) / dy_)), 0, ny_ - 1); };
-  for (std::size_t k = 0; k < nb; ++k) {
-    const Point& a = boundary[k];
-    const Point& b = boundary[(k + 1) % nb];
-    for (int j = row(std::min(a.y, b.y)); j <= row(std::max(a.y, b.y)); ++j)
-      for (int i = col(std::min(a.x, b.x)); i <= col(std::max(a.x, b.x)); ++i) touched_[j * nx_ + i] = 1;
-  }
-  for (int j = 0; j < ny_; ++j) {
-    const double yc = y0 + (j + 0.5) * dy_;
-    crossings_.clear();
-    for (std::size_t k = 0; k < nb; ++k) {
-      const Point& a = boundary[k];
-      const Point& b = boundary[(k + 1) % nb];
-      if ((a.y <= yc) != (b.y <= yc)) crossings_.push_back(a.x + (yc - a.y) * (b.x - a.x) / (b.y - a.y));
-    }
-    std::sort(crossings_.begin(), crossings_.end());
-    for (int i = 0; i < nx_; ++i) {
-      const int c = j * nx_ + i;
-      const double cx0 = x0 + i * dx_, cy0 = y0 + j * dy_;
-      if (touched_[c]) {
-        volume_[c] = polygon_rectangle_area(boundary, cx0, cy0, cx0 + dx_, cy0 + dy_, clip_a_, clip_b_);
-      } else {
-        const double xc = cx0 + 0.5 * dx_;
-        const auto left = std::lower_bound(crossings_.begin(), crossings_.end(), xc) - crossings_.begin();
-        volume_[c] = (left % 2 == 1) ? dx_ * dy_ : 0.0;
-      }
-    }
-  }
+  inv_dx_ = 1.0 / dx_;
+  inv_dy_ = 1.0 / dy_;
+  // Cell areas inside the specimen: the polygon's exact area in every cell at once.
+  polygon_grid_areas(boundary, x0, y0, dx_, dy_, nx_, ny_, volume_, scratch_);
   // Less the beads' inner halves, split over the cells as their disks are.
   if (bead_radius > 0)
     for (const Point& b : boundary)
@@ -94,7 +76,14 @@ void PoreGrid::measure(const std::vector<Point>& boundary, double bead_radius, d
   for (std::size_t g = 0; g < grains.size(); ++g) {
     const GrainView& p = grains[g];
     first_[g] = int(pieces_.size());
-    for_each_piece(p.x, p.y, p.r, [&](int c, double a) { pieces_.push_back({c, a}); });
+    for_each_piece(p.x, p.y, p.r, [&](int c, double a) {
+      // Field by field: a piece built on the stack and copied in stalls the
+      // store-to-load forwarding (a 4- and an 8-byte store read back as one 16-byte
+      // load), 17% of this function (perf annotate).
+      GrainPiece& piece = pieces_.emplace_back();
+      piece.cell = c;
+      piece.area = a;
+    });
     for (int k = first_[g]; k < int(pieces_.size()); ++k) {
       const GrainPiece& piece = pieces_[k];
       solid_[piece.cell] += piece.area;

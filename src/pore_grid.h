@@ -2,7 +2,7 @@
 // The pore grid: nx x ny cells laid over the specimen every step, spanning the
 // specimen's height (between the bead layers on the walls) and the membrane's
 // lateral extent, so the grid follows the specimen as it shortens and bulges.
-// Per cell: its area inside the specimen (exact clip of the boundary polygon), the
+// Per cell: its area inside the specimen (exact area of the boundary polygon), the
 // solid area of the grains in it (exact disk-rectangle pieces), porosity, and the
 // solid-area-weighted grain velocity. It sees grains only as GrainView: no Box2D.
 #include <vector>
@@ -56,12 +56,11 @@ class PoreGrid {
 
   int nx_, ny_;
   double x0_ = 0, y0_ = 0, dx_ = 0, dy_ = 0;
+  double inv_dx_ = 0, inv_dy_ = 0;  // 1/m (binning multiplies, it does not divide)
   std::vector<double> volume_, solid_, vx_, vy_;
   std::vector<GrainPiece> pieces_;
   std::vector<int> first_;
-  std::vector<Point> clip_a_, clip_b_;
-  std::vector<unsigned char> touched_;  // cells the boundary passes through
-  std::vector<double> crossings_;       // of a row's centre line with the boundary
+  std::vector<double> scratch_;  // polygon_grid_areas' column sums
 };
 
 }  // namespace porebox

@@ -81,7 +81,7 @@ TEST_CASE("polygon in rectangle") {
 
 #include "pore_grid.h"
 
-TEST_CASE("pore grid cell volumes: clipping only the cells the boundary crosses is exact") {
+TEST_CASE("pore grid cell volumes: the strip integrals equal the clip of the whole polygon in every cell") {
   // A wavy ring (bulging, 300 vertices) over a 24 x 48 and a 3 x 6 grid: every cell's
   // volume equals the brute-force clip of the whole polygon.
   std::vector<Point> ring;
@@ -104,5 +104,61 @@ TEST_CASE("pore grid cell volumes: clipping only the cells the boundary crosses 
         total += grid.volume(j * nx + i);
       }
     CHECK(total == doctest::Approx(polygon_area(ring)).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("polygon grid areas: either orientation, a polygon larger than the grid, a concave one") {
+  // A concave comb-like polygon, counter-clockwise and clockwise, on grids that cover
+  // it, cut through it, and lie partly outside it: each cell against the clip.
+  std::vector<Point> comb{{0, 0}, {1, 0}, {1, 1}, {0.8, 1}, {0.8, 0.3}, {0.6, 0.3}, {0.6, 0.9},
+                          {0.35, 0.9}, {0.35, 0.2}, {0.2, 0.2}, {0.2, 0.7}, {0, 0.7}};
+  std::vector<Point> cw(comb.rbegin(), comb.rend());
+  std::vector<Point> a, b;
+  std::vector<double> areas, scratch;
+  struct Grid { double x0, y0, dx, dy; int nx, ny; };
+  for (const Grid& g : {Grid{-0.1, -0.1, 0.3, 0.3, 4, 4}, Grid{0.1, 0.15, 0.07, 0.11, 9, 7}, Grid{-0.5, -0.5, 0.4, 0.3, 5, 6},
+                        Grid{0.25, 0.25, 2.0, 2.0, 1, 1}})
+    for (const auto* poly : {&comb, &cw}) {
+      polygon_grid_areas(*poly, g.x0, g.y0, g.dx, g.dy, g.nx, g.ny, areas, scratch);
+      for (int j = 0; j < g.ny; ++j)
+        for (int i = 0; i < g.nx; ++i) {
+          const double clip = polygon_rectangle_area(*poly, g.x0 + i * g.dx, g.y0 + j * g.dy, g.x0 + (i + 1) * g.dx,
+                                                     g.y0 + (j + 1) * g.dy, a, b);
+          CHECK(areas[j * g.nx + i] == doctest::Approx(clip).scale(1.0).epsilon(1e-13));
+        }
+    }
+}
+
+TEST_CASE("disk left of a line: the circular segment against the rectangle formula") {
+  const double r = 1e-3;
+  for (double h : {-1.5e-3, -1e-3, -0.7e-3, -1e-9, 0.0, 2e-4, 0.999e-3, 2e-3}) {
+    INFO("h = " << h);
+    CHECK(disk_left_of_area(0.2, r, 0.2 + h) == doctest::Approx(disk_rectangle_area(0.2, 0.5, r, -1, -1, 0.2 + h, 1)).scale(r * r).epsilon(1e-13));
+  }
+  CHECK(disk_left_of_area(0, r, 0) == doctest::Approx(0.5 * kPi * r * r).epsilon(1e-14));
+}
+
+TEST_CASE("pore grid: grains across one grid line split as the exact disk-rectangle pieces") {
+  // Grains straddling one vertical line, one horizontal line, a corner, and none; the
+  // pieces (fast path for one line) against disk_rectangle_area cell by cell.
+  const std::vector<Point> box{{0, 0}, {0.03, 0}, {0.03, 0.06}, {0, 0.06}};
+  PoreGrid grid(3, 6);
+  const std::vector<GrainView> grains{{0.0101, 0.015, 0, 0, 1e-3}, {0.015, 0.0195, 0, 0, 1.2e-3},
+                                      {0.0198, 0.0302, 0, 0, 1e-3}, {0.005, 0.005, 0, 0, 1e-3},
+                                      {0.0295, 0.059, 0, 0, 1e-3}};
+  grid.measure(box, 0.0, 0, 0, 0.03, 0.06, grains);
+  for (std::size_t g = 0; g < grains.size(); ++g) {
+    double total = 0;
+    for (int k = grid.first(int(g)); k < grid.first(int(g) + 1); ++k) {
+      const GrainPiece& p = grid.pieces()[k];
+      const int i = p.cell % 3, j = p.cell / 3;
+      // Edge cells extend outwards without bound (a grain poking past the grid counts whole).
+      const double cx0 = i == 0 ? -1 : i * 0.01, cx1 = i == 2 ? 1 : (i + 1) * 0.01;
+      const double cy0 = j == 0 ? -1 : j * 0.01, cy1 = j == 5 ? 1 : (j + 1) * 0.01;
+      const GrainView& v = grains[g];
+      CHECK(p.area == doctest::Approx(disk_rectangle_area(v.x, v.y, v.r, cx0, cy0, cx1, cy1)).scale(v.r * v.r).epsilon(1e-13));
+      total += p.area;
+    }
+    CHECK(total == doctest::Approx(kPi * grains[g].r * grains[g].r).epsilon(1e-13));
   }
 }
