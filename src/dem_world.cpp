@@ -81,6 +81,7 @@ int DemWorld::append_body(b2Body* body, Kind kind, double radius, double density
   state_.push_back(st);
   density_.push_back(density);
   inertia_.push_back(inertia);
+  inv_inertia_.push_back(inertia > 0 ? 1.0 / inertia : 0.0);
   fixed_rotation_.push_back(0);
   for (auto* v : {&fx_, &fy_, &tq_}) v->push_back(0.0);
   q_.push_back(FixedForce());
@@ -145,6 +146,7 @@ void DemWorld::set_radius(int id, double radius) {
   body_[id]->ResetMassData();
   state_[id].mass = body_[id]->GetMass();
   inertia_[id] = state_[id].mass * (0.5 * radius * radius);
+  inv_inertia_[id] = inertia_[id] > 0 ? 1.0 / inertia_[id] : 0.0;
 }
 
 void DemWorld::set_radius_keep_mass(int id, double radius) {
@@ -163,6 +165,7 @@ void DemWorld::set_mass(int id, double mass, double inertia) {
   body_[id]->SetMassData(&md);
   state_[id].mass = mass;
   inertia_[id] = inertia;
+  inv_inertia_[id] = inertia > 0 ? 1.0 / inertia : 0.0;
 }
 
 void DemWorld::set_fixed_rotation(int id, bool fixed) {
@@ -225,7 +228,6 @@ void DemWorld::begin_step() {
     }
   }
   std::fill(q_.begin(), q_.end(), FixedForce());
-  contact_magnitude_ = 0;
   contacts_.clear();
   contact_count_.assign(body_.size(), 0);
   max_overlap_ratio_ = 0.0;
@@ -288,11 +290,11 @@ bool DemWorld::disk_contact(double& shear, int a, int b, double dt) {
     qb.vx += fixed_v_[a].x;
     qb.vy += fixed_v_[a].y;
   }
-  contact_magnitude_ += fixed(std::sqrt(f.fn * f.fn + f.fs * f.fs), force_overflow_);
   record_contact(a, b, n, b2Vec2(A.x + la * n.x, A.y + la * n.y), f, overlap);
   ++contact_count_[a];
   ++contact_count_[b];
-  max_overlap_ratio_ = std::max(max_overlap_ratio_, overlap / std::min(ra, rb));
+  const double r_min = std::min(ra, rb);
+  if (overlap > max_overlap_ratio_ * r_min) max_overlap_ratio_ = overlap / r_min;  // (divides on a new maximum only)
   return true;
 }
 
@@ -328,11 +330,10 @@ bool DemWorld::wall_contact(double& shear, int w, int b, double dt) {
     q_[w].vx += fixed_v_[b].x;
     q_[w].vy += fixed_v_[b].y;
   }
-  contact_magnitude_ += fixed(std::sqrt(f.fn * f.fn + f.fs * f.fs), force_overflow_);
   record_contact(w, b, n, b2Vec2(B.x - lb * n.x, B.y - lb * n.y), f, overlap);
   ++contact_count_[w];
   ++contact_count_[b];
-  max_overlap_ratio_ = std::max(max_overlap_ratio_, overlap / rb);
+  if (overlap > max_overlap_ratio_ * rb) max_overlap_ratio_ = overlap / rb;
   return true;
 }
 
@@ -410,9 +411,9 @@ void DemWorld::integrate(double dt) {
     if (alpha_ > 0) {
       b2Vec2 v(st.vx, st.vy);
       if (damp_relative_ && kind_[i] == Kind::grain) {
-        const double n = 1.0 + contact_count_[i];
-        v.x -= unfixed(fixed_v_[i].x + q_[i].vx) / n;
-        v.y -= unfixed(fixed_v_[i].y + q_[i].vy) / n;
+        const double inv_n = 1.0 / (1.0 + contact_count_[i]);
+        v.x -= unfixed(fixed_v_[i].x + q_[i].vx) * inv_n;
+        v.y -= unfixed(fixed_v_[i].y + q_[i].vy) * inv_n;
       }
       // Damping -alpha |F_total| sign(v) with F_total = ours + the links' (last step).
       const double tx = joints ? fx + jx_[i] : fx, ty = joints ? fy + jy_[i] : fy;
@@ -425,7 +426,7 @@ void DemWorld::integrate(double dt) {
     body->ApplyForceToCenter(b2Vec2(fx, fy), false);
     // Rotation, as Box2D would integrate it (symplectic Euler, b2Island::Solve):
     // w += dt tq / I, then angle += dt w.
-    if (!fixed_rotation_[i] && inertia_[i] > 0) st.w += dt * (1.0 / inertia_[i]) * tq;
+    if (!fixed_rotation_[i]) st.w += dt * inv_inertia_[i] * tq;
     st.angle += dt * st.w;
   }
   for (int i = 0, n = size(); i < n; ++i)  // moving walls: their contact force times their velocity
@@ -516,7 +517,12 @@ double DemWorld::unbalanced_ratio() const {
     net += std::sqrt(fx_[i] * fx_[i] + fy_[i] * fy_[i]);
     ++grains;
   }
-  contact = unfixed(contact_magnitude_);  // the sum in fixed point: independent of the contacts' order
+  // Summed in fixed point from this step's records: independent of the contacts' order.
+  // (Here, not in the contact pass: only the preparation's settling checks ask.)
+  std::int64_t magnitude = 0;
+  bool overflow = false;
+  for (const ContactRecord& c : contacts_) magnitude += fixed(std::sqrt(c.fn * c.fn + c.fs * c.fs), overflow);
+  contact = unfixed(magnitude);
   if (grains == 0 || contacts_.empty() || contact == 0) return contacts_.empty() ? 1.0 : 0.0;
   return (net / grains) / (contact / double(contacts_.size()));
 }

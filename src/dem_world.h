@@ -191,12 +191,11 @@ class DemWorld {
   std::vector<b2Body*> body_;
   std::vector<Kind> kind_;
   std::vector<BodyState> state_;
-  std::vector<double> density_, inertia_;
+  std::vector<double> density_, inertia_, inv_inertia_;  // kg/m^3, kg m^2, 1/(kg m^2) (0: does not turn)
   std::vector<std::uint8_t> fixed_rotation_;
   std::vector<double> fx_, fy_, tq_;
   std::vector<FixedForce> q_;
   std::vector<FixedVelocity> fixed_v_;
-  std::int64_t contact_magnitude_ = 0;      // sum of |contact force|, fixed point
   bool force_overflow_ = false;
   std::vector<b2Vec2> wall_n_;
   std::vector<double> wall_half_;

@@ -290,7 +290,11 @@ SpecimenState prepare_specimen(const Scene& scene, double dt, double generation_
 SpecimenState prepare(const Scene& scene, double dt, const StageIO& io, std::string* tuning) {
   const Generation& gen = scene.generation;
   if (gen.target_void_ratio <= 0) return prepare_specimen(scene, dt, gen.friction, io);
-  // Void ratio grows with the generation friction: bisection on [0, 1].
+  // Void ratio grows with the generation friction: a bracketing search on [0, 1], each
+  // trial at the friction the bracket's two void ratios interpolate to (regula falsi),
+  // kept within its middle 80% so that a noisy e(friction) cannot stall it at one end.
+  // Each trial is a whole preparation; bisection took 7-8 to reach the paper's loose
+  // and medium void ratios, interpolation about half as many.
   const double target = gen.target_void_ratio, tol = gen.target_tolerance;
   auto trial = [&](double friction) {
     SpecimenState s = prepare_specimen(scene, dt, friction, io);
@@ -305,14 +309,22 @@ SpecimenState prepare(const Scene& scene, double dt, const StageIO& io, std::str
   if (lo.void_ratio >= target - tol) return lo;  // the densest this generation gets
   SpecimenState hi = trial(1.0);
   if (hi.void_ratio <= target + tol) return hi;  // the loosest
-  double f_lo = 0.0, f_hi = 1.0;
+  double f_lo = 0.0, f_hi = 1.0, e_lo = lo.void_ratio, e_hi = hi.void_ratio;
   SpecimenState best = std::fabs(lo.void_ratio - target) < std::fabs(hi.void_ratio - target) ? lo : hi;
   for (int it = 0; it < 8; ++it) {
-    const double f = 0.5 * (f_lo + f_hi);
+    const double span = f_hi - f_lo;
+    double f = e_hi > e_lo ? f_lo + (target - e_lo) / (e_hi - e_lo) * span : f_lo + 0.5 * span;
+    f = std::clamp(f, f_lo + 0.1 * span, f_hi - 0.1 * span);
     SpecimenState s = trial(f);
     if (std::fabs(s.void_ratio - target) < std::fabs(best.void_ratio - target)) best = s;
     if (std::fabs(s.void_ratio - target) <= tol) break;
-    (s.void_ratio < target ? f_lo : f_hi) = f;
+    if (s.void_ratio < target) {
+      f_lo = f;
+      e_lo = s.void_ratio;
+    } else {
+      f_hi = f;
+      e_hi = s.void_ratio;
+    }
   }
   return best;
 }
