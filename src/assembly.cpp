@@ -27,6 +27,8 @@ void configure_laws(DemWorld& world, const Scene& scene, double grain_friction) 
   world.set_law(Kind::bead, Kind::grain, pair_law(bead, beta));
   world.set_law(Kind::bead, Kind::bead, pair_law(bead, beta));
   world.set_local_damping(scene.damping.local);
+  const Membrane m = scene.membrane ? *scene.membrane : Membrane{};
+  world.set_link_iterations(m.link_velocity_iterations, m.link_position_iterations);
 }
 
 StableTimeSteps stable_time_steps(const Scene& scene) {

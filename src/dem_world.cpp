@@ -433,7 +433,7 @@ void DemWorld::integrate(double dt) {
     if (body_[i] && kind_[i] == Kind::wall) power += std::fabs(fx_[i] * state_[i].vx + fy_[i] * state_[i].vy);
   work_in_ += power * dt;
   // Box2D's contacts are proximity records, so iterations only serve the membrane's joints.
-  world_->Step(dt, 8, 3);
+  world_->Step(dt, link_velocity_iterations_, link_position_iterations_);
   copy_state_from_box2d();
   if (!links_.empty()) {
     link_force_.resize(links_.size());

@@ -63,6 +63,12 @@ class DemWorld {
   void set_mass(int id, double mass, double inertia);  // kg, kg m^2 (about the centre)
   void set_fixed_rotation(int id, bool fixed);          // true: the body does not turn
   void set_local_damping(double alpha) { alpha_ = alpha; }
+  // Box2D's solver passes per step; with contacts as proximity records they serve the
+  // membrane's links only.
+  void set_link_iterations(int velocity, int position) {
+    link_velocity_iterations_ = velocity;
+    link_position_iterations_ = position;
+  }
   // The velocity local damping resists (issue 3): by default each body's own velocity
   // (damping against rest, PFC's form); during shear, a grain's velocity relative to
   // the mean velocity of itself and the bodies it touches (walls included), so damping
@@ -208,6 +214,7 @@ class DemWorld {
   PairLaw laws_[kKinds][kKinds];
   double gx_ = 0.0, gy_ = 0.0;  // gravity, m/s^2 (applied by us, so damping sees it)
   double alpha_ = 0.0;
+  int link_velocity_iterations_ = 8, link_position_iterations_ = 3;
   bool damp_relative_ = false;
   double work_in_ = 0.0;
   double max_overlap_ratio_ = 0.0;

@@ -130,6 +130,8 @@ struct Membrane {
   double link_slack = 0.3;                 // a link goes taut at (1 + slack) x the built spacing, -
   double density = 2500;                   // kg/m^3
   ContactMaterial contact{1e8, 1e8, 0.0};  // bead-grain and bead-bead contact
+  int link_velocity_iterations = 8;        // Box2D's velocity passes over the links per step, -
+  int link_position_iterations = 3;        // Box2D's position passes over the links per step, -
 
   template <class V>
   void fields(V& v) {
@@ -142,6 +144,10 @@ struct Membrane {
              "grains' surface and bulge a little before it carries hoop tension");
     v.number("density", density, "kg/m^3", positive(), "bead density");
     v.object("contact", contact, "contact law of the beads");
+    v.integer("link_velocity_iterations", link_velocity_iterations, between(1, 100),
+              "Box2D's velocity iterations over the links per step (Gauss-Seidel around the ring)");
+    v.integer("link_position_iterations", link_position_iterations, between(0, 100),
+              "Box2D's position iterations over the links per step (stretch beyond the taut length corrected)");
   }
 };
 
