@@ -48,7 +48,7 @@ double polygon_area(const std::vector<Point>& p) {
   double twice = 0;
   for (std::size_t i = 0, n = p.size(); i < n; ++i) {
     const Point& a = p[i];
-    const Point& b = p[(i + 1) % n];
+    const Point& b = p[i + 1 == n ? 0 : i + 1];
     twice += a.x * b.y - a.y * b.x;
   }
   return 0.5 * twice;
@@ -115,10 +115,11 @@ void polygon_grid_areas(const std::vector<Point>& poly, double x0, double y0, do
   // lie wholly under; summed down each column at the end.
   full.assign(std::size_t(nx) * (ny + 1), 0.0);
   const double orientation = polygon_area(poly) >= 0 ? 1.0 : -1.0;
+  const double inv_dx = 1.0 / dx, inv_dy = 1.0 / dy;
   const std::size_t n = poly.size();
   for (std::size_t k = 0; k < n; ++k) {
     const Point& a = poly[k];
-    const Point& b = poly[(k + 1) % n];
+    const Point& b = poly[k + 1 == n ? 0 : k + 1];
     if (a.x == b.x) continue;  // vertical edges span no width
     // Counter-clockwise, the lower boundary runs towards +x and is subtracted, the upper
     // one runs towards -x and is added.
@@ -126,15 +127,18 @@ void polygon_grid_areas(const std::vector<Point>& poly, double x0, double y0, do
     const Point& l = a.x < b.x ? a : b;
     const Point& r = a.x < b.x ? b : a;
     const double slope = (r.y - l.y) / (r.x - l.x);
-    const int i0 = std::max(0, int(std::floor((l.x - x0) / dx)));
-    const int i1 = std::min(nx - 1, int(std::floor((r.x - x0) / dx)));
+    // Along the edge du = dy / slope, so the integral of the clamped height over a piece
+    // is the difference of its antiderivative at the two ends divided by the slope.
+    const double inv_slope = r.y != l.y ? (r.x - l.x) / (r.y - l.y) : 0.0;
+    const int i0 = std::max(0, int(std::floor((l.x - x0) * inv_dx)));
+    const int i1 = std::min(nx - 1, int(std::floor((r.x - x0) * inv_dx)));
     for (int i = i0; i <= i1; ++i) {
       const double u0 = std::max(l.x, x0 + i * dx), u1 = std::min(r.x, x0 + (i + 1) * dx);
       const double du = u1 - u0;
       if (du <= 0) continue;
       const double ya = l.y + slope * (u0 - l.x), yb = l.y + slope * (u1 - l.x);
       const double lo = std::min(ya, yb), hi = std::max(ya, yb);
-      const int jlo = int(std::floor((lo - y0) / dy)), jhi = int(std::floor((hi - y0) / dy));
+      const int jlo = int(std::floor((lo - y0) * inv_dy)), jhi = int(std::floor((hi - y0) * inv_dy));
       // Rows wholly below the piece: full height.
       const int below = std::min(std::max(jlo, 0), ny);
       if (below > 0) full[std::size_t(below) * nx + i] += w * du * dy;
@@ -145,7 +149,7 @@ void polygon_grid_areas(const std::vector<Point>& poly, double x0, double y0, do
         if (hi - lo <= 1e-12 * dy)
           integral = std::clamp(0.5 * (ya + yb) - base, 0.0, dy) * du;
         else
-          integral = du * (clamped_integral(yb - base, dy) - clamped_integral(ya - base, dy)) / (yb - ya);
+          integral = (clamped_integral(yb - base, dy) - clamped_integral(ya - base, dy)) * inv_slope;
         area[std::size_t(j) * nx + i] += w * integral;
       }
     }
