@@ -150,11 +150,10 @@ void DemWorld::set_radius(int id, double radius) {
 }
 
 void DemWorld::set_radius_keep_mass(int id, double radius) {
-  b2MassData md;
-  body_[id]->GetMassData(&md);
+  // Only the shape changes: Box2D's mass data (mass, centre) stays as it is, and the
+  // broad phase picks the new radius up when it syncs the fixture after the next step.
   static_cast<b2CircleShape*>(body_[id]->GetFixtureList()->GetShape())->m_radius = radius;
   state_[id].radius = radius;
-  body_[id]->SetMassData(&md);
 }
 
 void DemWorld::set_mass(int id, double mass, double inertia) {
