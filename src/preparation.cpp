@@ -144,6 +144,14 @@ std::string preparation_key(const Scene& scene) {
   return key.dump();
 }
 
+double generation_time_step(const Scene& scene, double dt) {
+  if (scene.time.dt > 0) return dt;  // a fixed step is the scene's choice throughout
+  Scene box = scene;
+  box.membrane.reset();
+  box.fluid.reset();
+  return std::max(dt, scene.time.safety * stable_time_steps(box).contact);
+}
+
 SpecimenState prepare_specimen(const Scene& scene, double dt, double generation_friction, const StageIO& io) {
   const Generation& gen = scene.generation;
   Random rng(std::uint64_t(scene.seed));
@@ -155,7 +163,7 @@ SpecimenState prepare_specimen(const Scene& scene, double dt, double generation_
   const std::vector<b2Vec2> pos = place(radii, gen.shrink, W, H, rng);
 
   Assembly a;
-  a.dt = dt;
+  a.dt = generation_time_step(scene, dt);  // grains and walls only until the membrane comes
   a.world = std::make_unique<DemWorld>(scene.gravity[0], scene.gravity[1]);
   DemWorld& w = *a.world;
   configure_laws(w, scene, generation_friction);
@@ -174,7 +182,7 @@ SpecimenState prepare_specimen(const Scene& scene, double dt, double generation_
 
   // Grow: radii from r/shrink to r over growth_time, walls still.
   Progress grow(io.progress, "generation: growth");
-  const long long grow_steps = std::max<long long>(1, (long long)std::ceil(gen.growth_time / dt));
+  const long long grow_steps = std::max<long long>(1, (long long)std::ceil(gen.growth_time / a.dt));
   for (long long k = 0; k < grow_steps; ++k) {
     const double f = 1.0 / gen.shrink + (1.0 - 1.0 / gen.shrink) * double(k + 1) / double(grow_steps);
     for (std::size_t g = 0; g < radii.size(); ++g) w.set_radius_keep_mass(a.grains[g], f * radii[g]);
@@ -224,7 +232,9 @@ SpecimenState prepare_specimen(const Scene& scene, double dt, double generation_
     return s;
   }
 
-  // Enclose: membrane ring around the box's inner rectangle, walls onto the ring.
+  // Enclose: membrane ring around the box's inner rectangle, walls onto the ring. From
+  // here the beads, lighter than the grains, set the step.
+  a.dt = dt;
   const double x0 = w.position(a.left).x, x1 = w.position(a.right).x;
   const double y0 = w.position(a.bottom).y, y1 = w.position(a.top).y;
   for (int wall : {a.left, a.right, a.bottom, a.top}) w.remove_body(wall);
