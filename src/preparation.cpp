@@ -163,7 +163,12 @@ SpecimenState prepare_specimen(const Scene& scene, double dt, double generation_
   const std::vector<b2Vec2> pos = place(radii, gen.shrink, W, H, rng);
 
   Assembly a;
-  a.dt = generation_time_step(scene, dt);  // grains and walls only until the membrane comes
+  // The generation keeps the consolidation's step. (Stepping it at the grains' own
+  // stable step, 2.2x larger, halved test 1's preparation, but the specimens it made
+  // let a membrane bead be pinched between a platen and a grain at 6% strain in tests
+  // 4-7 of `reproduce` (overlap 0.58-0.75 of its radius); not used until that is
+  // understood. See generation_time_step.)
+  a.dt = dt;
   a.world = std::make_unique<DemWorld>(scene.gravity[0], scene.gravity[1]);
   DemWorld& w = *a.world;
   configure_laws(w, scene, generation_friction);
@@ -232,9 +237,7 @@ SpecimenState prepare_specimen(const Scene& scene, double dt, double generation_
     return s;
   }
 
-  // Enclose: membrane ring around the box's inner rectangle, walls onto the ring. From
-  // here the beads, lighter than the grains, set the step.
-  a.dt = dt;
+  // Enclose: membrane ring around the box's inner rectangle, walls onto the ring.
   const double x0 = w.position(a.left).x, x1 = w.position(a.right).x;
   const double y0 = w.position(a.bottom).y, y1 = w.position(a.top).y;
   for (int wall : {a.left, a.right, a.bottom, a.top}) w.remove_body(wall);
