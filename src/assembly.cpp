@@ -29,6 +29,7 @@ void configure_laws(DemWorld& world, const Scene& scene, double grain_friction) 
   world.set_local_damping(scene.damping.local);
   const Membrane m = scene.membrane ? *scene.membrane : Membrane{};
   world.set_link_iterations(m.link_velocity_iterations, m.link_position_iterations);
+  world.set_beads_rotate(m.beads_rotate);
 }
 
 StableTimeSteps stable_time_steps(const Scene& scene) {

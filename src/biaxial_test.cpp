@@ -135,6 +135,7 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
       const double s3 = sigma3, s1 = s3 + wall_deviator(a);
       const double u = coupling.fluid ? coupling.fluid->mean_pressure() : sigma3 - L.cell_pressure;
       if (constant_volume) L.area_error_max = std::max(L.area_error_max, std::fabs(A - L.A0) / L.A0);
+      L.drift_max = std::max(L.drift_max, std::fabs(lateral_drift(a)));
       const double s1e = s1 - u, s3e = s3 - u;
       const double sin_phi = (s1e - s3e) / (s1e + s3e);
       const double e = void_ratio(a);
@@ -226,6 +227,7 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
   // widens the middle.
   summary["shear_localisation_index"] = localisation_index(local_shear_strain(w, snapshots.reference()));
   summary["bulge_ratio"] = bulge_ratio(a);
+  summary["lateral_drift_max_m"] = L.drift_max;
   summary["contacts_final"] = w.contacts().size();
   const json snaps = snapshots.record();
   summary["fabric"] = snaps["fabric"];

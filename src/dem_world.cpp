@@ -82,7 +82,7 @@ int DemWorld::append_body(b2Body* body, Kind kind, double radius, double density
   density_.push_back(density);
   inertia_.push_back(inertia);
   inv_inertia_.push_back(inertia > 0 ? 1.0 / inertia : 0.0);
-  fixed_rotation_.push_back(0);
+  fixed_rotation_.push_back(kind == Kind::bead && !beads_rotate_);
   for (auto* v : {&fx_, &fy_, &tq_}) v->push_back(0.0);
   q_.push_back(FixedForce());
   fixed_v_.push_back(FixedVelocity());
@@ -167,6 +167,12 @@ void DemWorld::set_mass(int id, double mass, double inertia) {
   inv_inertia_[id] = inertia > 0 ? 1.0 / inertia : 0.0;
 }
 
+void DemWorld::set_beads_rotate(bool on) {
+  beads_rotate_ = on;
+  for (int id = 0, n = size(); id < n; ++id)
+    if (kind_[id] == Kind::bead) set_fixed_rotation(id, !on);
+}
+
 void DemWorld::set_fixed_rotation(int id, bool fixed) {
   fixed_rotation_[id] = fixed;
   if (fixed) state_[id].w = 0;
@@ -229,7 +235,12 @@ void DemWorld::begin_step() {
   std::fill(q_.begin(), q_.end(), FixedForce());
   contacts_.clear();
   contact_count_.assign(body_.size(), 0);
-  max_overlap_ratio_ = 0.0;
+}
+
+// A new deepest overlap: the contact just recorded.
+void DemWorld::note_deepest(double ratio) {
+  const ContactRecord& c = contacts_.back();
+  deepest_ = {ratio, c.a, c.b, c.cx, c.cy, steps_};
 }
 
 // Written field by field into the vector's own storage: a record built on the stack
@@ -293,7 +304,7 @@ bool DemWorld::disk_contact(double& shear, int a, int b, double dt) {
   ++contact_count_[a];
   ++contact_count_[b];
   const double r_min = std::min(ra, rb);
-  if (overlap > max_overlap_ratio_ * r_min) max_overlap_ratio_ = overlap / r_min;  // (divides on a new maximum only)
+  if (overlap > deepest_.ratio * r_min) note_deepest(overlap / r_min);  // (divides on a new maximum only)
   return true;
 }
 
@@ -332,7 +343,7 @@ bool DemWorld::wall_contact(double& shear, int w, int b, double dt) {
   record_contact(w, b, n, b2Vec2(B.x - lb * n.x, B.y - lb * n.y), f, overlap);
   ++contact_count_[w];
   ++contact_count_[b];
-  if (overlap > max_overlap_ratio_ * rb) max_overlap_ratio_ = overlap / rb;
+  if (overlap > deepest_.ratio * rb) note_deepest(overlap / rb);
   return true;
 }
 
@@ -383,6 +394,7 @@ std::vector<ContactRecord> DemWorld::contacts_in_pair_order() const {
 }
 
 void DemWorld::integrate(double dt) {
+  ++steps_;
   if (!links_.empty() && alpha_ > 0) {
     jx_.assign(body_.size(), 0.0);
     jy_.assign(body_.size(), 0.0);
@@ -484,19 +496,6 @@ void DemWorld::set_solver_state(const SolverState& s) {
   for (std::size_t k = 0; k < links_.size(); ++k) static_cast<b2DistanceJoint*>(links_[k])->SetSolverState(&s.link_impulses[3 * k]);
   link_force_.clear();
   for (std::size_t k = 0; k < s.link_forces.size() / 2; ++k) link_force_.push_back(b2Vec2(s.link_forces[2 * k], s.link_forces[2 * k + 1]));
-}
-
-const ContactRecord* DemWorld::deepest_contact() const {
-  const ContactRecord* best = nullptr;
-  double worst = -1;
-  for (const auto& c : contacts_) {
-    const double r = kind_[c.a] == Kind::wall ? state_[c.b].radius : std::min(state_[c.a].radius, state_[c.b].radius);
-    if (c.overlap / r > worst) {
-      worst = c.overlap / r;
-      best = &c;
-    }
-  }
-  return best;
 }
 
 std::vector<DemWorld::History> DemWorld::histories() const {

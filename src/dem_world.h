@@ -62,6 +62,14 @@ class DemWorld {
   void set_radius_keep_mass(int id, double radius);
   void set_mass(int id, double mass, double inertia);  // kg, kg m^2 (about the centre)
   void set_fixed_rotation(int id, bool fixed);          // true: the body does not turn
+  // Whether membrane beads turn (existing beads and those added later). They do not
+  // by default: frictionless against the grains, the only torque on a bead is a
+  // platen's friction, and a bead free to turn rolls on the platen like a ball
+  // bearing. The ring then offers no resistance to the specimen sliding sideways
+  // between the platens: in the coupled tests the fluid's net lateral force (buoyancy
+  // and membrane push do not cancel where Ergun drag is far below n grad u) carried
+  // whole specimens sideways at 2 m/s until beads fell off a platen's end (session 5).
+  void set_beads_rotate(bool on);
   void set_local_damping(double alpha) { alpha_ = alpha; }
   // Box2D's solver passes per step; with contacts as proximity records they serve the
   // membrane's links only.
@@ -132,8 +140,19 @@ class DemWorld {
   int contact_count(int id) const { return contact_count_[id]; }  // touching pairs of a body this step
   // Mean |net force| on dynamic disks over mean contact force (this step), -.
   double unbalanced_ratio() const;
-  double max_overlap_ratio() const { return max_overlap_ratio_; }  // overlap / smaller radius
-  const ContactRecord* deepest_contact() const;  // the contact of max_overlap_ratio, or nullptr
+  // The deepest overlap since the last reset_max_overlap(), over every step in
+  // between (the run guard looks every 100 steps; a bead can pass through a wall in
+  // fewer), and where it was.
+  struct DeepestOverlap {
+    double ratio = 0;  // overlap / smaller radius (the disk's for a wall), -
+    int a = -1, b = -1;  // body ids (a is the wall for wall contacts)
+    double x = 0, y = 0;  // contact point, m
+    long long step = -1;  // steps since the world was built
+  };
+  double max_overlap_ratio() const { return deepest_.ratio; }
+  const DeepestOverlap& deepest_overlap() const { return deepest_; }
+  void reset_max_overlap() { deepest_ = DeepestOverlap(); }
+  long long steps() const { return steps_; }  // integrate() calls since the world was built
   b2World& box2d() { return *world_; }
 
   // Contact histories (tangential spring force) by body pair, a < b.
@@ -199,6 +218,7 @@ class DemWorld {
   std::vector<BodyState> state_;
   std::vector<double> density_, inertia_, inv_inertia_;  // kg/m^3, kg m^2, 1/(kg m^2) (0: does not turn)
   std::vector<std::uint8_t> fixed_rotation_;
+  bool beads_rotate_ = false;
   std::vector<double> fx_, fy_, tq_;
   std::vector<FixedForce> q_;
   std::vector<FixedVelocity> fixed_v_;
@@ -217,7 +237,9 @@ class DemWorld {
   int link_velocity_iterations_ = 8, link_position_iterations_ = 3;
   bool damp_relative_ = false;
   double work_in_ = 0.0;
-  double max_overlap_ratio_ = 0.0;
+  DeepestOverlap deepest_;
+  long long steps_ = 0;  // integrate() calls
+  void note_deepest(double ratio);
   static constexpr int kProximityTestEvery = 16;  // steps between AABB tests of pairs apart
   unsigned proximity_pass_ = 0;
 };

@@ -105,4 +105,15 @@ double bulge_ratio(const Assembly& a) {
   return ends > 0 ? width(0.4, 0.6) / ends : NAN;
 }
 
+double lateral_drift(const Assembly& a) {
+  const DemWorld& w = *a.world;
+  double area = 0, moment = 0;
+  for (int id : a.grains) {
+    const double r = w.radius(id);
+    area += r * r;
+    moment += r * r * w.position(id).x;
+  }
+  return area > 0 ? moment / area - w.position(a.bottom).x : 0.0;
+}
+
 }  // namespace porebox

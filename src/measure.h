@@ -32,5 +32,9 @@ double coordination_number(const Assembly& a);
 // fifths next to the walls' bands (10-30% and 70-90% of the height), from the beads'
 // extent: > 1 when the specimen bulges, -.
 double bulge_ratio(const Assembly& a);
+// Horizontal offset of the grains' centroid (by area) from the bottom wall's centre, m:
+// how far the specimen has slid sideways between the platens (they are 3 widths long
+// by default, so beads leave them beyond about one width).
+double lateral_drift(const Assembly& a);
 
 }  // namespace porebox

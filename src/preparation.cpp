@@ -201,6 +201,7 @@ SpecimenState prepare_specimen(const Scene& scene, double dt, double generation_
     grow.update(a.steps, double(k + 1) / grow_steps, "radius " + std::to_string(int(100 * f)) + "%");
   }
   grow.done("grown to full radii");
+  check_stability(a, "generation", {1.0});  // the growth's last steps, at the growth's bound
 
   // Close the box to the generation pressure.
   const double kn_wall = w.law(Kind::wall, Kind::grain).kn;

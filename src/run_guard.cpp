@@ -48,13 +48,15 @@ void check_stability(const Assembly& a, const std::string& stage, const GuardLim
   if (w.force_overflow())
     throw UnstableRun("unstable: a contact force beyond 1e9 N (the range of the force sums): the stiffness or "
                       "loading is far beyond what the time step resolves" + when());
-  if (w.max_overlap_ratio() > limits.max_overlap_ratio) {
+  // The deepest overlap of every step since the last check, not only this one's.
+  const DemWorld::DeepestOverlap d = w.deepest_overlap();
+  a.world->reset_max_overlap();
+  if (d.ratio > limits.max_overlap_ratio) {
     std::ostringstream s;
-    const ContactRecord* c = w.deepest_contact();
-    s << "unstable: the overlap of " << (c ? where(c->a) + " and " + where(c->b) : std::string("a contact"))
-      << (c ? " at (" + std::to_string(c->cx) + ", " + std::to_string(c->cy) + ") m" : std::string(""))
-      << " reached " << w.max_overlap_ratio() << " of the smaller radius (bound "
-      << limits.max_overlap_ratio << "): the time step or loading is too large for the stiffness" << when();
+    s << "unstable: the overlap of " << where(d.a) << " and " << where(d.b) << " at (" << std::to_string(d.x) << ", "
+      << std::to_string(d.y) << ") m reached " << d.ratio << " of the smaller radius (bound " << limits.max_overlap_ratio
+      << ", " << w.steps() - d.step << " steps before this check): the time step or loading is too large for the "
+      << "stiffness" << when();
     throw UnstableRun(s.str());
   }
   if (energy) energy->check(*a.world, when());

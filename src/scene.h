@@ -132,6 +132,7 @@ struct Membrane {
   ContactMaterial contact{1e8, 1e8, 0.0};  // bead-grain and bead-bead contact
   int link_velocity_iterations = 8;        // Box2D's velocity passes over the links per step, -
   int link_position_iterations = 3;        // Box2D's position passes over the links per step, -
+  bool beads_rotate = false;               // beads turn under contact torques, -
 
   template <class V>
   void fields(V& v) {
@@ -148,6 +149,10 @@ struct Membrane {
               "Box2D's velocity iterations over the links per step (Gauss-Seidel around the ring)");
     v.integer("link_position_iterations", link_position_iterations, between(0, 100),
               "Box2D's position iterations over the links per step (stretch beyond the taut length corrected)");
+    v.flag("beads_rotate", beads_rotate,
+           "beads turn under contact torques; default false: a membrane element does not roll (frictionless on "
+           "the grains, a rolling bead on a platen is a ball bearing and the specimen slides sideways between "
+           "the platens under any net lateral force)");
   }
 };
 

@@ -147,10 +147,10 @@ TEST_CASE("resume refuses a changed scene, a missing or damaged checkpoint, with
   CHECK(err.find(d + "/r/checkpoint.pbox: truncated checkpoint") != std::string::npos);
   // Another format version.
   std::string v2 = ck;
-  v2[8] = 2;
+  v2[8] = 7;
   std::ofstream(d + "/r/checkpoint.pbox", std::ios::binary) << v2;
   CHECK(cli({"resume", d + "/r"}, &err) == kExitBadInput);
-  CHECK(err.find("checkpoint format version 2; this porebox reads version 1 (run the scene again)") != std::string::npos);
+  CHECK(err.find("checkpoint format version 7; this porebox reads version 2 (run the scene again)") != std::string::npos);
   // A specimen file is not a checkpoint.
   fs::copy_file(d + "/r/specimen.bin", d + "/r/checkpoint.pbox", fs::copy_options::overwrite_existing);
   CHECK(cli({"resume", d + "/r"}, &err) == kExitBadInput);

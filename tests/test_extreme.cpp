@@ -107,8 +107,11 @@ TEST_CASE("extreme: sigma3 = 1 kPa completes (consolidated at the dry preparatio
 }
 TEST_CASE("extreme: sigma3 = 10 MPa stops as unstable (overlap beyond half a radius)") {
   const Outcome r = run_extreme("sigma3_10MPa");
-  stops_unstable(r, "shear");  // consolidated at the dry step; the first shear steps overlap
-  CHECK(r.summary["message"].get<std::string>().find("of the smaller radius (bound 0.5)") != std::string::npos);
+  // A bead-grain overlap of 0.61 r while consolidating (50 steps before a check: the
+  // guard sees every step since session 5; before, only each 100th, and this scene
+  // stopped in the first shear steps).
+  stops_unstable(r, "consolidation");
+  CHECK(r.summary["message"].get<std::string>().find("of the smaller radius (bound 0.5, ") != std::string::npos);
 }
 TEST_CASE("extreme: a loose specimen (target e = 0.30) completes at the loosest e reached") {
   const Outcome r = run_extreme("loose_e030");

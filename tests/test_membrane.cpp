@@ -66,3 +66,44 @@ TEST_CASE("300 links close the ring around 0.1 x 0.2 m at about 2 mm, beads 0.8 
   CHECK(x0 == doctest::Approx(-0.05).epsilon(1e-9));
   CHECK(x1 == doctest::Approx(0.05).epsilon(1e-9));
 }
+
+// A bead on a platen, pressed down by N and pushed sideways at its centre by T < mu N.
+// Returns its displacement after `t` seconds and its spin.
+static void push_bead_on_platen(bool rotate, double t, double& dx, double& spin, double& mass) {
+  DemWorld w(0, 0);
+  w.set_law(Kind::wall, Kind::bead, {1e8, 1e8, 0.5, 0.0});
+  w.set_local_damping(0.0);
+  w.set_beads_rotate(rotate);
+  const double r = 0.8e-3, N = 100, T = 10;
+  const int wall = w.add_wall(0, 0, 0, 1, 1.0);
+  const int b = w.add_disk(Kind::bead, 0, r - N / 1e8, r, 2500);  // at its static overlap
+  (void)wall;
+  w.refresh_pairs();
+  const double dt = 5e-7;
+  const int steps = int(std::lround(t / dt));
+  for (int s = 0; s < steps; ++s) {
+    w.begin_step();
+    w.compute_contact_forces(dt);
+    w.add_force(b, T, -N);
+    w.integrate(dt);
+  }
+  dx = w.position(b).x;
+  spin = w.spin(b);
+  mass = w.mass(b);
+}
+
+TEST_CASE("a bead pushed along a platen below mu N stays put (static friction), a turning bead would roll at 2T/3m") {
+  const double t = 0.01, T = 10;
+  double dx, spin, m;
+  push_bead_on_platen(false, t, dx, spin, m);
+  // The tangential spring takes T: the bead moves by T/ks (twice that at the
+  // undamped spring's turning points), not along the platen.
+  CHECK(std::fabs(dx) <= 2.0 * T / 1e8 * (1 + 1e-6));
+  CHECK(spin == 0.0);
+  // Turning (membrane.beads_rotate): a disk (I = m r^2 / 2) pushed at its centre rolls
+  // without slipping when T < 3 mu N, x = T t^2 / (3 m), whatever the friction: the
+  // ball bearing that let specimens slide between the platens.
+  push_bead_on_platen(true, t, dx, spin, m);
+  CHECK(dx == doctest::Approx(T * t * t / (3 * m)).epsilon(0.02));
+  CHECK(spin < 0);
+}

@@ -70,3 +70,41 @@ TEST_CASE("energy guard: work done by outside forces is allowed to feed the kine
   CHECK(w.kinetic_energy() == doctest::Approx(w.work_in()).epsilon(0.01));
   CHECK(w.kinetic_energy() > 0);
 }
+
+TEST_CASE("overlap guard: an overlap deeper than the bound between two checks is caught, with where and when") {
+  Assembly a;
+  a.world = std::make_unique<DemWorld>(0, 0);
+  DemWorld& w = *a.world;
+  w.set_law(Kind::grain, Kind::grain, PairLaw{1e8, 1e8, 0.5, 0.0});
+  const double r = 2e-3;
+  const int p = w.add_disk(Kind::grain, -0.5 * r, 0, r, 2500);
+  const int q = w.add_disk(Kind::grain, 0.5 * r, 0, r, 2500);  // overlap r: beyond the bound 0.5
+  w.refresh_pairs();
+  const double dt = 1e-7;
+  auto step = [&]() {
+    w.begin_step();
+    w.compute_contact_forces(dt);
+    w.integrate(dt);
+    ++a.steps;
+  };
+  step();
+  // Apart again before the guard looks: 99 steps without contact.
+  w.set_position(p, -2 * r, 0, 0);
+  w.set_position(q, 2 * r, 0, 0);
+  w.set_velocity(p, 0, 0, 0);
+  w.set_velocity(q, 0, 0, 0);
+  for (int s = 0; s < 99; ++s) step();
+  CHECK(w.contacts().empty());
+  std::string message;
+  try {
+    check_stability(a, "test", {});
+  } catch (const UnstableRun& e) {
+    message = e.what();
+  }
+  CHECK(message.find("the overlap of grain 0 and grain 1 at (0.000000, 0.000000) m reached 1 of the smaller radius") !=
+        std::string::npos);
+  CHECK(message.find("100 steps before this check") != std::string::npos);
+  // The check resets the running maximum: the next interval is judged on its own.
+  for (int s = 0; s < 100; ++s) step();
+  CHECK_NOTHROW(check_stability(a, "test", {}));
+}
