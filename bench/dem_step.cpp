@@ -16,6 +16,7 @@
 
 #include "fluid_coupling.h"
 #include "measure.h"
+#include "run_guard.h"
 #include "scene_load.h"
 #include "specimen_file.h"
 
@@ -41,6 +42,10 @@ double run_case(const Scene& scene, const SpecimenState& spec, double dt, int st
     else
       apply_confining_pressure(w, a.ring, 100e3);
     w.integrate(dt);
+    // Timed on a stable run only: at a step above the case's own stable one (24 x 48
+    // cells at 2e-6 s until session 5) the grains fly apart and the broad phase's pair
+    // search (AddPair, 54% of that profile) is what gets timed.
+    if ((s + 1) % 100 == 0) check_stability(a, "bench", {});
   }
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return 1e9 * secs / (double(steps) * bodies);
@@ -183,9 +188,13 @@ int main(int argc, char** argv) {
   for (const Case& c : {Case{"dry_static", false, nullptr}, Case{"dry_shear", true, nullptr},
                         Case{"fluid_3x6_shear", true, &paper}, Case{"fluid_24x48_shear", true, &fine}}) {
     if (argc > 6 && std::string(argv[6]) != c.name) continue;
+    // Each case at the step a run of it would take, at most the LAMMPS peer's.
+    Scene sc = scene;
+    if (c.fluid) sc.fluid = *c.fluid; else sc.fluid.reset();
+    const double dt_case = std::min(dt, choose_time_step(sc, argv[2]));
     std::vector<double> t;
-    for (int r = 0; r < repeats; ++r) t.push_back(run_case(scene, spec, dt, steps, c.shear, c.fluid));
+    for (int r = 0; r < repeats; ++r) t.push_back(run_case(scene, spec, dt_case, steps, c.shear, c.fluid));
     std::sort(t.begin(), t.end());
-    std::printf("case %s ns_per_particle_step min %.1f median %.1f\n", c.name, t.front(), t[t.size() / 2]);
+    std::printf("case %s ns_per_particle_step min %.1f median %.1f dt %.3g\n", c.name, t.front(), t[t.size() / 2], dt_case);
   }
 }

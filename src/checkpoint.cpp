@@ -44,7 +44,7 @@ std::string encode_checkpoint(const Checkpoint& c) {
   w.str(c.snapshots.record);
   w.put<std::uint8_t>(c.fluid.present);
   if (c.fluid.present) {
-    for (const auto* v : {&c.fluid.u, &c.fluid.u_star, &c.fluid.n1, &c.fluid.pore1}) w.doubles(*v);
+    for (const auto* v : {&c.fluid.u, &c.fluid.u_star, &c.fluid.n1, &c.fluid.pore1, &c.fluid.factored}) w.doubles(*v);
     w.put<std::uint8_t>(c.fluid.first);
     w.put<double>(c.fluid.max_balance);
   }
@@ -91,7 +91,7 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& name) 
   c.snapshots.record = r.str();
   c.fluid.present = r.get<std::uint8_t>() != 0;
   if (c.fluid.present) {
-    for (auto* v : {&c.fluid.u, &c.fluid.u_star, &c.fluid.n1, &c.fluid.pore1}) *v = r.doubles();
+    for (auto* v : {&c.fluid.u, &c.fluid.u_star, &c.fluid.n1, &c.fluid.pore1, &c.fluid.factored}) *v = r.doubles();
     c.fluid.first = r.get<std::uint8_t>() != 0;
     c.fluid.max_balance = r.get<double>();
   }

@@ -20,7 +20,7 @@
 
 namespace porebox {
 
-constexpr std::uint32_t kCheckpointFormatVersion = 2;  // 2: drift_max (session 5)
+constexpr std::uint32_t kCheckpointFormatVersion = 2;  // 2: drift_max, the pressure solver's factored matrix (session 5)
 
 // The shear loop's state besides the world (biaxial_test.cpp).
 struct ShearLoopState {
@@ -45,6 +45,7 @@ struct SnapshotState {
 struct FluidState {
   bool present = false;
   std::vector<double> u, u_star, n1, pore1;
+  std::vector<double> factored;  // the pressure matrix whose factors the solver keeps (empty: none)
   bool first = true;
   double max_balance = 0;
 };

@@ -26,7 +26,7 @@ void pressure_gradient(const PoreGrid& grid, const std::vector<double>& u, std::
 
 void ergun_drag(double n, double d50, double viscosity, double density, double wx, double wy, double& fx,
                 double& fy) {
-  const double w = std::hypot(wx, wy);
+  const double w = std::sqrt(wx * wx + wy * wy);
   const double coeff = (1.0 - n) * (150.0 * viscosity * (1.0 - n) / (n * d50 * d50) + 1.75 * density * w / d50);
   fx = coeff * wx;
   fy = coeff * wy;
@@ -53,7 +53,7 @@ void grain_coupling_forces(const PoreGrid& grid, const std::vector<double>& gx, 
       // paper's k (2e-4 of it); it would exceed it where the two disagree: at a k
       // far above the grains' own (k = 1 m/s: 20x), and in cells a grain all but
       // fills or all but misses, where porosity is outside Ergun's range.
-      const double cap = n * std::hypot(flow_gx[c], flow_gy[c]), fd = std::hypot(fdx, fdy);
+      const double cap = n * std::sqrt(flow_gx[c] * flow_gx[c] + flow_gy[c] * flow_gy[c]), fd = std::sqrt(fdx * fdx + fdy * fdy);
       if (fd > cap) {
         fdx *= cap / fd;
         fdy *= cap / fd;

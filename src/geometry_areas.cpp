@@ -36,6 +36,8 @@ double quadrant(double x, double y, double r) {
 
 }  // namespace
 
+double disk_quadrant_area(double cx, double cy, double r, double x, double y) { return quadrant(x - cx, y - cy, r); }
+
 double disk_rectangle_area(double cx, double cy, double r, double x0, double y0, double x1, double y1) {
   if (x1 <= cx - r || x0 >= cx + r || y1 <= cy - r || y0 >= cy + r) return 0.0;
   if (x0 <= cx - r && x1 >= cx + r && y0 <= cy - r && y1 >= cy + r) return kPi * r * r;

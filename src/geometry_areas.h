@@ -13,6 +13,8 @@ struct Point {
 // the area of the disk in a quadrant {X <= x, Y <= y} (closed form in asin and
 // square roots) by inclusion-exclusion over the rectangle's corners.
 double disk_rectangle_area(double cx, double cy, double r, double x0, double y0, double x1, double y1);
+// Area of the disk (cx, cy, r) in the quadrant {X <= x, Y <= y}, m^2 (that closed form).
+double disk_quadrant_area(double cx, double cy, double r, double x, double y);
 
 // Area of the simple polygon `poly` (either orientation) inside [x0, x1] x [y0, y1],
 // m^2: Sutherland-Hodgman clipping, then the shoelace formula. `scratch` is reused.

@@ -144,7 +144,9 @@ void PoreFluid::merge_small_cells() {
   g_n1v_.resize(n);
 }
 
-FluidState PoreFluid::state() const { return {true, u_, u_star_, n1_, pore1_, first_, max_balance_}; }
+FluidState PoreFluid::state() const {
+  return {true, u_, u_star_, n1_, pore1_, solver_.factored_values(), first_, max_balance_};
+}
 
 void PoreFluid::set_state(const FluidState& s) {
   const std::size_t n = std::size_t(grid_.cells());
@@ -157,6 +159,7 @@ void PoreFluid::set_state(const FluidState& s) {
   pore1_ = s.pore1;
   first_ = s.first;
   max_balance_ = s.max_balance;
+  solver_.restore_factors(s.factored);
 }
 
 double PoreFluid::mean_pressure() const {

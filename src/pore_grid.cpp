@@ -32,13 +32,33 @@ void PoreGrid::for_each_piece(double x, double y, double r, F f) const {
     if (kPi * r * r - below > 0) f(j1 * nx_ + i0, kPi * r * r - below);
     return;
   }
-  for (int j = j0; j <= j1; ++j)
-    for (int i = i0; i <= i1; ++i) {
-      const double cx0 = i == 0 ? -INFINITY : x0_ + i * dx_, cx1 = i == nx_ - 1 ? INFINITY : x0_ + (i + 1) * dx_;
-      const double cy0 = j == 0 ? -INFINITY : y0_ + j * dy_, cy1 = j == ny_ - 1 ? INFINITY : y0_ + (j + 1) * dy_;
-      const double a = disk_rectangle_area(x, y, r, cx0, cy0, cx1, cy1);
-      if (a > 0) f(j * nx_ + i, a);
+  // Across several lines: G(X, Y), the disk's area left of X and below Y, at the
+  // grid lines it crosses (the span's outer lines lie beyond the disk: G is 0 or the
+  // whole there, as at the grid's edges, where the cells reach to infinity), and each
+  // cell's piece by inclusion-exclusion, G(X1, Y1) - G(X0, Y1) - G(X1, Y0) + G(X0, Y0):
+  // one quadrant per corner inside the disk's span and one segment per line, where
+  // four quadrants per cell took 40% of a 24 x 48 step (perf).
+  const int ni = i1 - i0;
+  const double full = kPi * r * r;
+  std::vector<double>& lo = corner_lo_;
+  std::vector<double>& hi = corner_hi_;
+  lo.assign(ni + 2, 0.0);  // G along Y = -infinity
+  hi.resize(ni + 2);
+  for (int j = j0; j <= j1; ++j) {
+    const bool last = j == j1;  // the row's top is Y = +infinity
+    const double yt = y0_ + (j + 1) * dy_;
+    hi[0] = 0.0;
+    for (int k = 1; k <= ni; ++k) {
+      const double xl = x0_ + (i0 + k) * dx_;
+      hi[k] = last ? disk_left_of_area(x, r, xl) : disk_quadrant_area(x, y, r, xl, yt);
     }
+    hi[ni + 1] = last ? full : disk_left_of_area(y, r, yt);
+    for (int k = 0; k <= ni; ++k) {
+      const double a = hi[k + 1] - hi[k] - lo[k + 1] + lo[k];
+      if (a > 0) f(j * nx_ + i0 + k, a);
+    }
+    std::swap(lo, hi);
+  }
 }
 
 double PoreGrid::porosity(int c) const {

@@ -61,6 +61,7 @@ class PoreGrid {
   std::vector<GrainPiece> pieces_;
   std::vector<int> first_;
   std::vector<double> scratch_;  // polygon_grid_areas' column sums
+  mutable std::vector<double> corner_lo_, corner_hi_;  // for_each_piece's G along two grid rows
 };
 
 }  // namespace porebox

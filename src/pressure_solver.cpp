@@ -1,7 +1,6 @@
 #include "pressure_solver.h"
 
 #include <algorithm>
-#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -51,21 +50,81 @@ double fixed_point_bound(const FlowCells& c, double dt, double alpha) {
   return rho;
 }
 
-void PressureSolver::assemble(const FlowCells& c, double dt, double alpha) {
+// The 5-point pattern of the grid (both triangles), built once per grid size, and
+// where each entry sits in the value array.
+void PressureSolver::build_pattern(const FlowCells& c) {
   const int n = c.nx * c.ny;
-  triplets_.clear();
-  for (int i = 0; i < n; ++i) triplets_.emplace_back(i, i, c.volume[i] / (c.modulus[i] * dt));
+  std::vector<Eigen::Triplet<double>> t;
+  for (int i = 0; i < n; ++i) t.emplace_back(i, i, 1.0);
+  for (int row = 0; row < c.ny; ++row)
+    for (int col = 0; col < c.nx; ++col) {
+      const int i = row * c.nx + col;
+      if (col + 1 < c.nx) t.insert(t.end(), {{i, i + 1, 1.0}, {i + 1, i, 1.0}});
+      if (row + 1 < c.ny) t.insert(t.end(), {{i, i + c.nx, 1.0}, {i + c.nx, i, 1.0}});
+    }
+  matrix_.resize(n, n);
+  matrix_.setFromTriplets(t.begin(), t.end());
+  matrix_.makeCompressed();
+  auto at = [&](int r, int col) {
+    const int* inner = matrix_.innerIndexPtr();
+    const int* outer = matrix_.outerIndexPtr();
+    return int(std::lower_bound(inner + outer[col], inner + outer[col + 1], r) - inner);
+  };
+  diag_at_.assign(n, -1);
+  east_at_.assign(2 * n, -1);
+  north_at_.assign(2 * n, -1);
+  for (int row = 0; row < c.ny; ++row)
+    for (int col = 0; col < c.nx; ++col) {
+      const int i = row * c.nx + col;
+      diag_at_[i] = at(i, i);
+      if (col + 1 < c.nx) {
+        east_at_[2 * i] = at(i, i + 1);
+        east_at_[2 * i + 1] = at(i + 1, i);
+      }
+      if (row + 1 < c.ny) {
+        north_at_[2 * i] = at(i, i + c.nx);
+        north_at_[2 * i + 1] = at(i + c.nx, i);
+      }
+    }
+  ldlt_.analyzePattern(matrix_);
+  pattern_nx_ = c.nx;
+  pattern_ny_ = c.ny;
+  factored_values_.clear();
+}
+
+void PressureSolver::assemble_values(const FlowCells& c, double dt, double alpha) {
+  if (pattern_nx_ != c.nx || pattern_ny_ != c.ny) build_pattern(c);
+  double* v = matrix_.valuePtr();
+  std::fill(v, v + matrix_.nonZeros(), 0.0);
+  const int n = c.nx * c.ny;
+  for (int i = 0; i < n; ++i) v[diag_at_[i]] = c.volume[i] / (c.modulus[i] * dt);
   for_each_face(
       c,
       [&](int i, int j, double t) {
-        triplets_.emplace_back(i, i, alpha * t);
-        triplets_.emplace_back(j, j, alpha * t);
-        triplets_.emplace_back(i, j, -alpha * t);
-        triplets_.emplace_back(j, i, -alpha * t);
+        v[diag_at_[i]] += alpha * t;
+        v[diag_at_[j]] += alpha * t;
+        const int* at = j == i + 1 && east_at_[2 * i] >= 0 ? &east_at_[2 * i] : &north_at_[2 * i];  // (nx = 1: north is i + 1)
+        v[at[0]] -= alpha * t;
+        v[at[1]] -= alpha * t;
       },
-      [&](int i, double t) { triplets_.emplace_back(i, i, alpha * t); });
-  matrix_.resize(n, n);
-  matrix_.setFromTriplets(triplets_.begin(), triplets_.end());
+      [&](int i, double t) { v[diag_at_[i]] += alpha * t; });
+}
+
+void PressureSolver::factorise(const double* values) {
+  const std::size_t nnz = std::size_t(matrix_.nonZeros());
+  if (values == matrix_.valuePtr()) {
+    ldlt_.factorize(matrix_);
+  } else {
+    Eigen::SparseMatrix<double> m = matrix_;
+    std::copy(values, values + nnz, m.valuePtr());
+    ldlt_.factorize(m);
+  }
+  ++factorisations_;
+  if (ldlt_.info() != Eigen::Success) {
+    factored_values_.clear();
+    throw SolverDiverged("pore pressure: the sparse factorisation failed (a cell with no volume or modulus?)");
+  }
+  factored_values_.assign(values, values + nnz);
 }
 
 FlowResult PressureSolver::solve(const FlowCells& c, const std::vector<double>& u, double dt, double alpha,
@@ -74,7 +133,8 @@ FlowResult PressureSolver::solve(const FlowCells& c, const std::vector<double>& 
   FlowResult result;
   u_star.assign(u.begin(), u.end());
   // Net inflow of each cell for a pressure field p (the right side of eq 7).
-  std::vector<double> flux(n);
+  std::vector<double>& flux = flux_;
+  flux.resize(n);
   double boundary = 0;  // inflow through drained sides for p
   auto inflow = [&](const std::vector<double>& p) {
     std::fill(flux.begin(), flux.end(), 0.0);
@@ -92,9 +152,10 @@ FlowResult PressureSolver::solve(const FlowCells& c, const std::vector<double>& 
           boundary += q;
         });
   };
-  std::vector<double> ubar(n);
+  std::vector<double>& ubar = ubar_;
+  ubar.resize(n);
   if (method == "cg") {
-    assemble(c, dt, alpha);
+    assemble_values(c, dt, alpha);
     inflow(u);
     rhs_.resize(n);
     for (int i = 0; i < n; ++i) rhs_[i] = c.volume[i] / (c.modulus[i] * dt) * u[i] + (1.0 - alpha) * flux[i];
@@ -109,29 +170,41 @@ FlowResult PressureSolver::solve(const FlowCells& c, const std::vector<double>& 
     for (int i = 0; i < n; ++i) u_star[i] = x_[i];
     result.iterations = int(cg_.iterations());
   } else if (method == "direct") {
-    assemble(c, dt, alpha);
-    if (analysed_nx_ != c.nx || analysed_ny_ != c.ny) {
-      ldlt_.analyzePattern(matrix_);
-      analysed_nx_ = c.nx;
-      analysed_ny_ = c.ny;
-      factored_values_.clear();
-    }
-    // The factorisation is kept while the matrix stays the same (same grid, dt, alpha,
-    // volumes, moduli and conductivities: a consolidation test, a fluid at rest).
+    assemble_values(c, dt, alpha);
     const double* v = matrix_.valuePtr();
     const std::size_t nnz = std::size_t(matrix_.nonZeros());
-    if (factored_values_.size() != nnz || !std::equal(v, v + nnz, factored_values_.begin())) {
-      ldlt_.factorize(matrix_);
-      if (ldlt_.info() != Eigen::Success) {
-        factored_values_.clear();
-        throw SolverDiverged("pore pressure: the sparse factorisation failed (a cell with no volume or modulus?)");
-      }
-      factored_values_.assign(v, v + nnz);
+    if (!pending_factors_.empty()) {
+      if (pending_factors_.size() == nnz) factorise(pending_factors_.data());
+      pending_factors_.clear();
     }
     inflow(u);
     rhs_.resize(n);
     for (int i = 0; i < n; ++i) rhs_[i] = c.volume[i] / (c.modulus[i] * dt) * u[i] + (1.0 - alpha) * flux[i];
-    x_ = ldlt_.solve(rhs_);
+    ++direct_solves_;
+    bool solved = false;
+    if (factored_values_.size() == nnz) {
+      x_ = ldlt_.solve(rhs_);
+      // The same matrix (a fluid at rest, a consolidation): the factors are its own.
+      solved = std::equal(v, v + nnz, factored_values_.begin());
+      // Else refine on the kept factors while that converges fast.
+      const double b_max = rhs_.lpNorm<Eigen::Infinity>();
+      for (int pass = 0; !solved; ++pass) {
+        r_ = rhs_;
+        r_.noalias() -= matrix_ * x_;
+        if (r_.lpNorm<Eigen::Infinity>() <= kRefineTolerance * b_max) {
+          solved = true;
+        } else if (pass == kMaxRefinements) {
+          break;
+        } else {
+          dx_ = ldlt_.solve(r_);
+          x_ += dx_;
+        }
+      }
+    }
+    if (!solved) {
+      factorise(v);
+      x_ = ldlt_.solve(rhs_);
+    }
     for (int i = 0; i < n; ++i) u_star[i] = x_[i];
     result.iterations = 1;
   } else {

@@ -11,7 +11,14 @@
 // symmetric positive definite system
 //   [D + alpha (L + T_b)] u* = D u - (1 - alpha) (L + T_b) u,   D = diag(V / (B dt)),
 // L the graph Laplacian of the T_ij. "direct": Eigen's sparse Cholesky (LDLT), whose
-// symbolic analysis is kept while the grid size stays. "fixed_point": the paper's
+// symbolic analysis is kept while the grid size stays; the matrix's values are written
+// in place into the fixed 5-point pattern. The numeric factors are kept while the
+// conductivities and volumes drift: the system is solved by iterative refinement on
+// the last factors, x += F^-1 (b - A x), which contracts the error by about the
+// matrix's relative change per pass (~1e-4 a step in shear), until the residual is
+// below kRefineTolerance of b; only when that takes more than kMaxRefinements passes
+// is A factorised again. (The answer differs from a fresh factorisation's by that
+// tolerance.) "fixed_point": the paper's
 // iteration of (7)-(14), u*_(m+1) = u + D^-1 [flux of ubar(u*_m)], for comparison.
 // "cg": Jacobi-preconditioned conjugate gradients from u, to a relative residual of
 // 1e-10 (bench/pressure_solve.cpp compares the three; at 1e-13 it stalled on 8192 cells).
@@ -50,19 +57,36 @@ struct FlowResult {
 
 class PressureSolver {
  public:
+  static constexpr double kRefineTolerance = 1e-12;  // max |b - A x| / max |b|, -
+  static constexpr int kMaxRefinements = 4;          // refinement passes before refactorising, -
+
   // u: pressures at the start of the step (Pa); returns u* in `u_star`.
   FlowResult solve(const FlowCells& cells, const std::vector<double>& u, double dt, double alpha,
                    const std::string& method, int iterations, std::vector<double>& u_star);
 
+  // The matrix the kept factors belong to (empty: none), for a checkpoint: a resumed
+  // run factorises the same values again, and its refinements then match the
+  // uninterrupted run's bit for bit.
+  const std::vector<double>& factored_values() const { return factored_values_; }
+  void restore_factors(const std::vector<double>& values) { pending_factors_ = values; }
+  long long factorisations() const { return factorisations_; }  // numeric factorisations so far
+  long long direct_solves() const { return direct_solves_; }
+
  private:
-  void assemble(const FlowCells& c, double dt, double alpha);
-  Eigen::SparseMatrix<double> matrix_;
+  void build_pattern(const FlowCells& c);
+  void assemble_values(const FlowCells& c, double dt, double alpha);
+  void factorise(const double* values);
+  Eigen::SparseMatrix<double> matrix_;  // column-major, both triangles
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
   Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> cg_;
-  int analysed_nx_ = -1, analysed_ny_ = -1;
-  std::vector<double> factored_values_;  // the matrix ldlt_ holds the factors of
-  std::vector<Eigen::Triplet<double>> triplets_;
-  Eigen::VectorXd rhs_, x_;
+  int pattern_nx_ = -1, pattern_ny_ = -1;
+  std::vector<int> diag_at_;              // value index of (i, i)
+  std::vector<int> east_at_, north_at_;   // value indices of (i, i+1), (i+1, i); (i, i+nx), (i+nx, i)
+  std::vector<double> factored_values_;   // the matrix ldlt_ holds the factors of
+  std::vector<double> pending_factors_;   // restored from a checkpoint, factorised at the next solve
+  long long factorisations_ = 0, direct_solves_ = 0;
+  std::vector<double> flux_, ubar_;
+  Eigen::VectorXd rhs_, x_, r_, dx_;
 };
 
 // Conductance of every face, as used by the solver (exposed for the fluid-velocity

@@ -162,3 +162,36 @@ TEST_CASE("pore grid: grains across one grid line split as the exact disk-rectan
     CHECK(total == doctest::Approx(kPi * grains[g].r * grains[g].r).epsilon(1e-13));
   }
 }
+
+TEST_CASE("pore grid: grains across several grid lines split as the exact disk-rectangle pieces (every cell)") {
+  // Cells of 1 mm under grains of 1.3-2.8 mm radius: 3-6 cells across, some poking
+  // out of the grid. The pieces (inclusion-exclusion over the crossed lines) against
+  // disk_rectangle_area in every cell of the grid, and their sum against pi r^2.
+  const int nx = 30, ny = 60;
+  const double d = 1e-3;
+  const std::vector<Point> box{{0, 0}, {nx * d, 0}, {nx * d, ny * d}, {0, ny * d}};
+  PoreGrid grid(nx, ny);
+  std::vector<GrainView> grains;
+  for (int g = 0; g < 40; ++g) {
+    const double u = std::fmod(0.6180339887 * (g + 1), 1.0), v = std::fmod(0.7548776662 * (g + 1), 1.0);
+    grains.push_back({-0.002 + u * (nx * d + 0.004), -0.002 + v * (ny * d + 0.004), 0, 0, 1.3e-3 + 1.5e-3 * std::fmod(0.5698402910 * g, 1.0)});
+  }
+  grains.push_back({0.01, 0.02, 0, 0, 2.5e-3});  // centred on a grid corner
+  grid.measure(box, 0.0, 0, 0, nx * d, ny * d, grains);
+  for (std::size_t g = 0; g < grains.size(); ++g) {
+    const GrainView& v = grains[g];
+    std::vector<double> piece(nx * ny, 0.0);
+    double total = 0;
+    for (int k = grid.first(int(g)); k < grid.first(int(g) + 1); ++k) {
+      piece[grid.pieces()[k].cell] += grid.pieces()[k].area;
+      total += grid.pieces()[k].area;
+    }
+    for (int c = 0; c < nx * ny; ++c) {
+      const int i = c % nx, j = c / nx;
+      const double cx0 = i == 0 ? -1 : i * d, cx1 = i == nx - 1 ? 1 : (i + 1) * d;
+      const double cy0 = j == 0 ? -1 : j * d, cy1 = j == ny - 1 ? 1 : (j + 1) * d;
+      CHECK(piece[c] == doctest::Approx(disk_rectangle_area(v.x, v.y, v.r, cx0, cy0, cx1, cy1)).scale(v.r * v.r).epsilon(1e-12));
+    }
+    CHECK(total == doctest::Approx(kPi * v.r * v.r).epsilon(1e-12));
+  }
+}

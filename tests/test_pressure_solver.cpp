@@ -117,3 +117,69 @@ TEST_CASE("fixed-point iteration converges to the direct solution where it is st
   s.solve(c.cells, u, dt, 0.6, "cg", 0, cg);
   for (int i = 0; i < 6; ++i) CHECK(cg[i] == doctest::Approx(direct[i]).epsilon(1e-9));
 }
+
+// A 24 x 48 grid whose conductivities and volumes drift by `drift` per step, as in
+// shear; u the previous step's answer.
+static FlowCells drifting_cells(int step, double drift) {
+  FlowCells c;
+  c.nx = 24;
+  c.ny = 48;
+  c.dx = c.dy = 0.1 / 24;
+  for (int i = 0; i < c.nx * c.ny; ++i) {
+    const double wobble = 1 + drift * step * std::sin(0.37 * i);
+    c.volume.push_back(c.dx * c.dy * (0.8 + 0.2 * std::cos(i)) * wobble);
+    c.modulus.push_back(4e9);
+    c.conductivity.push_back(1e-5 * (1 + 0.5 * std::sin(1.3 * i)) * (2 - wobble));
+  }
+  return c;
+}
+
+TEST_CASE("direct solve: kept factors refined while the matrix drifts, within 1e-11 of a fresh factorisation") {
+  PressureSolver kept;
+  std::vector<double> u(24 * 48), ours, fresh_u;
+  for (int i = 0; i < int(u.size()); ++i) u[i] = 1e5 * std::sin(0.1 * i);
+  const double dt = 1e-4;  // large enough that the flow terms matter against storage
+  const int steps = 40;
+  for (int s = 0; s < steps; ++s) {
+    const FlowCells c = drifting_cells(s, 1e-4);
+    kept.solve(c, u, dt, 0.6, "direct", 0, ours);
+    PressureSolver fresh;
+    fresh.solve(c, u, dt, 0.6, "direct", 0, fresh_u);
+    double err = 0, scale = 0;
+    for (std::size_t i = 0; i < u.size(); ++i) {
+      err = std::max(err, std::fabs(ours[i] - fresh_u[i]));
+      scale = std::max(scale, std::fabs(fresh_u[i]));
+    }
+    CHECK(err <= 1e-11 * scale);
+    u = ours;
+  }
+  CHECK(kept.direct_solves() == steps);
+  CHECK(kept.factorisations() < steps / 4);  // refactorised only when refinement slows
+  // A large jump is refactorised, not refined badly.
+  const long long before = kept.factorisations();
+  kept.solve(drifting_cells(1, 0.3), u, dt, 0.6, "direct", 0, ours);
+  PressureSolver fresh;
+  fresh.solve(drifting_cells(1, 0.3), u, dt, 0.6, "direct", 0, fresh_u);
+  for (std::size_t i = 0; i < u.size(); ++i) CHECK(ours[i] == doctest::Approx(fresh_u[i]).epsilon(1e-11));
+  CHECK(kept.factorisations() == before + 1);
+}
+
+TEST_CASE("direct solve: a solver restored from the kept matrix continues bit for bit (checkpoints)") {
+  PressureSolver a;
+  std::vector<double> u(24 * 48), ua, ub;
+  for (int i = 0; i < int(u.size()); ++i) u[i] = 1e5 * std::cos(0.05 * i);
+  for (int s = 0; s < 5; ++s) {
+    a.solve(drifting_cells(s, 1e-4), u, 1e-4, 0.6, "direct", 0, ua);
+    u = ua;
+  }
+  PressureSolver b;
+  b.restore_factors(a.factored_values());
+  for (int s = 5; s < 15; ++s) {
+    const FlowCells c = drifting_cells(s, 1e-4);
+    std::vector<double> u_a = u, u_b = u;
+    a.solve(c, u_a, 1e-4, 0.6, "direct", 0, ua);
+    b.solve(c, u_b, 1e-4, 0.6, "direct", 0, ub);
+    CHECK(ua == ub);
+    u = ua;
+  }
+}
