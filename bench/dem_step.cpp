@@ -188,10 +188,11 @@ int main(int argc, char** argv) {
   for (const Case& c : {Case{"dry_static", false, nullptr}, Case{"dry_shear", true, nullptr},
                         Case{"fluid_3x6_shear", true, &paper}, Case{"fluid_24x48_shear", true, &fine}}) {
     if (argc > 6 && std::string(argv[6]) != c.name) continue;
-    // Each case at the step a run of it would take, at most the LAMMPS peer's.
+    // The dry cases at the LAMMPS peer's step (stable for them); the fluid cases at the
+    // step a run of them would take, at most that.
     Scene sc = scene;
     if (c.fluid) sc.fluid = *c.fluid; else sc.fluid.reset();
-    const double dt_case = std::min(dt, choose_time_step(sc, argv[2]));
+    const double dt_case = c.fluid ? std::min(dt, choose_time_step(sc, argv[2])) : dt;
     std::vector<double> t;
     for (int r = 0; r < repeats; ++r) t.push_back(run_case(scene, spec, dt_case, steps, c.shear, c.fluid));
     std::sort(t.begin(), t.end());

@@ -136,7 +136,7 @@ std::string preparation_key(const Scene& scene) {
   json key = json::object();
   // Bumped whenever preparation or the specimen's definition changes, so specimen
   // files made by older code are prepared again rather than reused.
-  key["preparation_revision"] = 2;
+  key["preparation_revision"] = 3;  // 3: generation at the grains' own step (session 5)
   for (const char* k : {"seed", "gravity", "grains", "damping", "time", "generation", "walls", "membrane",
                         "consolidation"})
     if (full.contains(k)) key[k] = full[k];
@@ -163,12 +163,11 @@ SpecimenState prepare_specimen(const Scene& scene, double dt, double generation_
   const std::vector<b2Vec2> pos = place(radii, gen.shrink, W, H, rng);
 
   Assembly a;
-  // The generation keeps the consolidation's step. (Stepping it at the grains' own
-  // stable step, 2.2x larger, halved test 1's preparation, but the specimens it made
-  // let a membrane bead be pinched between a platen and a grain at 6% strain in tests
-  // 4-7 of `reproduce` (overlap 0.58-0.75 of its radius); not used until that is
-  // understood. See generation_time_step.)
-  a.dt = dt;
+  // Grains and walls only until the membrane comes: the grains' own stable step, 2.2x
+  // the consolidation's. (Withdrawn in session 4, when tests 4-7 of `reproduce` then
+  // failed at a platen corner; the cause was the rolling beads, which let specimens
+  // slide sideways off the platens, fixed in session 5: the step was not at fault.)
+  a.dt = generation_time_step(scene, dt);
   a.world = std::make_unique<DemWorld>(scene.gravity[0], scene.gravity[1]);
   DemWorld& w = *a.world;
   configure_laws(w, scene, generation_friction);
@@ -238,7 +237,9 @@ SpecimenState prepare_specimen(const Scene& scene, double dt, double generation_
     return s;
   }
 
-  // Enclose: membrane ring around the box's inner rectangle, walls onto the ring.
+  // Enclose: membrane ring around the box's inner rectangle, walls onto the ring. From
+  // here the beads, lighter than the grains, set the step.
+  a.dt = dt;
   const double x0 = w.position(a.left).x, x1 = w.position(a.right).x;
   const double y0 = w.position(a.bottom).y, y1 = w.position(a.top).y;
   for (int wall : {a.left, a.right, a.bottom, a.top}) w.remove_body(wall);

@@ -135,7 +135,7 @@ int execute(const LoadedScene& loaded, const RunOptions& opt, const Checkpoint* 
       dry.fluid.reset();
       const double prep_dt = scene.time.dt > 0 ? dt : choose_time_step(dry, opt.scene_file);
       if (prep_dt != dt) summary["dt_preparation_s"] = prep_dt;
-      summary["dt_generation_possible_s"] = generation_time_step(scene, prep_dt);
+      summary["dt_generation_s"] = generation_time_step(scene, prep_dt);
       specimen = obtain_specimen(scene, prep_dt, io, out, summary);
       save_specimen(dir + "/specimen.bin", specimen);
       summary["void_ratio_prepared"] = specimen.void_ratio;
