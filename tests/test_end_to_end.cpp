@@ -105,6 +105,9 @@ TEST_CASE("undrained coupled, reduced: void ratio near constant, pore pressure b
   const double s1e = last[r.column("sigma1_eff_Pa")], s3e = last[r.column("sigma3_eff_Pa")];
   CHECK(last[r.column("sin_phi")] == doctest::Approx((s1e - s3e) / (s1e + s3e)));
   CHECK(s3e == doctest::Approx(100e3 - last[u]));
+  // The platens hold the specimen through the membrane (beads slide, do not roll):
+  // it stays centred (rolling beads let paper-scale specimens slide 0.13 m, session 5).
+  CHECK(r.summary["lateral_drift_max_m"].get<double>() < 0.05 * last[r.column("width_m")]);
 }
 
 // Two runs of the porebox binary (two processes, as a user reruns a figure).
