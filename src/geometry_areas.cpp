@@ -101,6 +101,13 @@ double disk_left_of_area(double cx, double r, double x) {
 
 namespace {
 
+// floor(t) as an int without the libm call (x86-64 baseline): truncate, step down
+// below zero.
+inline int fast_floor(double t) {
+  const int i = int(t);
+  return i - (t < double(i));
+}
+
 // Integral of g(y) = clamp(y, 0, h) from 0 to y (the cell's rows shifted to [0, h]).
 inline double clamped_integral(double y, double h) {
   if (y <= 0) return 0.0;
@@ -128,19 +135,21 @@ void polygon_grid_areas(const std::vector<Point>& poly, double x0, double y0, do
     const double w = (b.x > a.x ? -1.0 : 1.0) * orientation;
     const Point& l = a.x < b.x ? a : b;
     const Point& r = a.x < b.x ? b : a;
-    const double slope = (r.y - l.y) / (r.x - l.x);
     // Along the edge du = dy / slope, so the integral of the clamped height over a piece
-    // is the difference of its antiderivative at the two ends divided by the slope.
-    const double inv_slope = r.y != l.y ? (r.x - l.x) / (r.y - l.y) : 0.0;
-    const int i0 = std::max(0, int(std::floor((l.x - x0) * inv_dx)));
-    const int i1 = std::min(nx - 1, int(std::floor((r.x - x0) * inv_dx)));
+    // is the difference of its antiderivative at the two ends divided by the slope
+    // (both from one division).
+    const double ex = r.x - l.x, ey = r.y - l.y, inv = 1.0 / (ex * (ey != 0 ? ey : 1.0));
+    const double slope = ey != 0 ? ey * ey * inv : 0.0;
+    const double inv_slope = ey != 0 ? ex * ex * inv : 0.0;
+    const int i0 = std::max(0, fast_floor((l.x - x0) * inv_dx));
+    const int i1 = std::min(nx - 1, fast_floor((r.x - x0) * inv_dx));
     for (int i = i0; i <= i1; ++i) {
       const double u0 = std::max(l.x, x0 + i * dx), u1 = std::min(r.x, x0 + (i + 1) * dx);
       const double du = u1 - u0;
       if (du <= 0) continue;
       const double ya = l.y + slope * (u0 - l.x), yb = l.y + slope * (u1 - l.x);
       const double lo = std::min(ya, yb), hi = std::max(ya, yb);
-      const int jlo = int(std::floor((lo - y0) * inv_dy)), jhi = int(std::floor((hi - y0) * inv_dy));
+      const int jlo = fast_floor((lo - y0) * inv_dy), jhi = fast_floor((hi - y0) * inv_dy);
       // Rows wholly below the piece: full height.
       const int below = std::min(std::max(jlo, 0), ny);
       if (below > 0) full[std::size_t(below) * nx + i] += w * du * dy;

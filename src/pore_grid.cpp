@@ -7,14 +7,16 @@ namespace porebox {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
+
+// clamp(floor(t), 0, n - 1) without floor (a libm call on the x86-64 baseline):
+// truncation agrees with floor for t >= 0, and everything below 0 clamps to 0 (NaN too).
+inline int cell_index(double t, int n) { return t > 0 ? int(std::min(t, double(n - 1))) : 0; }
 }
 
 template <class F>
 void PoreGrid::for_each_piece(double x, double y, double r, F f) const {
-  const int i0 = std::clamp(int(std::floor((x - r - x0_) * inv_dx_)), 0, nx_ - 1);
-  const int i1 = std::clamp(int(std::floor((x + r - x0_) * inv_dx_)), 0, nx_ - 1);
-  const int j0 = std::clamp(int(std::floor((y - r - y0_) * inv_dy_)), 0, ny_ - 1);
-  const int j1 = std::clamp(int(std::floor((y + r - y0_) * inv_dy_)), 0, ny_ - 1);
+  const int i0 = cell_index((x - r - x0_) * inv_dx_, nx_), i1 = cell_index((x + r - x0_) * inv_dx_, nx_);
+  const int j0 = cell_index((y - r - y0_) * inv_dy_, ny_), j1 = cell_index((y + r - y0_) * inv_dy_, ny_);
   if (i0 == i1 && j0 == j1) {
     f(j0 * nx_ + i0, kPi * r * r);
     return;
@@ -67,9 +69,7 @@ double PoreGrid::porosity(int c) const {
 }
 
 int PoreGrid::cell_at(double x, double y) const {
-  const int i = std::clamp(int(std::floor((x - x0_) / dx_)), 0, nx_ - 1);
-  const int j = std::clamp(int(std::floor((y - y0_) / dy_)), 0, ny_ - 1);
-  return j * nx_ + i;
+  return cell_index((y - y0_) * inv_dy_, ny_) * nx_ + cell_index((x - x0_) * inv_dx_, nx_);
 }
 
 void PoreGrid::measure(const std::vector<Point>& boundary, double bead_radius, double x0, double y0, double x1,
@@ -103,13 +103,10 @@ void PoreGrid::measure(const std::vector<Point>& boundary, double bead_radius, d
       GrainPiece& piece = pieces_.emplace_back();
       piece.cell = c;
       piece.area = a;
+      solid_[c] += a;
+      vx_[c] += a * p.vx;
+      vy_[c] += a * p.vy;
     });
-    for (int k = first_[g]; k < int(pieces_.size()); ++k) {
-      const GrainPiece& piece = pieces_[k];
-      solid_[piece.cell] += piece.area;
-      vx_[piece.cell] += piece.area * p.vx;
-      vy_[piece.cell] += piece.area * p.vy;
-    }
   }
   first_[grains.size()] = int(pieces_.size());
   for (int c = 0; c < cells(); ++c)
