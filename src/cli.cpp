@@ -33,12 +33,14 @@ const char* kUsage =
     "        those of the run had it not stopped\n"
     "  check SCENE [--set path=value]...\n"
     "        validate a scene and print it fully resolved\n"
-    "  reproduce [--out DIR] [--jobs N] [--quick] [--scenes DIR] [--quiet] [--force] [--report-only]\n"
+    "  reproduce [--out DIR] [--jobs N] [--seeds N] [--quick] [--scenes DIR] [--quiet] [--force] [--report-only]\n"
     "        Table 6: prepares the specimens once, runs the nine tests of scenes/paper\n"
     "        N at a time (default: the cores), writes comparison plots and\n"
     "        DIR/report.md + report.json (DIR defaults to runs/reproduce[_quick]);\n"
     "        --quick: 300-grain specimens sheared to 4% (a smoke test);\n"
-    "        --report-only: rebuild plots and report from the runs in DIR\n"
+    "        --report-only: rebuild plots and report from the runs in DIR;\n"
+    "        --seeds N: N realisations (seeds s .. s + N - 1, the others in DIR/seed<k>/),\n"
+    "        each observation's verdict counted over them\n"
     "  study STUDY [--out DIR] [--jobs N] [--quiet] [--force]\n"
     "        run a study's variants N at a time and write DIR/study.csv, study.json and\n"
     "        study.png: each variant's error (against the closed form, or its curve's\n"
@@ -59,6 +61,7 @@ struct Args {
   std::vector<std::string> sets;
   bool quiet = false, force = false, quick = false, report_only = false;
   int jobs = 0;
+  int seeds = 1;  // reproduce: realisations per test
   long long checkpoint_every = 0;
 };
 
@@ -89,6 +92,13 @@ std::string parse(const std::vector<std::string>& a, Args& r) {
     else if (s == "--quick" && r.command == "reproduce") r.quick = true;
     else if (s == "--report-only" && r.command == "reproduce") r.report_only = true;
     else if (s == "--scenes" && r.command == "reproduce") r.scenes = value("--scenes");
+    else if (s == "--seeds" && r.command == "reproduce") {
+      const std::string v = value("--seeds");
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end || n < 1 || n > 100) throw std::string("--seeds needs a whole number in [1, 100], found \"") + v + "\"";
+      r.seeds = int(n);
+    }
     else if (s == "--emit-jobs" && r.command == "study") r.emit_jobs = true;
     else if (s == "--collect" && r.command == "study") r.collect = value("--collect");
     else if (s == "--variant" && r.command == "study") r.variant = value("--variant");
@@ -147,6 +157,7 @@ int cli_main(const std::vector<std::string>& argv, std::ostream& out, std::ostre
     o.out_dir = a.out.empty() ? (a.quick ? "runs/reproduce_quick" : "runs/reproduce") : a.out;
     if (!a.scenes.empty()) o.scenes_dir = a.scenes;
     o.jobs = a.jobs;
+    o.seeds = a.seeds;
     o.force = a.force;
     o.progress = !a.quiet && isatty(STDERR_FILENO);
     return reproduce(o, out, err);

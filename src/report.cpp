@@ -349,6 +349,35 @@ json report_json(const std::vector<TestResult>& tests, double wall_time_s, bool 
   return r;
 }
 
+json across_realisations(const std::vector<json>& reports) {
+  json out = json::object();
+  out["count"] = reports.size();
+  json list = json::array();
+  int all = 0, majority = 0, none = 0;
+  const json& first = reports.front()["observations"];
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    json verdicts = json::array();
+    int reproduced = 0, evaluated = 0;
+    for (const json& r : reports) {
+      const std::string v = r["observations"][i]["verdict"].get<std::string>();
+      verdicts.push_back(v);
+      reproduced += v == "reproduced";
+      evaluated += v != "not evaluated";
+    }
+    list.push_back({{"observation", first[i]["observation"]}, {"verdicts", verdicts}, {"reproduced_in", reproduced},
+                    {"evaluated_in", evaluated}});
+    if (evaluated == 0) continue;
+    all += reproduced == evaluated;
+    majority += 2 * reproduced > evaluated;
+    none += reproduced == 0;
+  }
+  out["observations"] = list;
+  out["in_all"] = all;
+  out["in_majority"] = majority;
+  out["in_none"] = none;
+  return out;
+}
+
 std::string report_markdown(const json& r) {
   std::ostringstream s;
   s << "# porebox reproduce: Table 6\n\n"
@@ -379,6 +408,24 @@ std::string report_markdown(const json& r) {
   for (const auto& o : r["observations"])
     s << "| " << o["observation"].get<std::string>() << " | " << o["criterion"].get<std::string>() << " | "
       << o["measured"].get<std::string>() << " | **" << o["verdict"].get<std::string>() << "** |\n";
+  if (r.contains("realisations")) {
+    const json& a = r["realisations"];
+    const int n = a["count"].get<int>();
+    s << "\n## Across " << n << " realisations\n\n"
+      << "The tables above are the scenes' own seeds; realisation k adds k to every seed (new specimens, in "
+         "`seed<s>/`, each with its own report). Reproduced in every realisation: "
+      << a["in_all"].get<int>() << "; in a majority: " << a["in_majority"].get<int>() << "; in none: "
+      << a["in_none"].get<int>() << ".\n\n| observation | verdicts | reproduced in |\n|---|---|---|\n";
+    for (const auto& o : a["observations"]) {
+      std::string v;
+      for (const auto& x : o["verdicts"]) {
+        const std::string t = x.get<std::string>();
+        v += (v.empty() ? "" : ", ") + std::string(t == "reproduced" ? "yes" : t == "not reproduced" ? "no" : "-");
+      }
+      s << "| " << o["observation"].get<std::string>() << " | " << v << " | " << o["reproduced_in"].get<int>() << " of "
+        << o["evaluated_in"].get<int>() << " |\n";
+    }
+  }
   s << "\n## Figures\n\n"
     << "- comparisons: `plots/compare_1_9.png` (drained vs undrained), `plots/compare_1_2_3.png` (void ratio), "
        "`plots/compare_1_4_5.png` (sigma3), `plots/compare_1_6_7.png` (friction), `plots/compare_1_8.png` "

@@ -29,5 +29,9 @@ struct TestResult {
 // Rows and observations as JSON (report.json) and the same as Markdown (report.md).
 json report_json(const std::vector<TestResult>& tests, double wall_time_s, bool quick);
 std::string report_markdown(const json& report);
+// Each observation's verdicts over several realisations (the same nine tests with other
+// seeds): {"count", "observations": [{observation, verdicts, reproduced_in,
+// evaluated_in}], "in_all", "in_majority", "in_none"}; report_markdown shows it.
+json across_realisations(const std::vector<json>& reports);
 
 }  // namespace porebox

@@ -34,6 +34,8 @@ constexpr double kQuickStrain = 0.04;  // shear end, -
 
 struct Job {
   int number = 0;
+  int realisation = 0;            // 0 = the scenes' seeds, k = seed + k
+  std::string dir;                // where its realisation's runs go
   std::string name, scene_file, specimen;
   std::vector<std::string> sets;  // --set for its run
   bool has_frames = false;
@@ -108,6 +110,24 @@ int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err)
       return kExitBadInput;
     }
   }
+  // Realisations 1 .. N-1: the same nine scenes with the seed moved on, each in its own
+  // directory with its own specimens.
+  const int base_count = int(jobs.size());
+  for (int k = 1; k < opt.seeds; ++k)
+    for (int i = 0; i < base_count; ++i) {
+      Job j = jobs[std::size_t(i)];
+      const int seed = load_scene_file(j.scene_file, {}).scene.seed + k;
+      j.realisation = k;
+      j.dir = dir + "/seed" + std::to_string(seed);
+      j.specimen = j.dir + "/specimens/" + fs::path(j.specimen).filename().string();
+      j.sets[0] = "specimen.file=" + j.specimen;
+      j.sets.push_back("seed=" + std::to_string(seed));
+      jobs.push_back(j);
+    }
+  for (Job& j : jobs) {
+    if (j.realisation == 0) j.dir = dir;
+    fs::create_directories(j.dir + "/specimens");
+  }
   const int parallel = opt.jobs > 0 ? opt.jobs : std::max(1u, std::thread::hardware_concurrency());
   install_interrupt_handlers();
   const std::string self = self_executable();
@@ -125,9 +145,10 @@ int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err)
   std::vector<PoolJob*> prep_pool;
   for (Job* j : prep) {
     PoolJob& p = j->prepare;
-    p.name = j->name;
+    p.name = j->name + (j->realisation > 0 ? "_" + fs::path(j->dir).filename().string() : "");
     p.label = j->name.substr(0, j->name.find('_'));
-    p.argv = {self, "run", j->scene_file, "--out", dir + "/prepare/" + j->name, "--force", "--quiet"};
+    if (j->realisation > 0) p.label += " " + fs::path(j->dir).filename().string();
+    p.argv = {self, "run", j->scene_file, "--out", j->dir + "/prepare/" + j->name, "--force", "--quiet"};
     for (const auto& s : j->sets) p.argv.insert(p.argv.end(), {"--set", s});
     p.argv.insert(p.argv.end(), {"--set", "shear=null", "--set", "fluid=null", "--set", "frames=null"});
     prep_pool.push_back(&p);
@@ -144,23 +165,26 @@ int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err)
   // 3. The tests.
   for (Job& j : jobs) {
     PoolJob& r = j.run;
-    r.name = j.name;
+    r.name = j.name + (j.realisation > 0 ? "_" + fs::path(j.dir).filename().string() : "");
     r.label = j.name.substr(0, j.name.find('_'));
-    r.argv = {self, "run", j.scene_file, "--out", dir + "/" + j.name, "--force", "--quiet"};
+    r.argv = {self, "run", j.scene_file, "--out", j.dir + "/" + j.name, "--force", "--quiet"};
     for (const auto& s : j.sets) r.argv.insert(r.argv.end(), {"--set", s});
-    r.series_csv = dir + "/" + j.name + "/series.csv";
+    r.series_csv = j.dir + "/" + j.name + "/series.csv";
+    if (j.realisation > 0) r.label += " " + fs::path(j.dir).filename().string();
     r.end_strain = j.end_strain;
   }
   pool.stage = "run";
   if (finished && !opt.report_only) finished = run_pool(runs, parallel, pool, out, err);
 
-  // 4. Comparisons and the report.
+  // 4. Comparisons and the report, per realisation.
+  auto results_of = [&](const std::vector<const Job*>& rjobs, const std::string& rdir, std::string& plot_note) {
   std::vector<TestResult> results;
-  for (const Job& j : jobs) {
+  for (const Job* jp : rjobs) {
+    const Job& j = *jp;
     TestResult t;
     t.number = j.number;
     t.name = j.name;
-    const std::string sum = dir + "/" + j.name + "/summary.json";
+    const std::string sum = rdir + "/" + j.name + "/summary.json";
     std::ifstream in(sum);
     if (in) {
       try {
@@ -172,11 +196,11 @@ int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err)
     } else {
       t.status = j.run.code < 0 ? "not run" : "failed before its summary (exit " + std::to_string(j.run.code) + ")";
     }
-    t.series = read_series(dir + "/" + j.name + "/series.csv");
+    t.series = read_series(rdir + "/" + j.name + "/series.csv");
     results.push_back(std::move(t));
   }
-  fs::create_directories(dir + "/plots");
-  auto csv = [&](int n) { return "../" + jobs[std::size_t(n - 1)].name + "/series.csv"; };
+  fs::create_directories(rdir + "/plots");
+  auto csv = [&](int n) { return "../" + rjobs[std::size_t(n - 1)]->name + "/series.csv"; };
   auto label = [&](int n, const std::string& what) { return "test " + std::to_string(n) + " (" + what + ")"; };
   struct Figure {
     std::string file, title;
@@ -188,17 +212,18 @@ int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err)
       {"compare_1_4_5", "Tests 1, 4, 5: confining stress sigma3", {{label(1, "100 kPa"), csv(1)}, {label(4, "200 kPa"), csv(4)}, {label(5, "300 kPa"), csv(5)}}},
       {"compare_1_6_7", "Tests 6, 1, 7: interparticle friction mu", {{label(6, "mu 0.4"), csv(6)}, {label(1, "mu 0.5"), csv(1)}, {label(7, "mu 0.6"), csv(7)}}},
       {"compare_1_8", "Tests 1 and 8: coupled vs constant volume", {{label(1, "coupled"), csv(1)}, {label(8, "constant volume"), csv(8)}}}};
-  std::string plot_note;
   for (Figure f : figures) {
     // Only the tests that wrote a series (a failed or unfinished test is left out).
     f.series.erase(std::remove_if(f.series.begin(), f.series.end(),
-                                  [&](const CompareSeries& c) { return !fs::exists(dir + "/plots/" + c.csv); }),
+                                  [&](const CompareSeries& c) { return !fs::exists(rdir + "/plots/" + c.csv); }),
                    f.series.end());
     if (f.series.size() < 2) continue;
     const std::string note =
-        write_and_plot(dir + "/plots", f.file + ".gp", compare_script(f.title, f.file + ".png", f.series));
+        write_and_plot(rdir + "/plots", f.file + ".gp", compare_script(f.title, f.file + ".png", f.series));
     if (!note.empty() && plot_note.empty()) plot_note = note;
   }
+  return results;
+  };
   double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (opt.report_only) {  // the wall time is the runs', from the report being rebuilt
     std::ifstream old(dir + "/report.json");
@@ -208,18 +233,40 @@ int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err)
       wall = NAN;
     }
   }
-  json report = report_json(results, wall, opt.quick);
-  report["parallel_jobs"] = parallel;
-  report["interrupted"] = !finished;
+  std::string plot_note;
+  std::vector<json> reports;
+  int failed = 0;
+  for (int k = 0; k < opt.seeds; ++k) {
+    std::vector<const Job*> rjobs;
+    for (const Job& j : jobs)
+      if (j.realisation == k) rjobs.push_back(&j);
+    const std::string rdir = rjobs.front()->dir;
+    const std::vector<TestResult> results = results_of(rjobs, rdir, plot_note);
+    json report = report_json(results, wall, opt.quick);
+    report["parallel_jobs"] = parallel;
+    report["interrupted"] = !finished;
+    report["seed_offset"] = k;
+    for (const TestResult& t : results) failed += t.status != "completed";
+    if (k > 0) {
+      write_file_atomic(rdir + "/report.json", report.dump(2) + "\n");
+      write_file_atomic(rdir + "/report.md", report_markdown(report));
+    }
+    reports.push_back(report);
+  }
+  json report = reports.front();
+  if (opt.seeds > 1) report["realisations"] = across_realisations(reports);
   write_file_atomic(dir + "/report.json", report.dump(2) + "\n");
   write_file_atomic(dir + "/report.md", report_markdown(report));
   if (!plot_note.empty()) out << "porebox reproduce: " << plot_note << "\n";
-  int failed = 0;
-  for (const TestResult& t : results) failed += t.status != "completed";
-  out << "porebox reproduce: " << (9 - failed) << " of 9 tests completed; "
+  const int total = 9 * opt.seeds;
+  out << "porebox reproduce: " << (total - failed) << " of " << total << " tests completed; "
       << report["observations_reproduced"].get<int>() << " of " << report["observations_evaluated"].get<int>()
-      << " observations reproduced; " << std::fixed << std::setprecision(0) << wall << " s; report in " << dir
-      << "/report.md\n";
+      << " observations reproduced" << (opt.seeds > 1 ? " with the scenes' seeds" : "") << "; " << std::fixed
+      << std::setprecision(0) << wall << " s; report in " << dir << "/report.md\n";
+  if (opt.seeds > 1)
+    out << "porebox reproduce: over " << opt.seeds << " realisations, " << report["realisations"]["in_all"].get<int>()
+        << " observations reproduced in every one, " << report["realisations"]["in_majority"].get<int>()
+        << " in a majority, " << report["realisations"]["in_none"].get<int>() << " in none\n";
   if (!finished) {
     err << "porebox reproduce: interrupted; the report covers what finished (run again with --force to redo; "
            "prepared specimens are reused)\n";

@@ -20,6 +20,11 @@ struct ReproduceOptions {
   bool quick = false;
   bool force = false;    // write into an existing non-empty out_dir (specimens there are reused)
   bool progress = false;
+  // Realisations per test: 1 = the scenes' own seeds; N > 1 adds seeds s + 1 .. s + N - 1
+  // (new specimens) in out_dir/seed<k>/, and the report counts each observation's
+  // verdict over the N (one realisation decides near a threshold: session 4-5 runs
+  // flipped 8-10 of 12 between realisations).
+  int seeds = 1;
 };
 
 int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err);

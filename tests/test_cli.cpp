@@ -57,6 +57,8 @@ TEST_CASE("usage errors exit 2") {
   CHECK(cli({"run"}).code == kExitBadInput);
   CHECK(cli({"run", "a.json", "--bogus"}).err.find("unknown option --bogus") != std::string::npos);
   CHECK(cli({"run", "a.json", "--set"}).err.find("--set needs a value") != std::string::npos);
+  CHECK(cli({"reproduce", "--seeds", "0"}).err.find("--seeds needs a whole number in [1, 100], found \"0\"") != std::string::npos);
+  CHECK(cli({"reproduce", "--seeds", "0"}).code == kExitBadInput);
   CHECK(cli({"help"}).code == 0);
 }
 

@@ -113,3 +113,24 @@ TEST_CASE("porebox reproduce --quick: nine tests, report, plots, roses and frame
   fs::remove_all(out);
   fs::remove(out + ".log");
 }
+
+TEST_CASE("report: verdicts counted over realisations (reproduce --seeds)") {
+  const json yes = report_json({drained(0.002, 0.02, 0.3)}, 1.0, false);
+  const json no = report_json({drained(0.002, -0.001, 0.3)}, 1.0, false);
+  const json a = across_realisations({yes, no, yes});
+  CHECK(a["count"] == 3);
+  const json& drained_row = a["observations"][0];
+  CHECK(drained_row["observation"].get<std::string>().rfind("Drained dense", 0) == 0);
+  CHECK(drained_row["verdicts"] == json::array({"reproduced", "not reproduced", "reproduced"}));
+  CHECK(drained_row["reproduced_in"] == 2);
+  CHECK(drained_row["evaluated_in"] == 3);
+  // Only the drained observation is evaluable here: in a majority, not in all, not in none.
+  CHECK(a["in_all"] == 0);
+  CHECK(a["in_majority"] == 1);
+  CHECK(a["in_none"] == 0);
+  json top = yes;
+  top["realisations"] = a;
+  const std::string md = report_markdown(top);
+  CHECK(md.find("## Across 3 realisations") != std::string::npos);
+  CHECK(md.find("| yes, no, yes | 2 of 3 |") != std::string::npos);
+}
