@@ -35,10 +35,15 @@ void ergun_drag(double n, double d50, double viscosity, double density, double w
 void grain_coupling_forces(const PoreGrid& grid, const std::vector<double>& gx, const std::vector<double>& gy,
                            const std::vector<double>& flow_gx, const std::vector<double>& flow_gy,
                            const std::vector<double>& conductivity, const CouplingParams& p,
-                           std::vector<double>& fx, std::vector<double>& fy) {
+                           std::vector<double>& fx, std::vector<double>& fy, std::vector<double>* scratch) {
   const int cells = grid.cells();
-  // Drag per unit solid area of each cell: f_d V / A_solid.
-  std::vector<double> dx(cells, 0.0), dy(cells, 0.0);
+  // Force per unit solid area of each cell, drag f_d V / A_solid less buoyancy grad(u):
+  // one multiply-add per grain piece.
+  std::vector<double> local;
+  std::vector<double>& per_area = scratch ? *scratch : local;
+  per_area.assign(2 * std::size_t(cells), 0.0);
+  double* dx = per_area.data();
+  double* dy = dx + cells;
   if (p.drag) {
     for (int c = 0; c < cells; ++c) {
       const double n = std::clamp(grid.porosity(c), 1e-3, 1.0 - 1e-3);
@@ -62,14 +67,15 @@ void grain_coupling_forces(const PoreGrid& grid, const std::vector<double>& gx, 
       dy[c] = fdy * grid.volume(c) / grid.solid(c);
     }
   }
+  if (p.buoyancy)
+    for (int c = 0; c < cells; ++c) {
+      dx[c] -= gx[c];
+      dy[c] -= gy[c];
+    }
   const int grains = int(fx.size());
   for (int g = 0; g < grains; ++g)
     for (int k = grid.first(g); k < grid.first(g + 1); ++k) {
       const GrainPiece& piece = grid.pieces()[k];
-      if (p.buoyancy) {
-        fx[g] -= gx[piece.cell] * piece.area;
-        fy[g] -= gy[piece.cell] * piece.area;
-      }
       fx[g] += dx[piece.cell] * piece.area;
       fy[g] += dy[piece.cell] * piece.area;
     }

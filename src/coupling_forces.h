@@ -30,10 +30,11 @@ struct CouplingParams {
 // with (flow_gx, flow_gy: of ubar, eq 14), so the drag is that of the flux that
 // flowed. (The pressure increment of eq 6 is added after the solve and has not driven
 // any flow yet; at high k it would imply flows of km/s that no step carries.)
-// Adds into fx, fy (one per grain).
+// Adds into fx, fy (one per grain). `scratch` (2 per cell), if given, is reused: the
+// step allocates nothing.
 void grain_coupling_forces(const PoreGrid& grid, const std::vector<double>& gx, const std::vector<double>& gy,
                            const std::vector<double>& flow_gx, const std::vector<double>& flow_gy,
                            const std::vector<double>& conductivity, const CouplingParams& p,
-                           std::vector<double>& fx, std::vector<double>& fy);
+                           std::vector<double>& fx, std::vector<double>& fy, std::vector<double>* scratch = nullptr);
 
 }  // namespace porebox

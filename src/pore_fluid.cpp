@@ -107,7 +107,7 @@ void PoreFluid::step(const std::vector<Point>& bead_centres, double bead_radius,
   pressure_gradient(grid_, ubar_, flow_gx_, flow_gy_);
   fx_.assign(grains.size(), 0.0);
   fy_.assign(grains.size(), 0.0);
-  grain_coupling_forces(grid_, gx_, gy_, flow_gx_, flow_gy_, cells_.conductivity, coupling_, fx_, fy_);
+  grain_coupling_forces(grid_, gx_, gy_, flow_gx_, flow_gy_, cells_.conductivity, coupling_, fx_, fy_, &per_area_);
 }
 
 // Cut cells: a cell with less than half its area inside the specimen (at the bulging

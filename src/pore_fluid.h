@@ -46,6 +46,7 @@ class PoreFluid {
   CouplingParams coupling_;
   PoreGrid grid_;
   PressureSolver solver_;
+  std::vector<double> per_area_;  // coupling forces per unit solid area, 2 per cell
   FlowCells cells_;
   std::vector<double> u_, u_star_, du_, n1_, pore1_, gx_, gy_, fx_, fy_;
   std::vector<double> ubar_, flow_gx_, flow_gy_;
