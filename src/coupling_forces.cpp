@@ -51,7 +51,15 @@ void grain_coupling_forces(const PoreGrid& grid, const std::vector<double>& gx, 
       const double wx = -conductivity[c] * flow_gx[c] / (n * p.unit_weight);
       const double wy = -conductivity[c] * flow_gy[c] / (n * p.unit_weight);
       double fdx, fdy;
-      ergun_drag(n, p.d50, p.viscosity, p.density, wx, wy, fdx, fdy);
+      if (p.seepage) {
+        // The fluid's momentum balance without inertia, n grad(ubar) + f_d = 0 (Darcy's
+        // law): the drag is the seepage force, whatever Ergun says at this k; with
+        // buoyancy and the membrane push the fluid's forces on the solid cancel.
+        fdx = -n * flow_gx[c];
+        fdy = -n * flow_gy[c];
+      } else {
+        ergun_drag(n, p.d50, p.viscosity, p.density, wx, wy, fdx, fdy);
+      }
       // The drag cannot exceed what drives the flow: in steady seepage the fluid's
       // momentum balance is n grad u + f_d = 0 (fluid inertia neglected). Ergun with
       // the permeability of eq (13) stays far below that for these grains at the

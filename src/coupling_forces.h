@@ -21,6 +21,7 @@ struct CouplingParams {
   double permeability_ratio_exponent = 2.0;  // eq (13): k = k0 (e / e0)^2
   double viscosity = 1e-3, density = 1000, unit_weight = 9810, d50 = 4.59e-3;
   bool buoyancy = true, drag = true;
+  bool seepage = false;  // drag = -n grad(ubar) (the fluid's balance) instead of Ergun's
 };
 
 // Forces on each grain: buoyancy -grad(u) A_piece (gx, gy: the gradient of the

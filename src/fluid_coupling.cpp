@@ -37,7 +37,15 @@ void FluidCoupling::step(Assembly& a, double sigma3) {
   // Cell pressure in, pore pressure of the bead's cell out: sigma3 - u on each bead.
   inner_points(w, a.ring, a.ring.scratch);
   bead_pressure.resize(nb);
-  for (std::size_t i = 0; i < nb; ++i) bead_pressure[i] = sigma3 - fluid->pressure_at(boundary[i].x, boundary[i].y);
+  // With the seepage drag the pressure is taken where it acts, at the boundary (the
+  // beads' inner points), extended by the cell's gradient: the fluid's forces on the
+  // solid then cancel. With the paper's Ergun drag, the bead's cell value (spec).
+  if (fluid->seepage_drag()) {
+    const std::vector<b2Vec2>& q = a.ring.scratch;
+    for (std::size_t i = 0; i < nb; ++i) bead_pressure[i] = sigma3 - fluid->pressure_extended_to(q[i].x, q[i].y);
+  } else {
+    for (std::size_t i = 0; i < nb; ++i) bead_pressure[i] = sigma3 - fluid->pressure_at(boundary[i].x, boundary[i].y);
+  }
   apply_membrane_pressures(w, a.ring, bead_pressure);
 }
 

@@ -14,6 +14,7 @@ PoreFluid::PoreFluid(const Fluid& params, double grain_bulk_modulus, double d50,
   coupling_.d50 = d50;
   coupling_.buoyancy = params.buoyancy;
   coupling_.drag = params.drag;
+  coupling_.seepage = params.drag_law == "seepage";
   conservative_ = params.strain == "pore_volume";
   const int n = grid_.cells();
   cells_.nx = params.cells_x;

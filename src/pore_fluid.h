@@ -30,6 +30,18 @@ class PoreFluid {
   const std::vector<double>& grain_fx() const { return fx_; }
   const std::vector<double>& grain_fy() const { return fy_; }
   double pressure_at(double x, double y) const { return u_[grid_.cell_at(x, y)]; }
+  // The same extended linearly from the cell's centre by the cell's gradient (the one
+  // buoyancy uses): exact for a linear field, so the membrane's push at the boundary
+  // and the grains' -grad(u) V then sum to zero (fluid.drag_law = seepage). The cell's
+  // own value, as above, sits half a cell inside the boundary and under-counts the
+  // pressure difference across the specimen by one column in nx (a third at 3 x 6).
+  double pressure_extended_to(double x, double y) const {
+    const int c = grid_.cell_at(x, y);
+    const double xc = grid_.x0() + ((c % grid_.nx()) + 0.5) * grid_.dx();
+    const double yc = grid_.y0() + ((c / grid_.nx()) + 0.5) * grid_.dy();
+    return u_[c] + gx_[c] * (x - xc) + gy_[c] * (y - yc);
+  }
+  bool seepage_drag() const { return coupling_.seepage; }
   const std::vector<double>& pressure() const { return u_; }  // per cell, row-major from the bottom, Pa
   double mean_pressure() const;                                // volume-weighted, Pa
   double balance_error() const { return balance_; }            // |storage - boundary inflow| / pore volume, -

@@ -229,6 +229,7 @@ struct Fluid {
   std::string left = "no_flow", right = "no_flow", bottom = "no_flow", top = "no_flow";
   bool buoyancy = true;                  // eqs (18), (19)
   bool drag = true;                      // eq (20)
+  std::string drag_law = "ergun";        // "ergun" (eq 20, the paper's) or "seepage" (n grad u)
 
   template <class V>
   void fields(V& v) {
@@ -252,6 +253,12 @@ struct Fluid {
                "boundary of that side: no flow (undrained membrane) or drained (u = 0)");
     v.flag("buoyancy", buoyancy, "apply buoyancy -grad(u) Vp (eqs 18, 19)");
     v.flag("drag", drag, "apply Ergun drag (eq 20)");
+    v.choice("drag_law", drag_law, {"ergun", "seepage"},
+             "ergun: eq (20) on the Darcy velocity, the paper's (at its k far below the pressure gradient, so "
+             "buoyancy and the membrane push leave a net force n grad(u) per unit volume on the solid); "
+             "seepage: the drag that balances the fluid, -n grad(u) (Darcy's law as the fluid's momentum "
+             "balance), with the membrane's pore pressure taken at the boundary (the bead's cell value extended "
+             "by the cell's gradient), so the fluid's forces on the solid sum to zero");
   }
 };
 

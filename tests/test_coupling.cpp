@@ -94,6 +94,39 @@ TEST_CASE("Ergun drag: with buoyancy, a fixed bed carries the Ergun pressure dro
   CHECK(total == doctest::Approx(G * grid.volume(cell)).epsilon(1e-9));
 }
 
+TEST_CASE("seepage drag: the grains of each cell carry the whole drop G V, at any permeability") {
+  // fluid.drag_law = seepage: f_d = -n grad(u) per unit volume, so with buoyancy the
+  // grains of a cell take G V whatever k is (Ergun's G above needs k matched to it);
+  // the membrane's push then cancels it over the specimen.
+  std::vector<GrainView> grains;
+  PoreGrid grid = lattice_grid(grains);
+  const double G = 2.5e6;  // Pa/m
+  std::vector<double> u(grid.cells()), gx, gy, fx(grains.size()), fy(grains.size());
+  for (int j = 0; j < grid.ny(); ++j)
+    for (int i = 0; i < grid.nx(); ++i) u[j * grid.nx() + i] = -G * (i + 0.5) * grid.dx();
+  pressure_gradient(grid, u, gx, gy);
+  for (double k_value : {1e-12, 1e-5, 1.0}) {
+    CouplingParams p;
+    p.seepage = true;
+    std::vector<double> k(grid.cells(), k_value);
+    std::fill(fx.begin(), fx.end(), 0.0);
+    std::fill(fy.begin(), fy.end(), 0.0);
+    grain_coupling_forces(grid, gx, gy, gx, gy, k, p, fx, fy);
+    for (int cell : {5 * grid.nx() + 1, 5 * grid.nx() + 2, 3 * grid.nx() + 3}) {
+      double total = 0, total_y = 0;
+      for (std::size_t g = 0; g < grains.size(); ++g)
+        for (int q = grid.first(g); q < grid.first(g + 1); ++q)
+          if (grid.pieces()[q].cell == cell) {
+            total += fx[g] * grid.pieces()[q].area / (kPi * 0.002 * 0.002);
+            total_y += fy[g] * grid.pieces()[q].area / (kPi * 0.002 * 0.002);
+          }
+      INFO("k " << k_value << " cell " << cell);
+      CHECK(total == doctest::Approx(G * grid.volume(cell)).epsilon(1e-12));
+      CHECK(std::fabs(total_y) <= 1e-12 * G * grid.volume(cell));
+    }
+  }
+}
+
 namespace {
 
 // Raise the cell pressure by ds on the prepared small specimen and let it settle;
@@ -157,4 +190,37 @@ TEST_CASE("mass balance in a closed specimen under shear: |net flux| / pore volu
   }
   CHECK(worst < 1e-9);
   CHECK(std::fabs(coupling.fluid->mean_pressure()) > 0);  // the shear did load the fluid
+}
+
+TEST_CASE("membrane pressure extended to the boundary by the cell gradient is exact for a linear field") {
+  // 3 x 6 cells over a box of lattice grains, u = u0 + a x + b y at the cell centres
+  // (k tiny: the step leaves it linear). At the box's edge the extended pressure is the
+  // field's value; the cell's own value is half a cell inside, so over the width it
+  // misses one column of the difference (what made the paper's membrane push
+  // inconsistent with buoyancy).
+  std::vector<GrainView> grains;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 12; ++j) grains.push_back({0.005 + i * 0.01, 0.005 + j * 0.01, 0, 0, 0.003});
+  const std::vector<Point> box{{0, 0}, {0.06, 0}, {0.06, 0.12}, {0, 0.12}};
+  Fluid params;
+  params.permeability = 1e-15;
+  PoreFluid fluid(params, 35e9, 6e-3, 0.5);
+  const double u0 = 1e5, a = 2e6, b = -5e5;
+  FluidState s;
+  s.present = true;
+  for (int j = 0; j < 6; ++j)
+    for (int i = 0; i < 3; ++i) s.u.push_back(u0 + a * (i + 0.5) * 0.02 + b * (j + 0.5) * 0.02);
+  s.n1.assign(18, 0.0);
+  s.pore1.assign(18, 0.0);
+  s.first = true;
+  fluid.set_state(s);
+  fluid.step(box, 0.0, 0, 0, 0.06, 0.12, grains, 1e-7);
+  auto exact = [&](double x, double y) { return u0 + a * x + b * y; };
+  for (const Point p : {Point{0, 0.05}, Point{0.06, 0.05}, Point{0.03, 0}, Point{0.03, 0.12}, Point{0, 0}, Point{0.06, 0.12}}) {
+    INFO(p.x << ", " << p.y);
+    CHECK(fluid.pressure_extended_to(p.x, p.y) == doctest::Approx(exact(p.x, p.y)).epsilon(1e-9));
+  }
+  // The cell's own value across the width: 2 of the 3 columns' difference.
+  const double across = fluid.pressure_at(0.06, 0.05) - fluid.pressure_at(0, 0.05);
+  CHECK(across == doctest::Approx(a * 0.04).epsilon(1e-9));
 }
