@@ -122,7 +122,7 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
         throw UnstableRun(m.str());
       }
     } else {
-      if (constant_volume) L.cell_pressure = area_servo.update(L.cell_pressure, specimen_area(a), L.A0, dt);
+      if (constant_volume) L.cell_pressure = area_servo.update(L.cell_pressure, specimen_area(a), L.A0, dt, L.area_strain_prev);
       apply_confining_pressure(w, a.ring, L.cell_pressure);
     }
     // Measured on this step's forces, at this step's positions.

@@ -28,7 +28,7 @@ std::string encode_checkpoint(const Checkpoint& c) {
   w.doubles(c.solver.link_forces);
   const ShearLoopState& l = c.loop;
   for (double v : {l.H0, l.A0, l.e0, l.v, l.cell_pressure, l.area_error_max, l.u_max, l.u_min, l.strain_zero_u, l.u_prev,
-                   l.next_row, l.drift_max, l.time, l.shear_wall_time})
+                   l.next_row, l.drift_max, l.area_strain_prev, l.time, l.shear_wall_time})
     w.put<double>(v);
   w.put<std::int64_t>(l.last_row_step);
   w.put<std::int64_t>(l.steps);
@@ -73,7 +73,7 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& name) 
   c.solver.link_forces = r.doubles();
   ShearLoopState& l = c.loop;
   for (double* v : {&l.H0, &l.A0, &l.e0, &l.v, &l.cell_pressure, &l.area_error_max, &l.u_max, &l.u_min,
-                    &l.strain_zero_u, &l.u_prev, &l.next_row, &l.drift_max, &l.time, &l.shear_wall_time})
+                    &l.strain_zero_u, &l.u_prev, &l.next_row, &l.drift_max, &l.area_strain_prev, &l.time, &l.shear_wall_time})
     *v = r.get<double>();
   l.last_row_step = r.get<std::int64_t>();
   l.steps = r.get<std::int64_t>();

@@ -20,7 +20,7 @@
 
 namespace porebox {
 
-constexpr std::uint32_t kCheckpointFormatVersion = 2;  // 2: drift_max, the pressure solver's factored matrix (session 5)
+constexpr std::uint32_t kCheckpointFormatVersion = 2;  // 2: drift_max, area_strain_prev, the pressure solver's factored matrix (session 5)
 
 // The shear loop's state besides the world (biaxial_test.cpp).
 struct ShearLoopState {
@@ -28,6 +28,7 @@ struct ShearLoopState {
   double cell_pressure = 0, area_error_max = 0;
   double u_max = -INFINITY, u_min = INFINITY, strain_zero_u = NAN, u_prev = 0;
   double next_row = 0;
+  double area_strain_prev = 0;  // -, the constant-volume servo's last area strain
   double drift_max = 0;  // m, largest |grains' centroid x - bottom wall x| at a series row
   long long last_row_step = -1;
   long long steps = 0;

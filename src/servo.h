@@ -20,17 +20,26 @@ struct WallServo {
 };
 
 // Constant-volume servo (spec, test 8): the membrane pressure p is adjusted so the
-// specimen area stays at A0. An integral controller: per step
-//   p <- max(0, p + (dt / tau) K (A - A0) / A0),
+// specimen area stays at A0. A proportional-integral controller in velocity form: per
+// step, with the area strain e = (A - A0) / A0,
+//   p <- max(0, p + (dt / tau) K e + K (e - e_prev)),
 // K an estimate of the skeleton's bulk modulus (how much pressure a unit area strain
 // takes) and tau the time over which an area error is worked off (many steps, so the
-// specimen's response keeps up and the loop does not ring).
+// specimen's response keeps up). The proportional part K (e - e_prev) answers the area's
+// rate at once, which damps the loop; and because the clamp at p = 0 acts on p itself,
+// nothing winds up while the membrane cannot pull. (The integral alone, before
+// session 5, let a specimen that had liquefied (u = sigma3, p = 0) dilate by 3.4%
+// before p caught up, then overshoot to 4 MPa and crush it: test 8, seed 3.)
 struct AreaServo {
   double stiffness = 5e7;   // K, Pa
   double time_constant = 1e-3;  // tau, s
 
-  double update(double p, double area, double area0, double dt) const {
-    return std::max(0.0, p + dt / time_constant * stiffness * (area - area0) / area0);
+  // e_prev: the previous step's area strain, updated.
+  double update(double p, double area, double area0, double dt, double& e_prev) const {
+    const double e = (area - area0) / area0;
+    const double next = std::max(0.0, p + dt / time_constant * stiffness * e + stiffness * (e - e_prev));
+    e_prev = e;
+    return next;
   }
 };
 

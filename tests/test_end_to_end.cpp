@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "servo.h"
 #include "cli.h"
 #include "scene_fields.h"
 
@@ -186,4 +187,23 @@ TEST_CASE("frames: declared frames are rendered at their strains, fabric roses a
   while (std::getline(csv, line)) ++rows;
   CHECK(rows == 36);  // 5-degree bins over [0, 180)
   fs::remove_all(out);
+}
+
+TEST_CASE("area servo: proportional-integral in velocity form, no wind-up while the membrane cannot pull") {
+  const AreaServo s{5e7, 1e-3};
+  const double dt = 1e-6, A0 = 1.0;
+  double e_prev = 0;
+  // A step of area strain 1e-4: the proportional part K e at once, plus dt / tau K e.
+  double p = s.update(1e5, A0 * (1 + 1e-4), A0, dt, e_prev);
+  CHECK(p == doctest::Approx(1e5 + 5e7 * 1e-4 * (1 + dt / 1e-3)).epsilon(1e-12));
+  CHECK(e_prev == doctest::Approx(1e-4));
+  // Held there: only the integral part adds.
+  const double p2 = s.update(p, A0 * (1 + 1e-4), A0, dt, e_prev);
+  CHECK(p2 - p == doctest::Approx(5e7 * 1e-4 * dt / 1e-3).epsilon(1e-9));
+  // Contracting far: p clamps at 0 and stays there however long (nothing stored).
+  for (int k = 0; k < 1000; ++k) p = s.update(p, A0 * (1 - 1e-2), A0, dt, e_prev);
+  CHECK(p == 0.0);
+  // The area comes back above A0: p answers at once with K times the change.
+  p = s.update(p, A0 * (1 + 1e-4), A0, dt, e_prev);
+  CHECK(p == doctest::Approx(5e7 * (1e-4 + 1e-2) + 5e7 * 1e-4 * dt / 1e-3).epsilon(1e-9));
 }
