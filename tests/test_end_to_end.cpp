@@ -207,3 +207,16 @@ TEST_CASE("area servo: proportional-integral in velocity form, no wind-up while 
   p = s.update(p, A0 * (1 + 1e-4), A0, dt, e_prev);
   CHECK(p == doctest::Approx(5e7 * (1e-4 + 1e-2) + 5e7 * 1e-4 * dt / 1e-3).epsilon(1e-9));
 }
+
+// The reproducer of session 4's "corner pinch" (notes/repro): with rolling beads this
+// specimen slid 0.13 m sideways between the platens and stopped unstable at 7.3%.
+TEST_CASE("paper scale: the corner-pinch specimen of session 4 stays between the platens past 7.3% (test 3)") {
+  const std::string spec = std::string("specimen.file=\"") + POREBOX_SOURCE_DIR + "/notes/repro/test3_corner_pinch.specimen\"";
+  const Run r = run_scene("scenes/paper/test3_undrained_coupled.json", "pinch",
+                          {"--set", spec, "--set", "specimen.same_preparation=false", "--set", "shear.axial_strain_end=0.075",
+                           "--set", "frames=null", "--set", "output.fabric_strains=[]", "--set", "output.plots=false"});
+  REQUIRE(r.code == 0);
+  CHECK(r.summary["status"] == "completed");
+  CHECK(r.summary["axial_strain_final"].get<double>() >= 0.075);
+  CHECK(r.summary["lateral_drift_max_m"].get<double>() < 0.01);  // 1.2 mm measured; 0.13 m with rolling beads
+}
