@@ -24,7 +24,12 @@ using namespace porebox;
 
 namespace {
 
-double run_case(const Scene& scene, const SpecimenState& spec, double dt, int steps, bool shear, const Fluid* fluid) {
+struct CaseTime {
+  double ns = 0;                    // per particle-step
+  double contacts_per_particle = 0;  // touching pairs (walls included) over particles, at the end
+};
+
+CaseTime run_case(const Scene& scene, const SpecimenState& spec, double dt, int steps, bool shear, const Fluid* fluid) {
   Assembly a = build(spec, scene, scene.grains.contact.friction, dt);
   DemWorld& w = *a.world;
   if (shear) w.set_wall_velocity(a.top, 0, -0.5 * specimen_height(a));
@@ -48,28 +53,65 @@ double run_case(const Scene& scene, const SpecimenState& spec, double dt, int st
     if ((s + 1) % 100 == 0) check_stability(a, "bench", {});
   }
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return 1e9 * secs / (double(steps) * bodies);
+  return {1e9 * secs / (double(steps) * bodies), double(w.contacts().size()) / bodies};
 }
 
-void export_lammps(const SpecimenState& spec, const std::string& path) {
-  std::ofstream f(path);
+// The packing as a LAMMPS data file (atom_style hybrid sphere bond: grains and
+// beads as disks, the ring's links as bonds), and the membrane's push on each bead at
+// 100 kPa as two LAMMPS atomfiles (PATH.fx, PATH.fy: a count, then "id force" lines,
+// N per metre) that the bench applies as constant forces. LAMMPS has no tension-only
+// links and no pressure; without the forces the packing, consolidated at 100 kPa
+// with micrometre overlaps, springs apart within 500 steps (coordination 3.6 -> 0.07)
+// and LAMMPS times a loose gas; without the bonds the beads, pushed and unlinked, are
+// squeezed out between the grains (session 6). The bonds are harmonic, stiffness
+// 2K = 1e8 N/m (the contacts'), each at rest at its present length (PATH.bonds holds
+// their bond_coeff lines); unlike porebox's tension-only links they also push.
+void export_lammps(const SpecimenState& spec, const Scene& scene, const std::string& path) {
+  Assembly a = build(spec, scene, scene.grains.contact.friction, 2e-6);
+  DemWorld& w = *a.world;
+  w.begin_step();
+  apply_confining_pressure(w, a.ring, 100e3);
+  std::vector<int> lammps_id(spec.bodies.size(), 0);
   int n = 0;
   double x0 = 1, x1 = -1, y0 = 1, y1 = -1;
-  for (const auto& b : spec.bodies) {
+  for (std::size_t k = 0; k < spec.bodies.size(); ++k) {
+    const BodyState& b = spec.bodies[k];
     if (b.kind == Kind::wall) continue;
-    ++n;
+    lammps_id[k] = ++n;
     x0 = std::min(x0, b.x - b.radius);
     x1 = std::max(x1, b.x + b.radius);
     y0 = std::min(y0, b.y - b.radius);
     y1 = std::max(y1, b.y + b.radius);
   }
-  f << "porebox specimen (grains and membrane beads)\n\n" << n << " atoms\n1 atom types\n\n";
-  f.precision(17);
-  f << x0 - 0.01 << " " << x1 + 0.01 << " xlo xhi\n" << y0 - 0.01 << " " << y1 + 0.01 << " ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n";
-  int id = 0;
-  for (const auto& b : spec.bodies) {
-    if (b.kind == Kind::wall) continue;
-    f << ++id << " 1 " << 2 * b.radius << " " << b.density << " " << b.x << " " << b.y << " 0\n";
+  const std::vector<int>& ring = a.ring.beads;
+  std::ofstream f(path), fx(path + ".fx"), fy(path + ".fy");
+  for (std::ofstream* o : {&f, &fx, &fy}) o->precision(17);
+  f << "porebox specimen (grains and membrane beads, the ring's links as bonds)\n\n"
+    << n << " atoms\n" << ring.size() << " bonds\n1 atom types\n" << ring.size() << " bond types\n\n"
+    << x0 - 0.01 << " " << x1 + 0.01 << " xlo xhi\n" << y0 - 0.01 << " " << y1 + 0.01
+    << " ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # hybrid sphere bond\n\n";
+  // hybrid: id type x y z, then sphere's diameter density, then bond's molecule id
+  for (std::size_t k = 0; k < spec.bodies.size(); ++k) {
+    const BodyState& b = spec.bodies[k];
+    if (b.kind != Kind::wall)
+      f << lammps_id[k] << " 1 " << b.x << " " << b.y << " 0 " << 2 * b.radius << " " << b.density << " 1\n";
+  }
+  // Each bond its own type, at rest at its present length (the ring's links are
+  // slack or taut, never pushing; a bond at the link length would push slack beads
+  // apart with up to 1e5 N).
+  f << "\nBonds\n\n";
+  std::ofstream coeffs(path + ".bonds");
+  coeffs.precision(17);
+  for (std::size_t k = 0; k < ring.size(); ++k) {
+    const int i = ring[k], j = ring[(k + 1) % ring.size()];
+    f << k + 1 << " " << k + 1 << " " << lammps_id[i] << " " << lammps_id[j] << "\n";
+    coeffs << "bond_coeff " << k + 1 << " 5.0e7 " << (w.position(j) - w.position(i)).Length() << "\n";
+  }
+  fx << ring.size() << "\n";
+  fy << ring.size() << "\n";
+  for (int b : ring) {
+    fx << lammps_id[b] << " " << w.force_x(b) << "\n";
+    fy << lammps_id[b] << " " << w.force_y(b) << "\n";
   }
   std::printf("walls y %.17g %.17g\n", spec.bodies[spec.bottom].y, spec.bodies[spec.top].y);
 }
@@ -180,7 +222,7 @@ int main(int argc, char** argv) {
     scaling(spec, scene, dt, steps, repeats);
     return 0;
   }
-  export_lammps(spec, argv[5]);
+  export_lammps(spec, scene, argv[5]);
   Fluid paper, fine;
   fine.cells_x = 24;
   fine.cells_y = 48;
@@ -194,8 +236,14 @@ int main(int argc, char** argv) {
     if (c.fluid) sc.fluid = *c.fluid; else sc.fluid.reset();
     const double dt_case = c.fluid ? std::min(dt, choose_time_step(sc, argv[2])) : dt;
     std::vector<double> t;
-    for (int r = 0; r < repeats; ++r) t.push_back(run_case(scene, spec, dt_case, steps, c.shear, c.fluid));
+    double contacts_per_particle = 0;
+    for (int r = 0; r < repeats; ++r) {
+      const CaseTime ct = run_case(scene, spec, dt_case, steps, c.shear, c.fluid);
+      t.push_back(ct.ns);
+      contacts_per_particle = ct.contacts_per_particle;
+    }
     std::sort(t.begin(), t.end());
-    std::printf("case %s ns_per_particle_step min %.1f median %.1f dt %.3g\n", c.name, t.front(), t[t.size() / 2], dt_case);
+    std::printf("case %s ns_per_particle_step min %.1f median %.1f dt %.3g contacts_per_particle %.2f\n", c.name,
+                t.front(), t[t.size() / 2], dt_case, contacts_per_particle);
   }
 }
