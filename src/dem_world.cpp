@@ -142,6 +142,7 @@ void DemWorld::set_law(Kind a, Kind b, const PairLaw& law) {
 void DemWorld::set_radius(int id, double radius) {
   b2Fixture* f = body_[id]->GetFixtureList();
   static_cast<b2CircleShape*>(f->GetShape())->m_radius = radius;
+  body_[id]->ResetProxyBox();  // patch 11: the broad phase must see the new radius
   state_[id].radius = radius;
   body_[id]->ResetMassData();
   state_[id].mass = body_[id]->GetMass();
@@ -151,8 +152,10 @@ void DemWorld::set_radius(int id, double radius) {
 
 void DemWorld::set_radius_keep_mass(int id, double radius) {
   // Only the shape changes: Box2D's mass data (mass, centre) stays as it is, and the
-  // broad phase picks the new radius up when it syncs the fixture after the next step.
+  // broad phase picks the new radius up when it syncs the fixture after the next step
+  // (patch 11: told to, rather than skipping the sync while the body stays put).
   static_cast<b2CircleShape*>(body_[id]->GetFixtureList()->GetShape())->m_radius = radius;
+  body_[id]->ResetProxyBox();
   state_[id].radius = radius;
 }
 
