@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "box2d_build.h"
 
@@ -106,4 +107,115 @@ TEST_CASE("patch 11: a disk that skips its broad-phase sync leaves the tree as s
   const b2AABB fa = a.GetContactManager().m_broadPhase.GetFatAABB(0);
   CHECK(fa.upperBound.x - fa.lowerBound.x >= 2 * 2.5e-3);  // the new radius is in the tree
   CHECK(body[0]->GetPosition() == body[1]->GetPosition());
+}
+
+// Patch 12: the velocity iterations leave out tension-only links that cannot tauten
+// within the step. Exact: a ring of beads, half its links slack by 0.1 mm, the others
+// taut and pulled, is stepped in two worlds; in one a weld joint between two far-off
+// disks makes the island ineligible, so every link is iterated the stock way. The
+// ring's beads must end at the same positions and velocities, bit for bit.
+namespace {
+struct Ring {
+  b2World world{b2Vec2(0, 0)};
+  std::vector<b2Body*> beads;
+  explicit Ring(bool with_weld) {
+    world.SetContactEvaluation(false);
+    const int n = 40;
+    const double radius = 0.02, pi = 3.14159265358979323846;
+    b2CircleShape circle;
+    circle.m_radius = 0.9e-3;
+    for (int k = 0; k < n; ++k) {
+      b2BodyDef def;
+      def.type = b2_dynamicBody;
+      def.fixedRotation = true;
+      const double a = 2 * pi * k / n;
+      def.position.Set(radius * std::cos(a), radius * std::sin(a));
+      // outward on even beads, inward on odd: links pull and go slack
+      const double v = (k % 2 ? -0.3 : 0.5) * (1 + 0.1 * std::sin(7.0 * k));
+      def.linearVelocity.Set(v * std::cos(a), v * std::sin(a));
+      beads.push_back(world.CreateBody(&def));
+      beads.back()->CreateFixture(&circle, 2500.0);
+    }
+    for (int k = 0; k < n; ++k) {
+      b2Body* a = beads[k];
+      b2Body* b = beads[(k + 1) % n];
+      b2DistanceJointDef jd;
+      jd.Initialize(a, b, a->GetPosition(), b->GetPosition());
+      const double d = (b->GetPosition() - a->GetPosition()).Length();
+      jd.maxLength = k % 2 ? d + 1e-4 : d;  // every other link slack by 0.1 mm
+      jd.minLength = b2_linearSlop;
+      jd.stiffness = 0;
+      jd.damping = 0;
+      world.CreateJoint(&jd);
+    }
+    if (with_weld) {
+      b2Body* far[2];
+      for (int k = 0; k < 2; ++k) {
+        b2BodyDef def;
+        def.type = b2_dynamicBody;
+        def.position.Set(1.0 + 0.01 * k, 1.0);
+        far[k] = world.CreateBody(&def);
+        far[k]->CreateFixture(&circle, 2500.0);
+      }
+      b2WeldJointDef wd;
+      wd.Initialize(far[0], far[1], far[0]->GetPosition());
+      world.CreateJoint(&wd);
+    }
+  }
+};
+}  // namespace
+
+TEST_CASE("patch 12: leaving slack links out of the velocity iterations changes no bit") {
+  Ring left_out(false), stock(true);
+  for (int s = 0; s < 500; ++s) {
+    for (Ring* r : {&left_out, &stock}) {
+      for (std::size_t k = 0; k < r->beads.size(); ++k) {  // a steady outward pull on every bead
+        const b2Vec2 p = r->beads[k]->GetPosition();
+        r->beads[k]->ApplyForceToCenter(20.0 / p.Length() * p, false);
+      }
+      r->world.Step(2e-6, 8, 3);
+    }
+  }
+  int differing = 0, taut = 0;
+  for (std::size_t k = 0; k < left_out.beads.size(); ++k) {
+    differing += !(left_out.beads[k]->GetPosition() == stock.beads[k]->GetPosition() &&
+                   left_out.beads[k]->GetLinearVelocity() == stock.beads[k]->GetLinearVelocity());
+  }
+  for (b2Joint* j = left_out.world.GetJointList(); j; j = j->GetNext()) {
+    double s[3];
+    static_cast<b2DistanceJoint*>(j)->GetSolverState(s);
+    taut += s[2] > 0;
+  }
+  CHECK(differing == 0);
+  CHECK(taut > 0);  // some links did pull (the test exercises both kinds)
+}
+
+TEST_CASE("patch 12: a slack link closing its gap within the step is still solved") {
+  // Two beads 10 um short of their link's length, parting at 20 m/s: the link goes
+  // taut in 0.5 us, within the 2 us step, and must hold them.
+  b2World world(b2Vec2(0, 0));
+  world.SetContactEvaluation(false);
+  b2CircleShape circle;
+  circle.m_radius = 0.9e-3;
+  b2Body* bead[2];
+  for (int k = 0; k < 2; ++k) {
+    b2BodyDef def;
+    def.type = b2_dynamicBody;
+    def.fixedRotation = true;
+    def.position.Set(3e-3 * k, 0);
+    def.linearVelocity.Set(k ? 10.0 : -10.0, 0);
+    bead[k] = world.CreateBody(&def);
+    bead[k]->CreateFixture(&circle, 2500.0);
+  }
+  b2DistanceJointDef jd;
+  jd.Initialize(bead[0], bead[1], bead[0]->GetPosition(), bead[1]->GetPosition());
+  jd.maxLength = 3e-3 + 1e-5;
+  jd.minLength = b2_linearSlop;
+  jd.stiffness = 0;
+  world.CreateJoint(&jd);
+  world.Step(2e-6, 8, 3);
+  const double d = (bead[1]->GetPosition() - bead[0]->GetPosition()).Length();
+  CHECK(d <= 3e-3 + 1e-5 + 1e-9);  // free flight would part them to 3.03 mm
+  // Box2D's speculative limit: they may still part at the speed that closes the gap, 5 m/s.
+  CHECK(bead[1]->GetLinearVelocity().x - bead[0]->GetLinearVelocity().x <= 1e-5 / 2e-6 + 1e-9);
 }
