@@ -352,7 +352,7 @@ bool DemWorld::wall_contact(double& shear, int w, int b, double dt) {
 
 // The pair's body ids are cached in the contact (patch 03) on its first evaluation,
 // ordered as the law wants them: the wall first, else the smaller id first.
-bool DemWorld::evaluate_contact(b2Contact* c, double dt) {
+DemWorld::Pair DemWorld::pair_of(b2Contact* c) {
   b2ContactUserData& u = c->GetUserData();
   if (u.index[0] == 0) {
     int a = id_of(c->GetFixtureA()), b = id_of(c->GetFixtureB());
@@ -360,9 +360,11 @@ bool DemWorld::evaluate_contact(b2Contact* c, double dt) {
     u.index[0] = a + 1;
     u.index[1] = b + 1;
   }
-  const int a = u.index[0] - 1, b = u.index[1] - 1;
-  const bool touching = kind_[a] == Kind::wall ? kind_[b] != Kind::wall && wall_contact(u.value[0], a, b, dt)
-                                               : disk_contact(u.value[0], a, b, dt);
+  return {u.index[0] - 1, u.index[1] - 1, &u.value[0]};
+}
+
+bool DemWorld::evaluate_contact(b2Contact* c, double dt) {
+  const bool touching = evaluate(pair_of(c), dt);
   // A pair that does not touch is kept without Box2D's AABB test except every
   // kProximityTestEvery steps: the test reads two fixtures and two tree nodes, four
   // cache misses on a large specimen (27% of a step with 183k bodies, perf), and a
@@ -371,15 +373,44 @@ bool DemWorld::evaluate_contact(b2Contact* c, double dt) {
   return touching || proximity_pass_ % kProximityTestEvery != 0;
 }
 
+void DemWorld::rebuild_pairs() {
+  pairs_.clear();
+  for (b2Contact* c = world_->GetContactList(); c; c = c->GetNext()) pairs_.push_back(pair_of(c));
+  std::reverse(pairs_.begin(), pairs_.end());
+  pairs_created_ = world_->GetContactsCreated();
+  pairs_edits_ = world_->GetContactListEdits();
+}
+
+void DemWorld::append_new_pairs() {
+  const unsigned long long created = world_->GetContactsCreated();
+  const std::size_t old_size = pairs_.size();
+  b2Contact* c = world_->GetContactList();
+  for (unsigned long long k = pairs_created_; k < created; ++k, c = c->GetNext()) pairs_.push_back(pair_of(c));
+  std::reverse(pairs_.begin() + old_size, pairs_.end());  // oldest of the new first
+  pairs_created_ = created;
+}
+
+// The contact pass. On the steps that test parted pairs' boxes, or after Box2D edited
+// its list, it walks Box2D's list (patch 07's callback) and rebuilds pairs_; on the
+// others it evaluates pairs_, a contiguous array in the list's order: no virtual call
+// and no pointer chase per contact (patch 13 tells when the array is still the list).
+// Both ways evaluate the same pairs in the same order.
 void DemWorld::compute_contact_forces(double dt) {
-  struct Pass : b2ProximityCallback {
-    DemWorld* world;
-    double dt;
-    bool Evaluate(b2Contact* c) override { return world->evaluate_contact(c, dt); }
-  } pass;
-  pass.world = this;
-  pass.dt = dt;
-  world_->UpdateProximity(&pass);
+  world_->FindPendingContacts();
+  if (proximity_pass_ % kProximityTestEvery == 0 || world_->GetContactListEdits() != pairs_edits_) {
+    struct Pass : b2ProximityCallback {
+      DemWorld* world;
+      double dt;
+      bool Evaluate(b2Contact* c) override { return world->evaluate_contact(c, dt); }
+    } pass;
+    pass.world = this;
+    pass.dt = dt;
+    world_->UpdateProximity(&pass);
+    rebuild_pairs();
+  } else {
+    append_new_pairs();
+    for (std::size_t k = pairs_.size(); k-- > 0;) evaluate(pairs_[k], dt);
+  }
   ++proximity_pass_;
   for (std::size_t i = 0; i < fx_.size(); ++i) {
     fx_[i] += unfixed(q_[i].x);

@@ -185,8 +185,22 @@ class DemWorld {
  private:
   int append_body(b2Body* body, Kind kind, double radius, double density, double mass, double inertia, b2Vec2 normal,
                   double half_length);
-  // The contact law on one of Box2D's proximity records (patch 07); true if touching.
-  bool evaluate_contact(b2Contact* c, double dt);
+  // One of Box2D's proximity records (patch 07) as the contact pass sees it: the two
+  // body ids ordered as the law wants them (the wall first, else the smaller id
+  // first) and the contact's history.
+  struct Pair {
+    int a = 0, b = 0;
+    double* shear = nullptr;  // the contact's tangential spring force, N (in Box2D's contact)
+  };
+  Pair pair_of(b2Contact* c);
+  // The contact law on one pair; true if touching.
+  bool evaluate(const Pair& p, double dt) {
+    return kind_[p.a] == Kind::wall ? kind_[p.b] != Kind::wall && wall_contact(*p.shear, p.a, p.b, dt)
+                                    : disk_contact(*p.shear, p.a, p.b, dt);
+  }
+  bool evaluate_contact(b2Contact* c, double dt);  // the walk of Box2D's list
+  void rebuild_pairs();      // pairs_ from Box2D's list
+  void append_new_pairs();   // the contacts Box2D created since (the head of its list)
   bool wall_contact(double& shear, int wall, int disk, double dt);
   bool disk_contact(double& shear, int a, int b, double dt);
   void record_contact(int a, int b, b2Vec2 n, b2Vec2 point, const ContactForce& f, double overlap);
@@ -242,6 +256,12 @@ class DemWorld {
   void note_deepest(double ratio);
   static constexpr int kProximityTestEvery = 16;  // steps between AABB tests of pairs apart
   unsigned proximity_pass_ = 0;
+  // Box2D's proximity records as a contiguous array, oldest first, so that evaluating
+  // it from the end follows Box2D's list (newest first). Valid while Box2D has made no
+  // edit of its list since it was built (patch 13); contacts created since are the
+  // head of the list and are appended.
+  std::vector<Pair> pairs_;
+  unsigned long long pairs_created_ = 0, pairs_edits_ = ~0ull;
 };
 
 // Time step of the stiffest spring on the lightest disk (issue: stability).

@@ -219,3 +219,40 @@ TEST_CASE("patch 12: a slack link closing its gap within the step is still solve
   // Box2D's speculative limit: they may still part at the speed that closes the gap, 5 m/s.
   CHECK(bead[1]->GetLinearVelocity().x - bead[0]->GetLinearVelocity().x <= 1e-5 / 2e-6 + 1e-9);
 }
+
+// Patch 13: the counters that tell DemWorld its array of proximity records is still
+// Box2D's list. New contacts are counted and put at the head of the list; destroying
+// one, or flagging one for filtering, is an edit.
+TEST_CASE("patch 13: contacts created go to the list's head and are counted, destructions are edits") {
+  b2World world(b2Vec2(0, 0));
+  world.SetContactEvaluation(false);
+  b2CircleShape circle;
+  circle.m_radius = 1e-3;
+  auto disk = [&](double x) {
+    b2BodyDef def;
+    def.type = b2_dynamicBody;
+    def.position.Set(x, 0);
+    b2Body* b = world.CreateBody(&def);
+    b->CreateFixture(&circle, 2500.0);
+    return b;
+  };
+  b2Body* a = disk(0);
+  b2Body* b = disk(1.9e-3);
+  world.Step(1e-6, 1, 1);
+  CHECK(world.GetContactCount() == 1);
+  CHECK(world.GetContactsCreated() == 1);
+  const unsigned long long edits = world.GetContactListEdits();
+  b2Body* c = disk(-1.9e-3);  // pairs with a at the next search
+  world.FindPendingContacts();
+  CHECK(world.GetContactsCreated() == 2);
+  CHECK(world.GetContactListEdits() == edits);
+  const b2Contact* head = world.GetContactList();
+  CHECK((head->GetFixtureA()->GetBody() == c || head->GetFixtureB()->GetBody() == c));
+  world.DestroyBody(b);  // destroys its contact with a
+  CHECK(world.GetContactListEdits() == edits + 1);
+  CHECK(world.GetContactCount() == 1);
+  b2Filter filter;
+  filter.groupIndex = -1;
+  a->GetFixtureList()->SetFilterData(filter);  // flags a's contact for filtering
+  CHECK(world.GetContactListEdits() == edits + 2);
+}
