@@ -40,6 +40,7 @@ CaseTime run_case(const Scene& scene, const SpecimenState& spec, double dt, int 
   for (int id = 0; id < w.size(); ++id) bodies += w.alive(id) && w.kind(id) != Kind::wall;
   const auto t0 = std::chrono::steady_clock::now();
   for (int s = 0; s < steps; ++s) {
+    w.set_recording((s + 1) % 100 == 0);  // as the shear loop: records for the stability check only
     w.begin_step();
     w.compute_contact_forces(dt);
     if (fluid)
@@ -191,6 +192,7 @@ void scaling(const SpecimenState& spec, const Scene& scene, double dt, int steps
       for (int id = 0; id < w.size(); ++id) particles += w.alive(id) && w.kind(id) != Kind::wall;
       const auto t0 = std::chrono::steady_clock::now();
       for (int s = 0; s < steps; ++s) {
+        w.set_recording(s + 1 == steps);  // the contacts per particle are counted after the last
         w.begin_step();
         w.compute_contact_forces(dt);
         for (const MembraneRing& ring : rings) apply_confining_pressure(w, ring, 100e3);

@@ -111,6 +111,14 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
   w.set_damping_relative_to_neighbours(scene.damping.shear_frame == "neighbours");
   EnergyGuard energy;
   while (true) {
+    {
+      // Contact records only on the steps that read them (a row, a snapshot, the
+      // stability check after this step): writing them is 5% of a step.
+      const double strain_now = (L.H0 - specimen_height(a)) / L.H0;  // as below: compute moves nothing
+      const bool last_now = strain_now >= shear.axial_strain_end;
+      w.set_recording(last_now || strain_now >= L.next_row || a.steps - L.last_row_step >= scene.output.series_every_steps ||
+                      snapshots.due(strain_now, last_now) || (a.steps + 1) % kCheckEvery == 0);
+    }
     w.begin_step();
     w.compute_contact_forces(dt);
     if (coupling.fluid) {
@@ -185,6 +193,7 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
     check_interrupt("shear", a.steps, a.time);
   }
   w.set_damping_relative_to_neighbours(false);
+  w.set_recording(true);
   std::ostringstream d;
   d.precision(2);
   d << std::fixed << "reached " << 100 * strain << "% axial strain";

@@ -240,10 +240,13 @@ void DemWorld::begin_step() {
   contact_count_.assign(body_.size(), 0);
 }
 
-// A new deepest overlap: the contact just recorded.
-void DemWorld::note_deepest(double ratio) {
-  const ContactRecord& c = contacts_.back();
-  deepest_ = {ratio, c.a, c.b, c.cx, c.cy, steps_};
+// A new deepest overlap.
+void DemWorld::note_deepest(double ratio, int a, int b, double x, double y) { deepest_ = {ratio, a, b, x, y, steps_}; }
+
+const std::vector<ContactRecord>& DemWorld::records() const {
+  if (!recorded_)
+    throw std::logic_error("DemWorld: contact records read after a contact pass that made none (set_recording(false))");
+  return contacts_;
 }
 
 // Written field by field into the vector's own storage: a record built on the stack
@@ -303,11 +306,12 @@ bool DemWorld::disk_contact(double& shear, int a, int b, double dt) {
     qb.vx += fixed_v_[a].x;
     qb.vy += fixed_v_[a].y;
   }
-  record_contact(a, b, n, b2Vec2(A.x + la * n.x, A.y + la * n.y), f, overlap);
+  const b2Vec2 point(A.x + la * n.x, A.y + la * n.y);
+  if (recorded_) record_contact(a, b, n, point, f, overlap);
   ++contact_count_[a];
   ++contact_count_[b];
   const double r_min = std::min(ra, rb);
-  if (overlap > deepest_.ratio * r_min) note_deepest(overlap / r_min);  // (divides on a new maximum only)
+  if (overlap > deepest_.ratio * r_min) note_deepest(overlap / r_min, a, b, point.x, point.y);  // (divides on a new maximum only)
   return true;
 }
 
@@ -343,10 +347,11 @@ bool DemWorld::wall_contact(double& shear, int w, int b, double dt) {
     q_[w].vx += fixed_v_[b].x;
     q_[w].vy += fixed_v_[b].y;
   }
-  record_contact(w, b, n, b2Vec2(B.x - lb * n.x, B.y - lb * n.y), f, overlap);
+  const b2Vec2 point(B.x - lb * n.x, B.y - lb * n.y);
+  if (recorded_) record_contact(w, b, n, point, f, overlap);
   ++contact_count_[w];
   ++contact_count_[b];
-  if (overlap > deepest_.ratio * rb) note_deepest(overlap / rb);
+  if (overlap > deepest_.ratio * rb) note_deepest(overlap / rb, w, b, point.x, point.y);
   return true;
 }
 
@@ -396,6 +401,7 @@ void DemWorld::append_new_pairs() {
 // and no pointer chase per contact (patch 13 tells when the array is still the list).
 // Both ways evaluate the same pairs in the same order.
 void DemWorld::compute_contact_forces(double dt) {
+  recorded_ = record_next_;
   world_->FindPendingContacts();
   if (proximity_pass_ % kProximityTestEvery == 0 || world_->GetContactListEdits() != pairs_edits_) {
     struct Pass : b2ProximityCallback {
@@ -420,7 +426,7 @@ void DemWorld::compute_contact_forces(double dt) {
 }
 
 std::vector<ContactRecord> DemWorld::contacts_in_pair_order() const {
-  std::vector<ContactRecord> c = contacts_;
+  std::vector<ContactRecord> c = records();
   std::sort(c.begin(), c.end(), [](const ContactRecord& x, const ContactRecord& y) {
     return x.a != y.a ? x.a < y.a : x.b < y.b;
   });
@@ -499,7 +505,7 @@ double DemWorld::kinetic_energy() const {
 
 double DemWorld::elastic_energy() const {
   double e = 0;
-  for (const ContactRecord& c : contacts_) {
+  for (const ContactRecord& c : records()) {
     const PairLaw& l = laws_[int(kind_[c.a])][int(kind_[c.b])];
     if (l.kn > 0) e += 0.5 * c.fn * c.fn / l.kn;
     if (l.ks > 0) e += 0.5 * c.fs * c.fs / l.ks;
@@ -553,10 +559,11 @@ double DemWorld::unbalanced_ratio() const {
   // (Here, not in the contact pass: only the preparation's settling checks ask.)
   std::int64_t magnitude = 0;
   bool overflow = false;
-  for (const ContactRecord& c : contacts_) magnitude += fixed(std::sqrt(c.fn * c.fn + c.fs * c.fs), overflow);
+  const std::vector<ContactRecord>& records = this->records();
+  for (const ContactRecord& c : records) magnitude += fixed(std::sqrt(c.fn * c.fn + c.fs * c.fs), overflow);
   contact = unfixed(magnitude);
-  if (grains == 0 || contacts_.empty() || contact == 0) return contacts_.empty() ? 1.0 : 0.0;
-  return (net / grains) / (contact / double(contacts_.size()));
+  if (grains == 0 || records.empty() || contact == 0) return records.empty() ? 1.0 : 0.0;
+  return (net / grains) / (contact / double(records.size()));
 }
 
 }  // namespace porebox

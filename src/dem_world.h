@@ -133,8 +133,14 @@ class DemWorld {
   // This step's touching pairs, in Box2D's list order (which depends on the broad
   // phase's history): for counts and maxima. Sums that reach the outputs use
   // contacts_in_pair_order(), so they are the same in a run resumed from a checkpoint.
-  const std::vector<ContactRecord>& contacts() const { return contacts_; }
+  const std::vector<ContactRecord>& contacts() const { return records(); }
   std::vector<ContactRecord> contacts_in_pair_order() const;  // sorted by (a, b)
+  // Whether the contact passes record their touching pairs (contacts(), elastic_energy(),
+  // unbalanced_ratio() read the records; on by default). Writing a record is 5% of a
+  // step, so a loop that reads them on some steps only turns it off for the others;
+  // reading records of a pass that made none throws std::logic_error.
+  void set_recording(bool on) { record_next_ = on; }
+  bool recorded() const { return recorded_; }  // the last contact pass made records
   // A contact force beyond the fixed-point range (1e9 N) was seen: the run is unstable.
   bool force_overflow() const { return force_overflow_; }
   int contact_count(int id) const { return contact_count_[id]; }  // touching pairs of a body this step
@@ -253,7 +259,10 @@ class DemWorld {
   double work_in_ = 0.0;
   DeepestOverlap deepest_;
   long long steps_ = 0;  // integrate() calls
-  void note_deepest(double ratio);
+  void note_deepest(double ratio, int a, int b, double x, double y);
+  // This step's records; throws if the last contact pass made none (set_recording).
+  const std::vector<ContactRecord>& records() const;
+  bool record_next_ = true, recorded_ = true;
   static constexpr int kProximityTestEvery = 16;  // steps between AABB tests of pairs apart
   unsigned proximity_pass_ = 0;
   // Box2D's proximity records as a contiguous array, oldest first, so that evaluating

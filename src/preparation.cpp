@@ -22,8 +22,11 @@ constexpr int kSettledChecks = 3;      // consecutive checks that must pass
 constexpr double kGenerationStressTolerance = 0.02;
 
 // One step of the preparation pipeline: contacts -> membrane pressure -> integrate.
-void step(Assembly& a, double membrane_pressure) {
+// Contact records (DemWorld::set_recording) only where the stage reads them: the
+// checks every kCheckEvery steps, and `record` (the growth's last step).
+void step(Assembly& a, double membrane_pressure, bool record = false) {
   DemWorld& w = *a.world;
+  w.set_recording(record || (a.steps + 1) % kCheckEvery == 0);
   w.begin_step();
   w.compute_contact_forces(a.dt);
   if (!a.ring.empty()) apply_confining_pressure(w, a.ring, membrane_pressure);
@@ -190,7 +193,7 @@ SpecimenState prepare_specimen(const Scene& scene, double dt, double generation_
   for (long long k = 0; k < grow_steps; ++k) {
     const double f = 1.0 / gen.shrink + (1.0 - 1.0 / gen.shrink) * double(k + 1) / double(grow_steps);
     for (std::size_t g = 0; g < radii.size(); ++g) w.set_radius_keep_mass(a.grains[g], f * radii[g]);
-    step(a, 0);
+    step(a, 0, k + 1 == grow_steps);
     if (a.steps % kCheckEvery == 0) check_stability(a, "generation", {1.0});
     if (a.steps % kRowEvery == 0) {
       double sx, sy;

@@ -66,12 +66,12 @@ Snapshots::Snapshots(const Scene& scene, std::string dir, const SnapshotState& s
 
 SnapshotState Snapshots::state() const { return {reference_, fabric_at_, frame_at_, record_.dump()}; }
 
+bool Snapshots::due(const std::vector<double>& t, double strain, bool last) const {
+  return !t.empty() && (strain >= t.front() - 1e-12 || (last && t.front() >= scene_.shear->axial_strain_end - 1e-9));
+}
+
 void Snapshots::take(const Assembly& a, const PoreFluid* fluid, double strain, bool last) {
-  // The end strain counts as reached on the last step (it may stop a hair short).
-  auto due = [&](const std::vector<double>& t) {
-    return !t.empty() && (strain >= t.front() - 1e-12 || (last && t.front() >= scene_.shear->axial_strain_end - 1e-9));
-  };
-  while (due(fabric_at_)) {
+  while (due(fabric_at_, strain, last)) {
     const double target = fabric_at_.front();
     fabric_at_.erase(fabric_at_.begin());
     const Fabric f = measure_fabric(*a.world);
@@ -89,7 +89,7 @@ void Snapshots::take(const Assembly& a, const PoreFluid* fluid, double strain, b
                                  {"csv", name + ".csv"},
                                  {"rose_png", rose}});
   }
-  while (due(frame_at_)) {
+  while (due(frame_at_, strain, last)) {
     const double target = frame_at_.front();
     frame_at_.erase(frame_at_.begin());
     FrameInput in{&a, &reference_, fluid, caption(scene_, a, strain)};

@@ -23,6 +23,8 @@ class Snapshots {
   SnapshotState state() const;
   // At this step's positions and forces; `last`: the final step of the test.
   void take(const Assembly& a, const PoreFluid* fluid, double strain, bool last);
+  // Whether take() at this strain would write anything (it reads the contact records).
+  bool due(double strain, bool last) const { return due(fabric_at_, strain, last) || due(frame_at_, strain, last); }
   // Written into summary.json: the fabric at each target and the files made.
   json record() const { return record_; }
   const std::vector<BodyPose>& reference() const { return reference_; }
@@ -32,6 +34,9 @@ class Snapshots {
   std::string dir_;
   std::vector<BodyPose> reference_;
   std::vector<double> fabric_at_, frame_at_;  // sorted targets still to take
+  // The first target of t is reached (the end strain counts as reached on the last
+  // step: it may stop a hair short).
+  bool due(const std::vector<double>& t, double strain, bool last) const;
   json record_ = json::object();
 };
 

@@ -2,6 +2,8 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <vector>
 
 #include "dem_world.h"
 #include "verification_cases.h"
@@ -126,4 +128,34 @@ TEST_CASE("critical time step: spring-mass and tangential-rotational modes") {
   const double m = 1e-2;
   CHECK(critical_time_step(m, 1e8, 0) == doctest::Approx(2 * std::sqrt(m / 1e8)));
   CHECK(critical_time_step(m, 1e8, 1e8) == doctest::Approx(2 * std::sqrt(m / 3e8)));
+}
+
+// Contact records are optional per pass (DemWorld::set_recording): the forces do not
+// change, the deepest overlap is still tracked, and reading records of a pass that
+// made none is an error rather than stale data.
+TEST_CASE("contact records off: same forces and deepest overlap, and reading them throws") {
+  auto squeeze = [](bool record) {
+    DemWorld w(0, 0);
+    const int a = w.add_disk(Kind::grain, 0.0, 0.0, 2e-3, 2500);
+    const int b = w.add_disk(Kind::grain, 3.9e-3, 0.0, 2e-3, 2500);  // 0.1 mm overlap
+    w.refresh_pairs();
+    w.set_recording(record);
+    w.begin_step();
+    w.compute_contact_forces(1e-6);
+    return std::vector<double>{w.force_x(a), w.force_x(b), w.max_overlap_ratio(), double(w.contact_count(a)),
+                               w.recorded() ? double(w.contacts().size()) : -1.0};
+  };
+  const std::vector<double> on = squeeze(true), off = squeeze(false);
+  CHECK(on[1] == doctest::Approx(1e8 * 1e-4));  // kn delta
+  for (int k = 0; k < 4; ++k) CHECK(on[k] == off[k]);
+  CHECK(on[4] == 1);
+  CHECK(off[4] == -1);
+  DemWorld w(0, 0);
+  w.add_disk(Kind::grain, 0.0, 0.0, 2e-3, 2500);
+  w.set_recording(false);
+  w.begin_step();
+  w.compute_contact_forces(1e-6);
+  CHECK_THROWS_AS(w.contacts(), std::logic_error);
+  CHECK_THROWS_AS(w.elastic_energy(), std::logic_error);
+  CHECK_THROWS_AS(w.unbalanced_ratio(), std::logic_error);
 }
