@@ -40,7 +40,7 @@ CaseTime run_case(const Scene& scene, const SpecimenState& spec, double dt, int 
   for (int id = 0; id < w.size(); ++id) bodies += w.alive(id) && w.kind(id) != Kind::wall;
   const auto t0 = std::chrono::steady_clock::now();
   for (int s = 0; s < steps; ++s) {
-    w.set_recording((s + 1) % 100 == 0);  // as the shear loop: records for the stability check only
+    w.set_recording((s + 1) % 100 == 0 || s + 1 == steps);  // as the shear loop: for the stability check (and the count at the end)
     w.begin_step();
     w.compute_contact_forces(dt);
     if (fluid)

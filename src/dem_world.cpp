@@ -374,7 +374,10 @@ bool DemWorld::evaluate_contact(b2Contact* c, double dt) {
   // kProximityTestEvery steps: the test reads two fixtures and two tree nodes, four
   // cache misses on a large specimen (27% of a step with 183k bodies, perf), and a
   // pair kept a few steps after its boxes parted costs only its evaluation (its force
-  // is zero and its history already dropped).
+  // is zero and its history already dropped). Which pairs exist, and when they go,
+  // changes no force (the sums are in fixed point, the histories reset on parting):
+  // at 64 steps rather than 16 the list walk is 4x rarer (about 2% of a step, session 6),
+  // and grains in a shear need some 10^4 steps to move their boxes apart.
   return touching || proximity_pass_ % kProximityTestEvery != 0;
 }
 

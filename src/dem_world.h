@@ -263,7 +263,7 @@ class DemWorld {
   // This step's records; throws if the last contact pass made none (set_recording).
   const std::vector<ContactRecord>& records() const;
   bool record_next_ = true, recorded_ = true;
-  static constexpr int kProximityTestEvery = 16;  // steps between AABB tests of pairs apart
+  static constexpr int kProximityTestEvery = 64;  // steps between AABB tests of pairs apart
   unsigned proximity_pass_ = 0;
   // Box2D's proximity records as a contiguous array, oldest first, so that evaluating
   // it from the end follows Box2D's list (newest first). Valid while Box2D has made no
