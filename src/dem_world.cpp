@@ -111,6 +111,8 @@ int DemWorld::add_wall(double x, double y, double nx, double ny, double half_len
 
 void DemWorld::remove_body(int id) {
   if (!body_[id]) return;
+  flush_histories();  // before its contacts go: pairs_ points into them
+  pairs_live_ = false;
   world_->DestroyBody(body_[id]);  // destroys its contacts and joints too
   body_[id] = nullptr;
 }
@@ -365,11 +367,20 @@ DemWorld::Pair DemWorld::pair_of(b2Contact* c) {
     u.index[0] = a + 1;
     u.index[1] = b + 1;
   }
-  return {u.index[0] - 1, u.index[1] - 1, &u.value[0]};
+  return {u.index[0] - 1, u.index[1] - 1, u.value[0], &u.value[0]};
+}
+
+void DemWorld::flush_histories() const {
+  if (!pairs_live_) return;
+  if (world_->GetContactListEdits() != pairs_edits_)
+    throw std::logic_error("DemWorld: Box2D destroyed contacts while their histories were held in pairs_");
+  for (const Pair& p : pairs_) *p.home = p.shear;
 }
 
 bool DemWorld::evaluate_contact(b2Contact* c, double dt) {
-  const bool touching = evaluate(pair_of(c), dt);
+  Pair p = pair_of(c);
+  const bool touching = evaluate(p, dt);
+  *p.home = p.shear;
   // A pair that does not touch is kept without Box2D's AABB test except every
   // kProximityTestEvery steps: the test reads two fixtures and two tree nodes, four
   // cache misses on a large specimen (27% of a step with 183k bodies, perf), and a
@@ -387,6 +398,7 @@ void DemWorld::rebuild_pairs() {
   std::reverse(pairs_.begin(), pairs_.end());
   pairs_created_ = world_->GetContactsCreated();
   pairs_edits_ = world_->GetContactListEdits();
+  pairs_live_ = true;
 }
 
 void DemWorld::append_new_pairs() {
@@ -406,7 +418,8 @@ void DemWorld::append_new_pairs() {
 void DemWorld::compute_contact_forces(double dt) {
   recorded_ = record_next_;
   world_->FindPendingContacts();
-  if (proximity_pass_ % kProximityTestEvery == 0 || world_->GetContactListEdits() != pairs_edits_) {
+  if (proximity_pass_ % kProximityTestEvery == 0 || world_->GetContactListEdits() != pairs_edits_ || !pairs_live_) {
+    flush_histories();  // the walk evaluates the contacts' own copies
     struct Pass : b2ProximityCallback {
       DemWorld* world;
       double dt;
@@ -542,6 +555,7 @@ void DemWorld::set_solver_state(const SolverState& s) {
 }
 
 std::vector<DemWorld::History> DemWorld::histories() const {
+  flush_histories();
   std::vector<History> out;
   for (b2Contact* c = world_->GetContactList(); c; c = c->GetNext()) {
     const int a = id_of(c->GetFixtureA()), b = id_of(c->GetFixtureB());

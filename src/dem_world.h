@@ -167,6 +167,8 @@ class DemWorld {
   // Set every existing contact's history from `shear_of(a, b)`.
   template <class F>
   void restore_histories(F shear_of) {
+    flush_histories();
+    pairs_live_ = false;  // the contacts' values are the ones now: pairs_ is rebuilt from them
     for (b2Contact* c = world_->GetContactList(); c; c = c->GetNext()) {
       const int a = int(c->GetFixtureA()->GetUserData().pointer) - 1;
       const int b = int(c->GetFixtureB()->GetUserData().pointer) - 1;
@@ -193,17 +195,25 @@ class DemWorld {
                   double half_length);
   // One of Box2D's proximity records (patch 07) as the contact pass sees it: the two
   // body ids ordered as the law wants them (the wall first, else the smaller id
-  // first) and the contact's history.
+  // first) and the contact's history, held here while pairs_ is live and written
+  // back to its home in Box2D's contact before anything reads or destroys contacts
+  // (flush_histories): on a large specimen the contact objects are out of cache, and
+  // reading the history there was a quarter of the contact kernel (183k bodies, perf).
   struct Pair {
     int a = 0, b = 0;
-    double* shear = nullptr;  // the contact's tangential spring force, N (in Box2D's contact)
+    double shear = 0;        // the tangential spring force, N
+    double* home = nullptr;  // where Box2D's contact keeps it
   };
   Pair pair_of(b2Contact* c);
   // The contact law on one pair; true if touching.
-  bool evaluate(const Pair& p, double dt) {
-    return kind_[p.a] == Kind::wall ? kind_[p.b] != Kind::wall && wall_contact(*p.shear, p.a, p.b, dt)
-                                    : disk_contact(*p.shear, p.a, p.b, dt);
+  bool evaluate(Pair& p, double dt) {
+    return kind_[p.a] == Kind::wall ? kind_[p.b] != Kind::wall && wall_contact(p.shear, p.a, p.b, dt)
+                                    : disk_contact(p.shear, p.a, p.b, dt);
   }
+  // pairs_' histories into Box2D's contacts (pairs_ stays live: both agree after).
+  // Only while no contact was destroyed since pairs_ was built: every path that
+  // destroys contacts outside the list walk (remove_body) flushes first.
+  void flush_histories() const;
   bool evaluate_contact(b2Contact* c, double dt);  // the walk of Box2D's list
   void rebuild_pairs();      // pairs_ from Box2D's list
   void append_new_pairs();   // the contacts Box2D created since (the head of its list)
@@ -271,6 +281,7 @@ class DemWorld {
   // head of the list and are appended.
   std::vector<Pair> pairs_;
   unsigned long long pairs_created_ = 0, pairs_edits_ = ~0ull;
+  bool pairs_live_ = false;  // pairs_ holds the histories (else Box2D's contacts do)
 };
 
 // Time step of the stiffest spring on the lightest disk (issue: stability).

@@ -256,3 +256,70 @@ TEST_CASE("patch 13: contacts created go to the list's head and are counted, des
   a->GetFixtureList()->SetFilterData(filter);  // flags a's contact for filtering
   CHECK(world.GetContactListEdits() == edits + 2);
 }
+
+// Patch 15: SolveProximity reuses the island it gathered. Whatever changes who is in
+// it (a body created, destroyed, put to sleep, woken, disabled) must reach the next
+// step: a disk in the island moves v dt, one out of it does not move.
+TEST_CASE("patch 15: the kept island follows bodies created, destroyed, put to sleep, woken and disabled") {
+  b2World world(b2Vec2(0, 0));
+  world.SetContactEvaluation(false);
+  world.SetAllowSleeping(false);
+  b2CircleShape circle;
+  circle.m_radius = 1e-3;
+  auto disk = [&](double x) {
+    b2BodyDef def;
+    def.type = b2_dynamicBody;
+    def.position.Set(x, 0);
+    def.linearVelocity.Set(0, 1e-3);
+    def.linearDamping = 0;
+    b2Body* b = world.CreateBody(&def);
+    b->CreateFixture(&circle, 2500.0);
+    return b;
+  };
+  const double dt = 1e-3;
+  // Steps the world and tells whether `b` moved by v dt in it.
+  auto moved = [&](b2Body* b) {
+    const double y = b->GetPosition().y;
+    world.Step(dt, 1, 1);
+    return std::fabs(b->GetPosition().y - y - b->GetLinearVelocity().y * dt) < 1e-15 && b->GetPosition().y != y;
+  };
+  b2Body* a = disk(0);
+  b2Body* b = disk(0.01);
+  for (int i = 0; i < 3; ++i) world.Step(dt, 1, 1);  // the island is kept from here
+  CHECK(moved(a));
+  b2Body* c = disk(0.02);  // created: joins at the next step
+  CHECK(moved(c));
+  CHECK(moved(a));
+  world.DestroyBody(b);  // destroyed: leaves (ASan: no stale pointer stepped)
+  CHECK(moved(a));
+  CHECK(moved(c));
+  const double y = a->GetPosition().y;
+  a->SetAwake(false);  // asleep: not stepped, and the island is not kept while it sleeps
+  world.Step(dt, 1, 1);
+  world.Step(dt, 1, 1);
+  CHECK(a->GetPosition().y == y);
+  CHECK(moved(c));
+  a->SetLinearVelocity(b2Vec2(0, 2e-3));  // wakes it
+  CHECK(moved(a));
+  CHECK(moved(a));
+  c->SetEnabled(false);
+  const double yc = c->GetPosition().y;
+  world.Step(dt, 1, 1);
+  CHECK(c->GetPosition().y == yc);
+  CHECK(moved(a));
+  c->SetEnabled(true);
+  CHECK(moved(c));
+  // A joint created after the island was kept is solved: it holds its two disks.
+  b2Body* d = disk(0.03);
+  world.Step(dt, 1, 1);
+  world.Step(dt, 1, 1);
+  d->SetLinearVelocity(b2Vec2(1, 0));  // away from c: 20 mm apart in 20 steps unless held
+  b2DistanceJointDef jd;
+  jd.Initialize(c, d, c->GetPosition(), d->GetPosition());
+  jd.minLength = jd.maxLength = jd.length;
+  world.CreateJoint(&jd);
+  const double length = jd.length;
+  for (int i = 0; i < 20; ++i) world.Step(dt, 8, 3);
+  CHECK(std::fabs((d->GetPosition() - c->GetPosition()).Length() - length) < 1e-5);
+  CHECK(c->GetLinearVelocity().x == doctest::Approx(d->GetLinearVelocity().x));  // they move as one
+}

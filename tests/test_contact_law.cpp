@@ -159,3 +159,48 @@ TEST_CASE("contact records off: same forces and deepest overlap, and reading the
   CHECK_THROWS_AS(w.elastic_energy(), std::logic_error);
   CHECK_THROWS_AS(w.unbalanced_ratio(), std::logic_error);
 }
+
+// The contact pass keeps each pair's history in its own array and writes it back to
+// Box2D's contact only when something reads or destroys contacts: the history must
+// read the same through histories(), survive another body's removal (its contacts
+// destroyed, the array rebuilt) and take what restore_histories sets.
+TEST_CASE("contact histories held by the contact pass: read, kept across a removal, restored") {
+  const double r = 2e-3, N = 100.0, mu = 0.5, T = 0.4 * N, dt = 1e-6;
+  DemWorld w(0, 0);
+  w.set_law(Kind::wall, Kind::grain, {1e8, 1e8, mu, 0.0});
+  w.set_local_damping(0.7);
+  w.add_wall(0, 0, 0, 1, 1.0);
+  const int d = w.add_disk(Kind::grain, 0, r - N / 1e8, r, 2500);
+  const int e = w.add_disk(Kind::grain, 0.05, r - N / 1e8, r, 2500);
+  w.set_fixed_rotation(d, true);
+  w.set_fixed_rotation(e, true);
+  w.refresh_pairs();
+  auto run = [&](int steps) {
+    for (int i = 0; i < steps; ++i) {
+      w.begin_step();
+      w.add_force(d, T, -N);
+      if (w.alive(e)) w.add_force(e, -T, -N);
+      w.compute_contact_forces(dt);
+      w.integrate(dt);
+    }
+  };
+  auto shear_of = [&](int disk) -> double {
+    for (const DemWorld::History& h : w.histories())
+      if (h.a == disk || h.b == disk) return h.shear;
+    return NAN;
+  };
+  run(20000);
+  CHECK(std::fabs(shear_of(d)) == doctest::Approx(T).epsilon(0.01));  // the spring holds T
+  CHECK(std::fabs(shear_of(e)) == doctest::Approx(T).epsilon(0.01));
+  w.remove_body(e);  // destroys e's contact with the wall
+  run(1);
+  CHECK(w.histories().size() == 1);
+  CHECK(std::fabs(shear_of(d)) == doctest::Approx(T).epsilon(0.01));  // not reset by the rebuild
+  CHECK(w.position(d).x == doctest::Approx(T / 1e8).epsilon(0.01));
+  run(100);  // through a list walk (every 64th pass) and back
+  CHECK(std::fabs(shear_of(d)) == doctest::Approx(T).epsilon(0.01));
+  w.restore_histories([](int, int) { return 0.0; });
+  CHECK(shear_of(d) == 0.0);
+  run(1);  // the pass starts from the restored value: one step's increment, not T
+  CHECK(std::fabs(shear_of(d)) < 0.01 * T);
+}
