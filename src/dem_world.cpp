@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <stdexcept>
 
@@ -78,7 +79,15 @@ int DemWorld::append_body(b2Body* body, Kind kind, double radius, double density
   st.y = body->GetPosition().y;
   st.radius = radius;
   st.mass = mass;
+  const BodyState* state_was = state_.data();
+  const b2Vec2* force_was = force_.data();
   state_.push_back(st);
+  force_.push_back(b2Vec2(0, 0));
+  if (state_.data() != state_was || force_.data() != force_was) {
+    for (int i = 0; i + 1 < int(body_.size()); ++i)
+      if (body_[i]) point_box2d_at_state(i);
+  }
+  point_box2d_at_state(int(body_.size()) - 1);
   density_.push_back(density);
   inertia_.push_back(inertia);
   inv_inertia_.push_back(inertia > 0 ? 1.0 / inertia : 0.0);
@@ -207,17 +216,17 @@ void DemWorld::set_wall_velocity(int id, double vx, double vy) {
 
 void DemWorld::refresh_pairs() { world_->Step(0.0, 0, 0); }
 
-void DemWorld::copy_state_from_box2d() {
-  for (int i = 0, n = size(); i < n; ++i) {
-    const b2Body* b = body_[i];
-    if (!b) continue;
-    const b2Vec2 p = b->GetPosition(), v = b->GetLinearVelocity();
-    state_[i].x = p.x;
-    state_[i].y = p.y;
-    state_[i].vx = v.x;
-    state_[i].vy = v.y;
-    set_fixed_velocity(i);
-  }
+// Patch 16: the island adds force_[id] to the body's applied force and copies the
+// solved position and velocity into state_[id].x, y, vx, vy (BodyState's first four
+// doubles), in the pass that already holds the body's record: porebox's own passes
+// over the 300-byte bodies before and after the step (ApplyForceToCenter, and the
+// read back) missed the caches on a large specimen, 15% of the step at 183k bodies.
+void DemWorld::point_box2d_at_state(int id) {
+  static_assert(offsetof(BodyState, y) == offsetof(BodyState, x) + sizeof(double) &&
+                    offsetof(BodyState, vx) == offsetof(BodyState, x) + 2 * sizeof(double) &&
+                    offsetof(BodyState, vy) == offsetof(BodyState, x) + 3 * sizeof(double),
+                "patch 16 writes x, y, vx, vy as four consecutive doubles");
+  body_[id]->SetExternalState(&force_[id], &state_[id].x);
 }
 
 void DemWorld::set_fixed_velocity(int id) {
@@ -490,7 +499,7 @@ void DemWorld::integrate(double dt) {
     }
     power += std::fabs((fx - unfixed(q_[i].x)) * st.vx + (fy - unfixed(q_[i].y)) * st.vy) +
              std::fabs((tq - unfixed(q_[i].torque)) * st.w);
-    body->ApplyForceToCenter(b2Vec2(fx, fy), false);
+    force_[i] = b2Vec2(fx, fy);  // Box2D's island reads it (patch 16)
     // Rotation, as Box2D would integrate it (symplectic Euler, b2Island::Solve):
     // w += dt tq / I, then angle += dt w.
     if (!fixed_rotation_[i]) st.w += dt * inv_inertia_[i] * tq;
@@ -500,8 +509,9 @@ void DemWorld::integrate(double dt) {
     if (body_[i] && kind_[i] == Kind::wall) power += std::fabs(fx_[i] * state_[i].vx + fy_[i] * state_[i].vy);
   work_in_ += power * dt;
   // Box2D's contacts are proximity records, so iterations only serve the membrane's joints.
-  world_->Step(dt, link_velocity_iterations_, link_position_iterations_);
-  copy_state_from_box2d();
+  world_->Step(dt, link_velocity_iterations_, link_position_iterations_);  // writes state_ (patch 16)
+  for (int i = 0, n = size(); i < n; ++i)
+    if (body_[i]) set_fixed_velocity(i);
   if (!links_.empty()) {
     link_force_.resize(links_.size());
     for (std::size_t k = 0; k < links_.size(); ++k)

@@ -220,7 +220,9 @@ class DemWorld {
   bool wall_contact(double& shear, int wall, int disk, double dt);
   bool disk_contact(double& shear, int a, int b, double dt);
   void record_contact(int a, int b, b2Vec2 n, b2Vec2 point, const ContactForce& f, double overlap);
-  void copy_state_from_box2d();
+  // Box2D reads each body's force from force_ and writes its solved position and
+  // velocity into state_ (patch 16); both arrays move when they grow.
+  void point_box2d_at_state(int id);
   void set_fixed_velocity(int id);
 
   // What the contact pass reads of a body: one cache line.
@@ -245,7 +247,8 @@ class DemWorld {
   std::unique_ptr<b2World> world_;
   std::vector<b2Body*> body_;
   std::vector<Kind> kind_;
-  std::vector<BodyState> state_;
+  std::vector<BodyState> state_;  // x, y, vx, vy written by Box2D's island (patch 16)
+  std::vector<b2Vec2> force_;      // applied force of this step, N, read by Box2D's island
   std::vector<double> density_, inertia_, inv_inertia_;  // kg/m^3, kg m^2, 1/(kg m^2) (0: does not turn)
   std::vector<std::uint8_t> fixed_rotation_;
   bool beads_rotate_ = false;

@@ -323,3 +323,43 @@ TEST_CASE("patch 15: the kept island follows bodies created, destroyed, put to s
   CHECK(std::fabs((d->GetPosition() - c->GetPosition()).Length() - length) < 1e-5);
   CHECK(c->GetLinearVelocity().x == doctest::Approx(d->GetLinearVelocity().x));  // they move as one
 }
+
+// Patch 16: a force kept outside the body and a mirror of its state. Two worlds, one
+// disk each, the same force: applied with ApplyForceToCenter in one, held outside in
+// the other; the motion must be bit for bit the same and the mirror must read what
+// GetPosition and GetLinearVelocity return.
+TEST_CASE("patch 16: an external force moves a body as ApplyForceToCenter does, and the mirror follows it") {
+  b2World stock(b2Vec2(0, 0)), external(b2Vec2(0, 0));
+  b2CircleShape circle;
+  circle.m_radius = 1e-3;
+  auto disk = [&](b2World& world) {
+    b2BodyDef def;
+    def.type = b2_dynamicBody;
+    def.position.Set(0.1, 0.2);
+    def.linearDamping = 0;
+    b2Body* b = world.CreateBody(&def);
+    b->CreateFixture(&circle, 2500.0);
+    return b;
+  };
+  b2Body* a = disk(stock);
+  b2Body* b = disk(external);
+  b2Vec2 force(0, 0);
+  double mirror[4] = {NAN, NAN, NAN, NAN};
+  b->SetExternalState(&force, mirror);
+  for (int i = 0; i < 100; ++i) {
+    const b2Vec2 f(1e-3 * std::sin(0.1 * i), -2e-3 + 1e-5 * i);
+    a->ApplyForceToCenter(f, true);
+    force = f;
+    stock.Step(1e-4, 1, 1);
+    external.Step(1e-4, 1, 1);
+    REQUIRE(a->GetPosition().x == b->GetPosition().x);
+    REQUIRE(a->GetPosition().y == b->GetPosition().y);
+    REQUIRE(a->GetLinearVelocity().x == b->GetLinearVelocity().x);
+    REQUIRE(a->GetLinearVelocity().y == b->GetLinearVelocity().y);
+    CHECK(mirror[0] == b->GetPosition().x);
+    CHECK(mirror[1] == b->GetPosition().y);
+    CHECK(mirror[2] == b->GetLinearVelocity().x);
+    CHECK(mirror[3] == b->GetLinearVelocity().y);
+  }
+  CHECK(b->GetLinearVelocity().y < 0);  // the force did act
+}
