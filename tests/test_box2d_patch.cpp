@@ -363,3 +363,56 @@ TEST_CASE("patch 16: an external force moves a body as ApplyForceToCenter does, 
   }
   CHECK(b->GetLinearVelocity().y < 0);  // the force did act
 }
+
+// Patch 17: with no sleeping, a body without joints is integrated and copied back in
+// the island's first loop. Against the same world with sleeping allowed (which keeps
+// stock Box2D's loops; no body may sleep, so nothing else differs): free disks under
+// forces and a chain of disks held by distance joints, every position and velocity bit
+// for bit the same after every step.
+TEST_CASE("patch 17: bodies without joints integrated in one pass move exactly as in Box2D's loops") {
+  b2World split(b2Vec2(0, -9.81)), stock(b2Vec2(0, -9.81));
+  std::vector<b2Body*> a, b;
+  for (b2World* world : {&split, &stock}) {
+    world->SetContactEvaluation(false);
+    world->SetAllowSleeping(world == &stock);
+    std::vector<b2Body*>& bodies = world == &split ? a : b;
+    b2CircleShape circle;
+    circle.m_radius = 1e-3;
+    for (int i = 0; i < 8; ++i) {
+      b2BodyDef def;
+      def.type = b2_dynamicBody;
+      def.allowSleep = false;
+      def.position.Set(3e-3 * i, 1e-3 * (i % 3));
+      def.linearVelocity.Set(1e-2 * (i - 4), 5e-3 * i);
+      def.angularVelocity = 0.3 * i;
+      b2Body* body = world->CreateBody(&def);
+      body->CreateFixture(&circle, 2500.0);
+      bodies.push_back(body);
+    }
+    for (int i = 4; i + 1 < 8; ++i) {  // disks 4..7 form a chain
+      b2DistanceJointDef jd;
+      jd.Initialize(bodies[i], bodies[i + 1], bodies[i]->GetPosition(), bodies[i + 1]->GetPosition());
+      world->CreateJoint(&jd);
+    }
+  }
+  for (int s = 0; s < 200; ++s) {
+    for (int i = 0; i < 8; ++i) {
+      const b2Vec2 f(1e-3 * std::cos(0.05 * s + i), 1e-3 * std::sin(0.07 * s - i));
+      a[i]->ApplyForceToCenter(f, false);
+      b[i]->ApplyForceToCenter(f, false);
+    }
+    split.Step(1e-4, 8, 3);
+    stock.Step(1e-4, 8, 3);
+    for (int i = 0; i < 8; ++i) {
+      INFO("step " << s << " body " << i);
+      REQUIRE(a[i]->GetPosition().x == b[i]->GetPosition().x);
+      REQUIRE(a[i]->GetPosition().y == b[i]->GetPosition().y);
+      REQUIRE(a[i]->GetAngle() == b[i]->GetAngle());
+      REQUIRE(a[i]->GetLinearVelocity().x == b[i]->GetLinearVelocity().x);
+      REQUIRE(a[i]->GetLinearVelocity().y == b[i]->GetLinearVelocity().y);
+      REQUIRE(a[i]->GetAngularVelocity() == b[i]->GetAngularVelocity());
+    }
+  }
+  CHECK(b[0]->GetPosition().y < -1e-3);  // gravity and the forces did act
+  CHECK(b[0]->IsAwake());
+}
