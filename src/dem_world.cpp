@@ -440,7 +440,19 @@ void DemWorld::compute_contact_forces(double dt) {
     rebuild_pairs();
   } else {
     append_new_pairs();
-    for (std::size_t k = pairs_.size(); k-- > 0;) evaluate(pairs_[k], dt);
+    // The pairs' bodies a few pairs ahead asked for while this one is evaluated: on a
+    // large specimen their state is out of cache (perf, 183k bodies).
+    constexpr std::size_t ahead = 8;
+    for (std::size_t k = pairs_.size(); k-- > 0;) {
+      if (k >= ahead) {
+        const Pair& next = pairs_[k - ahead];
+        __builtin_prefetch(&state_[next.a]);
+        __builtin_prefetch(&state_[next.b]);
+        __builtin_prefetch(&q_[next.a], 1);
+        __builtin_prefetch(&q_[next.b], 1);
+      }
+      evaluate(pairs_[k], dt);
+    }
   }
   ++proximity_pass_;
   for (std::size_t i = 0; i < fx_.size(); ++i) {
