@@ -167,12 +167,17 @@ Tiled tiled(const SpecimenState& spec, int n) {
 }
 
 void scaling(const SpecimenState& spec, const Scene& scene, double dt, int steps, int repeats) {
-  for (int n : {1, 12, 120}) {
-    const Tiled t = tiled(spec, n);
-    std::vector<double> ns;
-    double contacts_per_particle = 0;
-    int particles = 0;
-    for (int r = 0; r < repeats; ++r) {
+  // The sizes interleaved within each repeat (the machine's slow and fast phases last
+  // minutes, so the sizes' minima come from the same phases).
+  const std::vector<int> copies = {1, 12, 120};
+  std::vector<std::vector<double>> ns(copies.size());
+  std::vector<double> contacts_per_particle(copies.size(), 0.0);
+  std::vector<int> particles(copies.size(), 0);
+  std::vector<Tiled> tiles;
+  for (int n : copies) tiles.push_back(tiled(spec, n));
+  for (int r = 0; r < repeats; ++r) {
+    for (std::size_t size = 0; size < copies.size(); ++size) {
+      const Tiled& t = tiles[size];
       Assembly a = build(t.state, scene, scene.grains.contact.friction, dt);
       DemWorld& w = *a.world;
       std::vector<MembraneRing> rings;
@@ -188,8 +193,8 @@ void scaling(const SpecimenState& spec, const Scene& scene, double dt, int steps
       }
       w.set_wall_velocity(a.top, 0, -0.5 * (w.position(a.top).y - w.position(a.bottom).y));
       w.set_damping_relative_to_neighbours(scene.damping.shear_frame == "neighbours");
-      particles = 0;
-      for (int id = 0; id < w.size(); ++id) particles += w.alive(id) && w.kind(id) != Kind::wall;
+      particles[size] = 0;
+      for (int id = 0; id < w.size(); ++id) particles[size] += w.alive(id) && w.kind(id) != Kind::wall;
       const auto t0 = std::chrono::steady_clock::now();
       for (int s = 0; s < steps; ++s) {
         w.set_recording(s + 1 == steps);  // the contacts per particle are counted after the last
@@ -199,14 +204,16 @@ void scaling(const SpecimenState& spec, const Scene& scene, double dt, int steps
         w.integrate(dt);
       }
       const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      ns.push_back(1e9 * secs / (double(steps) * particles));
-      contacts_per_particle = double(w.contacts().size()) / particles;
+      ns[size].push_back(1e9 * secs / (double(steps) * particles[size]));
+      contacts_per_particle[size] = double(w.contacts().size()) / particles[size];
     }
-    std::sort(ns.begin(), ns.end());
-    std::printf("scaling %d ns_per_particle_step min %.1f median %.1f contacts_per_particle %.2f\n", particles,
-                ns.front(), ns[ns.size() / 2], contacts_per_particle);
-    std::fflush(stdout);
   }
+  for (std::size_t size = 0; size < copies.size(); ++size) {
+    std::sort(ns[size].begin(), ns[size].end());
+    std::printf("scaling %d ns_per_particle_step min %.1f median %.1f contacts_per_particle %.2f\n", particles[size],
+                ns[size].front(), ns[size][ns[size].size() / 2], contacts_per_particle[size]);
+  }
+  std::fflush(stdout);
 }
 
 }  // namespace
