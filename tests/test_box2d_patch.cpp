@@ -24,6 +24,20 @@ double distance_moved(int steps) {
   return body->GetPosition().x - 0.1;
 }
 
+// A disk of radius 1 mm (2500 kg/m^3) at (x, 0) moving at v, undamped.
+b2Body* millimetre_disk(b2World& world, double x, b2Vec2 v = b2Vec2(0, 0)) {
+  b2BodyDef def;
+  def.type = b2_dynamicBody;
+  def.position.Set(x, 0);
+  def.linearVelocity = v;
+  def.linearDamping = 0;
+  b2Body* b = world.CreateBody(&def);
+  b2CircleShape circle;
+  circle.m_radius = 1e-3;
+  b->CreateFixture(&circle, 2500.0);
+  return b;
+}
+
 }  // namespace
 
 TEST_CASE("Box2D is built in double precision: a 2 nm step at 0.1 m is resolved") {
@@ -226,16 +240,7 @@ TEST_CASE("patch 12: a slack link closing its gap within the step is still solve
 TEST_CASE("patch 13: contacts created go to the list's head and are counted, destructions are edits") {
   b2World world(b2Vec2(0, 0));
   world.SetContactEvaluation(false);
-  b2CircleShape circle;
-  circle.m_radius = 1e-3;
-  auto disk = [&](double x) {
-    b2BodyDef def;
-    def.type = b2_dynamicBody;
-    def.position.Set(x, 0);
-    b2Body* b = world.CreateBody(&def);
-    b->CreateFixture(&circle, 2500.0);
-    return b;
-  };
+  auto disk = [&](double x) { return millimetre_disk(world, x); };
   b2Body* a = disk(0);
   b2Body* b = disk(1.9e-3);
   world.Step(1e-6, 1, 1);
@@ -264,18 +269,7 @@ TEST_CASE("patch 15: the kept island follows bodies created, destroyed, put to s
   b2World world(b2Vec2(0, 0));
   world.SetContactEvaluation(false);
   world.SetAllowSleeping(false);
-  b2CircleShape circle;
-  circle.m_radius = 1e-3;
-  auto disk = [&](double x) {
-    b2BodyDef def;
-    def.type = b2_dynamicBody;
-    def.position.Set(x, 0);
-    def.linearVelocity.Set(0, 1e-3);
-    def.linearDamping = 0;
-    b2Body* b = world.CreateBody(&def);
-    b->CreateFixture(&circle, 2500.0);
-    return b;
-  };
+  auto disk = [&](double x) { return millimetre_disk(world, x, b2Vec2(0, 1e-3)); };
   const double dt = 1e-3;
   // Steps the world and tells whether `b` moved by v dt in it.
   auto moved = [&](b2Body* b) {
