@@ -20,7 +20,7 @@ island_h=$dir/src/dynamics/b2_island.h
 island_cpp=$dir/src/dynamics/b2_island.cpp
 
 perl -0pi -e 's|(\tbool m_fusedSync = false;[^\n]*\n)|$1\tint32* m_constrained;          // porebox patch 17: island indices of the bodies with joints\n\tint32 m_constrainedCount = 0;\n|' "$island_h"
-perl -0pi -e 's|(\tm_positions = \(b2Position\*\)m_allocator->Allocate\(m_bodyCapacity \* sizeof\(b2Position\)\);\n)|$1\tm_constrained = (int32*)m_allocator->Allocate(m_bodyCapacity * sizeof(int32)); // porebox patch 17\n|' "$island_cpp"
+perl -0pi -e 's|(\tm_positions = \(b2Position\*\)m_allocator->Allocate\(m_bodyCapacity \* sizeof\(b2Position\)\);\n)|$1\tm_constrained = (int32*)m_allocator->Allocate(((m_bodyCapacity + 1) / 2) * 2 * sizeof(int32)); // porebox patch 17: a multiple of 8 bytes, so the stack allocator keeps later blocks aligned\n|' "$island_cpp"
 perl -0pi -e 's|(\t// Warning: the order should reverse the constructor order.\n)|$1\tm_allocator->Free(m_constrained); // porebox patch 17\n|' "$island_cpp"
 
 # The first loop: split when nothing but joints is solved.
