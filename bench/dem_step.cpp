@@ -2,7 +2,11 @@
 // LAMMPS. Used by bench/run.
 //   bench_dem SPECIMEN SCENE STEPS REPEATS LAMMPS_DATA_OUT [CASE]
 // (CASE: run only that case, e.g. dry_shear, for perf record.)
-// Prints one line per case: "case <name> ns_per_particle_step min <x> median <y>".
+// Prints one line per case: "case <name> ns_per_particle_step min <x> median <y> dt <s>
+// contacts_per_particle <z> load_ns <l>" (l: the median time per particle-step of the
+// membrane's load, timed on its own: FluidCoupling::step in the fluid cases, i.e. the
+// overlay with the membrane's load, and apply_confining_pressure in the dry ones; the
+// overlay's own cost is the difference).
 //   bench_dem SPECIMEN SCENE STEPS REPEATS - scaling
 // The dry shear of 1, 12 and 120 copies of the specimen side by side (1.5k, 18k and
 // 183k particles): "scaling <particles> ns_per_particle_step min <x> median <y>
@@ -27,6 +31,7 @@ namespace {
 struct CaseTime {
   double ns = 0;                    // per particle-step
   double contacts_per_particle = 0;  // touching pairs (walls included) over particles, at the end
+  double load_ns = 0;  // per particle-step in the membrane's load: FluidCoupling::step with fluid, else apply_confining_pressure
 };
 
 CaseTime run_case(const Scene& scene, const SpecimenState& spec, double dt, int steps, bool shear, const Fluid* fluid) {
@@ -38,23 +43,28 @@ CaseTime run_case(const Scene& scene, const SpecimenState& spec, double dt, int 
   if (fluid) coupling.fluid = std::make_unique<PoreFluid>(*fluid, scene.grains.bulk_modulus, median_diameter(a), void_ratio(a));
   int bodies = 0;
   for (int id = 0; id < w.size(); ++id) bodies += w.alive(id) && w.kind(id) != Kind::wall;
-  const auto t0 = std::chrono::steady_clock::now();
+  using Clock = std::chrono::steady_clock;
+  Clock::duration load{};
+  const auto t0 = Clock::now();
   for (int s = 0; s < steps; ++s) {
     w.set_recording((s + 1) % 100 == 0 || s + 1 == steps);  // as the shear loop: for the stability check (and the count at the end)
     w.begin_step();
     w.compute_contact_forces(dt);
+    const auto f0 = Clock::now();
     if (fluid)
       coupling.step(a, 100e3);
     else
       apply_confining_pressure(w, a.ring, 100e3);
+    load += Clock::now() - f0;
     w.integrate(dt);
     // Timed on a stable run only: at a step above the case's own stable one (24 x 48
     // cells at 2e-6 s until session 5) the grains fly apart and the broad phase's pair
     // search (AddPair, 54% of that profile) is what gets timed.
     if ((s + 1) % 100 == 0) check_stability(a, "bench", {});
   }
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return {1e9 * secs / (double(steps) * bodies), double(w.contacts().size()) / bodies};
+  const double secs = std::chrono::duration<double>(Clock::now() - t0).count();
+  return {1e9 * secs / (double(steps) * bodies), double(w.contacts().size()) / bodies,
+          1e9 * std::chrono::duration<double>(load).count() / (double(steps) * bodies)};
 }
 
 // The packing as a LAMMPS data file (atom_style hybrid sphere bond: grains and
@@ -244,15 +254,17 @@ int main(int argc, char** argv) {
     Scene sc = scene;
     if (c.fluid) sc.fluid = *c.fluid; else sc.fluid.reset();
     const double dt_case = c.fluid ? std::min(dt, choose_time_step(sc, argv[2])) : dt;
-    std::vector<double> t;
+    std::vector<double> t, load;
     double contacts_per_particle = 0;
     for (int r = 0; r < repeats; ++r) {
       const CaseTime ct = run_case(scene, spec, dt_case, steps, c.shear, c.fluid);
       t.push_back(ct.ns);
+      load.push_back(ct.load_ns);
       contacts_per_particle = ct.contacts_per_particle;
     }
     std::sort(t.begin(), t.end());
-    std::printf("case %s ns_per_particle_step min %.1f median %.1f dt %.3g contacts_per_particle %.2f\n", c.name,
-                t.front(), t[t.size() / 2], dt_case, contacts_per_particle);
+    std::sort(load.begin(), load.end());
+    std::printf("case %s ns_per_particle_step min %.1f median %.1f dt %.3g contacts_per_particle %.2f load_ns %.2f\n",
+                c.name, t.front(), t[t.size() / 2], dt_case, contacts_per_particle, load[load.size() / 2]);
   }
 }

@@ -80,13 +80,19 @@ void grain_coupling_forces(const PoreGrid& grid, const std::vector<double>& gx, 
       dx[c] -= gx[c];
       dy[c] -= gy[c];
     }
+  // Each grain's sum in registers, added to fx[g] once (the same additions in the same
+  // order as adding piece by piece to fx[g]).
   const int grains = int(fx.size());
-  for (int g = 0; g < grains; ++g)
-    for (int k = grid.first(g); k < grid.first(g + 1); ++k) {
-      const GrainPiece& piece = grid.pieces()[k];
-      fx[g] += dx[piece.cell] * piece.area;
-      fy[g] += dy[piece.cell] * piece.area;
+  const GrainPiece* pieces = grid.pieces().data();
+  for (int g = 0, k = grid.first(0); g < grains; ++g) {
+    double sx = 0.0, sy = 0.0;
+    for (const int end = grid.first(g + 1); k < end; ++k) {
+      sx += dx[pieces[k].cell] * pieces[k].area;
+      sy += dy[pieces[k].cell] * pieces[k].area;
     }
+    fx[g] += sx;
+    fy[g] += sy;
+  }
 }
 
 }  // namespace porebox

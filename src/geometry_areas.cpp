@@ -135,14 +135,27 @@ void polygon_grid_areas(const std::vector<Point>& poly, double x0, double y0, do
     const double w = (b.x > a.x ? -1.0 : 1.0) * orientation;
     const Point& l = a.x < b.x ? a : b;
     const Point& r = a.x < b.x ? b : a;
+    const double ex = r.x - l.x, ey = r.y - l.y;
+    const int i0 = std::max(0, fast_floor((l.x - x0) * inv_dx));
+    const int i1 = std::min(nx - 1, fast_floor((r.x - x0) * inv_dx));
+    // An edge inside one cell (nearly all of them: a membrane link is a bead diameter
+    // long): the height above the row's base is linear along it, so its integral is
+    // the width times the mean height (the trapezoid, exact), and every row below
+    // gets the full height.
+    if (i0 == i1 && l.x >= x0 + i0 * dx && r.x <= x0 + (i0 + 1) * dx) {
+      const int j = fast_floor((std::min(l.y, r.y) - y0) * inv_dy);
+      if (j >= 0 && j < ny && j == fast_floor((std::max(l.y, r.y) - y0) * inv_dy)) {
+        area[std::size_t(j) * nx + i0] += w * (std::clamp(0.5 * (l.y + r.y) - (y0 + j * dy), 0.0, dy) * ex);
+        if (j > 0) full[std::size_t(j) * nx + i0] += w * ex * dy;
+        continue;
+      }
+    }
     // Along the edge du = dy / slope, so the integral of the clamped height over a piece
     // is the difference of its antiderivative at the two ends divided by the slope
     // (both from one division).
-    const double ex = r.x - l.x, ey = r.y - l.y, inv = 1.0 / (ex * (ey != 0 ? ey : 1.0));
+    const double inv = 1.0 / (ex * (ey != 0 ? ey : 1.0));
     const double slope = ey != 0 ? ey * ey * inv : 0.0;
     const double inv_slope = ey != 0 ? ex * ex * inv : 0.0;
-    const int i0 = std::max(0, fast_floor((l.x - x0) * inv_dx));
-    const int i1 = std::min(nx - 1, fast_floor((r.x - x0) * inv_dx));
     for (int i = i0; i <= i1; ++i) {
       const double u0 = std::max(l.x, x0 + i * dx), u1 = std::min(r.x, x0 + (i + 1) * dx);
       const double du = u1 - u0;

@@ -8,15 +8,26 @@ namespace porebox {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 
-// clamp(floor(t), 0, n - 1) without floor (a libm call on the x86-64 baseline):
-// truncation agrees with floor for t >= 0, and everything below 0 clamps to 0 (NaN too).
-inline int cell_index(double t, int n) { return t > 0 ? int(std::min(t, double(n - 1))) : 0; }
+// clamp(floor(t), 0, n - 1) without floor (a libm call on the x86-64 baseline) and
+// without a branch: truncation agrees with floor for t >= 0, and everything below 0
+// clamps to 0 (NaN too: the max below returns its first operand unless the second is
+// greater). As a branch, the clamp at n - 1 was mispredicted for the grains of the
+// last column and row: 0.8 mispredictions a grain, most of measure's (cachegrind).
+inline int cell_index(double t, int n) {
+  const double top = double(n - 1);
+  const double below_top = top < t ? top : t;  // minsd
+  return int(below_top > 0.0 ? below_top : 0.0);  // maxsd
+}
+}
+
+PoreGrid::Span PoreGrid::span(double x, double y, double r) const {
+  return {cell_index((x - r - x0_) * inv_dx_, nx_), cell_index((x + r - x0_) * inv_dx_, nx_),
+          cell_index((y - r - y0_) * inv_dy_, ny_), cell_index((y + r - y0_) * inv_dy_, ny_)};
 }
 
 template <class F>
-void PoreGrid::for_each_piece(double x, double y, double r, F f) const {
-  const int i0 = cell_index((x - r - x0_) * inv_dx_, nx_), i1 = cell_index((x + r - x0_) * inv_dx_, nx_);
-  const int j0 = cell_index((y - r - y0_) * inv_dy_, ny_), j1 = cell_index((y + r - y0_) * inv_dy_, ny_);
+void PoreGrid::for_each_piece(double x, double y, double r, Span sp, F f) const {
+  const int i0 = sp.i0, i1 = sp.i1, j0 = sp.j0, j1 = sp.j1;
   if (i0 == i1 && j0 == j1) {
     f(j0 * nx_ + i0, kPi * r * r);
     return;
@@ -85,7 +96,7 @@ void PoreGrid::measure(const std::vector<Point>& boundary, double bead_radius, d
   // Less the beads' inner halves, split over the cells as their disks are.
   if (bead_radius > 0)
     for (const Point& b : boundary)
-      for_each_piece(b.x, b.y, bead_radius, [&](int c, double a) { volume_[c] -= 0.5 * a; });
+      for_each_piece(b.x, b.y, bead_radius, span(b.x, b.y, bead_radius), [&](int c, double a) { volume_[c] -= 0.5 * a; });
   for (double& v : volume_) v = std::max(v, 0.0);
   // Grains split over the cells they straddle, exactly.
   std::fill(solid_.begin(), solid_.end(), 0.0);
@@ -93,10 +104,21 @@ void PoreGrid::measure(const std::vector<Point>& boundary, double bead_radius, d
   std::fill(vy_.begin(), vy_.end(), 0.0);
   pieces_.clear();
   first_.resize(grains.size() + 1);
+  // Binning kept from step to step: a grain wholly inside one cell last step (82% of
+  // them on the paper's grid) is first tested against that cell's lines as they are
+  // now (four comparisons; the grid moves with the specimen), and only a grain that
+  // left it or straddles lines is binned afresh. Edge cells reach to infinity.
+  lines_x_.resize(nx_ + 1);
+  lines_y_.resize(ny_ + 1);
+  for (int i = 0; i <= nx_; ++i) lines_x_[i] = x0_ + i * dx_;
+  for (int j = 0; j <= ny_; ++j) lines_y_[j] = y0_ + j * dy_;
+  lines_x_[0] = lines_y_[0] = -INFINITY;
+  lines_x_[nx_] = lines_y_[ny_] = INFINITY;
+  if (home_.size() != grains.size()) home_.assign(grains.size(), Home{-1, 0});
   for (std::size_t g = 0; g < grains.size(); ++g) {
     const GrainView& p = grains[g];
     first_[g] = int(pieces_.size());
-    for_each_piece(p.x, p.y, p.r, [&](int c, double a) {
+    auto add = [&](int c, double a) {
       // Field by field: a piece built on the stack and copied in stalls the
       // store-to-load forwarding (a 4- and an 8-byte store read back as one 16-byte
       // load), 17% of this function (perf annotate).
@@ -106,7 +128,16 @@ void PoreGrid::measure(const std::vector<Point>& boundary, double bead_radius, d
       solid_[c] += a;
       vx_[c] += a * p.vx;
       vy_[c] += a * p.vy;
-    });
+    };
+    Home& h = home_[g];
+    if (h.i >= 0 && p.x - p.r >= lines_x_[h.i] && p.x + p.r < lines_x_[h.i + 1] && p.y - p.r >= lines_y_[h.j] &&
+        p.y + p.r < lines_y_[h.j + 1]) {
+      add(h.j * nx_ + h.i, kPi * p.r * p.r);
+      continue;
+    }
+    const Span sp = span(p.x, p.y, p.r);
+    h = sp.i0 == sp.i1 && sp.j0 == sp.j1 ? Home{sp.i0, sp.j0} : Home{-1, 0};
+    for_each_piece(p.x, p.y, p.r, sp, add);
   }
   first_[grains.size()] = int(pieces_.size());
   for (int c = 0; c < cells(); ++c)

@@ -49,10 +49,15 @@ class PoreGrid {
   int first(int g) const { return first_[g]; }
 
  private:
-  // Calls f(cell, area) for each cell a disk covers; edge cells extend to infinity
-  // outwards, so a disk poking past the grid is still counted whole.
+  // The cells a disk's bounding box spans: columns i0..i1, rows j0..j1.
+  struct Span {
+    int i0, i1, j0, j1;
+  };
+  Span span(double x, double y, double r) const;
+  // Calls f(cell, area) for each cell a disk spanning sp covers; edge cells extend to
+  // infinity outwards, so a disk poking past the grid is still counted whole.
   template <class F>
-  void for_each_piece(double x, double y, double r, F f) const;
+  void for_each_piece(double x, double y, double r, Span sp, F f) const;
 
   int nx_, ny_;
   double x0_ = 0, y0_ = 0, dx_ = 0, dy_ = 0;
@@ -60,6 +65,13 @@ class PoreGrid {
   std::vector<double> volume_, solid_, vx_, vy_;
   std::vector<GrainPiece> pieces_;
   std::vector<int> first_;
+  // The cell (column, row) each grain was wholly inside at the last measure; i = -1:
+  // none (it straddled lines). The grid lines now, the outer ones at infinity.
+  struct Home {
+    int i, j;
+  };
+  std::vector<Home> home_;
+  std::vector<double> lines_x_, lines_y_;
   std::vector<double> scratch_;  // polygon_grid_areas' column sums
   mutable std::vector<double> corner_lo_, corner_hi_;  // for_each_piece's G along two grid rows
 };

@@ -129,6 +129,33 @@ TEST_CASE("polygon grid areas: either orientation, a polygon larger than the gri
     }
 }
 
+TEST_CASE("polygon grid areas: short edges inside cells and ending on grid lines") {
+  // A sloped-sided hexagon with its corners on grid lines and nodes, each side cut into
+  // 10 short edges (most inside one cell, as a membrane's links are; some ending exactly
+  // on a line), on the grid through those lines and on one shifted off them.
+  const std::vector<Point> corners{{0.25, 0.0}, {0.75, 0.0}, {1.0, 0.5}, {0.75, 1.0}, {0.25, 1.0}, {0.0, 0.5}};
+  std::vector<Point> poly;
+  for (std::size_t k = 0; k < corners.size(); ++k) {
+    const Point& p = corners[k];
+    const Point& q = corners[(k + 1) % corners.size()];
+    for (int s = 0; s < 10; ++s) poly.push_back({p.x + (q.x - p.x) * s / 10.0, p.y + (q.y - p.y) * s / 10.0});
+  }
+  std::vector<Point> a, b;
+  std::vector<double> areas, scratch;
+  for (double shift : {0.0, 0.013}) {
+    const double x0 = shift, y0 = -shift, d = 0.25;
+    polygon_grid_areas(poly, x0, y0, d, d, 4, 4, areas, scratch);
+    double total = 0;
+    for (int j = 0; j < 4; ++j)
+      for (int i = 0; i < 4; ++i) {
+        const double clip = polygon_rectangle_area(poly, x0 + i * d, y0 + j * d, x0 + (i + 1) * d, y0 + (j + 1) * d, a, b);
+        CHECK(areas[j * 4 + i] == doctest::Approx(clip).scale(1.0).epsilon(1e-13));
+        total += areas[j * 4 + i];
+      }
+    if (shift == 0.0) CHECK(total == doctest::Approx(0.75).epsilon(1e-13));  // the hexagon's area
+  }
+}
+
 TEST_CASE("disk left of a line: the circular segment against the rectangle formula") {
   const double r = 1e-3;
   for (double h : {-1.5e-3, -1e-3, -0.7e-3, -1e-9, 0.0, 2e-4, 0.999e-3, 2e-3}) {
