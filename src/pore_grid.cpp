@@ -25,6 +25,17 @@ PoreGrid::Span PoreGrid::span(double x, double y, double r) const {
           cell_index((y - r - y0_) * inv_dy_, ny_), cell_index((y + r - y0_) * inv_dy_, ny_)};
 }
 
+bool PoreGrid::at_home(Home h, double x, double y, double r) const {
+  return h.i >= 0 && x - r >= lines_x_[h.i] && x + r < lines_x_[h.i + 1] && y - r >= lines_y_[h.j] &&
+         y + r < lines_y_[h.j + 1];
+}
+
+PoreGrid::Span PoreGrid::rebin(Home& h, double x, double y, double r) const {
+  const Span sp = span(x, y, r);
+  h = sp.i0 == sp.i1 && sp.j0 == sp.j1 ? Home{sp.i0, sp.j0} : Home{-1, 0};
+  return sp;
+}
+
 template <class F>
 void PoreGrid::for_each_piece(double x, double y, double r, Span sp, F f) const {
   const int i0 = sp.i0, i1 = sp.i1, j0 = sp.j0, j1 = sp.j1;
@@ -91,12 +102,32 @@ void PoreGrid::measure(const std::vector<Point>& boundary, double bead_radius, d
   dy_ = (y1 - y0) / ny_;
   inv_dx_ = 1.0 / dx_;
   inv_dy_ = 1.0 / dy_;
+  // Binning kept from step to step: a disk wholly inside one cell last step (82% of the
+  // grains on the paper's grid, most beads) is first tested against that cell's lines
+  // as they are now (four comparisons; the grid moves with the specimen), and only a
+  // disk that left it or straddles lines is binned afresh. Edge cells reach to
+  // infinity.
+  lines_x_.resize(nx_ + 1);
+  lines_y_.resize(ny_ + 1);
+  for (int i = 0; i <= nx_; ++i) lines_x_[i] = x0_ + i * dx_;
+  for (int j = 0; j <= ny_; ++j) lines_y_[j] = y0_ + j * dy_;
+  lines_x_[0] = lines_y_[0] = -INFINITY;
+  lines_x_[nx_] = lines_y_[ny_] = INFINITY;
   // Cell areas inside the specimen: the polygon's exact area in every cell at once.
   polygon_grid_areas(boundary, x0, y0, dx_, dy_, nx_, ny_, volume_, scratch_);
   // Less the beads' inner halves, split over the cells as their disks are.
-  if (bead_radius > 0)
-    for (const Point& b : boundary)
-      for_each_piece(b.x, b.y, bead_radius, span(b.x, b.y, bead_radius), [&](int c, double a) { volume_[c] -= 0.5 * a; });
+  if (bead_radius > 0) {
+    if (bead_home_.size() != boundary.size()) bead_home_.assign(boundary.size(), Home{-1, 0});
+    const double half = 0.5 * (kPi * bead_radius * bead_radius);
+    for (std::size_t k = 0; k < boundary.size(); ++k) {
+      const Point& b = boundary[k];
+      Home& h = bead_home_[k];
+      if (at_home(h, b.x, b.y, bead_radius))
+        volume_[h.j * nx_ + h.i] -= half;
+      else
+        for_each_piece(b.x, b.y, bead_radius, rebin(h, b.x, b.y, bead_radius), [&](int c, double a) { volume_[c] -= 0.5 * a; });
+    }
+  }
   for (double& v : volume_) v = std::max(v, 0.0);
   // Grains split over the cells they straddle, exactly.
   std::fill(solid_.begin(), solid_.end(), 0.0);
@@ -104,16 +135,6 @@ void PoreGrid::measure(const std::vector<Point>& boundary, double bead_radius, d
   std::fill(vy_.begin(), vy_.end(), 0.0);
   pieces_.clear();
   first_.resize(grains.size() + 1);
-  // Binning kept from step to step: a grain wholly inside one cell last step (82% of
-  // them on the paper's grid) is first tested against that cell's lines as they are
-  // now (four comparisons; the grid moves with the specimen), and only a grain that
-  // left it or straddles lines is binned afresh. Edge cells reach to infinity.
-  lines_x_.resize(nx_ + 1);
-  lines_y_.resize(ny_ + 1);
-  for (int i = 0; i <= nx_; ++i) lines_x_[i] = x0_ + i * dx_;
-  for (int j = 0; j <= ny_; ++j) lines_y_[j] = y0_ + j * dy_;
-  lines_x_[0] = lines_y_[0] = -INFINITY;
-  lines_x_[nx_] = lines_y_[ny_] = INFINITY;
   if (home_.size() != grains.size()) home_.assign(grains.size(), Home{-1, 0});
   for (std::size_t g = 0; g < grains.size(); ++g) {
     const GrainView& p = grains[g];
@@ -130,14 +151,10 @@ void PoreGrid::measure(const std::vector<Point>& boundary, double bead_radius, d
       vy_[c] += a * p.vy;
     };
     Home& h = home_[g];
-    if (h.i >= 0 && p.x - p.r >= lines_x_[h.i] && p.x + p.r < lines_x_[h.i + 1] && p.y - p.r >= lines_y_[h.j] &&
-        p.y + p.r < lines_y_[h.j + 1]) {
+    if (at_home(h, p.x, p.y, p.r))
       add(h.j * nx_ + h.i, kPi * p.r * p.r);
-      continue;
-    }
-    const Span sp = span(p.x, p.y, p.r);
-    h = sp.i0 == sp.i1 && sp.j0 == sp.j1 ? Home{sp.i0, sp.j0} : Home{-1, 0};
-    for_each_piece(p.x, p.y, p.r, sp, add);
+    else
+      for_each_piece(p.x, p.y, p.r, rebin(h, p.x, p.y, p.r), add);
   }
   first_[grains.size()] = int(pieces_.size());
   for (int c = 0; c < cells(); ++c)

@@ -54,6 +54,15 @@ class PoreGrid {
     int i0, i1, j0, j1;
   };
   Span span(double x, double y, double r) const;
+  // The cell (column, row) a disk was wholly inside at the last measure; i = -1: none
+  // (it straddled lines).
+  struct Home {
+    int i, j;
+  };
+  // The disk still wholly inside its home cell, against the lines as they are now.
+  bool at_home(Home h, double x, double y, double r) const;
+  // The disk's span, and its home set from it.
+  Span rebin(Home& h, double x, double y, double r) const;
   // Calls f(cell, area) for each cell a disk spanning sp covers; edge cells extend to
   // infinity outwards, so a disk poking past the grid is still counted whole.
   template <class F>
@@ -65,13 +74,8 @@ class PoreGrid {
   std::vector<double> volume_, solid_, vx_, vy_;
   std::vector<GrainPiece> pieces_;
   std::vector<int> first_;
-  // The cell (column, row) each grain was wholly inside at the last measure; i = -1:
-  // none (it straddled lines). The grid lines now, the outer ones at infinity.
-  struct Home {
-    int i, j;
-  };
-  std::vector<Home> home_;
-  std::vector<double> lines_x_, lines_y_;
+  std::vector<Home> home_, bead_home_;  // each grain's and bead's
+  std::vector<double> lines_x_, lines_y_;  // the grid lines now, m; the outer ones at infinity
   std::vector<double> scratch_;  // polygon_grid_areas' column sums
   mutable std::vector<double> corner_lo_, corner_hi_;  // for_each_piece's G along two grid rows
 };
