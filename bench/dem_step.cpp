@@ -7,12 +7,17 @@
 // membrane's load, timed on its own: FluidCoupling::step in the fluid cases, i.e. the
 // overlay with the membrane's load, and apply_confining_pressure in the dry ones; the
 // overlay's own cost is the difference).
+//   bench_dem SPECIMEN SCENE STEPS 1 OUT overlay_state
+// The 3 x 6 coupled shear run STEPS steps, then the overlay's input (bead centres, bead
+// radius, grid bounds, grains) written to OUT for bench/overlay_ab.
 //   bench_dem SPECIMEN SCENE STEPS REPEATS - scaling
 // The dry shear of 1, 12 and 120 copies of the specimen side by side (1.5k, 18k and
 // 183k particles): "scaling <particles> ns_per_particle_step min <x> median <y>
 // contacts_per_particle <z>".
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -228,6 +233,44 @@ void scaling(const SpecimenState& spec, const Scene& scene, double dt, int steps
 
 }  // namespace
 
+// Binary, little-endian as the machine: int32 beads, int32 grains, then doubles: bead
+// radius, x0, y0, x1, y1 (the grid's bounds as FluidCoupling::step lays them), the bead
+// centres (x, y) and the grains (x, y, vx, vy, r).
+void write_overlay_state(const SpecimenState& spec, const Scene& scene, double dt, int steps, const std::string& path) {
+  Assembly a = build(spec, scene, scene.grains.contact.friction, dt);
+  DemWorld& w = *a.world;
+  w.set_wall_velocity(a.top, 0, -0.5 * specimen_height(a));
+  w.set_damping_relative_to_neighbours(scene.damping.shear_frame == "neighbours");
+  Fluid paper;
+  FluidCoupling coupling;
+  coupling.fluid = std::make_unique<PoreFluid>(paper, scene.grains.bulk_modulus, median_diameter(a), void_ratio(a));
+  for (int s = 0; s < steps; ++s) {
+    w.begin_step();
+    w.compute_contact_forces(dt);
+    coupling.step(a, 100e3);
+    w.integrate(dt);
+  }
+  const double rb = a.ring.bead_radius;
+  double x0 = INFINITY, x1 = -INFINITY;
+  for (int b : a.ring.beads) {
+    x0 = std::min(x0, w.position(b).x - rb);
+    x1 = std::max(x1, w.position(b).x + rb);
+  }
+  const double y0 = w.position(a.bottom).y, y1 = w.position(a.top).y;
+  std::ofstream f(path, std::ios::binary);
+  const std::int32_t nb = std::int32_t(a.ring.beads.size()), ng = std::int32_t(a.grains.size());
+  f.write(reinterpret_cast<const char*>(&nb), 4);
+  f.write(reinterpret_cast<const char*>(&ng), 4);
+  auto put = [&](double v) { f.write(reinterpret_cast<const char*>(&v), 8); };
+  for (double v : {rb, x0, y0, x1, y1}) put(v);
+  for (int b : a.ring.beads) {
+    put(w.position(b).x);
+    put(w.position(b).y);
+  }
+  for (int g : a.grains)
+    for (double v : {w.position(g).x, w.position(g).y, w.velocity(g).x, w.velocity(g).y, w.radius(g)}) put(v);
+}
+
 int main(int argc, char** argv) {
   if (argc < 6) {
     std::fprintf(stderr, "usage: bench_dem SPECIMEN SCENE STEPS REPEATS LAMMPS_DATA_OUT\n");
@@ -237,6 +280,10 @@ int main(int argc, char** argv) {
   const Scene scene = load_scene_file(argv[2]).scene;
   const int steps = std::atoi(argv[3]), repeats = std::atoi(argv[4]);
   const double dt = 2e-6;  // the LAMMPS peer's step, for a like-for-like cost
+  if (argc > 6 && std::string(argv[6]) == "overlay_state") {
+    write_overlay_state(spec, scene, std::min(dt, choose_time_step(scene, argv[2])), steps, argv[5]);
+    return 0;
+  }
   if (argc > 6 && std::string(argv[6]) == "scaling") {
     scaling(spec, scene, dt, steps, repeats);
     return 0;
