@@ -26,8 +26,9 @@ PoreGrid::Span PoreGrid::span(double x, double y, double r) const {
 }
 
 bool PoreGrid::at_home(Home h, double x, double y, double r) const {
-  return h.i >= 0 && x - r >= lines_x_[h.i] && x + r < lines_x_[h.i + 1] && y - r >= lines_y_[h.j] &&
-         y + r < lines_y_[h.j + 1];
+  if (h.i < 0) return false;
+  const Bounds bx = bounds_x_[h.i], by = bounds_y_[h.j];
+  return x - r >= bx.lo && x + r < bx.hi && y - r >= by.lo && y + r < by.hi;
 }
 
 PoreGrid::Span PoreGrid::rebin(Home& h, double x, double y, double r) const {
@@ -103,16 +104,21 @@ void PoreGrid::measure(const std::vector<Point>& boundary, double bead_radius, d
   inv_dx_ = 1.0 / dx_;
   inv_dy_ = 1.0 / dy_;
   // Binning kept from step to step: a disk wholly inside one cell last step (82% of the
-  // grains on the paper's grid, most beads) is first tested against that cell's lines
-  // as they are now (four comparisons; the grid moves with the specimen), and only a
-  // disk that left it or straddles lines is binned afresh. Edge cells reach to
-  // infinity.
-  lines_x_.resize(nx_ + 1);
-  lines_y_.resize(ny_ + 1);
-  for (int i = 0; i <= nx_; ++i) lines_x_[i] = x0_ + i * dx_;
-  for (int j = 0; j <= ny_; ++j) lines_y_[j] = y0_ + j * dy_;
-  lines_x_[0] = lines_y_[0] = -INFINITY;
-  lines_x_[nx_] = lines_y_[ny_] = INFINITY;
+  // grains on the paper's grid, most beads) is first tested against that cell as the
+  // grid lies now (the grid moves with the specimen), and only a disk that left it or
+  // straddles lines is binned afresh (span()). The test compares the disk's extent
+  // with the cell's lines moved inwards by 1e-9 of a cell, far beyond the rounding of
+  // either computation: a disk it keeps home is one span() puts in that cell alone,
+  // and a disk nearer a line than that goes to span(). So the pieces are bit for bit
+  // those of binning afresh (and a resumed run, which starts with no homes, continues
+  // bit for bit).
+  bounds_x_.resize(nx_);
+  bounds_y_.resize(ny_);
+  const double mx = 1e-9 * dx_, my = 1e-9 * dy_;
+  for (int i = 0; i < nx_; ++i)
+    bounds_x_[i] = {i == 0 ? -INFINITY : x0_ + i * dx_ + mx, i == nx_ - 1 ? INFINITY : x0_ + (i + 1) * dx_ - mx};
+  for (int j = 0; j < ny_; ++j)
+    bounds_y_[j] = {j == 0 ? -INFINITY : y0_ + j * dy_ + my, j == ny_ - 1 ? INFINITY : y0_ + (j + 1) * dy_ - my};
   // Cell areas inside the specimen: the polygon's exact area in every cell at once.
   polygon_grid_areas(boundary, x0, y0, dx_, dy_, nx_, ny_, volume_, scratch_);
   // Less the beads' inner halves, split over the cells as their disks are.

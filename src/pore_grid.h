@@ -75,7 +75,12 @@ class PoreGrid {
   std::vector<GrainPiece> pieces_;
   std::vector<int> first_;
   std::vector<Home> home_, bead_home_;  // each grain's and bead's
-  std::vector<double> lines_x_, lines_y_;  // the grid lines now, m; the outer ones at infinity
+  // Each column's and row's lines now, moved inwards by 1e-9 of a cell (at_home), m; the
+  // outer ones at infinity.
+  struct Bounds {
+    double lo, hi;
+  };
+  std::vector<Bounds> bounds_x_, bounds_y_;
   std::vector<double> scratch_;  // polygon_grid_areas' column sums
   mutable std::vector<double> corner_lo_, corner_hi_;  // for_each_piece's G along two grid rows
 };

@@ -222,3 +222,59 @@ TEST_CASE("pore grid: grains across several grid lines split as the exact disk-r
     CHECK(total == doctest::Approx(kPi * v.r * v.r).epsilon(1e-12));
   }
 }
+
+TEST_CASE("pore grid: binning kept between measures gives the pieces of binning afresh, bit for bit") {
+  // Grains and beads drifting across a moving 3 x 6 grid, some of them touching a line
+  // exactly (x + r on it) or within an ulp of it at some step: one grid measured step
+  // after step (keeping its homes) against a fresh grid at every step.
+  std::vector<GrainView> grains;
+  for (int k = 0; k < 60; ++k)
+    grains.push_back({-0.03 + 0.001 * k, -0.06 + 0.002 * k, 0.0, 0.0, 0.0004 + 0.00001 * (k % 7)});
+  std::vector<Point> ring;
+  for (int k = 0; k < 120; ++k) {
+    const double t = 2 * kPi * k / 120;
+    ring.push_back({0.035 * std::cos(t), 0.07 * std::sin(t)});
+  }
+  PoreGrid kept(3, 6);
+  for (int step = 0; step < 40; ++step) {
+    const double x0 = -0.036 - 1e-4 * step, x1 = 0.036 + 1e-4 * step, y0 = -0.071, y1 = 0.071 - 2e-4 * step;
+    const double dx = (x1 - x0) / 3;
+    for (std::size_t g = 0; g < grains.size(); ++g) {
+      grains[g].x += 3e-4 * std::sin(0.3 * step + g);
+      grains[g].y += 3e-4 * std::cos(0.2 * step + 2.0 * g);
+      grains[g].vx = std::sin(double(g + step));
+      grains[g].vy = std::cos(double(g + step));
+    }
+    // Two grains put on the first interior vertical line, one exactly, one an ulp inside.
+    grains[5].x = x0 + dx - grains[5].r;
+    grains[6].x = std::nextafter(x0 + dx - grains[6].r, -1.0);
+    // And one where comparing x + r with the line and truncating (x + r - x0) / dx
+    // disagree (searched ulp by ulp around the line), after a step well inside.
+    GrainView& g7 = grains[7];
+    g7.x = x0 + 0.5 * dx;
+    if (step % 2 == 1) {
+      const double line = x0 + dx, inv = 1.0 / dx;
+      double x = line - g7.r;
+      for (int k = 0; k < 64; ++k) x = std::nextafter(x, -1.0);
+      for (int k = 0; k < 128; ++k, x = std::nextafter(x, 1.0))
+        if ((x + g7.r < line) != ((x + g7.r - x0) * inv < 1.0)) {
+          g7.x = x;
+          break;
+        }
+    }
+    kept.measure(ring, 0.0008, x0, y0, x1, y1, grains);
+    PoreGrid fresh(3, 6);
+    fresh.measure(ring, 0.0008, x0, y0, x1, y1, grains);
+    REQUIRE(kept.pieces().size() == fresh.pieces().size());
+    for (std::size_t k = 0; k < kept.pieces().size(); ++k) {
+      CHECK(kept.pieces()[k].cell == fresh.pieces()[k].cell);
+      CHECK(kept.pieces()[k].area == fresh.pieces()[k].area);
+    }
+    for (int c = 0; c < kept.cells(); ++c) {
+      CHECK(kept.volume(c) == fresh.volume(c));
+      CHECK(kept.solid(c) == fresh.solid(c));
+      CHECK(kept.grain_vx(c) == fresh.grain_vx(c));
+      CHECK(kept.grain_vy(c) == fresh.grain_vy(c));
+    }
+  }
+}
