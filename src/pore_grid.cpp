@@ -11,8 +11,9 @@ constexpr double kPi = 3.14159265358979323846;
 // clamp(floor(t), 0, n - 1) without floor (a libm call on the x86-64 baseline) and
 // without a branch: truncation agrees with floor for t >= 0, and everything below 0
 // clamps to 0 (NaN too: the max below returns its first operand unless the second is
-// greater). As a branch, the clamp at n - 1 was mispredicted for the grains of the
-// last column and row: 0.8 mispredictions a grain, most of measure's (cachegrind).
+// greater). As a branch, the clamp at n - 1 depends on the grain's column and row
+// (cachegrind's branch model counted 0.8 mispredictions a grain there); measured, the
+// branch-free form is 2% of measure faster.
 inline int cell_index(double t, int n) {
   const double top = double(n - 1);
   const double below_top = top < t ? top : t;  // minsd
