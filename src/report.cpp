@@ -403,8 +403,12 @@ std::string report_markdown(const json& r) {
     << "% axial strain; u: mean pore pressure (test 8: sigma3 - sigma3'); q = sigma1 - sigma3.\n\n"
     << "## The paper's observations\n\n"
     << r["observations_reproduced"].get<int>() << " of " << r["observations_evaluated"].get<int>()
-    << " evaluated observations reproduced.\n\n"
-    << "| observation | criterion | measured | verdict |\n|---|---|---|---|\n";
+    << " evaluated observations reproduced.";
+  if (!r.contains("realisations"))
+    s << " These verdicts are one realisation's: those near their bounds change with the seed, and the coupled "
+         "tests' q peak (reached late, after trajectories have diverged) moves by up to about 20% with rounding "
+         "alone (README, Results); `porebox reproduce --seeds 3` decides each over three realisations.";
+  s << "\n\n| observation | criterion | measured | verdict |\n|---|---|---|---|\n";
   for (const auto& o : r["observations"])
     s << "| " << o["observation"].get<std::string>() << " | " << o["criterion"].get<std::string>() << " | "
       << o["measured"].get<std::string>() << " | **" << o["verdict"].get<std::string>() << "** |\n";
