@@ -77,8 +77,9 @@ file(STRINGS "${_b2_pristine}/.porebox-source" _meta)
 list(GET _meta 0 _b2_tree)
 list(GET _meta 1 POREBOX_BOX2D_ORIGIN)
 
-# 2. Patched copy, redone when a patch changes or one is added (CONFIGURE_DEPENDS).
+# 2. Patched copy, redone when a patch, the series or apply.sh changes (CONFIGURE_DEPENDS).
 file(GLOB _patches CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/third_party_patches/[0-9][0-9]-*"
+                   "${CMAKE_SOURCE_DIR}/third_party_patches/series"
                    "${CMAKE_SOURCE_DIR}/third_party_patches/apply.sh")
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_patches})
 set(_hash_input "")

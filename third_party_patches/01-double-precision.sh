@@ -16,7 +16,7 @@ find "$dir/include/box2d" "$dir/src" -name '*.h' -o -name '*.cpp' | while read -
     s/\bFLT_EPSILON\b/DBL_EPSILON/g;
   ' "$f"
 done
-# A marker our code checks at compile time (src/box2d_build.h).
-perl -pi -e 's|^(#define B2_SETTINGS_H)$|$1\n/// porebox patch 01: Box2D is built in double precision.\n#define B2_POREBOX_DOUBLE 1|' \
+# A marker our code checks at compile time (src/engine/box2d_build.h).
+perl -pi -e 's|^(#define B2_SETTINGS_H)$|$1\n/// porebox patch double-precision: Box2D is built in double precision.\n#define B2_POREBOX_DOUBLE 1|' \
   "$dir/include/box2d/b2_settings.h"
 grep -q B2_POREBOX_DOUBLE "$dir/include/box2d/b2_settings.h"
