@@ -10,6 +10,13 @@ endif()
 
 option(POREBOX_TESTS "Build the doctest unit tests" ON)
 option(POREBOX_FUZZ "Build the libFuzzer targets (clang; tests/fuzz/run)" OFF)
+option(POREBOX_WERROR "Warnings are errors (CI)" OFF)
+
+# The warning flags of every porebox target: the rooms, the tests, the benchmarks.
+set(POREBOX_WARNINGS -Wall -Wextra -Wpedantic)
+if(POREBOX_WERROR)
+  list(APPEND POREBOX_WARNINGS -Werror)
+endif()
 
 include(cmake/Box2DFromSource.cmake)
 
@@ -17,17 +24,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 
-file(GLOB POREBOX_SOURCES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/src/*.cpp")
-list(REMOVE_ITEM POREBOX_SOURCES "${CMAKE_SOURCE_DIR}/src/main.cpp")
-
-add_library(porebox_core STATIC ${POREBOX_SOURCES})
-target_include_directories(porebox_core PUBLIC "${CMAKE_SOURCE_DIR}/src")
-target_include_directories(porebox_core SYSTEM PUBLIC "${STB_INCLUDE_DIR}")
-target_link_libraries(porebox_core PUBLIC box2d Eigen3::Eigen nlohmann_json::nlohmann_json)
-target_compile_options(porebox_core PRIVATE -Wall -Wextra -Wpedantic)
-
-add_executable(porebox src/main.cpp)
-target_link_libraries(porebox PRIVATE porebox_core)
+add_subdirectory(src)
 
 if(POREBOX_TESTS)
   enable_testing()
@@ -36,16 +33,18 @@ endif()
 
 # Benchmarks (bench/README.md): built on request only.
 add_executable(bench_pressure_solve EXCLUDE_FROM_ALL bench/pressure_solve.cpp)
-target_link_libraries(bench_pressure_solve PRIVATE porebox_core)
+target_link_libraries(bench_pressure_solve PRIVATE porebox_all)
+target_compile_options(bench_pressure_solve PRIVATE ${POREBOX_WARNINGS})
 add_executable(bench_dem EXCLUDE_FROM_ALL bench/dem_step.cpp)
-target_link_libraries(bench_dem PRIVATE porebox_core)
+target_link_libraries(bench_dem PRIVATE porebox_all)
+target_compile_options(bench_dem PRIVATE ${POREBOX_WARNINGS})
 
 # libFuzzer targets (tests/fuzz/run configures a clang build with them).
 if(POREBOX_FUZZ)
   foreach(t fuzz_scene fuzz_state_file)
     add_executable(${t} tests/fuzz/${t}.cpp)
     target_include_directories(${t} PRIVATE tests/fuzz)
-    target_link_libraries(${t} PRIVATE porebox_core)
+    target_link_libraries(${t} PRIVATE porebox_all)
     target_link_options(${t} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()

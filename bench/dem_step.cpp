@@ -23,11 +23,11 @@
 #include <string>
 #include <vector>
 
-#include "fluid_coupling.h"
-#include "measure.h"
-#include "run_guard.h"
-#include "scene_load.h"
-#include "specimen_file.h"
+#include "sim/fluid_coupling.h"
+#include "specimen/measure.h"
+#include "sim/run_guard.h"
+#include "scene/scene_load.h"
+#include "specimen/specimen_file.h"
 
 using namespace porebox;
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "pressure_solver.h"
+#include "fluid/pressure_solver.h"
 
 using namespace porebox;
 

@@ -5,8 +5,8 @@
 #include <chrono>
 #include <vector>
 
-#include "geometry_areas.h"
-#include "pore_grid.h"
+#include "fluid/geometry_areas.h"
+#include "fluid/pore_grid.h"
 
 #define CAT2(a, b) a##b
 #define CAT(a, b) CAT2(a, b)

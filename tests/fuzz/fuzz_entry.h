@@ -4,9 +4,9 @@
 // loader's own error, never a crash, a hang or an unbounded allocation.
 #include <string>
 
-#include "checkpoint.h"
-#include "scene_load.h"
-#include "specimen_file.h"
+#include "sim/checkpoint.h"
+#include "scene/scene_load.h"
+#include "specimen/specimen_file.h"
 
 namespace porebox::fuzz {
 

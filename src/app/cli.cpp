@@ -1,0 +1,251 @@
+#include "app/cli.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <iomanip>
+#include <ostream>
+
+#include "specimen/assembly.h"
+#include "engine/dem_world.h"
+#include "paper/reproduce.h"
+#include "app/resources.h"
+#include "sim/run.h"
+#include "scene/scene_load.h"
+#include "paper/study.h"
+#include "base/version.h"
+
+namespace porebox {
+
+namespace {
+
+const char* kUsage =
+    "usage: porebox <command> [options]\n"
+    "\n"
+    "commands:\n"
+    "  run SCENE [--out DIR] [--quiet] [--force] [--checkpoint-every N] [--set path=value]...\n"
+    "        run a scene; writes DIR/scene.json, DIR/series.csv, DIR/summary.json\n"
+    "        (DIR defaults to runs/<scene name>); while shearing, a checkpoint every\n"
+    "        N steps and on SIGINT/SIGTERM (DIR/checkpoint.pbox)\n"
+    "  resume DIR [--quiet] [--checkpoint-every N]\n"
+    "        continue a stopped run from DIR/checkpoint.pbox; the outputs equal\n"
+    "        those of the run had it not stopped\n"
+    "  check SCENE [--set path=value]...\n"
+    "        validate a scene and print it fully resolved\n"
+    "  reproduce [--out DIR] [--jobs N] [--seeds N] [--quick] [--scenes DIR] [--quiet] [--force] [--report-only]\n"
+    "        Table 6: prepares the specimens once, runs the nine tests of scenes/paper\n"
+    "        N at a time (default: the cores), writes comparison plots and\n"
+    "        DIR/report.md + report.json (DIR defaults to runs/reproduce[_quick]);\n"
+    "        --quick: 300-grain specimens sheared to 4% (a smoke test);\n"
+    "        --report-only: rebuild plots and report from the runs in DIR;\n"
+    "        --seeds N: N realisations (seeds s .. s + N - 1, the others in DIR/seed<k>/),\n"
+    "        each observation's verdict counted over them\n"
+    "  study STUDY [--out DIR] [--jobs N] [--quiet] [--force]\n"
+    "        run a study's variants N at a time and write DIR/study.csv, study.json and\n"
+    "        study.png: each variant's error (against the closed form, or its curve's\n"
+    "        reference run) against its wall time (DIR defaults to runs/study_<name>)\n"
+    "  study STUDY --emit-jobs [--out DIR]\n"
+    "        write DIR/jobs.txt, one self-contained command per variant (GNU parallel,\n"
+    "        a Slurm array); then: study STUDY --collect DIR\n"
+    "  study STUDY --variant ID [--out DIR]    run one variant (what jobs.txt holds)\n"
+    "  keys  list every scene key with its type, default, unit and meaning\n"
+    "  --version, help\n"
+    "\n"
+    "exit codes: 0 done, 1 failed, 2 bad input, 3 run stopped as unstable,\n"
+    "            130/143 stopped by SIGINT/SIGTERM (resumable when it says so)\n";
+
+struct Args {
+  std::string command, scene, out, scenes, collect, variant;
+  bool emit_jobs = false;
+  std::vector<std::string> sets;
+  bool quiet = false, force = false, quick = false, report_only = false;
+  int jobs = 0;
+  int seeds = 1;  // reproduce: realisations per test
+  long long checkpoint_every = 0;
+};
+
+// Returns an error message, or "" when the arguments parse.
+std::string parse(const std::vector<std::string>& a, Args& r) {
+  if (a.empty()) return "no command given";
+  r.command = a[0];
+  for (std::size_t i = 1; i < a.size(); ++i) {
+    const std::string& s = a[i];
+    auto value = [&](const char* opt) -> std::string {
+      if (i + 1 >= a.size()) throw std::string(opt) + " needs a value";
+      return a[++i];
+    };
+    if (s == "--out") r.out = value("--out");
+    else if (s == "--set") r.sets.push_back(value("--set"));
+    else if (s.rfind("--set=", 0) == 0) r.sets.push_back(s.substr(6));
+    else if (s.rfind("--out=", 0) == 0) r.out = s.substr(6);
+    else if (s == "--quiet") r.quiet = true;
+    else if (s == "--force") r.force = true;
+    else if (s == "--checkpoint-every" && (r.command == "run" || r.command == "resume")) {
+      const std::string v = value("--checkpoint-every");
+      char* end = nullptr;
+      const long long n = std::strtoll(v.c_str(), &end, 10);
+      if (v.empty() || *end || n < 1)
+        throw std::string("--checkpoint-every needs a whole number of steps >= 1, found \"") + v + "\"";
+      r.checkpoint_every = n;
+    }
+    else if (s == "--quick" && r.command == "reproduce") r.quick = true;
+    else if (s == "--report-only" && r.command == "reproduce") r.report_only = true;
+    else if (s == "--scenes" && r.command == "reproduce") r.scenes = value("--scenes");
+    else if (s == "--seeds" && r.command == "reproduce") {
+      const std::string v = value("--seeds");
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end || n < 1 || n > 100) throw std::string("--seeds needs a whole number in [1, 100], found \"") + v + "\"";
+      r.seeds = int(n);
+    }
+    else if (s == "--emit-jobs" && r.command == "study") r.emit_jobs = true;
+    else if (s == "--collect" && r.command == "study") r.collect = value("--collect");
+    else if (s == "--variant" && r.command == "study") r.variant = value("--variant");
+    else if (s == "--jobs" && (r.command == "reproduce" || r.command == "study")) {
+      const std::string v = value("--jobs");
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end || n < 1 || n > 256) throw std::string("--jobs needs a whole number in [1, 256], found \"") + v + "\"";
+      r.jobs = int(n);
+    }
+    else if (!s.empty() && s[0] == '-') return "unknown option " + s;
+    else if (r.scene.empty()) r.scene = s;
+    else return "unexpected argument " + s;
+  }
+  return "";
+}
+
+}  // namespace
+
+int cli_main(const std::vector<std::string>& argv, std::ostream& out, std::ostream& err) {
+  if (!argv.empty() && (argv[0] == "--version" || argv[0] == "version")) {
+    out << "porebox " << kVersion << "\nBox2D " << engine_version() << " (" << engine_build()
+        << ", sizeof(b2Vec2::x) = " << engine_real_bytes() << ")\n";
+    return kExitOk;
+  }
+  if (argv.empty() || argv[0] == "help" || argv[0] == "--help" || argv[0] == "-h") {
+    (argv.empty() ? err : out) << kUsage;
+    return argv.empty() ? kExitBadInput : kExitOk;
+  }
+  Args a;
+  try {
+    const std::string bad = parse(argv, a);
+    if (!bad.empty()) {
+      err << "porebox: " << bad << "\n" << kUsage;
+      return kExitBadInput;
+    }
+  } catch (const std::string& bad) {
+    err << "porebox: " << bad << "\n";
+    return kExitBadInput;
+  }
+  if (a.command == "keys") {
+    out << "| key | type | default | unit | allowed | meaning |\n|---|---|---|---|---|---|\n";
+    for (const auto& k : scene_keys())
+      out << "| `" << k.path << "` | " << k.type << " | " << k.default_value << " | " << k.unit << " | "
+          << k.allowed << " | " << k.help << " |\n";
+    return kExitOk;
+  }
+  if (a.command == "reproduce") {
+    if (!a.scene.empty() || !a.sets.empty()) {
+      err << "porebox reproduce: takes no scene and no --set (it runs scenes/paper; see --scenes)\n";
+      return kExitBadInput;
+    }
+    ReproduceOptions o;
+    o.quick = a.quick;
+    o.report_only = a.report_only;
+    o.out_dir = a.out.empty() ? (a.quick ? "runs/reproduce_quick" : "runs/reproduce") : a.out;
+    if (!a.scenes.empty()) o.scenes_dir = a.scenes;
+    o.jobs = a.jobs;
+    o.seeds = a.seeds;
+    o.force = a.force;
+    o.progress = !a.quiet && isatty(STDERR_FILENO);
+    return reproduce(o, out, err);
+  }
+  if (a.command == "study") {
+    if (a.scene.empty()) {
+      err << "porebox study: which study? (porebox study STUDY.json; examples in scenes/studies)\n";
+      return kExitBadInput;
+    }
+    if (!a.sets.empty()) {
+      err << "porebox study: takes no --set (a study's settings are in its file: base and each curve's with)\n";
+      return kExitBadInput;
+    }
+    if (int(a.emit_jobs) + int(!a.collect.empty()) + int(!a.variant.empty()) > 1) {
+      err << "porebox study: --emit-jobs, --collect and --variant go one at a time\n";
+      return kExitBadInput;
+    }
+    StudyOptions o;
+    o.file = a.scene;
+    o.out_dir = a.out;
+    o.collect_dir = a.collect;
+    o.variant = a.variant;
+    o.emit_jobs = a.emit_jobs;
+    o.force = a.force;
+    o.jobs = a.jobs;
+    o.progress = !a.quiet && isatty(STDERR_FILENO);
+    return run_study(o, out, err);
+  }
+  if (a.command == "resume") {
+    if (a.scene.empty()) {
+      err << "porebox resume: which run? (porebox resume DIR, DIR as given to run --out)\n";
+      return kExitBadInput;
+    }
+    if (!a.sets.empty() || a.force || !a.out.empty()) {
+      err << "porebox resume: takes no --set, --out or --force (the run continues as it was)\n";
+      return kExitBadInput;
+    }
+    RunOptions opt;
+    opt.progress = !a.quiet && isatty(STDERR_FILENO);
+    opt.checkpoint_every = a.checkpoint_every;
+    return resume_run(a.scene, opt, out, err);
+  }
+  if (a.command != "run" && a.command != "check") {
+    err << "porebox: unknown command '" << a.command << "'\n" << kUsage;
+    return kExitBadInput;
+  }
+  if (a.scene.empty()) {
+    err << "porebox " << a.command << ": which scene? (porebox " << a.command << " SCENE.json)\n";
+    return kExitBadInput;
+  }
+  LoadedScene loaded;
+  try {
+    loaded = load_scene_file(a.scene, a.sets);
+  } catch (const SceneError& e) {
+    err << "porebox: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  try {
+    check_resources(loaded.scene, a.scene, available_memory());  // refused up front, with the estimate
+  } catch (const SceneError& e) {
+    err << "porebox: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  if (a.command == "check") {
+    try {
+      const double dt = choose_time_step(loaded.scene, a.scene);  // a scene dt above the stable one is bad input too
+      const StableTimeSteps st = stable_time_steps(loaded.scene);
+      err << "porebox: time step " << dt << " s, limited by "
+          << (loaded.scene.time.dt > 0 ? "the scene (time.dt)" : st.limited_by(loaded.scene.time.safety))
+          << "; stable steps: contact springs " << st.contact << " s (x safety " << loaded.scene.time.safety << ")";
+      if (std::isfinite(st.fluid)) err << ", membrane beads on the fluid " << st.fluid << " s";
+      if (std::isfinite(st.grains_fluid)) err << ", grains on the fluid " << st.grains_fluid << " s";
+      if (std::isfinite(st.fixed_point)) err << ", fixed-point convergence " << st.fixed_point << " s";
+      err << "\n";
+    } catch (const SceneError& e) {
+      err << "porebox: " << e.what() << "\n";
+      return kExitBadInput;
+    }
+    out << loaded.resolved.dump(2) << "\n";
+    return kExitOk;
+  }
+  RunOptions opt;
+  opt.scene_file = a.scene;
+  opt.out_dir = a.out.empty() ? "runs/" + loaded.scene.name : a.out;
+  opt.force = a.force;
+  opt.checkpoint_every = a.checkpoint_every;
+  opt.progress = !a.quiet && isatty(STDERR_FILENO);
+  return run_scene(loaded, opt, out, err);
+}
+
+}  // namespace porebox

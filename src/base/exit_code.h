@@ -1,0 +1,9 @@
+#pragma once
+// porebox's exit codes: 0 done, 1 failed (I/O, internal), 2 bad input (scene,
+// arguments), 3 run unstable; 130 / 143 interrupted by SIGINT / SIGTERM (outputs so
+// far kept).
+namespace porebox {
+
+enum ExitCode { kExitOk = 0, kExitFailed = 1, kExitBadInput = 2, kExitUnstable = 3 };
+
+}  // namespace porebox

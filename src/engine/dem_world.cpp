@@ -1,0 +1,264 @@
+// DemWorld's building and state: bodies, walls and links made in Box2D, the state
+// porebox keeps beside them, what a checkpoint carries.
+#include "engine/dem_world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <stdexcept>
+
+#include "engine/box2d_world.h"
+
+namespace porebox {
+
+double critical_time_step(double m_min, double kn_max, double ks_max) {
+  double dt = 2.0 * std::sqrt(m_min / kn_max);
+  if (ks_max > 0) dt = std::min(dt, 2.0 * std::sqrt(m_min / (3.0 * ks_max)));
+  return dt;
+}
+
+DemWorld::DemWorld(double gx, double gy)
+    : b2_(std::make_unique<Box2D>()), gx_(gx), gy_(gy) {
+  b2_->world = std::make_unique<b2World>(b2Vec2(0, 0));
+  b2_->world->SetAllowSleeping(false);
+  b2_->world->SetContinuousPhysics(false);  // no time-of-impact sub-steps: contacts are soft
+  // Box2D's broad phase finds the pairs; its contacts stay proximity records (patch
+  // proximity-contacts: no manifold, no rigid response) and our spring law evaluates each of them.
+  b2_->world->SetContactEvaluation(false);
+}
+
+DemWorld::~DemWorld() = default;
+
+int DemWorld::add_disk(Kind kind, double x, double y, double radius, double density) {
+  b2BodyDef def;
+  def.type = b2_dynamicBody;
+  def.position.Set(x, y);
+  def.allowSleep = false;
+  def.bullet = false;
+  def.fixedRotation = true;  // rotation is integrated by DemWorld (see the header)
+  b2Body* body = b2_->world->CreateBody(&def);
+  b2CircleShape circle;
+  circle.m_radius = radius;
+  b2FixtureDef fd;
+  fd.shape = &circle;
+  fd.density = density;
+  fd.friction = 0;
+  const int id = size();
+  fd.userData.pointer = uintptr_t(id + 1);
+  body->CreateFixture(&fd);
+  const double mass = body->GetMass();
+  b2_->body.push_back(body);
+  return append_body(kind, radius, density, mass, mass * (0.5 * radius * radius), Vec2(0, 0), 0);
+}
+
+// Every per-body array grows together (Box2D's body is the last of b2_->body); the new
+// body has no contacts yet (a body added since the last contact pass has none).
+int DemWorld::append_body(Kind kind, double radius, double density, double mass, double inertia, Vec2 normal,
+                          double half_length) {
+  const b2Body* body = b2_->body.back();
+  alive_.push_back(1);
+  kind_.push_back(kind);
+  HotState st;
+  st.x = body->GetPosition().x;
+  st.y = body->GetPosition().y;
+  st.radius = radius;
+  st.mass = mass;
+  const HotState* state_was = state_.data();
+  const b2Vec2* force_was = b2_->force.data();
+  state_.push_back(st);
+  b2_->force.push_back(b2Vec2(0, 0));
+  if (state_.data() != state_was || b2_->force.data() != force_was) {
+    for (int i = 0; i + 1 < int(kind_.size()); ++i)
+      if (alive_[i]) point_box2d_at_state(i);
+  }
+  point_box2d_at_state(int(kind_.size()) - 1);
+  density_.push_back(density);
+  inertia_.push_back(inertia);
+  inv_inertia_.push_back(inertia > 0 ? 1.0 / inertia : 0.0);
+  fixed_rotation_.push_back(kind == Kind::bead && !beads_rotate_);
+  for (auto* v : {&fx_, &fy_, &tq_}) v->push_back(0.0);
+  q_.push_back(FixedForce());
+  fixed_v_.push_back(FixedVelocity());
+  wall_n_.push_back(normal);
+  wall_half_.push_back(half_length);
+  contact_count_.push_back(0);
+  return size() - 1;
+}
+
+int DemWorld::add_wall(double x, double y, double nx, double ny, double half_length) {
+  b2BodyDef def;
+  def.type = b2_kinematicBody;
+  def.position.Set(x, y);
+  b2Body* body = b2_->world->CreateBody(&def);
+  const double len = std::hypot(nx, ny);
+  const b2Vec2 n(nx / len, ny / len), t(-n.y, n.x);
+  b2EdgeShape edge;
+  edge.SetTwoSided(-half_length * t, half_length * t);
+  b2FixtureDef fd;
+  fd.shape = &edge;
+  const int id = size();
+  fd.userData.pointer = uintptr_t(id + 1);
+  body->CreateFixture(&fd);
+  b2_->body.push_back(body);
+  return append_body(Kind::wall, 0, 0, 0, 0, from_b2(n), half_length);
+}
+
+void DemWorld::remove_body(int id) {
+  if (!alive_[id]) return;
+  flush_histories();  // before its contacts go: pairs_ points into them
+  pairs_live_ = false;
+  b2_->world->DestroyBody(b2_->body[id]);  // destroys its contacts and joints too
+  b2_->body[id] = nullptr;
+  alive_[id] = 0;
+}
+
+int DemWorld::link(int a, int b, double length) {
+  b2DistanceJointDef def;
+  def.Initialize(b2_->body[a], b2_->body[b], b2_->body[a]->GetPosition(), b2_->body[b]->GetPosition());
+  def.length = length;
+  def.maxLength = length;       // taut at `length`: resists separation
+  def.minLength = 0.0;          // slack below it: approach is left to the bead contact
+  def.stiffness = 0.0;          // no spring: a rigid upper limit only
+  def.damping = 0.0;
+  def.collideConnected = true;  // neighbouring beads still touch through our contact law
+  b2Joint* j = b2_->world->CreateJoint(&def);
+  b2_->links.push_back(j);
+  link_a_.push_back(a);
+  link_b_.push_back(b);
+  // A new joint's reaction is undefined until a Step has solved it (Box2D leaves its
+  // axis m_u unset): no reactions are read before the next Step.
+  link_force_.clear();
+  return int(b2_->links.size()) - 1;
+}
+
+void DemWorld::set_law(Kind a, Kind b, const PairLaw& law) {
+  laws_[int(a)][int(b)] = law;
+  laws_[int(b)][int(a)] = law;
+}
+
+void DemWorld::set_radius_keep_mass(int id, double radius) {
+  // Only the shape changes: Box2D's mass data (mass, centre) stays as it is, and the
+  // broad phase picks the new radius up when it syncs the fixture after the next step
+  // (patch proximity-island: told to, rather than skipping the sync while the body stays put).
+  static_cast<b2CircleShape*>(b2_->body[id]->GetFixtureList()->GetShape())->m_radius = radius;
+  b2_->body[id]->ResetProxyBox();
+  state_[id].radius = radius;
+}
+
+void DemWorld::set_mass(int id, double mass, double inertia) {
+  b2MassData md;
+  md.mass = mass;
+  md.center.SetZero();
+  md.I = 0;  // Box2D does not turn disks (fixed rotation); the inertia is ours
+  b2_->body[id]->SetMassData(&md);
+  state_[id].mass = mass;
+  inertia_[id] = inertia;
+  inv_inertia_[id] = inertia > 0 ? 1.0 / inertia : 0.0;
+}
+
+void DemWorld::set_beads_rotate(bool on) {
+  beads_rotate_ = on;
+  for (int id = 0, n = size(); id < n; ++id)
+    if (kind_[id] == Kind::bead) set_fixed_rotation(id, !on);
+}
+
+void DemWorld::set_fixed_rotation(int id, bool fixed) {
+  fixed_rotation_[id] = fixed;
+  if (fixed) state_[id].w = 0;
+}
+
+void DemWorld::set_velocity(int id, double vx, double vy, double w) {
+  b2_->body[id]->SetLinearVelocity(b2Vec2(vx, vy));
+  state_[id].vx = vx;
+  state_[id].vy = vy;
+  set_fixed_velocity(id);
+  if (!fixed_rotation_[id] && kind_[id] != Kind::wall) state_[id].w = w;
+}
+
+void DemWorld::set_position(int id, double x, double y, double angle) {
+  b2_->body[id]->SetTransform(b2Vec2(x, y), 0.0);  // Box2D's angle stays 0 (ours is in state_)
+  state_[id].x = x;
+  state_[id].y = y;
+  state_[id].angle = angle;
+}
+
+void DemWorld::set_wall_velocity(int id, double vx, double vy) {
+  b2_->body[id]->SetLinearVelocity(b2Vec2(vx, vy));
+  state_[id].vx = vx;
+  state_[id].vy = vy;
+  set_fixed_velocity(id);
+}
+
+void DemWorld::refresh_pairs() { b2_->world->Step(0.0, 0, 0); }
+
+// Patch external-state: the island adds b2_->force[id] to the body's applied force and copies the
+// solved position and velocity into state_[id].x, y, vx, vy (HotState's first four
+// doubles), in the pass that already holds the body's record: porebox's own passes
+// over the 300-byte bodies before and after the step (ApplyForceToCenter, and the
+// read back) missed the caches on a large specimen, 15% of the step at 183k bodies.
+void DemWorld::point_box2d_at_state(int id) {
+  static_assert(offsetof(HotState, y) == offsetof(HotState, x) + sizeof(double) &&
+                    offsetof(HotState, vx) == offsetof(HotState, x) + 2 * sizeof(double) &&
+                    offsetof(HotState, vy) == offsetof(HotState, x) + 3 * sizeof(double),
+                "patch external-state writes x, y, vx, vy as four consecutive doubles");
+  b2_->body[id]->SetExternalState(&b2_->force[id], &state_[id].x);
+}
+
+double DemWorld::kinetic_energy() const {
+  double e = 0;
+  for (int i = 0, n = size(); i < n; ++i) {
+    if (!alive_[i] || kind_[i] == Kind::wall) continue;
+    const HotState& b = state_[i];
+    e += 0.5 * (b.mass * (b.vx * b.vx + b.vy * b.vy) + inertia_[i] * b.w * b.w);
+  }
+  return e;
+}
+
+DemWorld::SolverState DemWorld::solver_state() const {
+  SolverState s;
+  s.inv_dt0 = b2_->world->GetInverseDt0();
+  for (b2Joint* j : b2_->links) {
+    double imp[3];
+    static_cast<b2DistanceJoint*>(j)->GetSolverState(imp);
+    s.link_impulses.insert(s.link_impulses.end(), imp, imp + 3);
+  }
+  for (const Vec2& f : link_force_) {
+    s.link_forces.push_back(f.x);
+    s.link_forces.push_back(f.y);
+  }
+  return s;
+}
+
+void DemWorld::set_solver_state(const SolverState& s) {
+  if (s.link_impulses.size() != 3 * b2_->links.size() || (!s.link_forces.empty() && s.link_forces.size() != 2 * b2_->links.size()))
+    throw std::runtime_error("solver state for " + std::to_string(s.link_impulses.size() / 3) + " links; the world has " +
+                             std::to_string(b2_->links.size()));
+  b2_->world->SetInverseDt0(s.inv_dt0);
+  for (std::size_t k = 0; k < b2_->links.size(); ++k) static_cast<b2DistanceJoint*>(b2_->links[k])->SetSolverState(&s.link_impulses[3 * k]);
+  link_force_.clear();
+  for (std::size_t k = 0; k < s.link_forces.size() / 2; ++k) link_force_.push_back(Vec2(s.link_forces[2 * k], s.link_forces[2 * k + 1]));
+}
+
+std::vector<DemWorld::History> DemWorld::histories() const {
+  flush_histories();
+  std::vector<History> out;
+  for (b2Contact* c = b2_->world->GetContactList(); c; c = c->GetNext()) {
+    const int a = Box2D::id_of(c->GetFixtureA()), b = Box2D::id_of(c->GetFixtureB());
+    out.push_back({std::min(a, b), std::max(a, b), c->GetUserData().value[0]});
+  }
+  return out;
+}
+
+void DemWorld::restore_histories(const std::function<double(int, int)>& shear_of) {
+  flush_histories();
+  pairs_live_ = false;  // the contacts' values are the ones now: pairs_ is rebuilt from them
+  for (b2Contact* c = b2_->world->GetContactList(); c; c = c->GetNext())
+    c->GetUserData().value[0] = shear_of(Box2D::id_of(c->GetFixtureA()), Box2D::id_of(c->GetFixtureB()));
+}
+
+const char* engine_version() { return kBox2DVersion; }
+const char* engine_build() { return kBox2DBuild; }
+int engine_real_bytes() { return int(sizeof(b2Vec2::x)); }
+
+}  // namespace porebox

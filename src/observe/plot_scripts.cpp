@@ -1,0 +1,90 @@
+#include "observe/plot_scripts.h"
+
+#include <sstream>
+
+#include "base/output_files.h"
+#include "base/subprocess.h"
+
+namespace porebox {
+
+namespace {
+
+const char* kPreamble =
+    "set datafile separator ','\n"
+    "set datafile columnheaders\n"
+    "set grid lc rgb '#dddddd'\n"
+    "set key top right font ',10'\n"
+    "set xlabel 'axial strain (%)'\n"
+    "set xrange [0:*]\nset autoscale xfixmax\n";
+
+std::string quoted(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += (c == '\'') ? std::string("''") : std::string(1, c);
+  return q + "'";
+}
+
+}  // namespace
+
+std::string curves_script(const std::string& title, int first_cell_column, int cells) {
+  std::ostringstream s;
+  s << "# porebox: the curves of this test, from series.csv. Restyle freely and run `gnuplot plots.gp`.\n"
+    << "set terminal pngcairo noenhanced size 1400,1500 font ',11'\n"
+    << "set output 'curves.png'\n"
+    << kPreamble << "d = 'series.csv'\n"
+    << "set multiplot layout 3,2 title " << quoted(title) << " font ',14'\n"
+    << "set ylabel 'void ratio e'\n"
+    << "plot d using (100*column('axial_strain')):(column('void_ratio')) with lines lw 2 title 'e'\n"
+    << "set ylabel 'deviator sigma1 - sigma3 (kPa)'\n"
+    << "plot d using (100*column('axial_strain')):(column('deviator_Pa')/1e3) with lines lw 2 title 'q'\n"
+    << "set ylabel 'pore pressure u (kPa)'\n"
+    << "plot ";
+  if (cells > 0)
+    s << "for [k=0:" << cells - 1 << "] d using (100*column('axial_strain')):(column(" << first_cell_column
+      << "+k)/1e3) with lines lw 1 lc rgb '#bbbbbb' title (k == 0 ? 'cells' : ''), ";
+  s << "d using (100*column('axial_strain')):(column('pore_pressure_Pa')/1e3) with lines lw 2 lc rgb '#c03020' "
+       "title 'mean u'\n"
+    << "set ylabel \"sin(phi')\"\n"
+    << "plot d using (100*column('axial_strain')):(column('sin_phi')) with lines lw 2 title \"sin(phi')\"\n"
+    << "set ylabel 'contacts'\n"
+    << "plot d using (100*column('axial_strain')):(column('contacts')) with lines lw 2 title 'contacts'\n"
+    << "set ylabel 'anisotropy'\n"
+    << "plot d using (100*column('axial_strain')):(column('fabric_anisotropy')) with lines lw 2 title 'contact "
+       "orientations a', "
+       "d using (100*column('axial_strain')):(column('force_anisotropy')) with lines lw 2 title 'normal forces "
+       "a_f'\n"
+    << "unset multiplot\n";
+  return s.str();
+}
+
+std::string compare_script(const std::string& title, const std::string& png, const std::vector<CompareSeries>& ss) {
+  std::ostringstream s;
+  s << "# porebox: tests compared, from their series.csv. Restyle freely and run gnuplot on this file.\n"
+    << "set terminal pngcairo noenhanced size 1400,1000 font ',11'\n"
+    << "set output " << quoted(png) << "\n"
+    << kPreamble << "set multiplot layout 2,2 title " << quoted(title) << " font ',14'\n";
+  auto panel = [&](const std::string& ylabel, const std::string& expr) {
+    s << "set ylabel " << quoted(ylabel) << "\nplot ";
+    for (std::size_t i = 0; i < ss.size(); ++i)
+      s << (i ? ", \\\n     " : "") << quoted(ss[i].csv) << " using (100*column('axial_strain')):(" << expr
+        << ") with lines lw 2 title " << quoted(ss[i].label);
+    s << "\n";
+  };
+  panel("void ratio e", "column('void_ratio')");
+  panel("deviator (kPa)", "column('deviator_Pa')/1e3");
+  panel("pore pressure (kPa)", "column('pore_pressure_Pa')/1e3");
+  panel("sin(phi')", "column('sin_phi')");
+  s << "unset multiplot\n";
+  return s.str();
+}
+
+std::string write_and_plot(const std::string& dir, const std::string& name, const std::string& script) {
+  write_file_atomic(dir + "/" + name, script);
+  if (!on_path("gnuplot"))
+    return "gnuplot not found: " + dir + "/" + name + " is written; to make its PNG, apt-get install gnuplot-nox, "
+           "then cd " + dir + " && gnuplot " + name;
+  const int code = wait_child(spawn({"gnuplot", name}, dir, dir + "/gnuplot.log"));
+  if (code != 0) return "gnuplot failed on " + dir + "/" + name + " (exit " + std::to_string(code) + "; see gnuplot.log)";
+  return "";
+}
+
+}  // namespace porebox

@@ -1,0 +1,181 @@
+#include "observe/render_frame.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace porebox {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+const Rgb kBead{0.35, 0.35, 0.38}, kWall{0.2, 0.2, 0.2}, kForce{0.05, 0.05, 0.05}, kArrow{0.85, 0.1, 0.1},
+    kText{0, 0, 0}, kPlain{0.87, 0.80, 0.66};
+
+std::string fixed(double v, int digits) {
+  std::ostringstream s;
+  s.precision(digits);
+  s << std::fixed << v;
+  return s.str();
+}
+
+// The value below which `fraction` of the finite values lie.
+double quantile(std::vector<double> v, double fraction) {
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
+  if (v.empty()) return 0.0;
+  const std::size_t k = std::min(v.size() - 1, std::size_t(fraction * double(v.size() - 1)));
+  std::nth_element(v.begin(), v.begin() + long(k), v.end());
+  return v[k];
+}
+
+struct ColourScale {
+  std::string title;
+  double lo = 0, hi = 1;
+  bool symmetric = false;  // diverging map, white at zero
+  Rgb of(double v) const {
+    const double t = hi > lo ? (v - lo) / (hi - lo) : 0.5;
+    return symmetric ? diverging(t) : viridis(t);
+  }
+};
+
+void colour_bar(Image& img, double x, double y, double h, const ColourScale& s) {
+  const int steps = 100;
+  for (int i = 0; i < steps; ++i) {
+    const double t = 1.0 - (i + 0.5) / steps;
+    img.rect(x, y + h * i / steps, x + 18, y + h * (i + 1) / steps + 0.5, s.of(s.lo + t * (s.hi - s.lo)));
+  }
+  img.text(x - 10, y - 26, s.title, 1.4, kText);
+  img.text(x + 24, y - 4, fixed(s.hi, std::fabs(s.hi) < 10 ? 3 : 1), 1.5, kText);
+  img.text(x + 24, y + h - 10, fixed(s.lo, std::fabs(s.lo) < 10 ? 3 : 1), 1.5, kText);
+  if (s.symmetric) img.text(x + 24, y + 0.5 * h - 7, "0", 1.5, kText);
+}
+
+}  // namespace
+
+Image render_frame(const FrameInput& in, const Frames& p) {
+  const Assembly& a = *in.assembly;
+  const DemWorld& w = *a.world;
+  const std::vector<BodyPose>& ref = *in.reference;
+  // World box: the ring's extent across, the walls' gap up.
+  double x0 = INFINITY, x1 = -INFINITY;
+  for (int id : a.ring.beads) {
+    x0 = std::min(x0, w.position(id).x - w.radius(id));
+    x1 = std::max(x1, w.position(id).x + w.radius(id));
+  }
+  for (int id : a.grains) {
+    x0 = std::min(x0, w.position(id).x - w.radius(id));
+    x1 = std::max(x1, w.position(id).x + w.radius(id));
+  }
+  const double y0 = w.position(a.bottom).y, y1 = w.position(a.top).y;
+  const double pad = 0.06 * (x1 - x0);
+  x0 -= pad;
+  x1 += pad;
+  const int margin = 24, bar_w = 210, caption_h = 90;
+  const double scale = (p.width - 2 * margin - bar_w) / (x1 - x0);  // px per m
+  const int draw_h = int(std::ceil((y1 - y0 + 2 * pad) * scale));
+  Image img(p.width, draw_h + 2 * margin + caption_h);
+  const double top_px = margin;
+  auto px = [&](double x) { return margin + (x - x0) * scale; };
+  auto py = [&](double y) { return top_px + (y1 + pad - y) * scale; };
+
+  // The field of each grain.
+  const int n = w.size();
+  std::vector<double> value(n, NAN);
+  ColourScale cs;
+  if (p.field == "displacement") {
+    for (int id : a.grains)
+      value[id] = 1e3 * std::hypot(w.position(id).x - ref[id].x, w.position(id).y - ref[id].y);
+    cs = {"displacement (mm)", 0.0, quantile(value, 0.99), false};
+  } else if (p.field == "rotation") {
+    for (int id : a.grains) value[id] = (w.angle(id) - ref[id].angle) * 180.0 / kPi;
+    std::vector<double> mag(value);
+    for (double& v : mag) v = std::fabs(v);
+    const double m = std::max(quantile(mag, 0.98), 1e-9);
+    cs = {"rotation (deg)", -m, m, true};
+  } else if (p.field == "pore_pressure" && in.fluid) {
+    double m = 1e-9;
+    for (double u : in.fluid->pressure()) m = std::max(m, std::fabs(u) / 1e3);
+    for (int id : a.grains) value[id] = in.fluid->pressure_at(w.position(id).x, w.position(id).y) / 1e3;
+    cs = {"pore pressure (kPa)", -m, m, true};
+  } else if (p.field == "shear_strain") {
+    value = local_shear_strain(w, ref);
+    cs = {"local shear strain", 0.0, std::max(quantile(value, 0.98), 1e-9), false};
+  }
+  const bool coloured = p.field != "none";
+
+  // Walls.
+  for (int wall : {a.bottom, a.top}) {
+    const double y = w.position(wall).y;
+    img.line(px(x0), py(y), px(x1), py(y), 4.0, kWall);
+  }
+  // Grains, then beads.
+  for (int id : a.grains) {
+    const Vec2 c = w.position(id);
+    const double r = w.radius(id) * scale;
+    img.disk(px(c.x), py(c.y), r, coloured && std::isfinite(value[id]) ? cs.of(value[id]) : kPlain);
+    img.ring(px(c.x), py(c.y), r, std::max(0.6, 0.08 * r), {0.25, 0.25, 0.25}, 0.6);
+  }
+  for (int id : a.ring.beads) {
+    const Vec2 c = w.position(id);
+    img.disk(px(c.x), py(c.y), w.radius(id) * scale, kBead);
+  }
+  // The pore grid over them, translucent.
+  ColourScale us;
+  const bool grid = p.pressure_grid && in.fluid;
+  if (grid) {
+    const PoreGrid& g = in.fluid->grid();
+    double m = 1e-9;
+    for (double u : in.fluid->pressure()) m = std::max(m, std::fabs(u) / 1e3);
+    us = {"cell pressure (kPa)", -m, m, true};
+    for (int j = 0; j < g.ny(); ++j)
+      for (int i = 0; i < g.nx(); ++i) {
+        const double cx0 = g.x0() + i * g.dx(), cy0 = g.y0() + j * g.dy();
+        const double u = in.fluid->pressure()[std::size_t(j * g.nx() + i)] / 1e3;
+        img.rect(px(cx0), py(cy0 + g.dy()), px(cx0 + g.dx()), py(cy0), us.of(u), 0.35);
+        img.line(px(cx0), py(cy0), px(cx0 + g.dx()), py(cy0), 1.0, {0.3, 0.3, 0.3}, 0.5);
+        img.line(px(cx0), py(cy0), px(cx0), py(cy0 + g.dy()), 1.0, {0.3, 0.3, 0.3}, 0.5);
+      }
+  }
+  // Contact forces: from centre to centre (to the contact point on a wall).
+  if (p.force_network) {
+    double fmax = 0, rmean = 0;
+    for (const ContactRecord& c : w.contacts()) fmax = std::max(fmax, c.fn);
+    for (int id : a.grains) rmean += w.radius(id);
+    rmean /= std::max<std::size_t>(1, a.grains.size());
+    const double wmax = 0.7 * rmean * scale;
+    for (const ContactRecord& c : w.contacts()) {
+      if (!(c.fn > 0) || fmax <= 0) continue;
+      const double width = wmax * c.fn / fmax;
+      if (width < 0.2) continue;
+      const Vec2 pb = w.position(c.b);
+      const Vec2 pa = w.kind(c.a) == Kind::wall ? Vec2(c.cx, c.cy) : w.position(c.a);
+      img.line(px(pa.x), py(pa.y), px(pb.x), py(pb.y), width, kForce, 0.85);
+    }
+  }
+  if (p.displacement_vectors)
+    for (int id : a.grains) {
+      const Vec2 c = w.position(id);
+      const double dx = (c.x - ref[id].x) * p.vector_scale, dy = (c.y - ref[id].y) * p.vector_scale;
+      // Ending at the grain's current centre (so arrows stay over the specimen).
+      img.arrow(px(c.x - dx), py(c.y - dy), px(c.x), py(c.y), 1.2, kArrow);
+    }
+  // Colour bars and caption.
+  const double bar_x = p.width - bar_w + 20, bar_h = 0.38 * draw_h;
+  if (coloured) colour_bar(img, bar_x, margin + 40, bar_h, cs);
+  if (grid) colour_bar(img, bar_x, margin + 40 + bar_h + 70, bar_h, us);
+  img.text(margin, draw_h + 2 * margin, in.caption, std::min(2.0, (p.width - 2.0 * margin) / std::max(1.0, Image::text_width(in.caption, 1.0))), kText);
+  std::vector<std::string> legend{std::string("grains: ") + (coloured ? cs.title : "plain") +
+                                  (p.field == "shear_strain" ? " (tan: fewer than two spanning neighbours)" : "") +
+                                  ";  membrane beads grey"};
+  std::string second;
+  if (p.force_network) second += "black lines: contact normal force, width ~ force";
+  if (p.displacement_vectors)
+    second += (second.empty() ? "" : ";  ") + std::string("red arrows: displacement since shear began x ") +
+              fixed(p.vector_scale, 1);
+  if (!second.empty()) legend.push_back(second);
+  for (std::size_t i = 0; i < legend.size(); ++i)
+    img.text(margin, draw_h + 2 * margin + 26 + 18 * double(i), legend[i], 1.4, {0.25, 0.25, 0.25});
+  return img;
+}
+
+}  // namespace porebox

@@ -1,0 +1,52 @@
+#pragma once
+// What a shear test records at chosen axial strains, besides the series rows:
+//   fabric/fabric_<strain>.csv and fabric/rose_<strain>.png  at output.fabric_strains
+//   frames/frame_<strain>.png                                 at frames.at_strains and
+//                                                             every frames.interval_strain
+// Each is taken the first step the strain reaches its target. The frame renderer
+// exists only when the scene declares frames.
+#include <string>
+#include <vector>
+
+#include "specimen/assembly.h"
+#include "observe/local_strain.h"
+#include "fluid/pore_fluid.h"
+#include "scene/scene_fields.h"
+
+namespace porebox {
+
+// What a checkpoint keeps of the snapshots.
+struct SnapshotState {
+  std::vector<BodyPose> reference;
+  std::vector<double> fabric_left, frames_left;  // targets still to take
+  std::string record;                            // JSON of those taken
+};
+
+class Snapshots {
+ public:
+  Snapshots(const Scene& scene, std::string dir, std::vector<BodyPose> reference);
+  Snapshots(const Scene& scene, std::string dir, const SnapshotState& saved);  // resumed
+  SnapshotState state() const;
+  // At this step's positions and forces; `last`: the final step of the test.
+  void take(const Assembly& a, const PoreFluid* fluid, double strain, bool last);
+  // Whether take() at this strain would write anything (it reads the contact records).
+  bool due(double strain, bool last) const { return due(fabric_at_, strain, last) || due(frame_at_, strain, last); }
+  // Written into summary.json: the fabric at each target and the files made.
+  json record() const { return record_; }
+  const std::vector<BodyPose>& reference() const { return reference_; }
+
+ private:
+  const Scene& scene_;
+  std::string dir_;
+  std::vector<BodyPose> reference_;
+  std::vector<double> fabric_at_, frame_at_;  // sorted targets still to take
+  // The first target of t is reached (the end strain counts as reached on the last
+  // step: it may stop a hair short).
+  bool due(const std::vector<double>& t, double strain, bool last) const;
+  json record_ = json::object();
+};
+
+// "06.10pct": an axial strain as it appears in file names.
+std::string strain_label(double strain);
+
+}  // namespace porebox

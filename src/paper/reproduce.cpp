@@ -1,0 +1,278 @@
+#include "paper/reproduce.h"
+
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <ostream>
+#include <regex>
+#include <sstream>
+#include <thread>
+
+#include "base/exit_code.h"
+#include "base/interrupt.h"
+#include "base/job_pool.h"
+#include "base/output_files.h"
+#include "observe/plot_scripts.h"
+#include "paper/report.h"
+#include "scene/scene_load.h"
+#include "base/subprocess.h"
+
+namespace porebox {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kQuickGrains = 300;      // of 1228
+constexpr int kQuickBeads = 150;       // 300 x sqrt(300 / 1228), so beads keep their size
+constexpr double kQuickStrain = 0.04;  // shear end, -
+
+struct Job {
+  int number = 0;
+  int realisation = 0;            // 0 = the scenes' seeds, k = seed + k
+  std::string dir;                // where its realisation's runs go
+  std::string name, scene_file, specimen;
+  std::vector<std::string> sets;  // --set for its run
+  bool has_frames = false;
+  double end_strain = 0.1;
+  PoolJob prepare, run;
+};
+
+}  // namespace
+
+int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err) {
+  const auto t0 = std::chrono::steady_clock::now();
+  // 1. The nine scenes.
+  std::vector<Job> jobs;
+  std::error_code ec;
+  if (!fs::is_directory(opt.scenes_dir, ec)) {
+    err << "porebox reproduce: no scene directory " << opt.scenes_dir
+        << " (run from the porebox source tree, or give --scenes DIR with test1_*.json ... test9_*.json)\n";
+    return kExitBadInput;
+  }
+  const std::regex name_re("test([1-9])_.*\\.json");
+  for (const auto& entry : fs::directory_iterator(opt.scenes_dir)) {
+    std::smatch m;
+    const std::string file = entry.path().filename().string();
+    if (!std::regex_match(file, m, name_re)) continue;
+    Job j;
+    j.number = std::stoi(m[1]);
+    j.scene_file = entry.path().string();
+    jobs.push_back(j);
+  }
+  std::sort(jobs.begin(), jobs.end(), [](const Job& a, const Job& b) { return a.number < b.number; });
+  for (std::size_t i = 0; i < jobs.size(); ++i)
+    if (int(i) + 1 != jobs[i].number || (i + 1 < jobs.size() && jobs[i + 1].number == jobs[i].number)) {
+      err << "porebox reproduce: " << opt.scenes_dir << " must hold exactly one test<N>_*.json for N = 1..9\n";
+      return kExitBadInput;
+    }
+  if (jobs.size() != 9) {
+    err << "porebox reproduce: " << opt.scenes_dir << " holds " << jobs.size() << " of the nine test<N>_*.json scenes\n";
+    return kExitBadInput;
+  }
+  const std::string dir = opt.out_dir;
+  const std::string bad_dir = opt.report_only ? (fs::is_directory(dir, ec) ? "" : dir + " does not exist (nothing to report)")
+                                              : prepare_output_dir(dir, opt.force);
+  if (!bad_dir.empty()) {
+    err << "porebox reproduce: --out " << bad_dir << " (specimens prepared there are reused with --force)\n";
+    return kExitBadInput;
+  }
+  const std::string logs = dir + "/logs", specimens = dir + "/specimens";
+  fs::create_directories(logs);
+  fs::create_directories(specimens);
+  for (Job& j : jobs) {
+    try {
+      const LoadedScene base = load_scene_file(j.scene_file, {});
+      const Scene& s = base.scene;
+      j.name = s.name;
+      j.has_frames = bool(s.frames);
+      j.end_strain = s.shear ? s.shear->axial_strain_end : 0.1;
+      const std::string spec = fs::path(s.specimen.file.empty() ? s.name + ".specimen" : s.specimen.file).filename().string();
+      j.specimen = specimens + "/" + (opt.quick ? "quick_" : "") + spec;
+      j.sets = {"specimen.file=" + j.specimen};
+      if (opt.quick) {
+        j.end_strain = std::min(j.end_strain, kQuickStrain);
+        const int grains = std::max(50, int(std::lround(s.grains.count * double(kQuickGrains) / 1228.0)));
+        j.sets.push_back("grains.count=" + std::to_string(grains));
+        j.sets.push_back("membrane.beads=" + std::to_string(kQuickBeads));
+        j.sets.push_back("shear.axial_strain_end=" + format_number(j.end_strain));
+        j.sets.push_back("output.fabric_strains=[0,0.01," + format_number(j.end_strain) + "]");
+        if (j.has_frames) j.sets.push_back("frames.at_strains=[" + format_number(j.end_strain) + "]");
+      }
+      load_scene_file(j.scene_file, j.sets);  // the variant must be valid too
+    } catch (const SceneError& e) {
+      err << "porebox reproduce: " << e.what() << "\n";
+      return kExitBadInput;
+    }
+  }
+  // Realisations 1 .. N-1: the same nine scenes with the seed moved on, each in its own
+  // directory with its own specimens.
+  const int base_count = int(jobs.size());
+  for (int k = 1; k < opt.seeds; ++k)
+    for (int i = 0; i < base_count; ++i) {
+      Job j = jobs[std::size_t(i)];
+      const int seed = load_scene_file(j.scene_file, {}).scene.seed + k;
+      j.realisation = k;
+      j.dir = dir + "/seed" + std::to_string(seed);
+      j.specimen = j.dir + "/specimens/" + fs::path(j.specimen).filename().string();
+      j.sets[0] = "specimen.file=" + j.specimen;
+      j.sets.push_back("seed=" + std::to_string(seed));
+      jobs.push_back(j);
+    }
+  for (Job& j : jobs) {
+    if (j.realisation == 0) j.dir = dir;
+    fs::create_directories(j.dir + "/specimens");
+  }
+  const int parallel = opt.jobs > 0 ? opt.jobs : std::max(1u, std::thread::hardware_concurrency());
+  install_interrupt_handlers();
+  const std::string self = self_executable();
+  out << "porebox reproduce: " << (opt.quick ? "quick" : "full-scale") << " Table 6 into " << dir << ", " << parallel
+      << " at a time\n";
+
+  // 2. One preparation per distinct specimen file: the first test naming it, without shear.
+  std::map<std::string, Job*> first_of;
+  std::vector<Job*> prep;
+  for (Job& j : jobs)
+    if (!first_of.count(j.specimen)) {
+      first_of[j.specimen] = &j;
+      prep.push_back(&j);
+    }
+  std::vector<PoolJob*> prep_pool;
+  for (Job* j : prep) {
+    PoolJob& p = j->prepare;
+    p.name = j->name + (j->realisation > 0 ? "_" + fs::path(j->dir).filename().string() : "");
+    p.label = j->name.substr(0, j->name.find('_'));
+    if (j->realisation > 0) p.label += " " + fs::path(j->dir).filename().string();
+    p.argv = {self, "run", j->scene_file, "--out", j->dir + "/prepare/" + j->name, "--force", "--quiet"};
+    for (const auto& s : j->sets) p.argv.insert(p.argv.end(), {"--set", s});
+    p.argv.insert(p.argv.end(), {"--set", "shear=null", "--set", "fluid=null", "--set", "frames=null"});
+    prep_pool.push_back(&p);
+  }
+  PoolOptions pool{"porebox reproduce", "prepare", logs, opt.progress};
+  bool finished = opt.report_only || run_pool(prep_pool, parallel, pool, out, err);
+  if (opt.report_only)
+    for (Job& j : jobs) j.run.code = 0;
+  std::vector<PoolJob*> runs;
+  for (Job& j : jobs)
+    if (opt.report_only || first_of[j.specimen]->prepare.code == 0) runs.push_back(&j.run);
+    else j.run.code = first_of[j.specimen]->prepare.code;
+
+  // 3. The tests.
+  for (Job& j : jobs) {
+    PoolJob& r = j.run;
+    r.name = j.name + (j.realisation > 0 ? "_" + fs::path(j.dir).filename().string() : "");
+    r.label = j.name.substr(0, j.name.find('_'));
+    r.argv = {self, "run", j.scene_file, "--out", j.dir + "/" + j.name, "--force", "--quiet"};
+    for (const auto& s : j.sets) r.argv.insert(r.argv.end(), {"--set", s});
+    r.series_csv = j.dir + "/" + j.name + "/series.csv";
+    if (j.realisation > 0) r.label += " " + fs::path(j.dir).filename().string();
+    r.end_strain = j.end_strain;
+  }
+  pool.stage = "run";
+  if (finished && !opt.report_only) finished = run_pool(runs, parallel, pool, out, err);
+
+  // 4. Comparisons and the report, per realisation.
+  auto results_of = [&](const std::vector<const Job*>& rjobs, const std::string& rdir, std::string& plot_note) {
+  std::vector<TestResult> results;
+  for (const Job* jp : rjobs) {
+    const Job& j = *jp;
+    TestResult t;
+    t.number = j.number;
+    t.name = j.name;
+    const std::string sum = rdir + "/" + j.name + "/summary.json";
+    std::ifstream in(sum);
+    if (in) {
+      try {
+        t.summary = json::parse(in);
+        t.status = t.summary.value("status", std::string("unknown"));
+      } catch (const std::exception&) {
+        t.status = "unreadable summary.json";
+      }
+    } else {
+      t.status = j.run.code < 0 ? "not run" : "failed before its summary (exit " + std::to_string(j.run.code) + ")";
+    }
+    t.series = read_series(rdir + "/" + j.name + "/series.csv");
+    results.push_back(std::move(t));
+  }
+  fs::create_directories(rdir + "/plots");
+  auto csv = [&](int n) { return "../" + rjobs[std::size_t(n - 1)]->name + "/series.csv"; };
+  auto label = [&](int n, const std::string& what) { return "test " + std::to_string(n) + " (" + what + ")"; };
+  struct Figure {
+    std::string file, title;
+    std::vector<CompareSeries> series;
+  };
+  const std::vector<Figure> figures = {
+      {"compare_1_9", "Tests 1 and 9: undrained (coupled) vs drained", {{label(1, "undrained, coupled"), csv(1)}, {label(9, "drained"), csv(9)}}},
+      {"compare_1_2_3", "Tests 1, 2, 3: initial void ratio", {{label(1, "densest"), csv(1)}, {label(2, "looser"), csv(2)}, {label(3, "loosest"), csv(3)}}},
+      {"compare_1_4_5", "Tests 1, 4, 5: confining stress sigma3", {{label(1, "100 kPa"), csv(1)}, {label(4, "200 kPa"), csv(4)}, {label(5, "300 kPa"), csv(5)}}},
+      {"compare_1_6_7", "Tests 6, 1, 7: interparticle friction mu", {{label(6, "mu 0.4"), csv(6)}, {label(1, "mu 0.5"), csv(1)}, {label(7, "mu 0.6"), csv(7)}}},
+      {"compare_1_8", "Tests 1 and 8: coupled vs constant volume", {{label(1, "coupled"), csv(1)}, {label(8, "constant volume"), csv(8)}}}};
+  for (Figure f : figures) {
+    // Only the tests that wrote a series (a failed or unfinished test is left out).
+    f.series.erase(std::remove_if(f.series.begin(), f.series.end(),
+                                  [&](const CompareSeries& c) { return !fs::exists(rdir + "/plots/" + c.csv); }),
+                   f.series.end());
+    if (f.series.size() < 2) continue;
+    const std::string note =
+        write_and_plot(rdir + "/plots", f.file + ".gp", compare_script(f.title, f.file + ".png", f.series));
+    if (!note.empty() && plot_note.empty()) plot_note = note;
+  }
+  return results;
+  };
+  double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (opt.report_only) {  // the wall time is the runs', from the report being rebuilt
+    std::ifstream old(dir + "/report.json");
+    try {
+      wall = old ? json::parse(old).value("wall_time_s", NAN) : NAN;
+    } catch (const std::exception&) {
+      wall = NAN;
+    }
+  }
+  std::string plot_note;
+  std::vector<json> reports;
+  int failed = 0;
+  for (int k = 0; k < opt.seeds; ++k) {
+    std::vector<const Job*> rjobs;
+    for (const Job& j : jobs)
+      if (j.realisation == k) rjobs.push_back(&j);
+    const std::string rdir = rjobs.front()->dir;
+    const std::vector<TestResult> results = results_of(rjobs, rdir, plot_note);
+    json report = report_json(results, wall, opt.quick);
+    report["parallel_jobs"] = parallel;
+    report["interrupted"] = !finished;
+    report["seed_offset"] = k;
+    for (const TestResult& t : results) failed += t.status != "completed";
+    if (k > 0) {
+      write_file_atomic(rdir + "/report.json", report.dump(2) + "\n");
+      write_file_atomic(rdir + "/report.md", report_markdown(report));
+    }
+    reports.push_back(report);
+  }
+  json report = reports.front();
+  if (opt.seeds > 1) report["realisations"] = across_realisations(reports);
+  write_file_atomic(dir + "/report.json", report.dump(2) + "\n");
+  write_file_atomic(dir + "/report.md", report_markdown(report));
+  if (!plot_note.empty()) out << "porebox reproduce: " << plot_note << "\n";
+  const int total = 9 * opt.seeds;
+  out << "porebox reproduce: " << (total - failed) << " of " << total << " tests completed; "
+      << report["observations_reproduced"].get<int>() << " of " << report["observations_evaluated"].get<int>()
+      << " observations reproduced" << (opt.seeds > 1 ? " with the scenes' seeds" : "") << "; " << std::fixed
+      << std::setprecision(0) << wall << " s; report in " << dir << "/report.md\n";
+  if (opt.seeds > 1)
+    out << "porebox reproduce: over " << opt.seeds << " realisations, " << report["realisations"]["in_all"].get<int>()
+        << " observations reproduced in every one, " << report["realisations"]["in_majority"].get<int>()
+        << " in a majority, " << report["realisations"]["in_none"].get<int>() << " in none\n";
+  if (!finished) {
+    err << "porebox reproduce: interrupted; the report covers what finished (run again with --force to redo; "
+           "prepared specimens are reused)\n";
+    return 128 + pending_signal();
+  }
+  return failed ? kExitFailed : kExitOk;
+}
+
+}  // namespace porebox

@@ -1,0 +1,65 @@
+#pragma once
+// `porebox study STUDY.json`: what accuracy a time step, a grid, a loading rate or a
+// solver setting costs. A study names a kind of problem, its base parameters and the
+// curves to draw: each curve varies one setting (or several together, zipped) over a
+// list of values. porebox runs every variant (its own process, N at a time), measures
+// each one's error (against the closed form where there is one, else against the
+// curve's reference variant, its finest or slowest) and its wall time, and writes
+// study.csv, study.json and study.png (error against run time, log-log, one line per
+// curve, points labelled with their values).
+//
+// Kinds:
+//   terzaghi   1D consolidation on the pore grid vs the series solution (verification_cases.h)
+//   two_disk   head-on collision of two disks, vs the curve's reference run
+//   scene      a porebox scene (base.scene, base.set) sheared from one shared specimen,
+//              vs the reference run: sin phi' peak and the deviator and pore-pressure curves
+//
+// Beyond one machine: --emit-jobs writes one self-contained shell command per variant
+// (OUT/jobs.txt, for GNU parallel or a Slurm array), --collect builds the same outputs
+// from what they wrote. The study file format is in the README ("Studies").
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "scene/scene_fields.h"
+
+namespace porebox {
+
+struct StudyCurve {
+  std::string label;
+  std::vector<std::string> keys;          // varied settings (zipped)
+  std::vector<std::vector<json>> values;  // values[i][k]: variant i's value of keys[k]
+  json with = json::object();             // settings fixed for this curve
+  int reference = 0;                      // index of the reference variant (kinds without a closed form)
+};
+
+struct Study {
+  std::string file, name, description, kind;
+  json base = json::object();
+  std::vector<StudyCurve> curves;
+};
+
+struct StudyVariant {
+  std::string id;     // "c<curve>v<index>"
+  int curve = 0, index = 0;
+  std::string label;  // "cells_x=12 cells_y=24"
+};
+
+// Reads and checks a study (every variant's parameters included). Throws SceneError.
+Study load_study(const std::string& file);
+std::vector<StudyVariant> study_variants(const Study& s);
+
+struct StudyOptions {
+  std::string file;
+  std::string out_dir;       // "" = runs/study_<name>
+  std::string variant;       // run this one variant only (what the emitted commands do)
+  std::string collect_dir;   // build the outputs from the variants in this directory
+  bool emit_jobs = false;
+  bool force = false;
+  int jobs = 0;              // 0 = the number of cores
+  bool progress = false;
+};
+
+int run_study(const StudyOptions& opt, std::ostream& out, std::ostream& err);
+
+}  // namespace porebox

@@ -1,0 +1,367 @@
+#pragma once
+// The scene: plain parameter structs, SI units, defaults from the paper
+// (Khalili & Mahboubi 2013, Tables 3-6). The JSON scene maps onto these one to one
+// (scene_fields.h); `porebox keys` prints every key with its unit and default.
+// Optional components (std::optional) are built only when the scene declares them.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scene/scene_fields.h"
+
+namespace porebox {
+
+// Linear spring contact with a Coulomb slider (Fig. 2).
+struct ContactMaterial {
+  double kn = 1e8;        // normal stiffness, N/m
+  double ks = 1e8;        // shear stiffness, N/m
+  double friction = 0.5;  // Coulomb coefficient mu, -
+
+  template <class V>
+  void fields(V& v) {
+    v.number("kn", kn, "N/m", positive(), "normal contact stiffness");
+    v.number("ks", ks, "N/m", nonnegative(), "shear contact stiffness");
+    v.number("friction", friction, "-", nonnegative(), "Coulomb friction coefficient mu (|Fs| <= mu Fn)");
+  }
+};
+
+struct Grains {
+  int count = 1228;                        // inner particles, -
+  double diameter_min = 3.6e-3;            // m
+  double diameter_max = 5.58e-3;           // m
+  std::string distribution = "uniform_count";
+  double density = 2500;                   // kg/m^3
+  double bulk_modulus = 35e9;              // Bp, Pa (mixture modulus, eq. 4)
+  ContactMaterial contact{};               // grain-grain contact
+
+  template <class V>
+  void fields(V& v) {
+    v.integer("count", count, between(1, 5e6), "number of inner particles");
+    v.number("diameter_min", diameter_min, "m", positive(), "smallest diameter");
+    v.number("diameter_max", diameter_max, "m", positive(), "largest diameter");
+    v.choice("distribution", distribution, {"uniform_count", "uniform_area"},
+             "diameters uniform by count, or by solid area (more small grains)");
+    v.number("density", density, "kg/m^3", positive(), "grain density");
+    v.number("bulk_modulus", bulk_modulus, "Pa", positive(), "grain bulk modulus Bp (eq. 4)");
+    v.object("contact", contact, "grain-grain contact law");
+  }
+};
+
+// PFC local damping F_damp = -alpha |F| sign(v) per degree of freedom, and an
+// optional viscous normal dashpot as a fraction of critical damping.
+struct Damping {
+  double local = 0.7;           // alpha, -
+  double normal_viscous = 0.0;  // fraction of critical damping of the normal spring, -
+  std::string shear_frame = "neighbours";  // velocity local damping resists in shear
+
+  template <class V>
+  void fields(V& v) {
+    v.number("local", local, "-", between(0, 1), "PFC local (non-viscous) damping alpha");
+    v.number("normal_viscous", normal_viscous, "-", between(0, 1),
+             "viscous normal dashpot, fraction of critical damping");
+    v.choice("shear_frame", shear_frame, {"neighbours", "rest"},
+             "during shear, local damping acts on a grain's velocity relative to the mean velocity of the "
+             "bodies it touches (default: it damps fluctuations, not the deformation), or on its own velocity "
+             "(PFC's classic form, which resists the imposed strain and makes strength rate-dependent); beads "
+             "and preparation are always damped against rest");
+  }
+};
+
+struct TimeStep {
+  double dt = 0;        // s; 0 = from the critical time step times `safety`
+  double safety = 0.2;  // fraction of the critical time step, -
+
+  template <class V>
+  void fields(V& v) {
+    v.number("dt", dt, "s", nonnegative(), "time step; 0 = safety x critical time step");
+    v.number("safety", safety, "-", above_up_to(0, 1), "fraction of the critical time step used when dt = 0");
+  }
+};
+
+// Fig. 5: random placement with radii / shrink in a loose box, growth to full
+// size with velocities damped, then the four box walls close in (servo) until the
+// assembly settles under `pressure`. The friction used here sets how dense it gets.
+struct Generation {
+  double aspect_ratio = 2.0;        // box height / width, -
+  double initial_void_ratio = 0.35; // void ratio of the loose box at full radii, -
+  double shrink = 1.6;              // radii divided by this at random placement, -
+  double friction = 0.1;            // grain friction while generating, -
+  double pressure = 20e3;           // Pa, wall stress the box closes to
+  double target_void_ratio = 0;     // -, 0 = none; else the friction is tuned toward it
+  double target_tolerance = 0.003;  // -, accepted |e - target|
+  double growth_time = 0.01;        // s of simulated time to grow radii
+  double settle_unbalanced = 1e-2;  // settled when mean unbalanced / mean contact force below this, -
+  double max_time = 0.5;            // s of simulated time before giving up
+
+  template <class V>
+  void fields(V& v) {
+    v.number("aspect_ratio", aspect_ratio, "-", positive(), "generation box height / width");
+    v.number("initial_void_ratio", initial_void_ratio, "-", positive(),
+             "void ratio of the loose generation box at full radii (sets its size)");
+    v.number("shrink", shrink, "-", at_least(1), "radii divided by this at random placement");
+    v.number("friction", friction, "-", nonnegative(), "grain friction during generation");
+    v.number("pressure", pressure, "Pa", positive(), "stress the box walls close to");
+    v.number("target_void_ratio", target_void_ratio, "-", nonnegative(),
+             "void ratio to tune the generation friction toward; 0 = none");
+    v.number("target_tolerance", target_tolerance, "-", positive(), "accepted |e - target_void_ratio|");
+    v.number("growth_time", growth_time, "s", positive(), "simulated time over which radii grow");
+    v.number("settle_unbalanced", settle_unbalanced, "-", positive(),
+             "settled when mean unbalanced force / mean contact force is below this");
+    v.number("max_time", max_time, "s", positive(), "simulated time allowed for settling");
+  }
+};
+
+struct Walls {
+  ContactMaterial contact{1e8, 1e8, 0.5};  // wall-grain contact (Table 4)
+  double length_factor = 3.0;              // wall length / specimen width, -
+
+  template <class V>
+  void fields(V& v) {
+    v.object("contact", contact, "wall-particle contact law");
+    v.number("length_factor", length_factor, "-", at_least(1), "wall length as a multiple of the specimen width");
+  }
+};
+
+struct Membrane {
+  int beads = 300;                         // boundary particles in the ring, -
+  double bead_diameter = 0;                // m; 0 = bead_fraction x link spacing
+  double bead_fraction = 0.8;              // bead diameter / link spacing when bead_diameter = 0, -
+  double link_slack = 0.3;                 // a link goes taut at (1 + slack) x the built spacing, -
+  double density = 2500;                   // kg/m^3
+  ContactMaterial contact{1e8, 1e8, 0.0};  // bead-grain and bead-bead contact
+  int link_velocity_iterations = 8;        // Box2D's velocity passes over the links per step, -
+  int link_position_iterations = 3;        // Box2D's position passes over the links per step, -
+  bool beads_rotate = false;               // beads turn under contact torques, -
+
+  template <class V>
+  void fields(V& v) {
+    v.integer("beads", beads, between(12, 1e6), "boundary particles in the ring");
+    v.number("bead_diameter", bead_diameter, "m", nonnegative(), "bead diameter; 0 = bead_fraction x link spacing");
+    v.number("bead_fraction", bead_fraction, "-", above_up_to(0, 1),
+             "bead diameter / link spacing (the N links close the ring; gaps let the ring shorten)");
+    v.number("link_slack", link_slack, "-", between(0, 1),
+             "links go taut at (1 + link_slack) x the spacing they were built at, so the ring can follow the "
+             "grains' surface and bulge a little before it carries hoop tension");
+    v.number("density", density, "kg/m^3", positive(), "bead density");
+    v.object("contact", contact, "contact law of the beads");
+    v.integer("link_velocity_iterations", link_velocity_iterations, between(1, 100),
+              "Box2D's velocity iterations over the links per step (Gauss-Seidel around the ring)");
+    v.integer("link_position_iterations", link_position_iterations, between(0, 100),
+              "Box2D's position iterations over the links per step (stretch beyond the taut length corrected)");
+    v.flag("beads_rotate", beads_rotate,
+           "beads turn under contact torques; default false: a membrane element does not roll (frictionless on "
+           "the grains, a rolling bead on a platen is a ball bearing and the specimen slides sideways between "
+           "the platens under any net lateral force)");
+  }
+};
+
+struct Consolidation {
+  double sigma3 = 100e3;             // Pa, isotropic confining stress
+  double friction = 0.5;             // grain friction while consolidating, -
+  double stress_tolerance = 0.01;    // relative error of wall and membrane stress, -
+  double unbalanced = 1e-4;          // mean unbalanced / mean contact force, -
+  double max_time = 1.0;             // s of simulated time before giving up
+
+  template <class V>
+  void fields(V& v) {
+    v.number("sigma3", sigma3, "Pa", positive(), "isotropic consolidation stress");
+    v.number("friction", friction, "-", nonnegative(),
+             "grain friction while consolidating (the test's own, grains.contact.friction, is set for shear, "
+             "so tests of different friction share one specimen)");
+    v.number("stress_tolerance", stress_tolerance, "-", above_up_to(0, 1),
+             "equilibrium: wall stresses within this relative error of sigma3");
+    v.number("unbalanced", unbalanced, "-", positive(),
+             "equilibrium: mean unbalanced force / mean contact force below this");
+    v.number("max_time", max_time, "s", positive(), "simulated time allowed to reach equilibrium");
+  }
+};
+
+struct Shear {
+  std::string method = "drained";
+  double axial_strain_end = 0.10;  // -, stop at this axial strain
+  double strain_rate = 0.5;        // 1/s, top wall velocity / initial height
+  double servo_stiffness = 5e7;    // Pa, constant_volume: skeleton modulus estimate
+  double servo_time = 1e-3;        // s, constant_volume: servo time constant
+
+  template <class V>
+  void fields(V& v) {
+    v.choice("method", method, {"drained", "undrained_coupled", "constant_volume"},
+             "test method (Table 6): drained (no fluid), undrained_coupled (needs fluid), or constant_volume "
+             "(no fluid; the membrane pressure holds the area, u = sigma3 - sigma3')");
+    v.number("servo_stiffness", servo_stiffness, "Pa", positive(),
+             "constant_volume: skeleton bulk modulus estimate of the area servo");
+    v.number("servo_time", servo_time, "s", positive(), "constant_volume: time constant of the area servo");
+    v.number("axial_strain_end", axial_strain_end, "-", above_up_to(0, 0.5), "axial strain at which shearing stops");
+    v.number("strain_rate", strain_rate, "1/s", positive(), "axial strain rate (top wall velocity / height)");
+  }
+};
+
+// Where a prepared (consolidated) specimen is kept, so tests share one.
+struct SpecimenCache {
+  std::string file;  // path (relative to the working directory); "" = prepare in the run only
+  bool same_preparation = true;  // load the file only if made from this scene's preparation settings
+
+  template <class V>
+  void fields(V& v) {
+    v.text("file", file,
+           "prepared specimen file: loaded when it exists and was made from the same preparation "
+           "settings, else prepared and saved there; \"\" = prepare in the run");
+    v.flag("same_preparation", same_preparation,
+           "false: shear the file's specimen even if it was prepared with other settings (one specimen "
+           "sheared at several time steps, as `porebox study` does); the summary says so");
+  }
+};
+
+// The pore-pressure overlay of the coupled method (spec: "Pore-pressure overlay").
+struct Fluid {
+  int cells_x = 3;                       // grid columns, -
+  int cells_y = 6;                       // grid rows, -
+  double water_bulk_modulus = 2e9;       // Bw, Pa
+  double viscosity = 1e-3;               // mu_f, Pa s
+  double density = 1000;                 // rho_f, kg/m^3
+  double unit_weight = 9810;             // gamma_w, N/m^3
+  double permeability = 1e-5;            // k_initial, m/s
+  double alpha = 0.6;                    // theta scheme weight (eq 14), -
+  std::string solver = "direct";         // "direct" (Eigen LDLT), "cg" or "fixed_point" (the paper's)
+  int iterations = 3;                    // fixed-point iterations per step, -
+  std::string strain = "pore_volume";    // per-cell volumetric strain: "pore_volume" or "paper_eq3"
+  std::string left = "no_flow", right = "no_flow", bottom = "no_flow", top = "no_flow";
+  bool buoyancy = true;                  // eqs (18), (19)
+  bool drag = true;                      // eq (20)
+  std::string drag_law = "ergun";        // "ergun" (eq 20, the paper's) or "seepage" (n grad u)
+
+  template <class V>
+  void fields(V& v) {
+    v.integer("cells_x", cells_x, between(1, 4096), "grid columns (3 in the paper)");
+    v.integer("cells_y", cells_y, between(1, 4096), "grid rows (6 in the paper)");
+    v.number("water_bulk_modulus", water_bulk_modulus, "Pa", positive(), "water bulk modulus Bw (eq 4)");
+    v.number("viscosity", viscosity, "Pa s", positive(), "water viscosity mu_f (eq 20)");
+    v.number("density", density, "kg/m^3", positive(), "water density rho_f (eq 20)");
+    v.number("unit_weight", unit_weight, "N/m^3", positive(), "water unit weight gamma_w (Darcy)");
+    v.number("permeability", permeability, "m/s", positive(), "initial permeability k_initial (eq 13)");
+    v.number("alpha", alpha, "-", between(0.5, 1), "theta-scheme weight of the new pressure (eq 14)");
+    v.choice("solver", solver, {"direct", "cg", "fixed_point"},
+             "pressure solve: sparse Cholesky, conjugate gradients, or the paper's fixed-point iteration");
+    v.integer("iterations", iterations, between(1, 100000), "fixed-point iterations per step");
+    v.choice("strain", strain, {"pore_volume", "paper_eq3"},
+             "cell volumetric strain: pore_volume = -d(n V)/V, conserving the specimen's pore volume as grains "
+             "cross cells (default); paper_eq3 = (n1 - n2)/(1 - n2) as eq (3), which is not");
+    for (auto side : {std::pair<const char*, std::string*>{"left", &left}, {"right", &right},
+                      {"bottom", &bottom}, {"top", &top}})
+      v.choice(side.first, *side.second, {"no_flow", "drained"},
+               "boundary of that side: no flow (undrained membrane) or drained (u = 0)");
+    v.flag("buoyancy", buoyancy, "apply buoyancy -grad(u) Vp (eqs 18, 19)");
+    v.flag("drag", drag, "apply Ergun drag (eq 20)");
+    v.choice("drag_law", drag_law, {"ergun", "seepage"},
+             "ergun: eq (20) on the Darcy velocity, the paper's (at its k far below the pressure gradient, so "
+             "buoyancy and the membrane push leave a net force n grad(u) per unit volume on the solid); "
+             "seepage: the drag that balances the fluid, -n grad(u) (Darcy's law as the fluid's momentum "
+             "balance), with the membrane's pore pressure taken at the boundary (the bead's cell value extended "
+             "by the cell's gradient), so the fluid's forces on the solid sum to zero");
+  }
+};
+
+struct Output {
+  double series_strain_interval = 1e-4;  // -, a series row per this much axial strain (shear)
+  int series_every_steps = 1000;         // -, a series row at least every this many steps
+  std::vector<double> fabric_strains{0.0, 0.01, 0.061, 0.10};  // -, axial strains of the fabric roses (Figs. 12-14)
+  bool plots = true;                     // write plots.gp and run gnuplot on it
+
+  template <class V>
+  void fields(V& v) {
+    v.number("series_strain_interval", series_strain_interval, "-", positive(),
+             "axial strain between rows of series.csv while shearing");
+    v.integer("series_every_steps", series_every_steps, between(1, 1e9),
+              "steps between rows of series.csv at the latest");
+    v.numbers("fabric_strains", fabric_strains, "-", between(0, 0.5), 0, 100,
+              "axial strains at which fabric/ gets the contact orientation and force roses (CSV and PNG)");
+    v.flag("plots", plots,
+           "write plots.gp next to series.csv and run gnuplot on it (curves.png); without gnuplot the script is "
+           "still written");
+  }
+};
+
+// Frames rendered headlessly to PNG during shear (render_frame.h). Built only when
+// the scene declares `frames`.
+struct Frames {
+  double interval_strain = 0.0;           // -, a frame every this much axial strain; 0 = only at_strains
+  std::vector<double> at_strains{0.10};   // -, axial strains that get a frame
+  int width = 900;                        // px, image width (height follows the specimen)
+  std::string field = "displacement";     // colour of the grains
+  bool force_network = true;              // contact force lines, width proportional to force
+  bool pressure_grid = true;              // translucent heat map of the pore grid (with fluid)
+  bool displacement_vectors = false;      // arrows from the start of shear
+  double vector_scale = 1.0;              // -, arrow length / displacement
+
+  template <class V>
+  void fields(V& v) {
+    v.number("interval_strain", interval_strain, "-", between(0, 0.5),
+             "axial strain between frames; 0 = only at_strains");
+    v.numbers("at_strains", at_strains, "-", between(0, 0.5), 0, 1000, "axial strains that get a frame");
+    v.integer("width", width, between(200, 8000), "image width in pixels (height follows the specimen)");
+    v.choice("field", field, {"displacement", "pore_pressure", "rotation", "shear_strain", "none"},
+             "grain colour: displacement magnitude since shear began, pore pressure of the grain's cell, "
+             "rotation since shear began, local shear strain (shear-band indicator), or none");
+    v.flag("force_network", force_network, "draw contact forces as lines of width proportional to the force");
+    v.flag("pressure_grid", pressure_grid, "draw the pore grid as a translucent heat map (needs fluid)");
+    v.flag("displacement_vectors", displacement_vectors, "draw displacement arrows since shear began");
+    v.number("vector_scale", vector_scale, "-", positive(), "arrow length / displacement");
+  }
+};
+
+// Written by `porebox run` into the resolved scene.json: what produced it. Read
+// back without effect, so a resolved scene runs again as it is.
+struct Provenance {
+  std::string version;  // porebox version
+  std::string box2d;    // Box2D version and build
+
+  template <class V>
+  void fields(V& v) {
+    v.text("version", version, "porebox version that wrote this resolved scene (informational)");
+    v.text("box2d", box2d, "Box2D version and build that wrote it (informational)");
+  }
+};
+
+struct Scene {
+  std::string name = "scene";
+  std::string description;
+  std::int64_t seed = 1;
+  std::vector<double> gravity{0.0, 0.0};  // m/s^2
+  Grains grains{};
+  Damping damping{};
+  TimeStep time{};
+  Generation generation{};
+  std::optional<Walls> walls;
+  std::optional<Membrane> membrane;
+  std::optional<Consolidation> consolidation;
+  std::optional<Shear> shear;
+  std::optional<Fluid> fluid;
+  SpecimenCache specimen{};
+  Output output{};
+  std::optional<Frames> frames;
+  std::optional<Provenance> porebox;
+
+  template <class V>
+  void fields(V& v) {
+    v.text("name", name, "label used in outputs");
+    v.text("description", description, "free text");
+    v.integer("seed", seed, between(0, 9.0e15), "random seed of specimen generation");
+    v.numbers("gravity", gravity, "m/s^2", any_number(), 2, 2, "gravity vector (none in the paper's tests)");
+    v.object("grains", grains, "inner particles (Table 3)");
+    v.object("damping", damping, "damping of every body");
+    v.object("time", time, "time step");
+    v.object("generation", generation, "specimen generation (Fig. 5)");
+    v.component("walls", walls, "rigid top and bottom walls (Table 4)");
+    v.component("membrane", membrane, "ring of boundary particles with tension-only links");
+    v.component("consolidation", consolidation, "isotropic consolidation (needs walls and membrane)");
+    v.component("shear", shear, "biaxial shear (needs consolidation)");
+    v.component("fluid", fluid, "pore-pressure overlay of the coupled undrained method (needs shear)");
+    v.object("specimen", specimen, "sharing a prepared specimen between runs");
+    v.object("output", output, "what is written and how often");
+    v.component("frames", frames, "PNG frames of the specimen during shear");
+    v.component("porebox", porebox, "provenance written by porebox run (informational, ignored)");
+  }
+};
+
+}  // namespace porebox

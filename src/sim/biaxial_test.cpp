@@ -1,0 +1,254 @@
+#include "sim/biaxial_test.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "sim/checkpoint.h"
+#include "base/curve.h"
+#include "observe/fabric.h"
+#include "sim/fluid_coupling.h"
+#include "observe/local_strain.h"
+#include "specimen/measure.h"
+#include "observe/snapshots.h"
+#include "base/interrupt.h"
+#include "sim/run_guard.h"
+#include "specimen/servo.h"
+
+namespace porebox {
+
+namespace {
+
+constexpr int kCheckEvery = 100;
+
+// The curve as far as it has been written, for the summary.
+struct Curve {
+  std::vector<double> strain, sin_phi, deviator, e;
+  double at(const std::vector<double>& y, double s) const { return interpolate(strain, y, s); }
+  std::vector<double> smoothed(const std::vector<double>& y, double window) const {
+    return porebox::smoothed(strain, y, window);
+  }
+};
+
+
+}  // namespace
+
+std::vector<std::string> series_columns(const Scene& scene) {
+  std::vector<std::string> cols = {"step", "time_s", "axial_strain", "sigma1_Pa", "sigma3_Pa", "deviator_Pa", "pore_pressure_Pa",
+          "sigma1_eff_Pa", "sigma3_eff_Pa", "sin_phi", "void_ratio", "volumetric_strain", "contacts",
+          "coordination_number", "unbalanced_force_ratio", "width_m", "height_m", "top_wall_load_N",
+          "bottom_wall_load_N", "fabric_anisotropy", "fabric_direction_deg", "force_anisotropy",
+          "force_direction_deg", "sigma_xx_grains_Pa", "sigma_yy_grains_Pa"};
+  if (scene.fluid) {
+    cols.push_back("fluid_balance_rel_error");
+    for (int j = 0; j < scene.fluid->cells_y; ++j)
+      for (int i = 0; i < scene.fluid->cells_x; ++i)
+        cols.push_back("u_r" + std::to_string(j) + "_c" + std::to_string(i) + "_Pa");
+  }
+  return cols;
+}
+
+
+void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double dt, const std::string& dir,
+                      SeriesWriter& series, std::ostream* progress, json& summary, const ShearOptions& opt) {
+  const Shear& shear = *scene.shear;
+  const double sigma3 = specimen.sigma3;
+  const Checkpoint* resumed = opt.resume;
+  // A resumed run rebuilds the world from the checkpoint's bodies (same bodies, links
+  // and order as the original) and puts back what Box2D carries between steps.
+  Assembly a = build(resumed ? resumed->bodies : specimen, scene, scene.grains.contact.friction, dt);
+  DemWorld& w = *a.world;
+  ShearLoopState L;
+  if (resumed) {
+    L = resumed->loop;
+    w.set_solver_state(resumed->solver);
+    a.steps = L.steps;
+    a.time = L.time;
+  } else {
+    L.H0 = specimen_height(a);
+    L.A0 = specimen_area(a);
+    L.e0 = void_ratio(a);
+    L.v = shear.strain_rate * L.H0;
+    L.cell_pressure = sigma3;
+    w.set_wall_velocity(a.top, 0, -L.v);
+    w.set_wall_velocity(a.bottom, 0, 0);
+  }
+  FluidCoupling coupling;
+  if (scene.fluid) {
+    coupling.fluid = std::make_unique<PoreFluid>(*scene.fluid, scene.grains.bulk_modulus, median_diameter(a), L.e0);
+    if (resumed) coupling.fluid->set_state(resumed->fluid);
+  }
+  // Constant volume: the membrane pressure is the servo's; u = sigma3 - sigma3'.
+  const bool constant_volume = shear.method == "constant_volume";
+  const AreaServo area_servo{shear.servo_stiffness, shear.servo_time};
+  const auto t_start = std::chrono::steady_clock::now();
+  Snapshots snapshots = resumed ? Snapshots(scene, dir, resumed->snapshots) : Snapshots(scene, dir, poses(w));
+  Progress bar(progress, "shear " + shear.method);
+  double strain = 0.0;
+  std::vector<double> row;
+  const json summary_before = summary;
+  auto checkpoint = [&]() {
+    if (opt.checkpoint_path.empty()) return;
+    Checkpoint c;
+    c.scene_hash = scene_hash(scene);
+    c.written_by = opt.written_by;
+    c.dt = dt;
+    c.bodies = capture(a);
+    c.bodies.sigma3 = sigma3;
+    c.solver = w.solver_state();
+    c.loop = L;
+    c.loop.steps = a.steps;
+    c.loop.time = a.time;
+    c.loop.shear_wall_time = L.shear_wall_time + std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+    c.snapshots = snapshots.state();
+    if (coupling.fluid) c.fluid = coupling.fluid->state();
+    c.summary = summary_before.dump();
+    c.series_bytes = series.bytes();
+    c.wall_time = opt.wall_time_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - opt.run_start).count();
+    save_checkpoint(opt.checkpoint_path, c);
+  };
+  w.set_damping_relative_to_neighbours(scene.damping.shear_frame == "neighbours");
+  EnergyGuard energy;
+  while (true) {
+    {
+      // Contact records only on the steps that read them (a row, a snapshot, the
+      // stability check after this step): writing them is 5% of a step.
+      const double strain_now = (L.H0 - specimen_height(a)) / L.H0;  // as below: compute moves nothing
+      const bool last_now = strain_now >= shear.axial_strain_end;
+      w.set_recording(last_now || strain_now >= L.next_row || a.steps - L.last_row_step >= scene.output.series_every_steps ||
+                      snapshots.due(strain_now, last_now) || (a.steps + 1) % kCheckEvery == 0);
+    }
+    w.begin_step();
+    w.compute_contact_forces(dt);
+    if (coupling.fluid) {
+      try {
+        coupling.step(a, sigma3);
+      } catch (const SolverDiverged& e) {
+        std::ostringstream m;
+        m << "unstable: " << e.what() << " (stage shear, step " << a.steps << ", t = " << a.time << " s)";
+        throw UnstableRun(m.str());
+      }
+    } else {
+      if (constant_volume) L.cell_pressure = area_servo.update(L.cell_pressure, specimen_area(a), L.A0, dt, L.area_strain_prev);
+      apply_confining_pressure(w, a.ring, L.cell_pressure);
+    }
+    // Measured on this step's forces, at this step's positions.
+    const double H = specimen_height(a);
+    strain = (L.H0 - H) / L.H0;
+    const bool last = strain >= shear.axial_strain_end;
+    snapshots.take(a, coupling.fluid.get(), strain, last);
+    if (strain >= L.next_row || last || a.steps - L.last_row_step >= scene.output.series_every_steps) {
+      const double A = specimen_area(a);
+      const double s3 = sigma3, s1 = s3 + wall_deviator(a);
+      const double u = coupling.fluid ? coupling.fluid->mean_pressure() : sigma3 - L.cell_pressure;
+      if (constant_volume) L.area_error_max = std::max(L.area_error_max, std::fabs(A - L.A0) / L.A0);
+      L.drift_max = std::max(L.drift_max, std::fabs(lateral_drift(a)));
+      const double s1e = s1 - u, s3e = s3 - u;
+      const double sin_phi = (s1e - s3e) / (s1e + s3e);
+      const double e = void_ratio(a);
+      const Fabric fabric = measure_fabric(w);
+      // The grains' own stress (Love-Weber, compression positive): against the walls'
+      // sigma1 and the cell's sigma3 it shows what the boundary adds (inertia, beads).
+      double lw_xx = 0, lw_yy = 0, lw_xy = 0;
+      love_weber_stress(a, lw_xx, lw_yy, lw_xy);
+      std::vector<double>& r = row;
+      r = {double(a.steps), a.time, strain, s1, s3, s1 - s3, u, s1e, s3e, sin_phi, e, (L.A0 - A) / L.A0,
+           double(w.contacts().size()), coordination_number(a), w.unbalanced_ratio(), A / H, H,
+           wall_load(w, a.top), wall_load(w, a.bottom), fabric.orientation.a, fabric.orientation.direction_deg,
+           fabric.force.a, fabric.force.direction_deg, lw_xx, lw_yy};
+      if (coupling.fluid) {
+        r.push_back(coupling.fluid->balance_error());
+        for (double uc : coupling.fluid->pressure()) r.push_back(uc);
+      }
+      if (coupling.fluid || constant_volume) {
+        L.u_max = std::max(L.u_max, u);
+        L.u_min = std::min(L.u_min, u);
+        if (std::isnan(L.strain_zero_u) && L.u_prev > 0 && u <= 0) L.strain_zero_u = strain;
+        L.u_prev = u;
+      }
+      series.row(r);
+      L.strain.push_back(strain);
+      L.sin_phi.push_back(sin_phi);
+      L.deviator.push_back(s1 - s3);
+      L.e.push_back(e);
+      L.last_row_step = a.steps;
+      while (L.next_row <= strain) L.next_row += scene.output.series_strain_interval;
+    }
+    if (last) break;
+    w.integrate(dt);
+    a.time += dt;
+    ++a.steps;
+    if (a.steps % kCheckEvery == 0) {
+      check_stability(a, "shear", {}, &energy);
+      std::ostringstream d;
+      d.precision(2);
+      d << std::fixed << "strain " << 100 * strain << "%";
+      bar.update(a.steps, strain / shear.axial_strain_end, d.str());
+    }
+    // Between steps: the state is whole here, so checkpoints are taken here.
+    const bool stopping = pending_signal() != 0;
+    if (stopping || (opt.checkpoint_every > 0 && a.steps % opt.checkpoint_every == 0)) checkpoint();
+    if (stopping) summary["checkpoint_step"] = a.steps;
+    check_interrupt("shear", a.steps, a.time);
+  }
+  w.set_damping_relative_to_neighbours(false);
+  w.set_recording(true);
+  std::ostringstream d;
+  d.precision(2);
+  d << std::fixed << "reached " << 100 * strain << "% axial strain";
+  bar.done(d.str());
+
+  // Peak of the curve smoothed over a centred window of kPeakWindow axial strain: the
+  // wall force carries dynamic noise of a few percent, and a raw maximum would
+  // measure the noise (the raw one is reported too).
+  Curve curve{L.strain, L.sin_phi, L.deviator, L.e};
+  const std::vector<double> smooth = curve.smoothed(curve.sin_phi, kPeakWindow);
+  const auto peak = std::max_element(smooth.begin(), smooth.end()) - smooth.begin();
+  summary["method"] = shear.method;
+  summary["void_ratio_initial"] = L.e0;
+  summary["sigma3_Pa"] = sigma3;
+  summary["friction"] = scene.grains.contact.friction;
+  summary["sin_phi_peak"] = smooth[peak];
+  summary["sin_phi_peak_window"] = kPeakWindow;
+  summary["sin_phi_peak_raw"] = *std::max_element(curve.sin_phi.begin(), curve.sin_phi.end());
+  summary["axial_strain_at_peak"] = curve.strain[peak];
+  summary["sin_phi_at_1p6pct"] = curve.at(curve.sin_phi, 0.016);
+  // null when the test stops short of 10% (a shorter scene): not the end value in disguise.
+  summary["sin_phi_at_10pct"] = strain >= 0.10 - 1e-9 ? json(curve.at(curve.sin_phi, 0.10)) : json(nullptr);
+  summary["sin_phi_final"] = curve.sin_phi.back();
+  summary["deviator_peak_Pa"] = *std::max_element(curve.deviator.begin(), curve.deviator.end());
+  summary["void_ratio_min"] = *std::min_element(curve.e.begin(), curve.e.end());
+  summary["void_ratio_final"] = curve.e.back();
+  summary["axial_strain_final"] = strain;
+  summary["loading_velocity_m_per_s"] = L.v;
+  if (coupling.fluid || constant_volume) {
+    summary["pore_pressure_max_Pa"] = L.u_max;
+    summary["pore_pressure_min_Pa"] = L.u_min;
+    summary["axial_strain_at_zero_pore_pressure"] = std::isnan(L.strain_zero_u) ? json(nullptr) : json(L.strain_zero_u);
+  }
+  if (coupling.fluid) {
+    summary["fluid_balance_max_rel_error"] = coupling.fluid->max_balance_error();
+    summary["fluid_cells"] = scene.fluid->cells_x * scene.fluid->cells_y;
+  }
+  if (constant_volume) summary["area_error_max"] = L.area_error_max;
+  // How the specimen failed: a shear band concentrates the local shear strain, bulging
+  // widens the middle.
+  summary["shear_localisation_index"] = localisation_index(local_shear_strain(w, snapshots.reference()));
+  summary["bulge_ratio"] = bulge_ratio(a);
+  summary["lateral_drift_max_m"] = L.drift_max;
+  summary["contacts_final"] = w.contacts().size();
+  const json snaps = snapshots.record();
+  summary["fabric"] = snaps["fabric"];
+  summary["frames"] = snaps["frames"];
+  const double shear_seconds =
+      L.shear_wall_time + std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  int bodies = 0;
+  for (int id = 0; id < w.size(); ++id) bodies += w.alive(id) && w.kind(id) != Kind::wall;
+  summary["shear_wall_time_s"] = shear_seconds;
+  summary["ns_per_particle_step"] = 1e9 * shear_seconds / (double(a.steps) * bodies);
+  summary["steps"] = a.steps;
+  summary["dt_s"] = dt;
+}
+
+}  // namespace porebox

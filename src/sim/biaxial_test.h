@@ -1,0 +1,31 @@
+#pragma once
+// The biaxial shear stage (spec, Procedure 4): the top wall moves down at
+// strain_rate x H0, the bottom wall stays, the membrane holds the cell (total
+// lateral) stress at sigma3; stops at axial_strain_end. Writes series.csv rows and fills the
+// test's results into the summary.
+#include <chrono>
+#include <iosfwd>
+
+#include "specimen/assembly.h"
+#include "sim/checkpoint.h"
+#include "base/output_files.h"
+
+namespace porebox {
+
+std::vector<std::string> series_columns(const Scene& scene);
+
+struct ShearOptions {
+  std::string checkpoint_path;      // "" = no checkpoints
+  long long checkpoint_every = 0;   // steps between checkpoints; 0 = only when stopped by a signal
+  const Checkpoint* resume = nullptr;  // continue from this checkpoint instead of the specimen
+  std::string written_by;           // versions, recorded in checkpoints
+  double wall_time_before = 0;      // s of the run before this process (resumed runs)
+  std::chrono::steady_clock::time_point run_start = std::chrono::steady_clock::now();
+};
+
+// Runs the shear of `specimen` (or continues opt.resume) and writes into `summary`
+// (a JSON object); fabric roses and frames go under `dir` (snapshots.h).
+void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double dt, const std::string& dir,
+                      SeriesWriter& series, std::ostream* progress, json& summary, const ShearOptions& opt = {});
+
+}  // namespace porebox

@@ -1,0 +1,52 @@
+#include "sim/fluid_coupling.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace porebox {
+
+double median_diameter(const Assembly& a) {
+  std::vector<double> d;
+  for (int id : a.grains) d.push_back(2.0 * a.world->radius(id));
+  std::sort(d.begin(), d.end());
+  return d.empty() ? 0.0 : d[d.size() / 2];
+}
+
+void FluidCoupling::step(Assembly& a, double sigma3) {
+  DemWorld& w = *a.world;
+  grains.resize(a.grains.size());
+  for (std::size_t g = 0; g < a.grains.size(); ++g) {
+    const int id = a.grains[g];
+    const Vec2 p = w.position(id), v = w.velocity(id);
+    grains[g] = {p.x, p.y, v.x, v.y, w.radius(id)};
+  }
+  // The grid spans the bead disks: laterally the ring's extent, vertically the walls.
+  const std::size_t nb = a.ring.beads.size();
+  const double rb = a.ring.bead_radius;
+  boundary.resize(nb);
+  double x0 = INFINITY, x1 = -INFINITY;
+  for (std::size_t i = 0; i < nb; ++i) {
+    const Vec2 p = w.position(a.ring.beads[i]);
+    boundary[i] = {p.x, p.y};
+    x0 = std::min(x0, p.x - rb);
+    x1 = std::max(x1, p.x + rb);
+  }
+  const double y0 = w.position(a.bottom).y, y1 = w.position(a.top).y;
+  fluid->step(boundary, rb, x0, y0, x1, y1, grains, a.dt);
+  for (std::size_t g = 0; g < a.grains.size(); ++g) w.add_force(a.grains[g], fluid->grain_fx()[g], fluid->grain_fy()[g]);
+  // Cell pressure in, pore pressure of the bead's cell out: sigma3 - u on each bead.
+  inner_points(w, a.ring, a.ring.scratch);
+  bead_pressure.resize(nb);
+  // With the seepage drag the pressure is taken where it acts, at the boundary (the
+  // beads' inner points), extended by the cell's gradient: the fluid's forces on the
+  // solid then cancel. With the paper's Ergun drag, the bead's cell value (spec).
+  if (fluid->seepage_drag()) {
+    const std::vector<Vec2>& q = a.ring.scratch;
+    for (std::size_t i = 0; i < nb; ++i) bead_pressure[i] = sigma3 - fluid->pressure_extended_to(q[i].x, q[i].y);
+  } else {
+    for (std::size_t i = 0; i < nb; ++i) bead_pressure[i] = sigma3 - fluid->pressure_at(boundary[i].x, boundary[i].y);
+  }
+  apply_membrane_pressures(w, a.ring, bead_pressure);
+}
+
+}  // namespace porebox

@@ -1,0 +1,27 @@
+#pragma once
+// The fluid phase of one step, between the engine and the pore fluid: the grains
+// and the membrane handed to the overlay as plain data, its forces handed back to
+// the bodies, and sigma3 - u applied on each bead (the cell pressure in, the pore
+// pressure of the bead's cell out).
+#include <memory>
+#include <vector>
+
+#include "specimen/assembly.h"
+#include "fluid/pore_fluid.h"
+
+namespace porebox {
+
+struct FluidCoupling {
+  std::unique_ptr<PoreFluid> fluid;
+  std::vector<GrainView> grains;
+  std::vector<Point> boundary;  // bead centres
+  std::vector<double> bead_pressure;
+
+  // Grid over the bead disks: laterally the ring's extent, vertically the walls.
+  void step(Assembly& a, double sigma3);
+};
+
+// Median grain diameter (eq 20's d50), m.
+double median_diameter(const Assembly& a);
+
+}  // namespace porebox

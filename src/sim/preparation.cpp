@@ -1,0 +1,350 @@
+#include "sim/preparation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "base/interrupt.h"
+#include "specimen/measure.h"
+#include "base/random.h"
+#include "sim/run_guard.h"
+#include "scene/scene_load.h"
+#include "specimen/servo.h"
+
+namespace porebox {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kCheckEvery = 100;       // steps between equilibrium checks
+constexpr int kRowEvery = 500;         // steps between preparation.csv rows
+constexpr int kSettledChecks = 3;      // consecutive checks that must pass
+constexpr double kGenerationStressTolerance = 0.02;
+
+// One step of the preparation pipeline: contacts -> membrane pressure -> integrate.
+// Contact records (DemWorld::set_recording) only where the stage reads them: the
+// checks every kCheckEvery steps, and `record` (the growth's last step).
+void step(Assembly& a, double membrane_pressure, bool record = false) {
+  DemWorld& w = *a.world;
+  w.set_recording(record || (a.steps + 1) % kCheckEvery == 0);
+  w.begin_step();
+  w.compute_contact_forces(a.dt);
+  if (!a.ring.empty()) apply_confining_pressure(w, a.ring, membrane_pressure);
+  w.integrate(a.dt);
+  a.time += a.dt;
+  ++a.steps;
+  check_interrupt("preparation", a.steps, a.time);
+}
+
+void row(const StageIO& io, int stage, const Assembly& a, double sx, double sy, double friction) {
+  if (!io.preparation_csv) return;
+  io.preparation_csv->row({double(stage), double(a.steps), a.time, void_ratio(a), sx, sy,
+                           a.world->unbalanced_ratio(), double(a.world->contacts().size()), friction});
+}
+
+std::vector<double> draw_radii(const Scene& scene, Random& rng) {
+  const Grains& g = scene.grains;
+  std::vector<double> r(g.count);
+  for (double& x : r) {
+    const double u = rng.uniform();
+    const double d = g.distribution == "uniform_area"
+                         ? 1.0 / (1.0 / g.diameter_min - u * (1.0 / g.diameter_min - 1.0 / g.diameter_max))
+                         : g.diameter_min + u * (g.diameter_max - g.diameter_min);
+    x = 0.5 * d;
+  }
+  // Largest first: random sequential placement succeeds more often.
+  std::sort(r.begin(), r.end(), [](double a, double b) { return a > b; });
+  return r;
+}
+
+// Random sequential placement of disks of radius r/shrink in [-W/2, W/2] x [-H/2, H/2],
+// with a uniform grid for the overlap test.
+std::vector<Vec2> place(const std::vector<double>& radii, double shrink, double W, double H, Random& rng) {
+  const double r_max = radii.front() / shrink;
+  const double cell = 2.0 * r_max;
+  const int nx = std::max(1, int(W / cell)), ny = std::max(1, int(H / cell));
+  std::vector<std::vector<int>> grid(std::size_t(nx) * ny);
+  std::vector<Vec2> pos;
+  pos.reserve(radii.size());
+  auto cell_of = [&](double x, double y, int& i, int& j) {
+    i = std::clamp(int((x + 0.5 * W) / W * nx), 0, nx - 1);
+    j = std::clamp(int((y + 0.5 * H) / H * ny), 0, ny - 1);
+  };
+  for (std::size_t k = 0; k < radii.size(); ++k) {
+    const double r = radii[k] / shrink;
+    bool placed = false;
+    for (int attempt = 0; attempt < 20000 && !placed; ++attempt) {
+      const double x = rng.uniform(-0.5 * W + r, 0.5 * W - r), y = rng.uniform(-0.5 * H + r, 0.5 * H - r);
+      int ci, cj;
+      cell_of(x, y, ci, cj);
+      bool free = true;
+      for (int j = std::max(0, cj - 1); j <= std::min(ny - 1, cj + 1) && free; ++j)
+        for (int i = std::max(0, ci - 1); i <= std::min(nx - 1, ci + 1) && free; ++i)
+          for (int other : grid[std::size_t(j) * nx + i]) {
+            const double ro = radii[other] / shrink;
+            const Vec2 d = pos[other] - Vec2(x, y);
+            if (d.LengthSquared() < (r + ro) * (r + ro)) {
+              free = false;
+              break;
+            }
+          }
+      if (!free) continue;
+      pos.emplace_back(x, y);
+      grid[std::size_t(cj) * nx + ci].push_back(int(k));
+      placed = true;
+    }
+    if (!placed) {
+      std::ostringstream s;
+      s << "generation: could not place grain " << k + 1 << " of " << radii.size() << " at radius / "
+        << shrink << " in a " << W << " x " << H
+        << " m box after 20000 tries; raise generation.initial_void_ratio or generation.shrink";
+      throw StageFailed(s.str());
+    }
+  }
+  return pos;
+}
+
+// The four walls of the generation box close (servo) toward `pressure`.
+void servo_box(Assembly& a, const WallServo& servo, double pressure) {
+  DemWorld& w = *a.world;
+  const double width = w.position(a.right).x - w.position(a.left).x;
+  const double height = w.position(a.top).y - w.position(a.bottom).y;
+  for (int wall : {a.left, a.right, a.bottom, a.top}) {
+    const double length = (wall == a.left || wall == a.right) ? height : width;
+    const double stress = wall_load(w, wall) / length;
+    const double v = servo.speed(pressure - stress, length, wall_contacts(w, wall), a.dt);
+    const Vec2 n = w.wall_normal(wall);
+    w.set_wall_velocity(wall, v * n.x, v * n.y);
+  }
+}
+
+std::string settle_report(const Assembly& a, double sx, double sy, double target) {
+  std::ostringstream s;
+  s << "sigma_x = " << sx << " Pa, sigma_y = " << sy << " Pa (target " << target
+    << " Pa), unbalanced force ratio = " << a.world->unbalanced_ratio() << ", t = " << a.time << " s";
+  return s.str();
+}
+
+}  // namespace
+
+std::vector<std::string> preparation_columns() {
+  return {"stage", "step", "time_s", "void_ratio", "sigma_x_Pa", "sigma_y_Pa", "unbalanced_force_ratio",
+          "contacts", "grain_friction"};
+}
+
+std::string preparation_key(const Scene& scene) {
+  Scene s = scene;
+  s.grains.contact.friction = 0;  // the test's own friction is set for shear
+  json full = resolved_json(s);
+  json key = json::object();
+  // Bumped whenever preparation or the specimen's definition changes, so specimen
+  // files made by older code are prepared again rather than reused.
+  key["preparation_revision"] = 3;  // 3: generation at the grains' own step (session 5)
+  for (const char* k : {"seed", "gravity", "grains", "damping", "time", "generation", "walls", "membrane",
+                        "consolidation"})
+    if (full.contains(k)) key[k] = full[k];
+  key["damping"].erase("shear_frame");  // acts in shear only
+  return key.dump();
+}
+
+double generation_time_step(const Scene& scene, double dt) {
+  if (scene.time.dt > 0) return dt;  // a fixed step is the scene's choice throughout
+  Scene box = scene;
+  box.membrane.reset();
+  box.fluid.reset();
+  return std::max(dt, scene.time.safety * stable_time_steps(box).contact);
+}
+
+SpecimenState prepare_specimen(const Scene& scene, double dt, double generation_friction, const StageIO& io) {
+  const Generation& gen = scene.generation;
+  Random rng(std::uint64_t(scene.seed));
+  const std::vector<double> radii = draw_radii(scene, rng);
+  double solid = 0;
+  for (double r : radii) solid += kPi * r * r;
+  const double W = std::sqrt(solid * (1.0 + gen.initial_void_ratio) / gen.aspect_ratio);
+  const double H = gen.aspect_ratio * W;
+  const std::vector<Vec2> pos = place(radii, gen.shrink, W, H, rng);
+
+  Assembly a;
+  // Grains and walls only until the membrane comes: the grains' own stable step, 2.2x
+  // the consolidation's. (Withdrawn in session 4, when tests 4-7 of `reproduce` then
+  // failed at a platen corner; the cause was the rolling beads, which let specimens
+  // slide sideways off the platens, fixed in session 5: the step was not at fault.)
+  a.dt = generation_time_step(scene, dt);
+  a.world = std::make_unique<DemWorld>(scene.gravity[0], scene.gravity[1]);
+  DemWorld& w = *a.world;
+  configure_laws(w, scene, generation_friction);
+  for (std::size_t k = 0; k < radii.size(); ++k) {
+    const int id = w.add_disk(Kind::grain, pos[k].x, pos[k].y, radii[k] / gen.shrink, scene.grains.density);
+    const double m = scene.grains.density * kPi * radii[k] * radii[k];
+    w.set_mass(id, m, 0.5 * m * radii[k] * radii[k]);  // final mass throughout: dt fits
+    a.grains.push_back(id);
+  }
+  const double half = 2.0 * std::max(W, H);
+  a.bottom = w.add_wall(0, -0.5 * H, 0, 1, half);
+  a.top = w.add_wall(0, 0.5 * H, 0, -1, half);
+  a.left = w.add_wall(-0.5 * W, 0, 1, 0, half);
+  a.right = w.add_wall(0.5 * W, 0, -1, 0, half);
+  w.refresh_pairs();
+
+  // Grow: radii from r/shrink to r over growth_time, walls still.
+  Progress grow(io.progress, "generation: growth");
+  const long long grow_steps = std::max<long long>(1, (long long)std::ceil(gen.growth_time / a.dt));
+  for (long long k = 0; k < grow_steps; ++k) {
+    const double f = 1.0 / gen.shrink + (1.0 - 1.0 / gen.shrink) * double(k + 1) / double(grow_steps);
+    for (std::size_t g = 0; g < radii.size(); ++g) w.set_radius_keep_mass(a.grains[g], f * radii[g]);
+    step(a, 0, k + 1 == grow_steps);
+    if (a.steps % kCheckEvery == 0) check_stability(a, "generation", {1.0});
+    if (a.steps % kRowEvery == 0) {
+      double sx, sy;
+      box_stresses(a, sx, sy);
+      row(io, 0, a, sx, sy, generation_friction);
+    }
+    grow.update(a.steps, double(k + 1) / grow_steps, "radius " + std::to_string(int(100 * f)) + "%");
+  }
+  grow.done("grown to full radii");
+  check_stability(a, "generation", {1.0});  // the growth's last steps, at the growth's bound
+
+  // Close the box to the generation pressure.
+  const double kn_wall = w.law(Kind::wall, Kind::grain).kn;
+  const WallServo box_servo{0.5, kn_wall, 0.1};
+  Progress close(io.progress, "generation: settle");
+  int settled = 0;
+  double sx = 0, sy = 0;
+  const double t_end = a.time + gen.max_time;
+  while (settled < kSettledChecks) {
+    servo_box(a, box_servo, gen.pressure);
+    step(a, 0);
+    if (a.steps % kCheckEvery != 0) continue;
+    check_stability(a, "generation");
+    box_stresses(a, sx, sy);
+    const bool ok = std::fabs(sx - gen.pressure) < kGenerationStressTolerance * gen.pressure &&
+                    std::fabs(sy - gen.pressure) < kGenerationStressTolerance * gen.pressure &&
+                    w.unbalanced_ratio() < gen.settle_unbalanced;
+    settled = ok ? settled + 1 : 0;
+    if (a.steps % kRowEvery == 0) row(io, 0, a, sx, sy, generation_friction);
+    close.update(a.steps, 0, "e = " + std::to_string(void_ratio(a)) + ", unbalanced " +
+                                 std::to_string(w.unbalanced_ratio()));
+    if (a.time > t_end)
+      throw StageFailed("generation did not settle within generation.max_time = " + format_number(gen.max_time) +
+                        " s: " + settle_report(a, sx, sy, gen.pressure));
+  }
+  const double generation_e = void_ratio(a);
+  close.done("settled at e = " + std::to_string(generation_e));
+  if (!scene.consolidation) {  // generation only: the settled box is the result
+    for (int wall : {a.left, a.right, a.bottom, a.top}) w.set_wall_velocity(wall, 0, 0);
+    SpecimenState s = capture(a);
+    s.void_ratio = s.generation_void_ratio = generation_e;
+    s.generation_friction = generation_friction;
+    s.preparation_key = preparation_key(scene);
+    return s;
+  }
+
+  // Enclose: membrane ring around the box's inner rectangle, walls onto the ring. From
+  // here the beads, lighter than the grains, set the step.
+  a.dt = dt;
+  const double x0 = w.position(a.left).x, x1 = w.position(a.right).x;
+  const double y0 = w.position(a.bottom).y, y1 = w.position(a.top).y;
+  for (int wall : {a.left, a.right, a.bottom, a.top}) w.remove_body(wall);
+  a.left = a.right = -1;
+  a.ring = build_membrane(w, *scene.membrane, x0, y0, x1, y1);
+  const double rb = a.ring.bead_radius;
+  if (a.ring.link_length - 2 * rb > 0.5 * scene.grains.diameter_min)
+    throw StageFailed("membrane: the widest gap between beads (" + format_number(a.ring.link_length - 2 * rb) +
+                      " m) would let grains of " + format_number(scene.grains.diameter_min) +
+                      " m through; raise membrane.beads or membrane.bead_fraction, or lower membrane.link_slack");
+  const double wall_half = 0.5 * scene.walls->length_factor * (x1 - x0);
+  a.bottom = w.add_wall(0.5 * (x0 + x1), y0 - 2 * rb, 0, 1, wall_half);
+  a.top = w.add_wall(0.5 * (x0 + x1), y1 + 2 * rb, 0, -1, wall_half);
+  configure_laws(w, scene, scene.consolidation->friction);
+  w.refresh_pairs();
+
+  // Consolidate at sigma3: the cell pressure on the whole membrane; the walls only
+  // keep touching it (servo to a deviator of 1e-3 sigma3).
+  const Consolidation& con = *scene.consolidation;
+  const double sigma3 = con.sigma3, touch = 1e-3 * sigma3;
+  const WallServo wall_servo{0.5, scene.walls->contact.kn, 0.1};
+  Progress cons(io.progress, "consolidation");
+  settled = 0;
+  const double t_cons_end = a.time + con.max_time;
+  double s1 = 0;
+  while (settled < kSettledChecks) {
+    const double width = specimen_area(a) / specimen_height(a);
+    for (int wall : {a.bottom, a.top}) {
+      const double dev = wall_load(w, wall) / width;
+      const double v = wall_servo.speed(touch - dev, width, wall_contacts(w, wall), a.dt);
+      const Vec2 n = w.wall_normal(wall);
+      w.set_wall_velocity(wall, v * n.x, v * n.y);
+    }
+    step(a, sigma3);
+    if (a.steps % kCheckEvery != 0) continue;
+    check_stability(a, "consolidation");
+    s1 = sigma3 + wall_deviator(a);
+    const double top_dev = wall_load(w, a.top) / width, bottom_dev = wall_load(w, a.bottom) / width;
+    const bool ok = std::fabs(top_dev) < con.stress_tolerance * sigma3 &&
+                    std::fabs(bottom_dev) < con.stress_tolerance * sigma3 && wall_contacts(w, a.top) > 0 &&
+                    wall_contacts(w, a.bottom) > 0 && w.unbalanced_ratio() < con.unbalanced;
+    settled = ok ? settled + 1 : 0;
+    if (a.steps % kRowEvery == 0) row(io, 1, a, sigma3, s1, con.friction);
+    cons.update(a.steps, 0, "e = " + std::to_string(void_ratio(a)) + ", unbalanced " +
+                                std::to_string(w.unbalanced_ratio()));
+    if (a.time > t_cons_end)
+      throw StageFailed("consolidation did not reach equilibrium within consolidation.max_time = " +
+                        format_number(con.max_time) + " s: " + settle_report(a, sigma3, s1, sigma3));
+  }
+  for (int wall : {a.bottom, a.top}) w.set_wall_velocity(wall, 0, 0);
+  row(io, 1, a, sigma3, s1, con.friction);
+  cons.done("equilibrium at e = " + std::to_string(void_ratio(a)));
+
+  SpecimenState s = capture(a);
+  s.void_ratio = void_ratio(a);
+  s.sigma3 = sigma3;
+  s.generation_friction = generation_friction;
+  s.generation_void_ratio = generation_e;
+  s.preparation_key = preparation_key(scene);
+  return s;
+}
+
+SpecimenState prepare(const Scene& scene, double dt, const StageIO& io, std::string* tuning) {
+  const Generation& gen = scene.generation;
+  if (gen.target_void_ratio <= 0) return prepare_specimen(scene, dt, gen.friction, io);
+  // Void ratio grows with the generation friction: a bracketing search on [0, 1], each
+  // trial at the friction the bracket's two void ratios interpolate to (regula falsi),
+  // kept within its middle 80% so that a noisy e(friction) cannot stall it at one end.
+  // Each trial is a whole preparation; bisection took 7-8 to reach the paper's loose
+  // and medium void ratios, interpolation about half as many.
+  const double target = gen.target_void_ratio, tol = gen.target_tolerance;
+  auto trial = [&](double friction) {
+    SpecimenState s = prepare_specimen(scene, dt, friction, io);
+    if (tuning) {
+      std::ostringstream line;
+      line << "generation friction " << friction << " -> e = " << s.void_ratio << "\n";
+      *tuning += line.str();
+    }
+    return s;
+  };
+  SpecimenState lo = trial(0.0);
+  if (lo.void_ratio >= target - tol) return lo;  // the densest this generation gets
+  SpecimenState hi = trial(1.0);
+  if (hi.void_ratio <= target + tol) return hi;  // the loosest
+  double f_lo = 0.0, f_hi = 1.0, e_lo = lo.void_ratio, e_hi = hi.void_ratio;
+  SpecimenState best = std::fabs(lo.void_ratio - target) < std::fabs(hi.void_ratio - target) ? lo : hi;
+  for (int it = 0; it < 8; ++it) {
+    const double span = f_hi - f_lo;
+    double f = e_hi > e_lo ? f_lo + (target - e_lo) / (e_hi - e_lo) * span : f_lo + 0.5 * span;
+    f = std::clamp(f, f_lo + 0.1 * span, f_hi - 0.1 * span);
+    SpecimenState s = trial(f);
+    if (std::fabs(s.void_ratio - target) < std::fabs(best.void_ratio - target)) best = s;
+    if (std::fabs(s.void_ratio - target) <= tol) break;
+    if (s.void_ratio < target) {
+      f_lo = f;
+      e_lo = s.void_ratio;
+    } else {
+      f_hi = f;
+      e_hi = s.void_ratio;
+    }
+  }
+  return best;
+}
+
+}  // namespace porebox

@@ -1,0 +1,260 @@
+#include "sim/run.h"
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <ostream>
+
+#include "sim/biaxial_test.h"
+#include "engine/dem_world.h"
+#include "base/exit_code.h"
+#include "sim/checkpoint.h"
+#include "base/output_files.h"
+#include "observe/plot_scripts.h"
+#include "base/interrupt.h"
+#include "sim/preparation.h"
+#include "sim/run_guard.h"
+#include "specimen/specimen_file.h"
+#include "base/version.h"
+
+namespace porebox {
+
+json scene_record(const LoadedScene& scene) {
+  Scene s = scene.scene;
+  s.porebox = Provenance{kVersion, std::string(engine_version()) + " (" + engine_build() + ")"};
+  return resolved_json(s);
+}
+
+namespace {
+
+// The prepared specimen: from scene.specimen.file when it holds one made from the
+// same preparation settings, else prepared now (and saved there).
+SpecimenState obtain_specimen(const Scene& scene, double dt, const StageIO& io, std::ostream& out, json& summary) {
+  const std::string& cache = scene.specimen.file;
+  const std::string key = preparation_key(scene);
+  if (!cache.empty() && std::filesystem::exists(cache)) {
+    SpecimenState s = load_specimen(cache);
+    if (s.preparation_key == key || !scene.specimen.same_preparation) {
+      out << "porebox: specimen from " << cache << " (e = " << s.void_ratio << ")"
+          << (s.preparation_key == key ? "" : ", prepared with other settings (specimen.same_preparation false)")
+          << "\n";
+      summary["specimen_source"] = cache;
+      if (s.preparation_key != key) summary["specimen_prepared_with_other_settings"] = true;
+      return s;
+    }
+    out << "porebox: " << cache << " was prepared with other settings; preparing a new specimen\n";
+  }
+  std::string tuning;
+  SpecimenState s = prepare(scene, dt, io, &tuning);
+  if (!tuning.empty()) {
+    summary["void_ratio_tuning"] = tuning;
+    out << tuning;
+  }
+  if (!cache.empty()) {
+    const auto parent = std::filesystem::path(cache).parent_path();
+    if (!parent.empty()) std::filesystem::create_directories(parent);
+    save_specimen(cache, s);
+  }
+  summary["specimen_source"] = cache.empty() ? "prepared in this run" : "prepared in this run, saved to " + cache;
+  return s;
+}
+
+}  // namespace
+
+namespace {
+
+// A fresh run (resume == nullptr) or the rest of one from its checkpoint.
+int execute(const LoadedScene& loaded, const RunOptions& opt, const Checkpoint* resume, std::ostream& out,
+            std::ostream& err) {
+  const Scene& scene = loaded.scene;
+  double dt = 0;
+  try {
+    dt = resume ? resume->dt : choose_time_step(scene, opt.scene_file);
+  } catch (const SceneError& e) {
+    err << "porebox: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  if (!resume) {
+    const std::string bad_dir = prepare_output_dir(opt.out_dir, opt.force);
+    if (!bad_dir.empty()) {
+      err << "porebox: --out " << bad_dir << "\n";
+      return kExitBadInput;
+    }
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string dir = opt.out_dir;
+  const std::string checkpoint_path = dir + "/checkpoint.pbox";
+  install_interrupt_handlers();
+  json summary = json::object();
+  if (resume) {
+    summary = json::parse(resume->summary);
+  } else {
+    summary["test"] = scene.name;
+    summary["particles"] = scene.grains.count;
+    summary["dt_s"] = dt;
+    const StableTimeSteps stable = stable_time_steps(scene);
+    summary["dt_critical_contact_s"] = stable.contact;
+    if (std::isfinite(stable.fluid)) summary["dt_stable_fluid_s"] = stable.fluid;
+    if (std::isfinite(stable.grains_fluid)) summary["dt_stable_grains_fluid_s"] = stable.grains_fluid;
+    if (std::isfinite(stable.fixed_point)) summary["dt_stable_fixed_point_s"] = stable.fixed_point;
+    summary["dt_limited_by"] = scene.time.dt > 0 ? "scene (time.dt)" : stable.limited_by(scene.time.safety);
+  }
+  const double before = resume ? resume->wall_time : 0.0;
+  std::ostream* progress = opt.progress ? &err : nullptr;
+  auto finish = [&](const std::string& status, const std::string& message) {
+    summary["status"] = status;
+    if (!message.empty()) summary["message"] = message;
+    summary["wall_time_s"] = before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    struct rusage ru {};
+    if (::getrusage(RUSAGE_SELF, &ru) == 0) summary["peak_memory_MB"] = double(ru.ru_maxrss) / 1024.0;  // this process
+    write_file_atomic(dir + "/summary.json", summary.dump(2) + "\n");
+  };
+  bool shearing = false;
+  try {
+    SeriesWriter series;
+    SpecimenState specimen;
+    if (resume) {
+      specimen = resume->bodies;
+      series.reopen(dir + "/series.csv", series_columns(scene).size(), resume->series_bytes);
+      summary.erase("status");
+      summary.erase("message");
+      summary["resumed_from_step"] = resume->loop.steps;
+      out << "porebox: resuming " << scene.name << " at step " << resume->loop.steps << " (axial strain "
+          << (resume->loop.strain.empty() ? 0.0 : resume->loop.strain.back()) << ")\n";
+    } else {
+      write_file_atomic(dir + "/scene.json", scene_record(loaded).dump(2) + "\n");
+      SeriesWriter prep_csv;
+      prep_csv.open(dir + "/preparation.csv", preparation_columns());
+      StageIO io{&prep_csv, progress};
+      // Preparation has no pore fluid: its step is the dry one (the fluid bounds, which
+      // can be 100x smaller on fine grids, apply from shear on).
+      Scene dry = scene;
+      dry.fluid.reset();
+      const double prep_dt = scene.time.dt > 0 ? dt : choose_time_step(dry, opt.scene_file);
+      if (prep_dt != dt) summary["dt_preparation_s"] = prep_dt;
+      summary["dt_generation_s"] = generation_time_step(scene, prep_dt);
+      specimen = obtain_specimen(scene, prep_dt, io, out, summary);
+      save_specimen(dir + "/specimen.bin", specimen);
+      summary["void_ratio_prepared"] = specimen.void_ratio;
+      summary["void_ratio_generation"] = specimen.generation_void_ratio;
+      summary["generation_friction"] = specimen.generation_friction;
+      if (scene.generation.target_void_ratio > 0) {
+        summary["void_ratio_target"] = scene.generation.target_void_ratio;
+        summary["void_ratio_target_reached"] =
+            std::fabs(specimen.void_ratio - scene.generation.target_void_ratio) <= scene.generation.target_tolerance;
+      }
+      if (scene.shear) series.open(dir + "/series.csv", series_columns(scene));
+    }
+    if (scene.shear) {
+      ShearOptions so;
+      so.checkpoint_path = checkpoint_path;
+      so.checkpoint_every = opt.checkpoint_every;
+      so.resume = resume;
+      so.written_by = written_by();
+      so.wall_time_before = before;
+      so.run_start = t0;
+      shearing = true;
+      run_biaxial_test(scene, specimen, dt, dir, series, progress, summary, so);
+    }
+    finish("completed", "");
+    std::error_code ec;
+    std::filesystem::remove(checkpoint_path, ec);  // done: nothing to resume
+    if (scene.shear && scene.output.plots) {
+      const std::vector<std::string> cols = series_columns(scene);
+      const auto first = std::find(cols.begin(), cols.end(), "u_r0_c0_Pa");
+      const int cells = scene.fluid ? scene.fluid->cells_x * scene.fluid->cells_y : 0;
+      std::string note;
+      try {
+        note = write_and_plot(dir, "plots.gp", curves_script(scene.name, int(first - cols.begin()) + 1, cells));
+      } catch (const std::exception& e) {
+        note = std::string("plots not made: ") + e.what();  // the results stand without them
+      }
+      if (!note.empty()) out << "porebox: " << note << "\n";
+    }
+  } catch (const Interrupted& e) {
+    const bool saved = shearing && std::filesystem::exists(checkpoint_path);
+    err << "\nporebox: " << e.what() << "\nporebox: outputs so far kept in " << dir << "\n";
+    if (saved)
+      err << "porebox: checkpoint written; continue with: porebox resume " << dir << "\n";
+    else
+      err << "porebox: stopped while preparing (not checkpointed): run the scene again to redo it\n";
+    finish("interrupted", e.what());
+    return 128 + e.signal();
+  } catch (const UnstableRun& e) {
+    err << "\nporebox: " << e.what() << "\nporebox: outputs so far kept in " << dir << "\n";
+    finish("unstable", e.what());
+    return kExitUnstable;
+  } catch (const StateFileError& e) {
+    err << "\nporebox: " << e.what() << "\n";
+    finish("failed", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    err << "\nporebox: " << e.what() << "\nporebox: outputs so far kept in " << dir << "\n";
+    try {
+      finish("failed", e.what());
+    } catch (...) {
+    }
+    return kExitFailed;
+  }
+  out << "porebox: " << scene.name << " done in " << summary["wall_time_s"].get<double>() << " s; outputs in "
+      << dir << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+std::string written_by() { return std::string("porebox ") + kVersion + ", Box2D " + engine_version() + " (" + engine_build() + ")"; }
+
+int run_scene(const LoadedScene& loaded, const RunOptions& opt, std::ostream& out, std::ostream& err) {
+  return execute(loaded, opt, nullptr, out, err);
+}
+
+int resume_run(const std::string& dir, RunOptions opt, std::ostream& out, std::ostream& err) {
+  const std::string scene_file = dir + "/scene.json", ck_file = dir + "/checkpoint.pbox";
+  LoadedScene loaded;
+  try {
+    loaded = load_scene_file(scene_file, {});
+  } catch (const SceneError& e) {
+    err << "porebox resume: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  if (!std::filesystem::exists(ck_file)) {
+    std::ifstream s(dir + "/summary.json");
+    std::string status;
+    try {
+      if (s) status = json::parse(s).value("status", std::string());
+    } catch (const std::exception&) {
+    }
+    err << "porebox resume: " << ck_file << " does not exist"
+        << (status == "completed" ? " (the run completed: nothing to resume)"
+                                  : " (checkpoints are written while shearing, every --checkpoint-every N steps and "
+                                    "when the run is stopped by SIGINT/SIGTERM; run the scene again)")
+        << "\n";
+    return kExitBadInput;
+  }
+  Checkpoint ck;
+  try {
+    ck = load_checkpoint(ck_file);
+  } catch (const StateFileError& e) {
+    err << "porebox resume: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  if (ck.scene_hash != scene_hash(loaded.scene)) {
+    err << "porebox resume: " << ck_file << " was written for another scene than " << scene_file
+        << " (it was changed since): run the scene again\n";
+    return kExitBadInput;
+  }
+  if (ck.written_by != written_by()) {
+    err << "porebox resume: " << ck_file << " was written by " << ck.written_by << "; this is " << written_by()
+        << ": resume with that build (a resumed run is bit-identical only on the same build), or run the scene again\n";
+    return kExitBadInput;
+  }
+  opt.scene_file = scene_file;
+  opt.out_dir = dir;
+  return execute(loaded, opt, &ck, out, err);
+}
+
+}  // namespace porebox

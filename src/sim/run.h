@@ -1,0 +1,32 @@
+#pragma once
+// `porebox run`: one scene from start to its outputs.
+#include <iosfwd>
+#include <string>
+
+#include "scene/scene_load.h"
+
+namespace porebox {
+
+struct RunOptions {
+  std::string scene_file;  // as given, for messages
+  std::string out_dir;
+  bool force = false;      // write into a non-empty out_dir
+  bool progress = false;   // progress line on the terminal
+  long long checkpoint_every = 0;  // steps between shear checkpoints; 0 = only on SIGINT/SIGTERM
+};
+
+// Writes out_dir/scene.json first (the resolved scene, with versions), then runs
+// the scene's stages, then out_dir/summary.json. Returns an ExitCode.
+int run_scene(const LoadedScene& scene, const RunOptions& opt, std::ostream& out, std::ostream& err);
+
+// `porebox resume DIR`: continues the run in DIR from DIR/checkpoint.pbox (with
+// DIR/scene.json); its outputs equal those of the run had it not stopped.
+int resume_run(const std::string& dir, RunOptions opt, std::ostream& out, std::ostream& err);
+
+// "porebox 0.1.0, Box2D 2.4.1 (double, ...)": the build, recorded in checkpoints.
+std::string written_by();
+
+// The resolved scene as written to scene.json: the scene plus what produced it.
+json scene_record(const LoadedScene& scene);
+
+}  // namespace porebox

@@ -1,0 +1,85 @@
+#pragma once
+// A live assembly (the DEM world and what each body is) and its saved form.
+//
+// SpecimenState is plain data: every body, the membrane ring, the walls' roles and
+// every contact's history. Stages hand specimens to each other in this form: the
+// shear test always starts from a SpecimenState built into a fresh world, whether
+// it was prepared a moment ago or read from a file, so both give the same bits.
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/dem_world.h"
+#include "specimen/membrane.h"
+#include "scene/scene.h"
+
+namespace porebox {
+
+struct Assembly {
+  std::unique_ptr<DemWorld> world;
+  std::vector<int> grains;  // body ids of the inner particles
+  MembraneRing ring;        // empty before the membrane is built
+  int bottom = -1, top = -1, left = -1, right = -1;  // wall ids, -1 = none
+  double dt = 0;            // s
+  double time = 0;          // s of simulated time in the current stage
+  long long steps = 0;      // steps taken in the current stage
+};
+
+struct BodyState {
+  Kind kind = Kind::grain;
+  double radius = 0, density = 0, mass = 0, inertia = 0;  // m, kg/m^3, kg, kg m^2
+  double x = 0, y = 0, angle = 0, vx = 0, vy = 0, w = 0;  // m, rad, m/s, rad/s
+  double nx = 0, ny = 0, half_length = 0;                 // walls: normal, half length (m)
+};
+
+struct ContactHistory {
+  int a = 0, b = 0;    // body indices in SpecimenState::bodies
+  double shear = 0;    // tangential spring force, N
+};
+
+struct SpecimenState {
+  std::vector<BodyState> bodies;
+  std::vector<int> grains, beads;        // indices into bodies; beads counter-clockwise
+  double bead_radius = 0, spacing = 0, link_length = 0;  // m
+  int bottom = -1, top = -1;             // wall indices
+  std::vector<ContactHistory> history;
+  // What the preparation reached (written to summary.json).
+  double void_ratio = 0;           // -
+  double sigma3 = 0;               // Pa, consolidation stress
+  double generation_friction = 0;  // -
+  double generation_void_ratio = 0;  // - (before consolidation)
+  std::string preparation_key;     // resolved preparation settings it was made from
+};
+
+// Contact laws of every pair of kinds from the scene; grains get `grain_friction`.
+void configure_laws(DemWorld& world, const Scene& scene, double grain_friction);
+
+// The time step: scene.time.dt, or safety x the critical step of the lightest disk
+// on the stiffest spring. Throws SceneError if a given dt exceeds the critical one.
+double choose_time_step(const Scene& scene, const std::string& file);
+
+// The stable time step of each mechanism the scene has, s, and the smallest.
+// The stable time step of each mechanism (issue 6), s. The contact springs' is the
+// critical step itself (the scene's safety factor applies to it); the others already
+// carry their own factors.
+struct StableTimeSteps {
+  double contact = 0;           // 2 sqrt(m_min / kn_max), 2 sqrt(m_min / (3 ks_max))
+  double fluid = INFINITY;      // a membrane bead on the pore fluid of its cell
+  double grains_fluid = INFINITY;  // a grain on the pressure increment of the cells it straddles
+  double fixed_point = INFINITY;   // the paper's fixed-point iteration converging (bound < 1)
+  double fluid_limit() const { return std::min({fluid, grains_fluid, fixed_point}); }
+  double limit() const { return std::min(contact, fluid_limit()); }
+  const char* limited_by(double safety = 1.0) const {
+    const double c = safety * contact;
+    if (c <= fluid_limit()) return "contact springs";
+    if (fluid <= grains_fluid && fluid <= fixed_point) return "fluid coupling (membrane beads)";
+    return grains_fluid <= fixed_point ? "fluid coupling (grains)" : "fixed-point convergence";
+  }
+};
+StableTimeSteps stable_time_steps(const Scene& scene);
+
+SpecimenState capture(const Assembly& a);
+Assembly build(const SpecimenState& s, const Scene& scene, double grain_friction, double dt);
+
+}  // namespace porebox

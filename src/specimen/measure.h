@@ -1,0 +1,40 @@
+#pragma once
+// What is measured on an assembly, each with one definition used everywhere.
+//   specimen area A: with a membrane, the area inside the beads' inner edges
+//     (membrane.h: enclosed_area); before it, the generation box inside its walls.
+//   height H: wall gap less the two bead layers (4 bead radii) on top and bottom.
+//   width W = A / H (the mean width; the membrane bulges).
+//   void ratio e = (A - A_solid) / A_solid, A_solid the inner grains' area.
+//   sigma1 = p_cell + mean load of the two walls / W (per unit thickness): the cell
+//     pressure acts on the whole membrane, so the walls carry the deviator.
+#include "specimen/assembly.h"
+
+namespace porebox {
+
+double solid_area(const Assembly& a);        // m^2
+double specimen_area(const Assembly& a);     // m^2
+double specimen_height(const Assembly& a);   // m
+double void_ratio(const Assembly& a);        // -
+// Compressive load on a wall from this step's contacts, along its normal, N.
+double wall_load(const DemWorld& w, int wall);
+int wall_contacts(const DemWorld& w, int wall);
+double wall_deviator(const Assembly& a);     // Pa, mean load of top and bottom walls / W
+// Generation box: mean stress on the side walls and on top/bottom, Pa.
+void box_stresses(const Assembly& a, double& sigma_x, double& sigma_y);
+// Mean stress from the contact forces (Love-Weber), sum over contacts of f (x) l / A,
+// for the grains' contacts (grain-grain, grain-bead, grain-wall), A the area inside
+// the beads' inner edges (membrane.h: boundary_area), where the cell pressure acts.
+void love_weber_stress(const Assembly& a, double& sxx, double& syy, double& sxy);
+// Mechanical coordination: 2 * grain-grain contacts + grain-boundary contacts, per
+// grain with at least two contacts (rattlers excluded), -.
+double coordination_number(const Assembly& a);
+// Width of the membrane in the middle fifth of the height over the mean width in the
+// fifths next to the walls' bands (10-30% and 70-90% of the height), from the beads'
+// extent: > 1 when the specimen bulges, -.
+double bulge_ratio(const Assembly& a);
+// Horizontal offset of the grains' centroid (by area) from the bottom wall's centre, m:
+// how far the specimen has slid sideways between the platens (they are 3 widths long
+// by default, so beads leave them beyond about one width).
+double lateral_drift(const Assembly& a);
+
+}  // namespace porebox

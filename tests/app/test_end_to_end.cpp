@@ -1,0 +1,222 @@
+// Whole runs through the command line, on reduced scenes: outputs written, the
+// physics the spec asks for visible in them.
+#include <doctest/doctest.h>
+
+#include <unistd.h>
+
+#include <cstdlib>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "specimen/servo.h"
+#include "app/cli.h"
+#include "scene/scene_fields.h"
+
+using namespace porebox;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+  int code;
+  json summary;
+  std::vector<std::vector<double>> rows;
+  std::vector<std::string> columns;
+  int column(const std::string& name) const {
+    for (std::size_t i = 0; i < columns.size(); ++i)
+      if (columns[i] == name) return int(i);
+    return -1;
+  }
+};
+
+Run run_scene(const std::string& scene, const std::string& tag, std::vector<std::string> extra = {}) {
+  const std::string out = (fs::temp_directory_path() / ("porebox_e2e_" + tag + "_" + std::to_string(::getpid()))).string();
+  fs::remove_all(out);
+  std::vector<std::string> args{"run", std::string(POREBOX_SOURCE_DIR) + "/" + scene, "--out", out, "--quiet"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  std::ostringstream o, e;
+  Run r;
+  r.code = cli_main(args, o, e);
+  std::ifstream s(out + "/summary.json");
+  if (s) r.summary = json::parse(s);
+  std::ifstream csv(out + "/series.csv");
+  std::string line;
+  if (std::getline(csv, line)) {
+    std::stringstream h(line);
+    std::string c;
+    while (std::getline(h, c, ',')) r.columns.push_back(c);
+  }
+  while (std::getline(csv, line)) {
+    std::vector<double> row;
+    std::stringstream l(line);
+    std::string v;
+    while (std::getline(l, v, ',')) row.push_back(std::stod(v));
+    r.rows.push_back(row);
+  }
+  fs::remove_all(out);
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("the default scene runs a drained biaxial test to its end" * doctest::test_suite("slow")) {
+  const Run r = run_scene("scenes/default.json", "default");
+  REQUIRE(r.code == 0);
+  CHECK(r.summary["status"] == "completed");
+  CHECK(r.summary["axial_strain_final"].get<double>() >= 0.05);
+  for (const char* k : {"test", "method", "particles", "void_ratio_initial", "sigma3_Pa", "friction", "sin_phi_peak",
+                        "axial_strain_at_peak", "sin_phi_at_1p6pct", "sin_phi_at_10pct", "deviator_peak_Pa",
+                        "void_ratio_min", "void_ratio_final", "steps", "dt_s", "wall_time_s"})
+    CHECK_MESSAGE(r.summary.contains(k), k);
+  for (const char* c : {"step", "time_s", "axial_strain", "sigma1_Pa", "sigma3_Pa", "deviator_Pa", "pore_pressure_Pa",
+                        "sin_phi", "void_ratio", "volumetric_strain", "contacts", "unbalanced_force_ratio"})
+    CHECK_MESSAGE(r.column(c) >= 0, c);
+  // 5% < 10%: not reached, so null rather than the end value.
+  CHECK(r.summary["sin_phi_at_10pct"].is_null());
+  CHECK(r.summary["sin_phi_final"].is_number());
+  // Fabric at the default strains that the test reaches (0 and 1%), in series.csv too.
+  REQUIRE(r.summary["fabric"].size() == 2);
+  CHECK(r.summary["fabric"][0]["orientation_anisotropy"].get<double>() < 0.2);
+  CHECK(r.summary["fabric"][1]["force_anisotropy"].get<double>() > r.summary["fabric"][0]["force_anisotropy"].get<double>());
+  CHECK(r.column("fabric_anisotropy") >= 0);
+  CHECK(r.column("force_direction_deg") >= 0);
+  CHECK(r.summary["frames"].empty());  // no frames declared: no renderer
+  // The deviator builds up from (about) zero.
+  CHECK(r.rows.front()[r.column("deviator_Pa")] < r.summary["deviator_peak_Pa"].get<double>() / 3);
+  CHECK(r.summary["sin_phi_peak"].get<double>() > 0.2);
+}
+
+TEST_CASE("undrained coupled, reduced: void ratio near constant, pore pressure builds, fluid balance closed") {
+  const Run r = run_scene("scenes/verify/undrained_small.json", "undrained");
+  REQUIRE(r.code == 0);
+  const int e = r.column("void_ratio"), u = r.column("pore_pressure_Pa"), ev = r.column("volumetric_strain");
+  REQUIRE(e >= 0);
+  double max_ev = 0;
+  for (const auto& row : r.rows) max_ev = std::max(max_ev, std::fabs(row[ev]));
+  CHECK(max_ev < 1e-4);  // undrained: the specimen keeps its volume
+  CHECK(r.summary["pore_pressure_max_Pa"].get<double>() > 5e3);
+  CHECK(r.summary["fluid_balance_max_rel_error"].get<double>() < 1e-9);
+  CHECK(r.column("u_r5_c2_Pa") >= 0);
+  CHECK(r.column("sigma1_eff_Pa") >= 0);
+  // sin_phi uses effective stresses.
+  const auto& last = r.rows.back();
+  const double s1e = last[r.column("sigma1_eff_Pa")], s3e = last[r.column("sigma3_eff_Pa")];
+  CHECK(last[r.column("sin_phi")] == doctest::Approx((s1e - s3e) / (s1e + s3e)));
+  CHECK(s3e == doctest::Approx(100e3 - last[u]));
+  // The platens hold the specimen through the membrane (beads slide, do not roll):
+  // it stays centred (rolling beads let paper-scale specimens slide 0.13 m, session 5).
+  CHECK(r.summary["lateral_drift_max_m"].get<double>() < 0.05 * last[r.column("width_m")]);
+}
+
+// Two runs of the porebox binary (two processes, as a user reruns a figure).
+TEST_CASE("determinism: the same scene and seed give bit-identical series and results" * doctest::test_suite("slow")) {
+  const std::string base = (fs::temp_directory_path() / ("porebox_det_" + std::to_string(::getpid()))).string();
+  fs::remove_all(base);
+  auto run = [&](const std::string& tag) {
+    const std::string out = base + "/" + tag;
+    const std::string cmd = std::string(POREBOX_BINARY) + " run " + POREBOX_SOURCE_DIR +
+                            "/scenes/verify/undrained_small.json --quiet --out " + out +
+                            " --set shear.axial_strain_end=0.004 --set grains.count=120 --set membrane.beads=80 > /dev/null";
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    std::ifstream f(out + "/series.csv");
+    std::stringstream ss;
+    ss << f.rdbuf();
+    std::ifstream s(out + "/summary.json");
+    json summary = json::parse(s);
+    for (const char* timing : {"wall_time_s", "shear_wall_time_s", "ns_per_particle_step", "peak_memory_MB"}) summary.erase(timing);
+    return std::make_pair(ss.str(), summary);
+  };
+  const auto a = run("a"), b = run("b");
+  CHECK(a.first.size() > 1000);
+  CHECK(a.first == b.first);  // every byte of series.csv
+  CHECK(a.second == b.second);
+  fs::remove_all(base);
+}
+
+TEST_CASE("constant volume - reduced: the servo holds the area within 0.1% - u = sigma3 - sigma3'" * doctest::test_suite("slow")) {
+  const Run r = run_scene("scenes/default.json", "cv", {"--set", "shear.method=constant_volume", "--set",
+                                                        "shear.axial_strain_end=0.02"});
+  REQUIRE(r.code == 0);
+  CHECK(r.summary["area_error_max"].get<double>() < 1e-3);
+  double max_ev = 0;
+  for (const auto& row : r.rows) max_ev = std::max(max_ev, std::fabs(row[r.column("volumetric_strain")]));
+  CHECK(max_ev < 1e-3);
+  const auto& last = r.rows.back();
+  // The membrane stress holding the area is sigma3' = sigma3 - u.
+  CHECK(last[r.column("sigma3_eff_Pa")] == doctest::Approx(100e3 - last[r.column("pore_pressure_Pa")]));
+  CHECK(std::fabs(r.summary["pore_pressure_max_Pa"].get<double>()) > 1e3);
+}
+
+TEST_CASE("determinism inside one process: a second run of the same scene gives the same rows" * doctest::test_suite("slow")) {
+  const std::vector<std::string> shorter{"--set", "shear.axial_strain_end=0.004", "--set", "grains.count=120",
+                                         "--set", "membrane.beads=80"};
+  const Run a = run_scene("scenes/verify/undrained_small.json", "inproc_a", shorter);
+  const Run b = run_scene("scenes/verify/undrained_small.json", "inproc_b", shorter);
+  REQUIRE(a.code == 0);
+  REQUIRE(b.code == 0);
+  CHECK(a.rows.size() > 10);
+  CHECK(a.rows == b.rows);
+}
+
+TEST_CASE("frames: declared frames are rendered at their strains, fabric roses at output.fabric_strains") {
+  const std::string out = (fs::temp_directory_path() / ("porebox_frames_" + std::to_string(::getpid()))).string();
+  fs::remove_all(out);
+  std::ostringstream o, e;
+  const int code = cli_main({"run", std::string(POREBOX_SOURCE_DIR) + "/scenes/verify/undrained_small.json", "--out", out,
+                             "--quiet", "--set", "grains.count=120", "--set", "membrane.beads=80", "--set",
+                             "shear.axial_strain_end=0.006", "--set",
+                             R"(frames={"at_strains":[0.003,0.006],"field":"pore_pressure","width":400})", "--set",
+                             "output.fabric_strains=[0.002]", "--set", "output.plots=false"},
+                            o, e);
+  REQUIRE(code == 0);
+  for (const char* f : {"frames/frame_00.30pct.png", "frames/frame_00.60pct.png", "fabric/rose_00.20pct.png",
+                        "fabric/fabric_00.20pct.csv"})
+    CHECK_MESSAGE(fs::exists(out + "/" + f), f);
+  // A PNG of the declared width: bytes 16-19 of the IHDR hold it, big-endian.
+  std::ifstream png(out + "/frames/frame_00.60pct.png", std::ios::binary);
+  unsigned char h[24] = {};
+  png.read(reinterpret_cast<char*>(h), 24);
+  CHECK((h[16] << 24 | h[17] << 16 | h[18] << 8 | h[19]) == 400);
+  CHECK_FALSE(fs::exists(out + "/plots.gp"));  // output.plots = false
+  std::ifstream csv(out + "/fabric/fabric_00.20pct.csv");
+  std::string line;
+  int rows = -1;
+  while (std::getline(csv, line)) ++rows;
+  CHECK(rows == 36);  // 5-degree bins over [0, 180)
+  fs::remove_all(out);
+}
+
+TEST_CASE("area servo: proportional-integral in velocity form, no wind-up while the membrane cannot pull") {
+  const AreaServo s{5e7, 1e-3};
+  const double dt = 1e-6, A0 = 1.0;
+  double e_prev = 0;
+  // A step of area strain 1e-4: the proportional part K e at once, plus dt / tau K e.
+  double p = s.update(1e5, A0 * (1 + 1e-4), A0, dt, e_prev);
+  CHECK(p == doctest::Approx(1e5 + 5e7 * 1e-4 * (1 + dt / 1e-3)).epsilon(1e-12));
+  CHECK(e_prev == doctest::Approx(1e-4));
+  // Held there: only the integral part adds.
+  const double p2 = s.update(p, A0 * (1 + 1e-4), A0, dt, e_prev);
+  CHECK(p2 - p == doctest::Approx(5e7 * 1e-4 * dt / 1e-3).epsilon(1e-9));
+  // Contracting far: p clamps at 0 and stays there however long (nothing stored).
+  for (int k = 0; k < 1000; ++k) p = s.update(p, A0 * (1 - 1e-2), A0, dt, e_prev);
+  CHECK(p == 0.0);
+  // The area comes back above A0: p answers at once with K times the change.
+  p = s.update(p, A0 * (1 + 1e-4), A0, dt, e_prev);
+  CHECK(p == doctest::Approx(5e7 * (1e-4 + 1e-2) + 5e7 * 1e-4 * dt / 1e-3).epsilon(1e-9));
+}
+
+// The reproducer of session 4's "corner pinch" (notes/repro): with rolling beads this
+// specimen slid 0.13 m sideways between the platens and stopped unstable at 7.3%.
+TEST_CASE("paper scale: the corner-pinch specimen of session 4 stays between the platens past 7.3% (test 3)" * doctest::test_suite("slow")) {
+  const std::string spec = std::string("specimen.file=\"") + POREBOX_SOURCE_DIR + "/notes/repro/test3_corner_pinch.specimen\"";
+  const Run r = run_scene("scenes/paper/test3_undrained_coupled.json", "pinch",
+                          {"--set", spec, "--set", "specimen.same_preparation=false", "--set", "shear.axial_strain_end=0.075",
+                           "--set", "frames=null", "--set", "output.fabric_strains=[]", "--set", "output.plots=false"});
+  REQUIRE(r.code == 0);
+  CHECK(r.summary["status"] == "completed");
+  CHECK(r.summary["axial_strain_final"].get<double>() >= 0.075);
+  CHECK(r.summary["lateral_drift_max_m"].get<double>() < 0.01);  // 1.2 mm measured; 0.13 m with rolling beads
+}

@@ -1,0 +1,185 @@
+// The implicit pore-pressure solve: Terzaghi's 1D consolidation against the series
+// solution, mass balance, and the paper's fixed-point iteration.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "fluid/pressure_solver.h"
+#include "paper/verification_cases.h"
+
+using namespace porebox;
+
+namespace {
+
+
+struct Column {
+  FlowCells cells;
+  double cv;  // consolidation coefficient k B / gamma_w, m^2/s
+};
+
+Column column(int ny, double H) {
+  Column c;
+  c.cells.nx = 1;
+  c.cells.ny = ny;
+  c.cells.dx = 0.05;
+  c.cells.dy = H / ny;
+  const double k = 1e-5, B = 1e8;
+  c.cells.volume.assign(ny, c.cells.dx * c.cells.dy);
+  c.cells.modulus.assign(ny, B);
+  c.cells.conductivity.assign(ny, k);
+  c.cells.drained_top = true;
+  c.cv = k * B / c.cells.unit_weight;
+  return c;
+}
+
+// Max error of the pressure profile over u0 at Tv, and the error in U.
+void terzaghi_errors(int ny, double alpha, int steps, double Tv_end, double& profile_error, double& u_error) {
+  TerzaghiCase c;
+  c.cells_x = 1;
+  c.cells_y = ny;
+  c.width = 0.05;
+  c.alpha = alpha;
+  c.steps = steps;
+  c.time_factor = Tv_end;
+  const TerzaghiResult r = terzaghi_consolidation(c);
+  REQUIRE_FALSE(r.diverged);
+  profile_error = r.max_error;
+  u_error = r.degree_error;
+}
+
+}  // namespace
+
+TEST_CASE("Terzaghi 1D consolidation: profile and degree of consolidation within 1% at a fine grid") {
+  for (double Tv : {0.05, 0.2, 0.5}) {
+    double profile, degree;
+    terzaghi_errors(96, 0.6, 2000, Tv, profile, degree);
+    INFO("Tv = " << Tv << ": max profile error " << profile << ", error in U " << degree);
+    CHECK(profile < 0.01);
+    CHECK(degree < 0.01);
+  }
+}
+
+TEST_CASE("Terzaghi: the error for each grid size and time step (printed), falling with refinement") {
+  // Max profile error / u0 and error in U at Tv = 0.2, alpha = 0.6, for the grid
+  // sizes of the paper's 6 rows up to 96, and 200 or 2000 steps to Tv = 0.2.
+  double previous = 1.0;
+  for (int ny : {6, 12, 24, 48, 96}) {
+    double p200, d200, p2000, d2000;
+    terzaghi_errors(ny, 0.6, 200, 0.2, p200, d200);
+    terzaghi_errors(ny, 0.6, 2000, 0.2, p2000, d2000);
+    MESSAGE("Terzaghi rows " << ny << ": profile error " << p200 << " (200 steps), " << p2000
+                             << " (2000 steps); error in U " << d200 << ", " << d2000);
+    CHECK(p2000 <= previous);
+    previous = p2000;
+  }
+}
+
+TEST_CASE("Terzaghi: the error falls as the grid is refined") {
+  double coarse, fine, d1, d2;
+  terzaghi_errors(6, 0.6, 2000, 0.2, coarse, d1);
+  terzaghi_errors(48, 0.6, 2000, 0.2, fine, d2);
+  INFO("6 rows: " << coarse << ", 48 rows: " << fine);
+  CHECK(fine < coarse / 4);
+}
+
+TEST_CASE("closed cells: the fluid taken in sums to zero (mass balance) for both solvers") {
+  FlowCells c;
+  c.nx = 3;
+  c.ny = 6;
+  c.dx = c.dy = 0.033;
+  for (int i = 0; i < 18; ++i) {
+    c.volume.push_back(c.dx * c.dy * (0.7 + 0.02 * i));
+    c.modulus.push_back(5e9 + 1e8 * i);
+    c.conductivity.push_back(1e-5 * (1 + 0.1 * (i % 4)));
+  }
+  std::vector<double> u, out;
+  for (int i = 0; i < 18; ++i) u.push_back(1e4 * std::sin(i));
+  PressureSolver s;
+  for (const char* method : {"direct", "cg", "fixed_point"}) {
+    const FlowResult r = s.solve(c, u, 2e-6, 0.6, method, 10, out);
+    double pore = 0;
+    for (double v : c.volume) pore += 0.2 * v;
+    INFO(method);
+    CHECK(std::fabs(r.storage) / pore < 1e-12);
+    CHECK(r.boundary_inflow == 0.0);
+  }
+}
+
+TEST_CASE("fixed-point iteration converges to the direct solution where it is stable") {
+  Column c = column(6, 0.2);
+  std::vector<double> u{0, 2e4, 5e4, 1e5, 1e5, 1e5}, direct, fixed;
+  PressureSolver s;
+  const double dt = 1e-4;
+  s.solve(c.cells, u, dt, 0.6, "direct", 0, direct);
+  s.solve(c.cells, u, dt, 0.6, "fixed_point", 60, fixed);
+  for (int i = 0; i < 6; ++i) CHECK(fixed[i] == doctest::Approx(direct[i]).epsilon(1e-9));
+  std::vector<double> cg;
+  s.solve(c.cells, u, dt, 0.6, "cg", 0, cg);
+  for (int i = 0; i < 6; ++i) CHECK(cg[i] == doctest::Approx(direct[i]).epsilon(1e-9));
+}
+
+// A 24 x 48 grid whose conductivities and volumes drift by `drift` per step, as in
+// shear; u the previous step's answer.
+static FlowCells drifting_cells(int step, double drift) {
+  FlowCells c;
+  c.nx = 24;
+  c.ny = 48;
+  c.dx = c.dy = 0.1 / 24;
+  for (int i = 0; i < c.nx * c.ny; ++i) {
+    const double wobble = 1 + drift * step * std::sin(0.37 * i);
+    c.volume.push_back(c.dx * c.dy * (0.8 + 0.2 * std::cos(i)) * wobble);
+    c.modulus.push_back(4e9);
+    c.conductivity.push_back(1e-5 * (1 + 0.5 * std::sin(1.3 * i)) * (2 - wobble));
+  }
+  return c;
+}
+
+TEST_CASE("direct solve: kept factors refined while the matrix drifts, within 1e-11 of a fresh factorisation") {
+  PressureSolver kept;
+  std::vector<double> u(24 * 48), ours, fresh_u;
+  for (int i = 0; i < int(u.size()); ++i) u[i] = 1e5 * std::sin(0.1 * i);
+  const double dt = 1e-4;  // large enough that the flow terms matter against storage
+  const int steps = 40;
+  for (int s = 0; s < steps; ++s) {
+    const FlowCells c = drifting_cells(s, 1e-4);
+    kept.solve(c, u, dt, 0.6, "direct", 0, ours);
+    PressureSolver fresh;
+    fresh.solve(c, u, dt, 0.6, "direct", 0, fresh_u);
+    double err = 0, scale = 0;
+    for (std::size_t i = 0; i < u.size(); ++i) {
+      err = std::max(err, std::fabs(ours[i] - fresh_u[i]));
+      scale = std::max(scale, std::fabs(fresh_u[i]));
+    }
+    CHECK(err <= 1e-11 * scale);
+    u = ours;
+  }
+  CHECK(kept.direct_solves() == steps);
+  CHECK(kept.factorisations() < steps / 4);  // refactorised only when refinement slows
+  // A large jump is refactorised, not refined badly.
+  const long long before = kept.factorisations();
+  kept.solve(drifting_cells(1, 0.3), u, dt, 0.6, "direct", 0, ours);
+  PressureSolver fresh;
+  fresh.solve(drifting_cells(1, 0.3), u, dt, 0.6, "direct", 0, fresh_u);
+  for (std::size_t i = 0; i < u.size(); ++i) CHECK(ours[i] == doctest::Approx(fresh_u[i]).epsilon(1e-11));
+  CHECK(kept.factorisations() == before + 1);
+}
+
+TEST_CASE("direct solve: a solver restored from the kept matrix continues bit for bit (checkpoints)") {
+  PressureSolver a;
+  std::vector<double> u(24 * 48), ua, ub;
+  for (int i = 0; i < int(u.size()); ++i) u[i] = 1e5 * std::cos(0.05 * i);
+  for (int s = 0; s < 5; ++s) {
+    a.solve(drifting_cells(s, 1e-4), u, 1e-4, 0.6, "direct", 0, ua);
+    u = ua;
+  }
+  PressureSolver b;
+  b.restore_factors(a.factored_values());
+  for (int s = 5; s < 15; ++s) {
+    const FlowCells c = drifting_cells(s, 1e-4);
+    std::vector<double> u_a = u, u_b = u;
+    a.solve(c, u_a, 1e-4, 0.6, "direct", 0, ua);
+    b.solve(c, u_b, 1e-4, 0.6, "direct", 0, ub);
+    CHECK(ua == ub);
+    u = ua;
+  }
+}

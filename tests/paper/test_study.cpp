@@ -1,0 +1,211 @@
+// `porebox study`: the variants' errors against closed forms and reference runs, the
+// emitted jobs run by GNU parallel and collected, and bad study files refused.
+#include <doctest/doctest.h>
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "paper/report.h"
+#include "scene/scene_fields.h"
+
+using namespace porebox;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string temp_dir(const std::string& name) {
+  const auto d = fs::temp_directory_path() / ("porebox_study_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d.string();
+}
+
+// Runs a shell command; returns its exit code, its output in `out`.
+int shell(const std::string& command, std::string* out = nullptr) {
+  const std::string log = fs::temp_directory_path() / ("porebox_study_log_" + std::to_string(::getpid()));
+  const int status = std::system((command + " > " + log + " 2>&1").c_str());
+  std::ifstream in(log);
+  std::stringstream s;
+  s << in.rdbuf();
+  if (out) *out = s.str();
+  fs::remove(log);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+}
+
+std::string binary() { return std::string("'") + POREBOX_BINARY + "'"; }
+
+std::string write(const std::string& path, const std::string& text) {
+  std::ofstream(path) << text;
+  return path;
+}
+
+json read_json(const std::string& path) {
+  std::ifstream in(path);
+  return json::parse(in);
+}
+
+const json& variant(const json& study, const std::string& id) {
+  for (const json& v : study["variants"])
+    if (v["id"] == id) return v;
+  FAIL("no variant " << id);
+  static json none;
+  return none;
+}
+
+const char* kTerzaghi = R"({
+  "name": "terzaghi_test",
+  "kind": "terzaghi",
+  "base": { "steps": 2000 },
+  "curves": [
+    { "label": "grid", "vary": { "cells_x": [1, 1, 1], "cells_y": [6, 12, 24] } },
+    { "label": "fixed point at a large dt", "with": { "cells_x": 12, "cells_y": 24, "steps": 20, "solver": "fixed_point" },
+      "vary": { "iterations": [1, 10] } },
+    { "label": "direct at that dt", "with": { "cells_x": 12, "cells_y": 24, "steps": 20 }, "vary": { "alpha": [0.6] } }
+  ]
+})";
+
+}  // namespace
+
+TEST_CASE("study terzaghi: errors against the series solution fall with the grid, and the fixed point diverges where the direct solve does not") {
+  const std::string dir = temp_dir("terzaghi");
+  const std::string file = write(dir + "/study.json", kTerzaghi);
+  std::string out;
+  REQUIRE(shell(binary() + " study " + file + " --out " + dir + "/run --quiet", &out) == 0);
+  INFO(out);
+  const json s = read_json(dir + "/run/study.json");
+  CHECK(s["missing"] == 0);
+  const double e6 = variant(s, "c0v0")["pressure_rms_error"], e12 = variant(s, "c0v1")["pressure_rms_error"],
+               e24 = variant(s, "c0v2")["pressure_rms_error"];
+  CHECK(e12 < e6 / 2.5);  // second order in space: about 4x per halving
+  CHECK(e24 < e12 / 2.5);
+  CHECK(e24 < 5e-4);
+  for (const char* id : {"c1v0", "c1v1"}) {
+    CHECK(variant(s, id)["status"] == "diverged");
+    CHECK(variant(s, id)["fixed_point_bound"].get<double>() > 1);
+  }
+  CHECK(variant(s, "c2v0")["status"] == "completed");
+  CHECK(variant(s, "c2v0")["pressure_rms_error"].get<double>() < 1e-2);
+  // study.csv: a header and one row per variant.
+  std::ifstream csv(dir + "/run/study.csv");
+  std::string line;
+  int rows = -1;
+  while (std::getline(csv, line)) ++rows;
+  CHECK(rows == 6);
+}
+
+TEST_CASE("study --emit-jobs: GNU parallel runs the commands, --collect gives the same errors") {
+  std::string version;
+  REQUIRE_MESSAGE(shell("parallel --version", &version) == 0, "GNU parallel is needed (tools/bootstrap installs it)");
+  const std::string dir = temp_dir("emit");
+  const std::string file = write(dir + "/study.json", kTerzaghi);
+  REQUIRE(shell(binary() + " study " + file + " --out " + dir + "/direct --quiet") == 0);
+  std::string out;
+  REQUIRE(shell(binary() + " study " + file + " --emit-jobs --out " + dir + "/jobs", &out) == 0);
+  CHECK(out.find("parallel --jobs") != std::string::npos);
+  std::ifstream jobs(dir + "/jobs/jobs.txt");
+  std::string line;
+  int lines = 0;
+  while (std::getline(jobs, line)) {
+    ++lines;
+    CHECK(line.find("'--variant' 'c") != std::string::npos);
+  }
+  CHECK(lines == 6);
+  // Collecting before the jobs ran: every variant missing, exit 1.
+  CHECK(shell(binary() + " study " + file + " --collect " + dir + "/jobs") == 1);
+  REQUIRE(shell("parallel --will-cite --jobs 2 < " + dir + "/jobs/jobs.txt", &out) == 0);
+  REQUIRE(shell(binary() + " study " + file + " --collect " + dir + "/jobs", &out) == 0);
+  const json a = read_json(dir + "/direct/study.json"), b = read_json(dir + "/jobs/study.json");
+  REQUIRE(a["variants"].size() == b["variants"].size());
+  for (std::size_t i = 0; i < a["variants"].size(); ++i) {
+    const json& x = a["variants"][i];
+    const json& y = b["variants"][i];
+    INFO(x["id"]);
+    CHECK(x["status"] == y["status"]);
+    for (const char* k : {"pressure_rms_error", "pressure_max_error", "degree_error", "fixed_point_bound"})
+      if (x.contains(k)) CHECK(x[k] == y[k]);  // deterministic: identical, not close
+  }
+}
+
+TEST_CASE("study two_disk: second-order convergence of the undamped contact duration to pi sqrt(m_eff/kn)") {
+  const std::string dir = temp_dir("two_disk");
+  const std::string file = write(dir + "/study.json", R"({
+    "name": "two_disk_test", "kind": "two_disk",
+    "curves": [ { "label": "undamped", "vary": { "dt_fraction": [0.01, 0.05, 0.1] } } ] })");
+  REQUIRE(shell(binary() + " study " + file + " --out " + dir + "/run --quiet") == 0);
+  const json s = read_json(dir + "/run/study.json");
+  const double e05 = variant(s, "c0v1")["duration_error_exact"], e10 = variant(s, "c0v2")["duration_error_exact"];
+  CHECK(e05 < 2e-3);
+  CHECK(e10 / e05 == doctest::Approx(4).epsilon(0.25));  // error ~ dt^2
+  CHECK(variant(s, "c0v0")["duration_error"] == 0.0);    // the reference
+  CHECK(variant(s, "c0v1")["restitution_error"].get<double>() < 1e-3);
+}
+
+TEST_CASE("study scene: variants sheared from one specimen - errors against the reference run" * doctest::test_suite("slow")) {
+  const std::string dir = temp_dir("scene");
+  const std::string file = write(dir + "/study.json", std::string(R"({
+    "name": "scene_test", "kind": "scene",
+    "base": { "scene": ")") + POREBOX_SOURCE_DIR + R"(/scenes/verify/undrained_small.json",
+              "set": { "shear.axial_strain_end": 0.004 } },
+    "curves": [ { "label": "dt", "vary": { "time.safety": [0.1, 0.2] } } ] })");
+  std::string out;
+  REQUIRE(shell(binary() + " study " + file + " --out " + dir + "/run --quiet", &out) == 0);
+  INFO(out);
+  const json s = read_json(dir + "/run/study.json");
+  const json& ref = variant(s, "c0v0");
+  const json& v = variant(s, "c0v1");
+  CHECK(ref["status"] == "completed");
+  CHECK(v["status"] == "completed");
+  CHECK(ref["sin_phi_peak_error"] == 0.0);
+  CHECK(v["dt_s"].get<double>() == doctest::Approx(2 * ref["dt_s"].get<double>()));
+  for (const char* k : {"sin_phi_peak_error", "deviator_curve_error", "pore_pressure_curve_error"}) {
+    INFO(k);
+    CHECK(std::isfinite(v[k].get<double>()));
+    CHECK(v[k].get<double>() < 0.5);
+  }
+  // Both sheared the one specimen the study prepared.
+  CHECK(fs::exists(dir + "/run/specimen.bin"));
+  for (const char* id : {"c0v0", "c0v1"})
+    CHECK(read_json(dir + "/run/variants/" + id + "/summary.json")["void_ratio_initial"] ==
+          read_json(dir + "/run/variants/c0v0/summary.json")["void_ratio_initial"]);
+}
+
+TEST_CASE("bad study files: exit 2 naming the file, the JSON path and what was expected") {
+  const std::string dir = temp_dir("bad");
+  struct Case {
+    const char* text;
+    const char* expect;
+  };
+  const Case cases[] = {
+      {R"({"name": "x", "kind": "terzaghi", "curves": [], "extra": 1})", "/extra"},
+      {R"({"name": "x", "kind": "magic", "curves": []})", "/kind"},
+      {R"({"name": "x y", "kind": "terzaghi", "curves": [{"label": "a", "vary": {"steps": [1]}}]})", "/name"},
+      {R"({"name": "x", "kind": "terzaghi", "curves": []})", "/curves"},
+      {R"({"name": "x", "kind": "terzaghi", "curves": [{"label": "a", "vary": {"cells_x": [1, 2], "cells_y": [3]}}]})",
+       "/curves/0/vary/cells_y"},
+      {R"({"name": "x", "kind": "terzaghi", "curves": [{"label": "a", "vary": {"cells_x": [0]}}]})", "cells_x"},
+      {R"({"name": "x", "kind": "terzaghi", "curves": [{"label": "a", "vary": {"cels_x": [2]}}]})", "cels_x"},
+      {R"({"name": "x", "kind": "two_disk", "curves": [{"label": "a", "vary": {"dt_fraction": [0.1]}, "reference": 3}]})",
+       "/curves/0/reference"},
+      {R"({"name": "x", "kind": "scene", "base": {"scene": "nowhere.json"}, "curves": [{"label": "a", "vary": {"time.safety": [0.1]}}]})",
+       "nowhere.json"},
+      {R"({"name": "x", "kind": "terzaghi", "curves": [)", "valid JSON"},
+  };
+  int n = 0;
+  for (const Case& c : cases) {
+    const std::string file = write(dir + "/bad" + std::to_string(n++) + ".json", c.text);
+    std::string out;
+    INFO(c.text);
+    CHECK(shell(binary() + " study " + file + " --out " + dir + "/out", &out) == 2);
+    CHECK(out.find(file) != std::string::npos);
+    CHECK(out.find(c.expect) != std::string::npos);
+    CHECK_FALSE(fs::exists(dir + "/out"));  // nothing written
+  }
+  const std::string ok = write(dir + "/ok.json", kTerzaghi);
+  std::string out;
+  CHECK(shell(binary() + " study " + ok + " --variant c9v9 --out " + dir + "/out", &out) == 2);
+  CHECK(out.find("no variant c9v9") != std::string::npos);
+}

@@ -1,0 +1,170 @@
+// Checkpoints: a run killed (SIGKILL) or stopped (SIGINT) while shearing and resumed
+// gives the same bytes as the run left alone; bad checkpoints are clear errors.
+#include <doctest/doctest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <fcntl.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "sim/checkpoint.h"
+#include "app/cli.h"
+#include "scene/scene_fields.h"
+
+using namespace porebox;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string temp_dir(const std::string& name) {
+  const auto d = fs::temp_directory_path() / ("porebox_ck_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d.string();
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+int lines(const std::string& path) {
+  std::ifstream in(path);
+  std::string l;
+  int n = 0;
+  while (std::getline(in, l)) ++n;
+  return n;
+}
+
+// summary.json without what differs between any two runs (wall times) or says it resumed.
+json comparable_summary(const std::string& dir) {
+  json s = json::parse(slurp(dir + "/summary.json"));
+  for (const char* k : {"wall_time_s", "shear_wall_time_s", "ns_per_particle_step", "resumed_from_step", "peak_memory_MB"}) s.erase(k);
+  return s;
+}
+
+// Runs porebox with `args` (stdout and stderr to `log`), waits until the run's
+// series.csv has `rows` rows, sends `sig`, and returns the exit code.
+int run_and_signal(const std::vector<std::string>& args, const std::string& series, int rows, int sig,
+                   const std::string& log) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::vector<char*> argv;
+    static std::string bin = POREBOX_BINARY;
+    argv.push_back(bin.data());
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(fd, 1);
+    ::dup2(fd, 2);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  for (int i = 0; i < 6000 && lines(series) < rows + 1; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ::kill(pid, sig);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+const std::vector<std::string> kSmall{"--quiet", "--set", "grains.count=120", "--set", "membrane.beads=80",
+                                      "--set", "shear.axial_strain_end=0.01", "--set",
+                                      "output.fabric_strains=[0,0.005,0.01]", "--set", "output.plots=false"};
+
+std::vector<std::string> run_args(const std::string& scene, const std::string& out, std::vector<std::string> extra) {
+  std::vector<std::string> a{"run", std::string(POREBOX_SOURCE_DIR) + "/" + scene, "--out", out};
+  a.insert(a.end(), kSmall.begin(), kSmall.end());
+  a.insert(a.end(), extra.begin(), extra.end());
+  return a;
+}
+
+int cli(std::vector<std::string> args, std::string* err_text = nullptr) {
+  std::ostringstream o, e;
+  const int code = cli_main(args, o, e);
+  if (err_text) *err_text = e.str();
+  return code;
+}
+
+}  // namespace
+
+TEST_CASE("resume after SIGKILL (coupled - with fluid): series - summary and fabric equal the uninterrupted run's" * doctest::test_suite("slow")) {
+  const std::string d = temp_dir("kill");
+  const std::string scene = "scenes/verify/undrained_small.json";
+  REQUIRE(cli(run_args(scene, d + "/whole", {})) == 0);
+  const int code = run_and_signal(run_args(scene, d + "/killed", {"--checkpoint-every", "400"}), d + "/killed/series.csv",
+                                  30, SIGKILL, d + "/log");
+  REQUIRE(code == 128 + SIGKILL);
+  REQUIRE(fs::exists(d + "/killed/checkpoint.pbox"));
+  CHECK(lines(d + "/killed/series.csv") < lines(d + "/whole/series.csv"));
+  REQUIRE(cli({"resume", d + "/killed", "--quiet"}) == 0);
+  CHECK(slurp(d + "/killed/series.csv") == slurp(d + "/whole/series.csv"));
+  CHECK(comparable_summary(d + "/killed") == comparable_summary(d + "/whole"));
+  for (const char* f : {"fabric/fabric_00.50pct.csv", "fabric/fabric_01.00pct.csv"})
+    CHECK_MESSAGE(slurp(d + "/killed/" + f) == slurp(d + "/whole/" + f), f);
+  CHECK_FALSE(fs::exists(d + "/killed/checkpoint.pbox"));  // completed: nothing left to resume
+  std::string err;
+  CHECK(cli({"resume", d + "/killed"}, &err) == kExitBadInput);
+  CHECK(err.find("the run completed: nothing to resume") != std::string::npos);
+  fs::remove_all(d);
+}
+
+TEST_CASE("SIGINT while shearing (constant volume): checkpoint - exit 130 - how to resume - resumed run identical" * doctest::test_suite("slow")) {
+  const std::string d = temp_dir("int");
+  const std::string scene = "scenes/default.json";
+  const std::vector<std::string> cv{"--set", "shear.method=constant_volume"};
+  REQUIRE(cli(run_args(scene, d + "/whole", cv)) == 0);
+  const int code = run_and_signal(run_args(scene, d + "/stopped", cv), d + "/stopped/series.csv", 25, SIGINT, d + "/log");
+  REQUIRE(code == 130);
+  const std::string log = slurp(d + "/log");
+  CHECK(log.find("checkpoint written; continue with: porebox resume " + d + "/stopped") != std::string::npos);
+  CHECK(json::parse(slurp(d + "/stopped/summary.json"))["status"] == "interrupted");
+  REQUIRE(cli({"resume", d + "/stopped", "--quiet"}) == 0);
+  CHECK(slurp(d + "/stopped/series.csv") == slurp(d + "/whole/series.csv"));
+  CHECK(comparable_summary(d + "/stopped") == comparable_summary(d + "/whole"));
+  fs::remove_all(d);
+}
+
+TEST_CASE("resume refuses a changed scene, a missing or damaged checkpoint, with the reason") {
+  const std::string d = temp_dir("refuse");
+  const std::string scene = "scenes/default.json";
+  const int code = run_and_signal(run_args(scene, d + "/r", {}), d + "/r/series.csv", 10, SIGTERM, d + "/log");
+  REQUIRE(code == 143);
+  const std::string ck = slurp(d + "/r/checkpoint.pbox");
+  REQUIRE(ck.size() > 1000);
+  std::string err;
+  // Truncated.
+  std::ofstream(d + "/r/checkpoint.pbox", std::ios::binary) << ck.substr(0, ck.size() / 2);
+  CHECK(cli({"resume", d + "/r"}, &err) == kExitBadInput);
+  CHECK(err.find(d + "/r/checkpoint.pbox: truncated checkpoint") != std::string::npos);
+  // Another format version.
+  std::string v2 = ck;
+  v2[8] = 7;
+  std::ofstream(d + "/r/checkpoint.pbox", std::ios::binary) << v2;
+  CHECK(cli({"resume", d + "/r"}, &err) == kExitBadInput);
+  CHECK(err.find("checkpoint format version 7; this porebox reads version 2 (run the scene again)") != std::string::npos);
+  // A specimen file is not a checkpoint.
+  fs::copy_file(d + "/r/specimen.bin", d + "/r/checkpoint.pbox", fs::copy_options::overwrite_existing);
+  CHECK(cli({"resume", d + "/r"}, &err) == kExitBadInput);
+  CHECK(err.find("not a porebox checkpoint (no PBOXCKPT header)") != std::string::npos);
+  // The scene changed since.
+  std::ofstream(d + "/r/checkpoint.pbox", std::ios::binary) << ck;
+  json s = json::parse(slurp(d + "/r/scene.json"));
+  s["shear"]["strain_rate"] = 0.25;
+  std::ofstream(d + "/r/scene.json") << s.dump(2);
+  CHECK(cli({"resume", d + "/r"}, &err) == kExitBadInput);
+  CHECK(err.find("was written for another scene") != std::string::npos);
+  // No checkpoint at all.
+  fs::remove(d + "/r/checkpoint.pbox");
+  CHECK(cli({"resume", d + "/r"}, &err) == kExitBadInput);
+  CHECK(err.find("checkpoint.pbox does not exist") != std::string::npos);
+  fs::remove_all(d);
+}
