@@ -62,9 +62,8 @@ CaseTime run_case(const Scene& scene, const SpecimenState& spec, double dt, int 
       apply_confining_pressure(w, a.ring, 100e3);
     load += Clock::now() - f0;
     w.integrate(dt);
-    // Timed on a stable run only: at a step above the case's own stable one (24 x 48
-    // cells at 2e-6 s until session 5) the grains fly apart and the broad phase's pair
-    // search (AddPair, 54% of that profile) is what gets timed.
+    // Timed on a stable run only: at a step above the case's own stable one the grains
+    // fly apart and the broad phase's pair search is what gets timed.
     if ((s + 1) % 100 == 0) check_stability(a, "bench", {});
   }
   const double secs = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -79,7 +78,7 @@ CaseTime run_case(const Scene& scene, const SpecimenState& spec, double dt, int 
 // links and no pressure; without the forces the packing, consolidated at 100 kPa
 // with micrometre overlaps, springs apart within 500 steps (coordination 3.6 -> 0.07)
 // and LAMMPS times a loose gas; without the bonds the beads, pushed and unlinked, are
-// squeezed out between the grains (session 6). The bonds are harmonic, stiffness
+// squeezed out between the grains. The bonds are harmonic, stiffness
 // 2K = 1e8 N/m (the contacts'), each at rest at its present length (PATH.bonds holds
 // their bond_coeff lines); unlike porebox's tension-only links they also push.
 void export_lammps(const SpecimenState& spec, const Scene& scene, const std::string& path) {

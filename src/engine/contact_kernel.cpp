@@ -25,8 +25,8 @@ const std::vector<ContactRecord>& DemWorld::records() const {
 }
 
 // Written field by field into the vector's own storage: a record built on the stack
-// and copied in stalled the store-to-load forwarding (its bool is a narrow store read
-// back as part of a wide copy), 17% of the contact pass (perf annotate).
+// and copied in stalls the store-to-load forwarding (its bool is a narrow store read
+// back as part of a wide copy).
 void DemWorld::record_contact(int a, int b, Vec2 n, Vec2 point, const ContactForce& f, double overlap) {
   ContactRecord& r = contacts_.emplace_back();
   r.a = a;
@@ -153,12 +153,11 @@ bool DemWorld::evaluate_contact(Pair p, double dt) {
   *p.home = p.shear;
   // A pair that does not touch is kept without Box2D's AABB test except every
   // kProximityTestEvery steps: the test reads two fixtures and two tree nodes, four
-  // cache misses on a large specimen (27% of a step with 183k bodies, perf), and a
-  // pair kept a few steps after its boxes parted costs only its evaluation (its force
-  // is zero and its history already dropped). Which pairs exist, and when they go,
-  // changes no force (the sums are in fixed point, the histories reset on parting):
-  // at 64 steps rather than 16 the list walk is 4x rarer (about 2% of a step, session 6),
-  // and grains in a shear need some 10^4 steps to move their boxes apart.
+  // cache misses on a large specimen, and a pair kept a few steps after its boxes
+  // parted costs only its evaluation (its force is zero and its history already
+  // dropped). Which pairs exist, and when they go, changes no force (the sums are in
+  // fixed point, the histories reset on parting); grains in a shear need some 10^4
+  // steps to move their boxes apart.
   return touching || proximity_pass_ % kProximityTestEvery != 0;
 }
 
@@ -202,7 +201,7 @@ void DemWorld::compute_contact_forces(double dt) {
   } else {
     append_new_pairs();
     // The pairs' bodies a few pairs ahead asked for while this one is evaluated: on a
-    // large specimen their state is out of cache (perf, 183k bodies).
+    // large specimen their state is out of cache.
     constexpr std::size_t ahead = 8;
     for (std::size_t k = pairs_.size(); k-- > 0;) {
       if (k >= ahead) {

@@ -50,8 +50,8 @@ inline ContactForce contact_force(const PairLaw& law, double overlap, double vn,
 // PFC local (non-viscous) damping on one degree of freedom: the total force F is
 // reduced by alpha |F| against the velocity, F_damp = -alpha |F| sign(v).
 // sign(v) from two compares, not branches: v's sign is a coin toss for grains
-// jiggling about their mean motion, and the mispredicted branches were 40% of the
-// integration loop (perf annotate). Same bits as the branching form for finite F.
+// jiggling about their mean motion, so a branch mispredicts. Same bits as the
+// branching form for finite F.
 inline double locally_damped(double force, double velocity, double alpha) {
   const double sign = double(velocity > 0) - double(velocity < 0);
   return force - alpha * std::fabs(force) * sign;

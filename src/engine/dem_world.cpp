@@ -192,11 +192,10 @@ void DemWorld::set_wall_velocity(int id, double vx, double vy) {
 
 void DemWorld::refresh_pairs() { b2_->world->Step(0.0, 0, 0); }
 
-// Patch external-state: the island adds b2_->force[id] to the body's applied force and copies the
-// solved position and velocity into state_[id].x, y, vx, vy (HotState's first four
-// doubles), in the pass that already holds the body's record: porebox's own passes
-// over the 300-byte bodies before and after the step (ApplyForceToCenter, and the
-// read back) missed the caches on a large specimen, 15% of the step at 183k bodies.
+// Patch external-state: the island adds b2_->force[id] to the body's applied force and
+// copies the solved position and velocity into state_[id].x, y, vx, vy (HotState's
+// first four doubles), in the pass that already holds the body's record, so porebox
+// makes no passes of its own over the 300-byte bodies before and after the step.
 void DemWorld::point_box2d_at_state(int id) {
   static_assert(offsetof(HotState, y) == offsetof(HotState, x) + sizeof(double) &&
                     offsetof(HotState, vx) == offsetof(HotState, x) + 2 * sizeof(double) &&

@@ -87,10 +87,8 @@ class DemWorld {
   // dissipates the grains' fluctuations without resisting the deformation the
   // assembly is made to follow. Against rest it does resist it: the walls then carry
   // 10-25 kPa more than the grains at 0.5/s and sin phi' peak falls 0.02-0.04 per
-  // halving of the loading rate. (An affine frame from the walls and the mean lateral
-  // strain rate was tried too: near the rough platens the true field is not affine and
-  // damping pushed the end grains outwards until they extruded along the walls.)
-  // Beads are damped against rest in either case.
+  // halving of the loading rate (docs/decisions/damping-frame.md). Beads are damped
+  // against rest in either case.
   void set_damping_relative_to_neighbours(bool on) { damp_relative_ = on; }
 
   // --- energy (the run guard's blow-up check) --------------------------------------
@@ -140,9 +138,9 @@ class DemWorld {
   const std::vector<ContactRecord>& contacts() const { return records(); }
   std::vector<ContactRecord> contacts_in_pair_order() const;  // sorted by (a, b)
   // Whether the contact passes record their touching pairs (contacts(), elastic_energy(),
-  // unbalanced_ratio() read the records; on by default). Writing a record is 5% of a
-  // step, so a loop that reads them on some steps only turns it off for the others;
-  // reading records of a pass that made none throws std::logic_error.
+  // unbalanced_ratio() read the records; on by default). Writing records costs a pass
+  // over memory, so a loop that reads them on some steps only turns it off for the
+  // others; reading records of a pass that made none throws std::logic_error.
   void set_recording(bool on) { record_next_ = on; }
   bool recorded() const { return recorded_; }  // the last contact pass made records
   // A contact force beyond the fixed-point range (1e9 N) was seen: the run is unstable.
@@ -191,12 +189,12 @@ class DemWorld {
   struct Box2D;  // Box2D's world, bodies, joints and the force each body reads (box2d_world.h)
   int append_body(Kind kind, double radius, double density, double mass, double inertia, Vec2 normal,
                   double half_length);
-  // One of Box2D's proximity records (patch proximity-contacts) as the contact pass sees it: the two
-  // body ids ordered as the law wants them (the wall first, else the smaller id
-  // first) and the contact's history, held here while pairs_ is live and written
-  // back to its home in Box2D's contact before anything reads or destroys contacts
-  // (flush_histories): on a large specimen the contact objects are out of cache, and
-  // reading the history there was a quarter of the contact kernel (183k bodies, perf).
+  // One of Box2D's proximity records (patch proximity-contacts) as the contact pass
+  // sees it: the two body ids ordered as the law wants them (the wall first, else the
+  // smaller id first) and the contact's history, held here while pairs_ is live and
+  // written back to its home in Box2D's contact before anything reads or destroys
+  // contacts (flush_histories): on a large specimen the contact objects are out of
+  // cache, and the contiguous array is not.
   struct Pair {
     int a = 0, b = 0;
     double shear = 0;        // the tangential spring force, N

@@ -2,12 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include "base/constants.h"
 
 namespace porebox {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Integral of sqrt(r^2 - t^2) from -r to t (t in [-r, r]): the area of the half disk
 // Y >= 0 left of X = t.

@@ -115,7 +115,7 @@ void PoreFluid::step(const std::vector<Point>& bead_centres, double bead_radius,
 // membrane, in the grid's corners) holds a pore volume that one grain crossing its
 // face can double or empty, and its pressure increment (eq 6) then swings by MPa in
 // a step: an explicit grain-fluid coupling with such cells is unstable at any time
-// step (measured on 64 x 128 and 12 x 24 grids, issue 6). Each such cell is merged
+// step (measured on 64 x 128 and 12 x 24 grids). Each such cell is merged
 // with its neighbour of largest volume inside the specimen (the usual cut-cell
 // treatment): the group takes one volumetric strain over its summed volume, so their
 // pressure increments are equal; the flow solve still sees every cell.

@@ -2,18 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include "base/constants.h"
 
 namespace porebox {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 // clamp(floor(t), 0, n - 1) without floor (a libm call on the x86-64 baseline) and
 // without a branch: truncation agrees with floor for t >= 0, and everything below 0
 // clamps to 0 (NaN too: the max below returns its first operand unless the second is
-// greater). As a branch, the clamp at n - 1 depends on the grain's column and row
-// (cachegrind's branch model counted 0.8 mispredictions a grain there); measured, the
-// branch-free form is 2% of measure faster.
+// greater). As a branch, the clamp at n - 1 depends on the grain's column and row,
+// which a branch predictor cannot guess.
 inline int cell_index(double t, int n) {
   const double top = double(n - 1);
   const double below_top = top < t ? top : t;  // minsd
@@ -62,8 +61,8 @@ void PoreGrid::for_each_piece(double x, double y, double r, Span sp, F f) const 
   // grid lines it crosses (the span's outer lines lie beyond the disk: G is 0 or the
   // whole there, as at the grid's edges, where the cells reach to infinity), and each
   // cell's piece by inclusion-exclusion, G(X1, Y1) - G(X0, Y1) - G(X1, Y0) + G(X0, Y0):
-  // one quadrant per corner inside the disk's span and one segment per line, where
-  // four quadrants per cell took 40% of a 24 x 48 step (perf).
+  // one quadrant per corner inside the disk's span and one segment per line, rather
+  // than four quadrants per cell.
   const int ni = i1 - i0;
   const double full = kPi * r * r;
   std::vector<double>& lo = corner_lo_;
@@ -104,7 +103,7 @@ void PoreGrid::measure(const std::vector<Point>& boundary, double bead_radius, d
   dy_ = (y1 - y0) / ny_;
   inv_dx_ = 1.0 / dx_;
   inv_dy_ = 1.0 / dy_;
-  // Binning kept from step to step: a disk wholly inside one cell last step (82% of the
+  // Binning kept from step to step: a disk wholly inside one cell last step (most
   // grains on the paper's grid, most beads) is first tested against that cell as the
   // grid lies now (the grid moves with the specimen), and only a disk that left it or
   // straddles lines is binned afresh (span()). The test compares the disk's extent
@@ -149,7 +148,7 @@ void PoreGrid::measure(const std::vector<Point>& boundary, double bead_radius, d
     auto add = [&](int c, double a) {
       // Field by field: a piece built on the stack and copied in stalls the
       // store-to-load forwarding (a 4- and an 8-byte store read back as one 16-byte
-      // load), 17% of this function (perf annotate).
+      // load).
       GrainPiece& piece = pieces_.emplace_back();
       piece.cell = c;
       piece.area = a;

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include "base/constants.h"
 
 namespace porebox {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 }
 
 Anisotropy anisotropy_of(double xx, double yy, double xy) {

@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include "base/constants.h"
 
 namespace porebox {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 const Rgb kBead{0.35, 0.35, 0.38}, kWall{0.2, 0.2, 0.2}, kForce{0.05, 0.05, 0.05}, kArrow{0.85, 0.1, 0.1},
     kText{0, 0, 0}, kPlain{0.87, 0.80, 0.66};
 

@@ -3,12 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include "base/constants.h"
 
 namespace porebox {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // One rose of bin values (already scaled to [0, 1] of the radius) centred at (cx, cy).
 void rose(Image& img, double cx, double cy, double radius, const double* v, Rgb fill, const std::string& title,

@@ -6,12 +6,12 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include "base/constants.h"
 
 namespace porebox {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kWindow = 0.005;  // axial strain window of the smoothed curves (as the peak in summary.json)
 
 double deg(double sin_phi) { return std::asin(std::clamp(sin_phi, -1.0, 1.0)) * 180.0 / kPi; }

@@ -22,8 +22,7 @@ struct ReproduceOptions {
   bool progress = false;
   // Realisations per test: 1 = the scenes' own seeds; N > 1 adds seeds s + 1 .. s + N - 1
   // (new specimens) in out_dir/seed<k>/, and the report counts each observation's
-  // verdict over the N (one realisation decides near a threshold: session 4-5 runs
-  // flipped 8-10 of 12 between realisations).
+  // verdict over the N (verdicts near a threshold flip between realisations).
   int seeds = 1;
 };
 

@@ -5,11 +5,11 @@
 
 #include "engine/dem_world.h"
 #include "fluid/pressure_solver.h"
+#include "base/constants.h"
 
 namespace porebox {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 }
 
 double collision_duration_exact(const CollisionCase& c) {

@@ -113,7 +113,7 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
   while (true) {
     {
       // Contact records only on the steps that read them (a row, a snapshot, the
-      // stability check after this step): writing them is 5% of a step.
+      // stability check after this step): writing them costs a pass over memory.
       const double strain_now = (L.H0 - specimen_height(a)) / L.H0;  // as below: compute moves nothing
       const bool last_now = strain_now >= shear.axial_strain_end;
       w.set_recording(last_now || strain_now >= L.next_row || a.steps - L.last_row_step >= scene.output.series_every_steps ||

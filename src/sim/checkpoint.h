@@ -21,7 +21,7 @@
 
 namespace porebox {
 
-constexpr std::uint32_t kCheckpointFormatVersion = 2;  // 2: drift_max, area_strain_prev, the pressure solver's factored matrix (session 5)
+constexpr std::uint32_t kCheckpointFormatVersion = 2;  // 2: drift_max, area_strain_prev, the pressure solver's factored matrix
 
 // The shear loop's state besides the world (biaxial_test.cpp).
 struct ShearLoopState {

@@ -10,12 +10,12 @@
 #include "sim/run_guard.h"
 #include "scene/scene_load.h"
 #include "specimen/servo.h"
+#include "base/constants.h"
 
 namespace porebox {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kCheckEvery = 100;       // steps between equilibrium checks
 constexpr int kRowEvery = 500;         // steps between preparation.csv rows
 constexpr int kSettledChecks = 3;      // consecutive checks that must pass
@@ -139,7 +139,7 @@ std::string preparation_key(const Scene& scene) {
   json key = json::object();
   // Bumped whenever preparation or the specimen's definition changes, so specimen
   // files made by older code are prepared again rather than reused.
-  key["preparation_revision"] = 3;  // 3: generation at the grains' own step (session 5)
+  key["preparation_revision"] = 3;  // 3: generation at the grains' own step
   for (const char* k : {"seed", "gravity", "grains", "damping", "time", "generation", "walls", "membrane",
                         "consolidation"})
     if (full.contains(k)) key[k] = full[k];
@@ -167,9 +167,7 @@ SpecimenState prepare_specimen(const Scene& scene, double dt, double generation_
 
   Assembly a;
   // Grains and walls only until the membrane comes: the grains' own stable step, 2.2x
-  // the consolidation's. (Withdrawn in session 4, when tests 4-7 of `reproduce` then
-  // failed at a platen corner; the cause was the rolling beads, which let specimens
-  // slide sideways off the platens, fixed in session 5: the step was not at fault.)
+  // the consolidation's.
   a.dt = generation_time_step(scene, dt);
   a.world = std::make_unique<DemWorld>(scene.gravity[0], scene.gravity[1]);
   DemWorld& w = *a.world;

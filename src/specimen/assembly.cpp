@@ -5,11 +5,11 @@
 #include <map>
 
 #include "scene/scene_load.h"
+#include "base/constants.h"
 
 namespace porebox {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 PairLaw pair_law(const ContactMaterial& m, double dashpot) { return {m.kn, m.ks, m.friction, dashpot}; }
 }  // namespace

@@ -59,8 +59,8 @@ void configure_laws(DemWorld& world, const Scene& scene, double grain_friction);
 // on the stiffest spring. Throws SceneError if a given dt exceeds the critical one.
 double choose_time_step(const Scene& scene, const std::string& file);
 
-// The stable time step of each mechanism the scene has, s, and the smallest.
-// The stable time step of each mechanism (issue 6), s. The contact springs' is the
+// The stable time step of each mechanism the scene has, s, and the smallest. The
+// contact springs' is the
 // critical step itself (the scene's safety factor applies to it); the others already
 // carry their own factors.
 struct StableTimeSteps {

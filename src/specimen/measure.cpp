@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include "base/constants.h"
 
 namespace porebox {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 }
 
 double solid_area(const Assembly& a) {

@@ -3,11 +3,11 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include "base/constants.h"
 
 namespace porebox {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 }
 
 double membrane_bead_radius(const Membrane& params, double width, double height) {

@@ -27,9 +27,9 @@ struct WallServo {
 // takes) and tau the time over which an area error is worked off (many steps, so the
 // specimen's response keeps up). The proportional part K (e - e_prev) answers the area's
 // rate at once, which damps the loop; and because the clamp at p = 0 acts on p itself,
-// nothing winds up while the membrane cannot pull. (The integral alone, before
-// session 5, let a specimen that had liquefied (u = sigma3, p = 0) dilate by 3.4%
-// before p caught up, then overshoot to 4 MPa and crush it: test 8, seed 3.)
+// nothing winds up while the membrane cannot pull. An integral alone lets a specimen
+// that has liquefied (u = sigma3, p = 0) dilate by several percent before p catches
+// up, then overshoot to MPa and crush it.
 struct AreaServo {
   double stiffness = 5e7;   // K, Pa
   double time_constant = 1e-3;  // tau, s

@@ -194,3 +194,16 @@ TEST_CASE("every test case name is one CTest entry (no semicolon or comma, which
   }
   CHECK(names > 50);
 }
+
+TEST_CASE("docs/scene-keys.md is what porebox keys prints (tools/scene_keys_doc writes it)") {
+  const Result r = cli({"keys"});
+  REQUIRE(r.code == 0);
+  std::ifstream in(std::string(POREBOX_SOURCE_DIR) + "/docs/scene-keys.md");
+  REQUIRE(in);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string doc = text.str();
+  const auto table = doc.find("| key |");
+  REQUIRE(table != std::string::npos);
+  CHECK_MESSAGE(doc.substr(table) == r.out, "docs/scene-keys.md is out of date: run tools/scene_keys_doc");
+}

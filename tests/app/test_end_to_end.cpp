@@ -107,7 +107,7 @@ TEST_CASE("undrained coupled, reduced: void ratio near constant, pore pressure b
   CHECK(last[r.column("sin_phi")] == doctest::Approx((s1e - s3e) / (s1e + s3e)));
   CHECK(s3e == doctest::Approx(100e3 - last[u]));
   // The platens hold the specimen through the membrane (beads slide, do not roll):
-  // it stays centred (rolling beads let paper-scale specimens slide 0.13 m, session 5).
+  // it stays centred (rolling beads let paper-scale specimens slide 0.13 m).
   CHECK(r.summary["lateral_drift_max_m"].get<double>() < 0.05 * last[r.column("width_m")]);
 }
 
@@ -208,10 +208,10 @@ TEST_CASE("area servo: proportional-integral in velocity form, no wind-up while 
   CHECK(p == doctest::Approx(5e7 * (1e-4 + 1e-2) + 5e7 * 1e-4 * dt / 1e-3).epsilon(1e-9));
 }
 
-// The reproducer of session 4's "corner pinch" (notes/repro): with rolling beads this
-// specimen slid 0.13 m sideways between the platens and stopped unstable at 7.3%.
-TEST_CASE("paper scale: the corner-pinch specimen of session 4 stays between the platens past 7.3% (test 3)" * doctest::test_suite("slow")) {
-  const std::string spec = std::string("specimen.file=\"") + POREBOX_SOURCE_DIR + "/notes/repro/test3_corner_pinch.specimen\"";
+// The "corner pinch" specimen (tests/fixtures; decisions/beads-do-not-turn.md): with
+// rolling beads it slid 0.13 m sideways between the platens and stopped unstable at 7.3%.
+TEST_CASE("paper scale: the corner-pinch specimen stays between the platens past 7.3% (test 3)" * doctest::test_suite("slow")) {
+  const std::string spec = std::string("specimen.file=\"") + POREBOX_SOURCE_DIR + "/tests/fixtures/test3_corner_pinch.specimen\"";
   const Run r = run_scene("scenes/paper/test3_undrained_coupled.json", "pinch",
                           {"--set", spec, "--set", "specimen.same_preparation=false", "--set", "shear.axial_strain_end=0.075",
                            "--set", "frames=null", "--set", "output.fabric_strains=[]", "--set", "output.plots=false"});

@@ -7,12 +7,11 @@
 
 #include "engine/dem_world.h"
 #include "paper/verification_cases.h"
+#include "base/constants.h"
 
 using namespace porebox;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Two equal disks (r 2.3 mm, 2500 kg/m^3, kn 1e8 N/m) approaching head-on at +-v0.
 CollisionResult head_on(double alpha, double dt, double v0 = 0.1) {

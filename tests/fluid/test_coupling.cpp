@@ -8,13 +8,12 @@
 #include "sim/fluid_coupling.h"
 #include "specimen/measure.h"
 #include "support/small_specimen.h"
+#include "base/constants.h"
 
 using namespace porebox;
 using namespace porebox::testing;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // A 6 x 12 grid over a 0.06 x 0.12 m box with grains on a lattice (some straddling cells).
 PoreGrid lattice_grid(std::vector<GrainView>& grains) {

@@ -5,11 +5,11 @@
 #include <cmath>
 
 #include "fluid/geometry_areas.h"
+#include "base/constants.h"
 
 using namespace porebox;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 double numeric_disk_rect(double cx, double cy, double r, double x0, double y0, double x1, double y1) {
   // Midpoint rule on columns, exact chord per column: error ~ 1e-9 relative.

@@ -10,12 +10,11 @@
 #include "observe/image.h"
 #include "observe/local_strain.h"
 #include "observe/plot_scripts.h"
+#include "base/constants.h"
 
 using namespace porebox;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Disks of radius r on a lattice with spacing slightly under 2r (so neighbours overlap),
 // contacts found and forces computed once.

@@ -107,17 +107,15 @@ TEST_CASE("extreme: sigma3 = 1 kPa completes (consolidated at the dry preparatio
 }
 TEST_CASE("extreme: sigma3 = 10 MPa stops as unstable (overlap beyond half a radius)" * doctest::test_suite("slow")) {
   const Outcome r = run_extreme("sigma3_10MPa");
-  // A bead-grain overlap of 0.61 r while consolidating (50 steps before a check: the
-  // guard sees every step since session 5; before, only each 100th, and this scene
-  // stopped in the first shear steps).
+  // A bead-grain overlap of 0.61 r while consolidating, 50 steps before a check: the
+  // guard reads the deepest overlap of every step since the last check.
   stops_unstable(r, "consolidation");
   CHECK(r.summary["message"].get<std::string>().find("of the smaller radius (bound 0.5, ") != std::string::npos);
 }
 TEST_CASE("extreme: a loose specimen (target e = 0.30) completes at the loosest e reached" * doctest::test_suite("slow")) {
   const Outcome r = run_extreme("loose_e030");
   completes(r);
-  // The loosest generation (friction 1) gives e0 0.223-0.247 over seeds 1-3 and two
-  // code versions (session 4); the dense frictionless one 0.198-0.201.
+  // The loosest generation (friction 1) gives e0 0.223-0.247 over seeds 1-3; the dense frictionless one 0.198-0.201.
   CHECK(r.summary["void_ratio_initial"].get<double>() > 0.215);
 }
 TEST_CASE("extreme: loading 100x faster completes" * doctest::test_suite("slow")) { completes(run_extreme("fast_100x")); }
