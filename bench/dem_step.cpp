@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "sim/fluid_coupling.h"
+#include "sim/step.h"
 #include "specimen/measure.h"
 #include "sim/run_guard.h"
 #include "scene/scene_load.h"
@@ -48,27 +49,26 @@ CaseTime run_case(const Scene& scene, const SpecimenState& spec, double dt, int 
   if (fluid) coupling.fluid = std::make_unique<PoreFluid>(*fluid, scene.grains.bulk_modulus, median_diameter(a), void_ratio(a));
   int bodies = 0;
   for (int id = 0; id < w.size(); ++id) bodies += w.alive(id) && w.kind(id) != Kind::wall;
-  using Clock = std::chrono::steady_clock;
-  Clock::duration load{};
-  const auto t0 = Clock::now();
-  for (int s = 0; s < steps; ++s) {
-    w.set_recording((s + 1) % 100 == 0 || s + 1 == steps);  // as the shear loop: for the stability check (and the count at the end)
-    w.begin_step();
-    w.compute_contact_forces(dt);
-    const auto f0 = Clock::now();
-    if (fluid)
-      coupling.step(a, 100e3);
-    else
-      apply_confining_pressure(w, a.ring, 100e3);
-    load += Clock::now() - f0;
-    w.integrate(dt);
-    // Timed on a stable run only: at a step above the case's own stable one the grains
-    // fly apart and the broad phase's pair search is what gets timed.
-    if ((s + 1) % 100 == 0) check_stability(a, "bench", {});
+  // The shear's phases at 100 kPa; timed on a stable run only (the guards every 100
+  // steps): at a step above the case's own stable one the grains fly apart and the
+  // broad phase's pair search is what gets timed.
+  StepTimes times;
+  StepPhases phases;
+  phases.stage = "bench";
+  phases.times = &times;
+  if (fluid) {
+    phases.fluid = &coupling;
+    phases.cell_pressure = 100e3;
+  } else {
+    phases.boundary = [](Assembly& s) { apply_confining_pressure(*s.world, s.ring, 100e3); };
   }
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  for (int s = 0; s < steps; ++s)
+    step(a, phases, (s + 1) % 100 == 0 || s + 1 == steps);  // records as the shear loop: for the guards (and the count at the end)
   const double secs = std::chrono::duration<double>(Clock::now() - t0).count();
   return {1e9 * secs / (double(steps) * bodies), double(w.contacts().size()) / bodies,
-          1e9 * std::chrono::duration<double>(load).count() / (double(steps) * bodies)};
+          1e9 * times.loads / (double(steps) * bodies)};
 }
 
 // The packing as a LAMMPS data file (atom_style hybrid sphere bond: grains and
@@ -209,14 +209,14 @@ void scaling(const SpecimenState& spec, const Scene& scene, double dt, int steps
       w.set_damping_relative_to_neighbours(scene.damping.shear_frame == "neighbours");
       particles[size] = 0;
       for (int id = 0; id < w.size(); ++id) particles[size] += w.alive(id) && w.kind(id) != Kind::wall;
+      StepPhases phases;
+      phases.stage = "bench scaling";
+      phases.check_every = 0;
+      phases.boundary = [&](Assembly& s) {
+        for (const MembraneRing& ring : rings) apply_confining_pressure(*s.world, ring, 100e3);
+      };
       const auto t0 = std::chrono::steady_clock::now();
-      for (int s = 0; s < steps; ++s) {
-        w.set_recording(s + 1 == steps);  // the contacts per particle are counted after the last
-        w.begin_step();
-        w.compute_contact_forces(dt);
-        for (const MembraneRing& ring : rings) apply_confining_pressure(w, ring, 100e3);
-        w.integrate(dt);
-      }
+      for (int s = 0; s < steps; ++s) step(a, phases, s + 1 == steps);  // contacts per particle counted after the last
       const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       ns[size].push_back(1e9 * secs / (double(steps) * particles[size]));
       contacts_per_particle[size] = double(w.contacts().size()) / particles[size];
@@ -243,12 +243,12 @@ void write_overlay_state(const SpecimenState& spec, const Scene& scene, double d
   Fluid paper;
   FluidCoupling coupling;
   coupling.fluid = std::make_unique<PoreFluid>(paper, scene.grains.bulk_modulus, median_diameter(a), void_ratio(a));
-  for (int s = 0; s < steps; ++s) {
-    w.begin_step();
-    w.compute_contact_forces(dt);
-    coupling.step(a, 100e3);
-    w.integrate(dt);
-  }
+  StepPhases phases;
+  phases.stage = "overlay state";
+  phases.check_every = 0;
+  phases.fluid = &coupling;
+  phases.cell_pressure = 100e3;
+  for (int s = 0; s < steps; ++s) step(a, phases, true);
   const double rb = a.ring.bead_radius;
   double x0 = INFINITY, x1 = -INFINITY;
   for (int b : a.ring.beads) {

@@ -184,9 +184,10 @@ void DemWorld::append_new_pairs() {
 // others it evaluates pairs_, a contiguous array in the list's order: no virtual call
 // and no pointer chase per contact (patch proximity-contacts tells when the array is still the list).
 // Both ways evaluate the same pairs in the same order.
+void DemWorld::find_pairs() { b2_->world->FindPendingContacts(); }
+
 void DemWorld::compute_contact_forces(double dt) {
   recorded_ = record_next_;
-  b2_->world->FindPendingContacts();
   if (proximity_pass_ % kProximityTestEvery == 0 || b2_->world->GetContactListEdits() != pairs_edits_ || !pairs_live_) {
     flush_histories();  // the walk evaluates the contacts' own copies
     struct Pass : b2ProximityCallback {

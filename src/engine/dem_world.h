@@ -4,8 +4,9 @@
 // our spring law applied as forces, Box2D integrating them (and solving the
 // membrane's distance joints).
 //
-// One time step reads like its phases:
+// One time step reads like its phases (sim/step.h runs them):
 //   begin_step()               clear force accumulators, add gravity
+//   find_pairs()               Box2D's broad phase
 //   compute_contact_forces()   spring law on the current positions (all pairs)
 //   add_force(...)             external loads: membrane pressure, fluid, servo
 //   integrate()                local damping on each body's total force, b2World::Step
@@ -109,7 +110,9 @@ class DemWorld {
 
   // --- one step ---------------------------------------------------------------
   void begin_step();
-  void compute_contact_forces(double dt);
+  // Box2D's broad phase: the pairs whose fattened boxes overlap after the last move.
+  void find_pairs();
+  void compute_contact_forces(double dt);  // after find_pairs()
   void add_force(int id, double fx, double fy) { fx_[id] += fx; fy_[id] += fy; }
   void add_torque(int id, double t) { tq_[id] += t; }
   void integrate(double dt);

@@ -4,13 +4,11 @@
 #include <vector>
 
 #include "engine/dem_world.h"
+#include "sim/step.h"
 #include "fluid/pressure_solver.h"
 #include "base/constants.h"
 
 namespace porebox {
-
-namespace {
-}
 
 double collision_duration_exact(const CollisionCase& c) {
   // m_eff = m/2 for equal disks; loading stiffened by (1 + alpha), unloading softened by
@@ -22,7 +20,9 @@ double collision_duration_exact(const CollisionCase& c) {
 double collision_restitution_exact(const CollisionCase& c) { return std::sqrt((1 - c.alpha) / (1 + c.alpha)); }
 
 CollisionResult head_on_collision(const CollisionCase& c) {
-  DemWorld w(0, 0);
+  Assembly s;
+  s.world = std::make_unique<DemWorld>(0, 0);
+  DemWorld& w = *s.world;
   w.set_law(Kind::grain, Kind::grain, PairLaw{c.kn, c.kn, 0.5, 0.0});
   w.set_local_damping(c.alpha);
   const double r = c.radius, gap = 1e-3 * r;
@@ -33,15 +33,17 @@ CollisionResult head_on_collision(const CollisionCase& c) {
   w.refresh_pairs();
   CollisionResult out;
   out.dt = c.dt_fraction * critical_time_step(w.mass(a), c.kn, 0.0);
+  s.dt = out.dt;
+  StepPhases free_flight;  // no boundary, no guards: the closed form is the check
+  free_flight.stage = "two disks";
+  free_flight.check_every = 0;
   // Contact from the step the gap turns negative to the step it turns positive again,
   // each crossing placed by linear interpolation of the gap between the two steps
   // (a count of steps would quantise the duration to dt).
   const double limit = 100 * (collision_duration_exact(c) + 2 * gap / c.speed) / out.dt;
   double g_prev = w.position(b).x - w.position(a).x - 2 * r, t = 0, t_in = NAN;
-  for (long long step = 0; step < limit; ++step) {
-    w.begin_step();
-    w.compute_contact_forces(out.dt);
-    w.integrate(out.dt);
+  for (long long k = 0; k < limit; ++k) {
+    step(s, free_flight, true);
     ++out.steps;
     t += out.dt;
     const double g = w.position(b).x - w.position(a).x - 2 * r;

@@ -15,6 +15,8 @@
 #include "base/interrupt.h"
 #include "sim/run_guard.h"
 #include "specimen/servo.h"
+#include "sim/step.h"
+#include "observe/series_row.h"
 
 namespace porebox {
 
@@ -31,24 +33,65 @@ struct Curve {
   }
 };
 
-
-}  // namespace
-
-std::vector<std::string> series_columns(const Scene& scene) {
-  std::vector<std::string> cols = {"step", "time_s", "axial_strain", "sigma1_Pa", "sigma3_Pa", "deviator_Pa", "pore_pressure_Pa",
-          "sigma1_eff_Pa", "sigma3_eff_Pa", "sin_phi", "void_ratio", "volumetric_strain", "contacts",
-          "coordination_number", "unbalanced_force_ratio", "width_m", "height_m", "top_wall_load_N",
-          "bottom_wall_load_N", "fabric_anisotropy", "fabric_direction_deg", "force_anisotropy",
-          "force_direction_deg", "sigma_xx_grains_Pa", "sigma_yy_grains_Pa"};
-  if (scene.fluid) {
-    cols.push_back("fluid_balance_rel_error");
-    for (int j = 0; j < scene.fluid->cells_y; ++j)
-      for (int i = 0; i < scene.fluid->cells_x; ++i)
-        cols.push_back("u_r" + std::to_string(j) + "_c" + std::to_string(i) + "_Pa");
+// One series.csv row at this step's positions and forces, and what the summary keeps
+// of it (the curve, the pore pressure's extremes).
+void record_row(const Assembly& a, const Scene& scene, const PoreFluid* fluid, bool constant_volume, double sigma3,
+                double strain, ShearLoopState& L, SeriesWriter& series) {
+  const DemWorld& w = *a.world;
+  const double A = specimen_area(a), H = specimen_height(a);
+  const double s3 = sigma3, s1 = s3 + wall_deviator(a);
+  const double u = fluid ? fluid->mean_pressure() : sigma3 - L.cell_pressure;
+  if (constant_volume) L.area_error_max = std::max(L.area_error_max, std::fabs(A - L.A0) / L.A0);
+  L.drift_max = std::max(L.drift_max, std::fabs(lateral_drift(a)));
+  SeriesRow r = series_layout(scene);
+  r.step = double(a.steps);
+  r.time_s = a.time;
+  r.axial_strain = strain;
+  r.sigma1 = s1;
+  r.sigma3 = s3;
+  r.deviator = s1 - s3;
+  r.pore_pressure = u;
+  r.sigma1_eff = s1 - u;
+  r.sigma3_eff = s3 - u;
+  r.sin_phi = (r.sigma1_eff - r.sigma3_eff) / (r.sigma1_eff + r.sigma3_eff);
+  r.void_ratio = void_ratio(a);
+  r.volumetric_strain = (L.A0 - A) / L.A0;
+  r.contacts = double(w.contacts().size());
+  r.coordination_number = coordination_number(a);
+  r.unbalanced_force_ratio = w.unbalanced_ratio();
+  r.width = A / H;
+  r.height = H;
+  r.top_wall_load = wall_load(w, a.top);
+  r.bottom_wall_load = wall_load(w, a.bottom);
+  const Fabric fabric = measure_fabric(w);
+  r.fabric_anisotropy = fabric.orientation.a;
+  r.fabric_direction = fabric.orientation.direction_deg;
+  r.force_anisotropy = fabric.force.a;
+  r.force_direction = fabric.force.direction_deg;
+  // The grains' own stress (Love-Weber, compression positive): against the walls'
+  // sigma1 and the cell's sigma3 it shows what the boundary adds (inertia, beads).
+  double lw_xy = 0;
+  love_weber_stress(a, r.sigma_xx_grains, r.sigma_yy_grains, lw_xy);
+  if (fluid) {
+    r.fluid_balance_error = fluid->balance_error();
+    r.cell_pressure = fluid->pressure();
   }
-  return cols;
+  if (fluid || constant_volume) {
+    L.u_max = std::max(L.u_max, u);
+    L.u_min = std::min(L.u_min, u);
+    if (std::isnan(L.strain_zero_u) && L.u_prev > 0 && u <= 0) L.strain_zero_u = strain;
+    L.u_prev = u;
+  }
+  series.row(r.values());
+  L.strain.push_back(strain);
+  L.sin_phi.push_back(r.sin_phi);
+  L.deviator.push_back(r.deviator);
+  L.e.push_back(r.void_ratio);
+  L.last_row_step = a.steps;
+  while (L.next_row <= strain) L.next_row += scene.output.series_strain_interval;
 }
 
+}  // namespace
 
 void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double dt, const std::string& dir,
                       SeriesWriter& series, std::ostream* progress, json& summary, const ShearOptions& opt) {
@@ -110,77 +153,41 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
   };
   w.set_damping_relative_to_neighbours(scene.damping.shear_frame == "neighbours");
   EnergyGuard energy;
+  StepPhases phases;
+  phases.stage = "shear";
+  phases.check_every = kCheckEvery;
+  phases.energy = &energy;
+  if (coupling.fluid) {
+    phases.fluid = &coupling;  // the membrane carries sigma3 - u
+    phases.cell_pressure = sigma3;
+  } else {
+    phases.boundary = [&](Assembly& s) {
+      if (constant_volume) L.cell_pressure = area_servo.update(L.cell_pressure, specimen_area(s), L.A0, dt, L.area_strain_prev);
+      apply_confining_pressure(w, s.ring, L.cell_pressure);
+    };
+  }
+  bool last = false;
+  phases.observe = [&](Assembly& s) {
+    // Measured on this step's forces, at this step's positions.
+    const double H = specimen_height(s);
+    strain = (L.H0 - H) / L.H0;
+    last = strain >= shear.axial_strain_end;
+    snapshots.take(s, coupling.fluid.get(), strain, last);
+    if (strain >= L.next_row || last || s.steps - L.last_row_step >= scene.output.series_every_steps)
+      record_row(s, scene, coupling.fluid.get(), constant_volume, sigma3, strain, L, series);
+    return last;
+  };
   while (true) {
     {
       // Contact records only on the steps that read them (a row, a snapshot, the
       // stability check after this step): writing them costs a pass over memory.
-      const double strain_now = (L.H0 - specimen_height(a)) / L.H0;  // as below: compute moves nothing
+      const double strain_now = (L.H0 - specimen_height(a)) / L.H0;  // as observe: the forces move nothing
       const bool last_now = strain_now >= shear.axial_strain_end;
-      w.set_recording(last_now || strain_now >= L.next_row || a.steps - L.last_row_step >= scene.output.series_every_steps ||
-                      snapshots.due(strain_now, last_now) || (a.steps + 1) % kCheckEvery == 0);
+      const bool record = last_now || strain_now >= L.next_row || a.steps - L.last_row_step >= scene.output.series_every_steps ||
+                          snapshots.due(strain_now, last_now) || (a.steps + 1) % kCheckEvery == 0;
+      if (!step(a, phases, record)) break;
     }
-    w.begin_step();
-    w.compute_contact_forces(dt);
-    if (coupling.fluid) {
-      try {
-        coupling.step(a, sigma3);
-      } catch (const SolverDiverged& e) {
-        std::ostringstream m;
-        m << "unstable: " << e.what() << " (stage shear, step " << a.steps << ", t = " << a.time << " s)";
-        throw UnstableRun(m.str());
-      }
-    } else {
-      if (constant_volume) L.cell_pressure = area_servo.update(L.cell_pressure, specimen_area(a), L.A0, dt, L.area_strain_prev);
-      apply_confining_pressure(w, a.ring, L.cell_pressure);
-    }
-    // Measured on this step's forces, at this step's positions.
-    const double H = specimen_height(a);
-    strain = (L.H0 - H) / L.H0;
-    const bool last = strain >= shear.axial_strain_end;
-    snapshots.take(a, coupling.fluid.get(), strain, last);
-    if (strain >= L.next_row || last || a.steps - L.last_row_step >= scene.output.series_every_steps) {
-      const double A = specimen_area(a);
-      const double s3 = sigma3, s1 = s3 + wall_deviator(a);
-      const double u = coupling.fluid ? coupling.fluid->mean_pressure() : sigma3 - L.cell_pressure;
-      if (constant_volume) L.area_error_max = std::max(L.area_error_max, std::fabs(A - L.A0) / L.A0);
-      L.drift_max = std::max(L.drift_max, std::fabs(lateral_drift(a)));
-      const double s1e = s1 - u, s3e = s3 - u;
-      const double sin_phi = (s1e - s3e) / (s1e + s3e);
-      const double e = void_ratio(a);
-      const Fabric fabric = measure_fabric(w);
-      // The grains' own stress (Love-Weber, compression positive): against the walls'
-      // sigma1 and the cell's sigma3 it shows what the boundary adds (inertia, beads).
-      double lw_xx = 0, lw_yy = 0, lw_xy = 0;
-      love_weber_stress(a, lw_xx, lw_yy, lw_xy);
-      std::vector<double>& r = row;
-      r = {double(a.steps), a.time, strain, s1, s3, s1 - s3, u, s1e, s3e, sin_phi, e, (L.A0 - A) / L.A0,
-           double(w.contacts().size()), coordination_number(a), w.unbalanced_ratio(), A / H, H,
-           wall_load(w, a.top), wall_load(w, a.bottom), fabric.orientation.a, fabric.orientation.direction_deg,
-           fabric.force.a, fabric.force.direction_deg, lw_xx, lw_yy};
-      if (coupling.fluid) {
-        r.push_back(coupling.fluid->balance_error());
-        for (double uc : coupling.fluid->pressure()) r.push_back(uc);
-      }
-      if (coupling.fluid || constant_volume) {
-        L.u_max = std::max(L.u_max, u);
-        L.u_min = std::min(L.u_min, u);
-        if (std::isnan(L.strain_zero_u) && L.u_prev > 0 && u <= 0) L.strain_zero_u = strain;
-        L.u_prev = u;
-      }
-      series.row(r);
-      L.strain.push_back(strain);
-      L.sin_phi.push_back(sin_phi);
-      L.deviator.push_back(s1 - s3);
-      L.e.push_back(e);
-      L.last_row_step = a.steps;
-      while (L.next_row <= strain) L.next_row += scene.output.series_strain_interval;
-    }
-    if (last) break;
-    w.integrate(dt);
-    a.time += dt;
-    ++a.steps;
     if (a.steps % kCheckEvery == 0) {
-      check_stability(a, "shear", {}, &energy);
       std::ostringstream d;
       d.precision(2);
       d << std::fixed << "strain " << 100 * strain << "%";

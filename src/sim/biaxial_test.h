@@ -12,8 +12,6 @@
 
 namespace porebox {
 
-std::vector<std::string> series_columns(const Scene& scene);
-
 struct ShearOptions {
   std::string checkpoint_path;      // "" = no checkpoints
   long long checkpoint_every = 0;   // steps between checkpoints; 0 = only when stopped by a signal

@@ -10,6 +10,7 @@
 #include "sim/run_guard.h"
 #include "scene/scene_load.h"
 #include "specimen/servo.h"
+#include "sim/step.h"
 #include "base/constants.h"
 
 namespace porebox {
@@ -21,19 +22,26 @@ constexpr int kRowEvery = 500;         // steps between preparation.csv rows
 constexpr int kSettledChecks = 3;      // consecutive checks that must pass
 constexpr double kGenerationStressTolerance = 0.02;
 
-// One step of the preparation pipeline: contacts -> membrane pressure -> integrate.
-// Contact records (DemWorld::set_recording) only where the stage reads them: the
-// checks every kCheckEvery steps, and `record` (the growth's last step).
-void step(Assembly& a, double membrane_pressure, bool record = false) {
-  DemWorld& w = *a.world;
-  w.set_recording(record || (a.steps + 1) % kCheckEvery == 0);
-  w.begin_step();
-  w.compute_contact_forces(a.dt);
-  if (!a.ring.empty()) apply_confining_pressure(w, a.ring, membrane_pressure);
-  w.integrate(a.dt);
-  a.time += a.dt;
-  ++a.steps;
+// One step of a preparation stage (sim/step.h). Contact records only where the stage
+// reads them: the checks every kCheckEvery steps, and `record` (the growth's last step).
+void advance(Assembly& a, const StepPhases& phases, bool record = false) {
+  step(a, phases, record || (a.steps + 1) % kCheckEvery == 0);
   check_interrupt("preparation", a.steps, a.time);
+}
+
+// The preparation's phases: `motion` for the platens, the cell pressure on the
+// membrane once there is one.
+StepPhases preparation_phases(const char* stage, std::function<void(Assembly&)> motion, double membrane_pressure,
+                              GuardLimits limits = {}) {
+  StepPhases p;
+  p.stage = stage;
+  p.motion = std::move(motion);
+  p.check_every = kCheckEvery;
+  p.limits = limits;
+  p.boundary = [membrane_pressure](Assembly& a) {
+    if (!a.ring.empty()) apply_confining_pressure(*a.world, a.ring, membrane_pressure);
+  };
+  return p;
 }
 
 void row(const StageIO& io, int stage, const Assembly& a, double sx, double sy, double friction) {
@@ -188,11 +196,17 @@ SpecimenState prepare_specimen(const Scene& scene, double dt, double generation_
   // Grow: radii from r/shrink to r over growth_time, walls still.
   Progress grow(io.progress, "generation: growth");
   const long long grow_steps = std::max<long long>(1, (long long)std::ceil(gen.growth_time / a.dt));
-  for (long long k = 0; k < grow_steps; ++k) {
-    const double f = 1.0 / gen.shrink + (1.0 - 1.0 / gen.shrink) * double(k + 1) / double(grow_steps);
-    for (std::size_t g = 0; g < radii.size(); ++g) w.set_radius_keep_mass(a.grains[g], f * radii[g]);
-    step(a, 0, k + 1 == grow_steps);
-    if (a.steps % kCheckEvery == 0) check_stability(a, "generation", {1.0});
+  long long k = 0;
+  double f = 0;
+  const StepPhases growth = preparation_phases(
+      "generation",
+      [&](Assembly&) {
+        f = 1.0 / gen.shrink + (1.0 - 1.0 / gen.shrink) * double(k + 1) / double(grow_steps);
+        for (std::size_t g = 0; g < radii.size(); ++g) w.set_radius_keep_mass(a.grains[g], f * radii[g]);
+      },
+      0, GuardLimits{1.0});
+  for (; k < grow_steps; ++k) {
+    advance(a, growth, k + 1 == grow_steps);
     if (a.steps % kRowEvery == 0) {
       double sx, sy;
       box_stresses(a, sx, sy);
@@ -210,11 +224,11 @@ SpecimenState prepare_specimen(const Scene& scene, double dt, double generation_
   int settled = 0;
   double sx = 0, sy = 0;
   const double t_end = a.time + gen.max_time;
+  const StepPhases settle =
+      preparation_phases("generation", [&](Assembly& s) { servo_box(s, box_servo, gen.pressure); }, 0);
   while (settled < kSettledChecks) {
-    servo_box(a, box_servo, gen.pressure);
-    step(a, 0);
+    advance(a, settle);
     if (a.steps % kCheckEvery != 0) continue;
-    check_stability(a, "generation");
     box_stresses(a, sx, sy);
     const bool ok = std::fabs(sx - gen.pressure) < kGenerationStressTolerance * gen.pressure &&
                     std::fabs(sy - gen.pressure) < kGenerationStressTolerance * gen.pressure &&
@@ -266,17 +280,22 @@ SpecimenState prepare_specimen(const Scene& scene, double dt, double generation_
   settled = 0;
   const double t_cons_end = a.time + con.max_time;
   double s1 = 0;
-  while (settled < kSettledChecks) {
-    const double width = specimen_area(a) / specimen_height(a);
-    for (int wall : {a.bottom, a.top}) {
+  // The walls keep touching the membrane: each moves at the speed its last load asks.
+  // The checks read the loads against the width the servo used.
+  double width = 0;
+  auto platens = [&](Assembly& s) {
+    width = specimen_area(s) / specimen_height(s);
+    for (int wall : {s.bottom, s.top}) {
       const double dev = wall_load(w, wall) / width;
-      const double v = wall_servo.speed(touch - dev, width, wall_contacts(w, wall), a.dt);
+      const double v = wall_servo.speed(touch - dev, width, wall_contacts(w, wall), s.dt);
       const Vec2 n = w.wall_normal(wall);
       w.set_wall_velocity(wall, v * n.x, v * n.y);
     }
-    step(a, sigma3);
+  };
+  const StepPhases consolidate = preparation_phases("consolidation", platens, sigma3);
+  while (settled < kSettledChecks) {
+    advance(a, consolidate);
     if (a.steps % kCheckEvery != 0) continue;
-    check_stability(a, "consolidation");
     s1 = sigma3 + wall_deviator(a);
     const double top_dev = wall_load(w, a.top) / width, bottom_dev = wall_load(w, a.bottom) / width;
     const bool ok = std::fabs(top_dev) < con.stress_tolerance * sigma3 &&

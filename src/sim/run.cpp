@@ -9,6 +9,7 @@
 #include <ostream>
 
 #include "sim/biaxial_test.h"
+#include "observe/series_row.h"
 #include "engine/dem_world.h"
 #include "base/exit_code.h"
 #include "sim/checkpoint.h"

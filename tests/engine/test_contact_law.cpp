@@ -78,6 +78,7 @@ TEST_CASE("tangential force rotates with the contact") {
   w.refresh_pairs();
   w.set_velocity(b, 0, 1e-2, 0);  // B slides along +y (= +t for n = +x)
   w.begin_step();
+  w.find_pairs();
   w.compute_contact_forces(dt);
   REQUIRE(w.contacts().size() == 1);
   const double fx0 = w.force_x(b), fy0 = w.force_y(b);
@@ -86,6 +87,7 @@ TEST_CASE("tangential force rotates with the contact") {
   w.set_velocity(b, 0, 0, 0);
   w.set_position(b, 0, 2 * r - overlap, 0);  // n is now +y
   w.begin_step();
+  w.find_pairs();
   w.compute_contact_forces(dt);
   CHECK(w.force_x(b) == doctest::Approx(-fy0));  // t = (-1, 0): the stored shear turned along
   CHECK(w.force_y(b) == doctest::Approx(fx0));
@@ -109,6 +111,7 @@ TEST_CASE("a disk on a wall: sticks below mu Fn, slides above it with (T - mu N)
     for (int i = 0; i < 20000; ++i) {
       w.begin_step();
       w.add_force(d, T, -N);
+      w.find_pairs();
       w.compute_contact_forces(dt);
       w.integrate(dt);
     }
@@ -140,6 +143,7 @@ TEST_CASE("contact records off: same forces and deepest overlap, and reading the
     w.refresh_pairs();
     w.set_recording(record);
     w.begin_step();
+    w.find_pairs();
     w.compute_contact_forces(1e-6);
     return std::vector<double>{w.force_x(a), w.force_x(b), w.max_overlap_ratio(), double(w.contact_count(a)),
                                w.recorded() ? double(w.contacts().size()) : -1.0};
@@ -153,6 +157,7 @@ TEST_CASE("contact records off: same forces and deepest overlap, and reading the
   w.add_disk(Kind::grain, 0.0, 0.0, 2e-3, 2500);
   w.set_recording(false);
   w.begin_step();
+  w.find_pairs();
   w.compute_contact_forces(1e-6);
   CHECK_THROWS_AS(w.contacts(), std::logic_error);
   CHECK_THROWS_AS(w.elastic_energy(), std::logic_error);
@@ -179,6 +184,7 @@ TEST_CASE("contact histories held by the contact pass: read, kept across a remov
       w.begin_step();
       w.add_force(d, T, -N);
       if (w.alive(e)) w.add_force(e, -T, -N);
+      w.find_pairs();
       w.compute_contact_forces(dt);
       w.integrate(dt);
     }

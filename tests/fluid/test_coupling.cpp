@@ -139,6 +139,7 @@ void load_isotropically(const Fluid* fluid, double ds, double& strain, double& u
   if (fluid) coupling.fluid = std::make_unique<PoreFluid>(*fluid, 35e9, median_diameter(a), void_ratio(a));
   for (int step = 0; step < 40000; ++step) {
     a.world->begin_step();
+    a.world->find_pairs();
     a.world->compute_contact_forces(dt);
     if (fluid)
       coupling.step(a, p0 + ds);
@@ -182,6 +183,7 @@ TEST_CASE("mass balance in a closed specimen under shear: |net flux| / pore volu
   double worst = 0;
   for (int step = 0; step < 3000; ++step) {
     a.world->begin_step();
+    a.world->find_pairs();
     a.world->compute_contact_forces(dt);
     coupling.step(a, 100e3);
     a.world->integrate(dt);

@@ -26,6 +26,7 @@ struct Lattice {
       for (int i = 0; i < nx; ++i) w.add_disk(Kind::grain, i * spacing_x + j * shear_x, j * spacing_y, r, 2500);
     w.refresh_pairs();
     w.begin_step();
+    w.find_pairs();
     w.compute_contact_forces(1e-7);
   }
 };

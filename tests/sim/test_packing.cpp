@@ -20,6 +20,7 @@ TEST_CASE("isotropic compression of a small packing: Love-Weber stress = boundar
   Assembly a = build(spec, scene, scene.consolidation->friction, small_dt());
   // One step of contact forces on the prepared positions.
   a.world->begin_step();
+  a.world->find_pairs();
   a.world->compute_contact_forces(a.dt);
   double sxx, syy, sxy;
   love_weber_stress(a, sxx, syy, sxy);
@@ -79,6 +80,7 @@ TEST_CASE("the shear stage starts from the specimen bit for bit, prepared now or
   for (int step = 0; step < 50; ++step) {
     for (Assembly* x : {&a, &b}) {
       x->world->begin_step();
+      x->world->find_pairs();
       x->world->compute_contact_forces(1e-6);
       apply_confining_pressure(*x->world, x->ring, 100e3);
       x->world->integrate(1e-6);

@@ -29,6 +29,7 @@ std::string collide(double speed, double alpha, double kick, int steps) {
   try {
     for (int s = 1; s <= steps; ++s) {
       w.begin_step();
+      w.find_pairs();
       w.compute_contact_forces(dt);
       w.integrate(dt);
       if (kick != 1.0)
@@ -61,6 +62,7 @@ TEST_CASE("energy guard: work done by outside forces is allowed to feed the kine
   const double dt = 1e-6;
   for (int s = 1; s <= 20000; ++s) {
     w.begin_step();
+    w.find_pairs();
     w.compute_contact_forces(dt);
     w.add_force(a, 1.0, 0.0);
     w.integrate(dt);
@@ -83,6 +85,7 @@ TEST_CASE("overlap guard: an overlap deeper than the bound between two checks is
   const double dt = 1e-7;
   auto step = [&]() {
     w.begin_step();
+    w.find_pairs();
     w.compute_contact_forces(dt);
     w.integrate(dt);
     ++a.steps;

@@ -20,6 +20,7 @@ TEST_CASE("membrane ring loaded from inside by p rounds out, link tension = p R 
   const double p = 50e3, dt = 2e-6;
   for (int step = 0; step < 40000; ++step) {
     w.begin_step();
+    w.find_pairs();
     w.compute_contact_forces(dt);
     apply_confining_pressure(w, ring, -p);  // negative: pushes outwards
     w.integrate(dt);
@@ -58,6 +59,7 @@ TEST_CASE("300 links close the ring around 0.1 x 0.2 m at about 2 mm, beads 0.8 
   // No overlap anywhere, corners included.
   w.refresh_pairs();
   w.begin_step();
+  w.find_pairs();
   w.compute_contact_forces(1e-6);
   CHECK(w.contacts().empty());
   CHECK(enclosed_area(w, ring) == doctest::Approx(0.1 * 0.2).epsilon(0.002));
@@ -83,6 +85,7 @@ static void push_bead_on_platen(bool rotate, double t, double& dx, double& spin,
   const int steps = int(std::lround(t / dt));
   for (int s = 0; s < steps; ++s) {
     w.begin_step();
+    w.find_pairs();
     w.compute_contact_forces(dt);
     w.add_force(b, T, -N);
     w.integrate(dt);
