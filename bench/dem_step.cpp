@@ -81,11 +81,15 @@ CaseTime run_case(const Scene& scene, const SpecimenState& spec, double dt, int 
 // squeezed out between the grains. The bonds are harmonic, stiffness
 // 2K = 1e8 N/m (the contacts'), each at rest at its present length (PATH.bonds holds
 // their bond_coeff lines); unlike porebox's tension-only links they also push.
-void export_lammps(const SpecimenState& spec, const Scene& scene, const std::string& path) {
+void export_lammps(const SpecimenState& spec, const std::vector<std::vector<int>>& rings, const Scene& scene,
+                   const std::string& path) {
   Assembly a = build(spec, scene, scene.grains.contact.friction, 2e-6);
   DemWorld& w = *a.world;
   w.begin_step();
-  apply_confining_pressure(w, a.ring, 100e3);
+  for (const auto& beads : rings) {
+    const MembraneRing ring{beads, spec.bead_radius, spec.spacing, spec.link_length, {}};
+    apply_confining_pressure(w, ring, 100e3);
+  }
   std::vector<int> lammps_id(spec.bodies.size(), 0);
   int n = 0;
   double x0 = 1, x1 = -1, y0 = 1, y1 = -1;
@@ -98,11 +102,15 @@ void export_lammps(const SpecimenState& spec, const Scene& scene, const std::str
     y0 = std::min(y0, b.y - b.radius);
     y1 = std::max(y1, b.y + b.radius);
   }
-  const std::vector<int>& ring = a.ring.beads;
+  std::size_t bonds = 0, beads = 0;
+  for (const auto& ring : rings) {
+    bonds += ring.size();
+    beads += ring.size();
+  }
   std::ofstream f(path), fx(path + ".fx"), fy(path + ".fy");
   for (std::ofstream* o : {&f, &fx, &fy}) o->precision(17);
-  f << "porebox specimen (grains and membrane beads, the ring's links as bonds)\n\n"
-    << n << " atoms\n" << ring.size() << " bonds\n1 atom types\n" << ring.size() << " bond types\n\n"
+  f << "porebox specimen (grains and membrane beads, the rings' links as bonds)\n\n"
+    << n << " atoms\n" << bonds << " bonds\n1 atom types\n" << bonds << " bond types\n\n"
     << x0 - 0.01 << " " << x1 + 0.01 << " xlo xhi\n" << y0 - 0.01 << " " << y1 + 0.01
     << " ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # hybrid sphere bond\n\n";
   // hybrid: id type x y z, then sphere's diameter density, then bond's molecule id
@@ -117,17 +125,21 @@ void export_lammps(const SpecimenState& spec, const Scene& scene, const std::str
   f << "\nBonds\n\n";
   std::ofstream coeffs(path + ".bonds");
   coeffs.precision(17);
-  for (std::size_t k = 0; k < ring.size(); ++k) {
-    const int i = ring[k], j = ring[(k + 1) % ring.size()];
-    f << k + 1 << " " << k + 1 << " " << lammps_id[i] << " " << lammps_id[j] << "\n";
-    coeffs << "bond_coeff " << k + 1 << " 5.0e7 " << (w.position(j) - w.position(i)).Length() << "\n";
-  }
-  fx << ring.size() << "\n";
-  fy << ring.size() << "\n";
-  for (int b : ring) {
-    fx << lammps_id[b] << " " << w.force_x(b) << "\n";
-    fy << lammps_id[b] << " " << w.force_y(b) << "\n";
-  }
+  std::size_t id = 0;
+  for (const auto& ring : rings)
+    for (std::size_t k = 0; k < ring.size(); ++k) {
+      const int i = ring[k], j = ring[(k + 1) % ring.size()];
+      ++id;
+      f << id << " " << id << " " << lammps_id[i] << " " << lammps_id[j] << "\n";
+      coeffs << "bond_coeff " << id << " 5.0e7 " << (w.position(j) - w.position(i)).Length() << "\n";
+    }
+  fx << beads << "\n";
+  fy << beads << "\n";
+  for (const auto& ring : rings)
+    for (int b : ring) {
+      fx << lammps_id[b] << " " << w.force_x(b) << "\n";
+      fy << lammps_id[b] << " " << w.force_y(b) << "\n";
+    }
   std::printf("walls y %.17g %.17g\n", spec.bodies[spec.bottom].y, spec.bodies[spec.top].y);
 }
 
@@ -197,7 +209,7 @@ void scaling(const SpecimenState& spec, const Scene& scene, double dt, int steps
       std::vector<MembraneRing> rings;
       for (const auto& beads : t.rings) {
         MembraneRing ring;
-        ring.beads = beads;
+        ring.beads.assign(beads.begin(), beads.end());
         ring.bead_radius = t.state.bead_radius;
         ring.spacing = t.state.spacing;
         ring.link_length = t.state.link_length;
@@ -287,7 +299,13 @@ int main(int argc, char** argv) {
     scaling(spec, scene, dt, steps, repeats);
     return 0;
   }
-  export_lammps(spec, scene, argv[5]);
+  if (argc > 7 && std::string(argv[6]) == "export_tiled") {  // the scaling case's N copies, for LAMMPS
+    const Tiled t = tiled(spec, std::atoi(argv[7]));
+    export_lammps(t.state, t.rings, scene, argv[5]);
+    return 0;
+  }
+  const std::vector<std::vector<int>> one_ring(1, spec.beads);
+  export_lammps(spec, one_ring, scene, argv[5]);
   Fluid paper, fine;
   fine.cells_x = 24;
   fine.cells_y = 48;
