@@ -179,8 +179,8 @@ TEST_CASE("every key is documented with its unit") {
   }
 }
 
-TEST_CASE("the README documents every scene key") {
-  std::ifstream f(std::string(POREBOX_SOURCE_DIR) + "/README.md");
+TEST_CASE("docs/scene-keys.md documents every scene key") {
+  std::ifstream f(std::string(POREBOX_SOURCE_DIR) + "/docs/scene-keys.md");
   std::stringstream ss;
   ss << f.rdbuf();
   const std::string readme = ss.str();
