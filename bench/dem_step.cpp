@@ -44,7 +44,7 @@ CaseTime run_case(const Scene& scene, const SpecimenState& spec, double dt, int 
   Assembly a = build(spec, scene, scene.grains.contact.friction, dt);
   DemWorld& w = *a.world;
   if (shear) w.set_wall_velocity(a.top, 0, -0.5 * specimen_height(a));
-  w.set_damping_relative_to_neighbours(shear && scene.damping.shear_frame == "neighbours");  // as biaxial_test
+  w.set_damping_relative_to_neighbours(shear && scene.damping.shear_frame == ShearFrame::neighbours);  // as biaxial_test
   FluidCoupling coupling;
   if (fluid) coupling.fluid = std::make_unique<PoreFluid>(*fluid, scene.grains.bulk_modulus, median_diameter(a), void_ratio(a));
   int bodies = 0;
@@ -218,7 +218,7 @@ void scaling(const SpecimenState& spec, const Scene& scene, double dt, int steps
         rings.push_back(ring);
       }
       w.set_wall_velocity(a.top, 0, -0.5 * (w.position(a.top).y - w.position(a.bottom).y));
-      w.set_damping_relative_to_neighbours(scene.damping.shear_frame == "neighbours");
+      w.set_damping_relative_to_neighbours(scene.damping.shear_frame == ShearFrame::neighbours);
       particles[size] = 0;
       for (int id = 0; id < w.size(); ++id) particles[size] += w.alive(id) && w.kind(id) != Kind::wall;
       StepPhases phases;
@@ -251,7 +251,7 @@ void write_overlay_state(const SpecimenState& spec, const Scene& scene, double d
   Assembly a = build(spec, scene, scene.grains.contact.friction, dt);
   DemWorld& w = *a.world;
   w.set_wall_velocity(a.top, 0, -0.5 * specimen_height(a));
-  w.set_damping_relative_to_neighbours(scene.damping.shear_frame == "neighbours");
+  w.set_damping_relative_to_neighbours(scene.damping.shear_frame == ShearFrame::neighbours);
   Fluid paper;
   FluidCoupling coupling;
   coupling.fluid = std::make_unique<PoreFluid>(paper, scene.grains.bulk_modulus, median_diameter(a), void_ratio(a));

@@ -30,12 +30,13 @@ int main() {
     double us_direct = 0, us_cg = 0, us_fixed = 0;
     int cg_iterations = 0;
     std::vector<double> ref;
-    for (const char* method : {"direct", "cg", "fixed_point"}) {
+    for (const Named<SolverMethod>& m : kSolverMethods) {
+      const char* method = m.name;
       PressureSolver s;
       std::vector<double> p = u;
       const auto t0 = std::chrono::steady_clock::now();
       for (int k = 0; k < steps; ++k) {
-        const FlowResult r = s.solve(c, p, dt, 0.6, method, 3, next);
+        const FlowResult r = s.solve(c, p, dt, 0.6, m.value, 3, next);
         if (std::string(method) == "cg") cg_iterations += r.iterations;
         p.swap(next);
       }

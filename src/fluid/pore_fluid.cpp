@@ -14,16 +14,16 @@ PoreFluid::PoreFluid(const Fluid& params, double grain_bulk_modulus, double d50,
   coupling_.d50 = d50;
   coupling_.buoyancy = params.buoyancy;
   coupling_.drag = params.drag;
-  coupling_.seepage = params.drag_law == "seepage";
-  conservative_ = params.strain == "pore_volume";
+  coupling_.seepage = params.drag_law == DragLaw::seepage;
+  conservative_ = params.strain == CellStrain::pore_volume;
   const int n = grid_.cells();
   cells_.nx = params.cells_x;
   cells_.ny = params.cells_y;
   cells_.unit_weight = params.unit_weight;
-  cells_.drained_left = params.left == "drained";
-  cells_.drained_right = params.right == "drained";
-  cells_.drained_bottom = params.bottom == "drained";
-  cells_.drained_top = params.top == "drained";
+  cells_.drained_left = params.left == FlowBoundary::drained;
+  cells_.drained_right = params.right == FlowBoundary::drained;
+  cells_.drained_bottom = params.bottom == FlowBoundary::drained;
+  cells_.drained_top = params.top == FlowBoundary::drained;
   cells_.volume.assign(n, 0.0);
   cells_.modulus.assign(n, 0.0);
   cells_.conductivity.assign(n, 0.0);
@@ -101,7 +101,7 @@ void PoreFluid::step(const std::vector<Point>& bead_centres, double bead_radius,
     if (!std::isfinite(u_[c]))
       throw SolverDiverged("pore pressure not finite in cell " + std::to_string(c) + " (row " + std::to_string(c / grid_.nx()) +
                            ", column " + std::to_string(c % grid_.nx()) + ")" +
-                           (params_.solver == "fixed_point" ? ": the fixed-point iteration diverged (use solver \"direct\")" : ""));
+                           (params_.solver == SolverMethod::fixed_point ? ": the fixed-point iteration diverged (use solver \"direct\")" : ""));
   balance_ = std::fabs(flow_.storage - flow_.boundary_inflow) / pore_volume;
   max_balance_ = std::max(max_balance_, balance_);
   pressure_gradient(grid_, u_, gx_, gy_);

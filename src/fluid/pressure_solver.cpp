@@ -128,7 +128,7 @@ void PressureSolver::factorise(const double* values) {
 }
 
 FlowResult PressureSolver::solve(const FlowCells& c, const std::vector<double>& u, double dt, double alpha,
-                                 const std::string& method, int iterations, std::vector<double>& u_star) {
+                                 SolverMethod method, int iterations, std::vector<double>& u_star) {
   const int n = c.nx * c.ny;
   FlowResult result;
   u_star.assign(u.begin(), u.end());
@@ -154,7 +154,7 @@ FlowResult PressureSolver::solve(const FlowCells& c, const std::vector<double>& 
   };
   std::vector<double>& ubar = ubar_;
   ubar.resize(n);
-  if (method == "cg") {
+  if (method == SolverMethod::cg) {
     assemble_values(c, dt, alpha);
     inflow(u);
     rhs_.resize(n);
@@ -169,7 +169,7 @@ FlowResult PressureSolver::solve(const FlowCells& c, const std::vector<double>& 
                            " iterations (error " + std::to_string(cg_.error()) + ")");
     for (int i = 0; i < n; ++i) u_star[i] = x_[i];
     result.iterations = int(cg_.iterations());
-  } else if (method == "direct") {
+  } else if (method == SolverMethod::direct) {
     assemble_values(c, dt, alpha);
     const double* v = matrix_.valuePtr();
     const std::size_t nnz = std::size_t(matrix_.nonZeros());

@@ -30,6 +30,8 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
+#include "scene/scene.h"
+
 namespace porebox {
 
 // The pressure solve failed (no convergence, a failed factorisation, a non-finite
@@ -62,7 +64,7 @@ class PressureSolver {
 
   // u: pressures at the start of the step (Pa); returns u* in `u_star`.
   FlowResult solve(const FlowCells& cells, const std::vector<double>& u, double dt, double alpha,
-                   const std::string& method, int iterations, std::vector<double>& u_star);
+                   SolverMethod method, int iterations, std::vector<double>& u_star);
 
   // The matrix the kept factors belong to (empty: none), for a checkpoint: a resumed
   // run factorises the same values again, and its refinements then match the

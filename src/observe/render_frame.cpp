@@ -82,26 +82,26 @@ Image render_frame(const FrameInput& in, const Frames& p) {
   const int n = w.size();
   std::vector<double> value(n, NAN);
   ColourScale cs;
-  if (p.field == "displacement") {
+  if (p.field == FrameField::displacement) {
     for (int id : a.grains)
       value[id] = 1e3 * std::hypot(w.position(id).x - ref[id].x, w.position(id).y - ref[id].y);
     cs = {"displacement (mm)", 0.0, quantile(value, 0.99), false};
-  } else if (p.field == "rotation") {
+  } else if (p.field == FrameField::rotation) {
     for (int id : a.grains) value[id] = (w.angle(id) - ref[id].angle) * 180.0 / kPi;
     std::vector<double> mag(value);
     for (double& v : mag) v = std::fabs(v);
     const double m = std::max(quantile(mag, 0.98), 1e-9);
     cs = {"rotation (deg)", -m, m, true};
-  } else if (p.field == "pore_pressure" && in.fluid) {
+  } else if (p.field == FrameField::pore_pressure && in.fluid) {
     double m = 1e-9;
     for (double u : in.fluid->pressure()) m = std::max(m, std::fabs(u) / 1e3);
     for (int id : a.grains) value[id] = in.fluid->pressure_at(w.position(id).x, w.position(id).y) / 1e3;
     cs = {"pore pressure (kPa)", -m, m, true};
-  } else if (p.field == "shear_strain") {
+  } else if (p.field == FrameField::shear_strain) {
     value = local_shear_strain(w, ref);
     cs = {"local shear strain", 0.0, std::max(quantile(value, 0.98), 1e-9), false};
   }
-  const bool coloured = p.field != "none";
+  const bool coloured = p.field != FrameField::none;
 
   // Walls.
   for (int wall : {a.bottom, a.top}) {
@@ -165,7 +165,7 @@ Image render_frame(const FrameInput& in, const Frames& p) {
   if (grid) colour_bar(img, bar_x, margin + 40 + bar_h + 70, bar_h, us);
   img.text(margin, draw_h + 2 * margin, in.caption, std::min(2.0, (p.width - 2.0 * margin) / std::max(1.0, Image::text_width(in.caption, 1.0))), kText);
   std::vector<std::string> legend{std::string("grains: ") + (coloured ? cs.title : "plain") +
-                                  (p.field == "shear_strain" ? " (tan: fewer than two spanning neighbours)" : "") +
+                                  (p.field == FrameField::shear_strain ? " (tan: fewer than two spanning neighbours)" : "") +
                                   ";  membrane beads grey"};
   std::string second;
   if (p.force_network) second += "black lines: contact normal force, width ~ force";

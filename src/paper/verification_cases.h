@@ -8,7 +8,7 @@
 //     height H drained at the top, impermeable elsewhere, initial excess pressure u0.
 #include <string>
 
-#include "scene/scene_fields.h"
+#include "scene/scene.h"
 
 namespace porebox {
 
@@ -53,7 +53,7 @@ struct TerzaghiCase {
   double time_factor = 0.2;      // Tv = cv t / H^2 at the end, -
   int steps = 200;               // time steps to Tv, -
   double alpha = 0.6;            // theta scheme (eq 14), -
-  std::string solver = "direct"; // "direct", "cg", "fixed_point"
+  SolverMethod solver = SolverMethod::direct;
   int iterations = 3;            // fixed point, per step
 
   template <class V>
@@ -68,7 +68,7 @@ struct TerzaghiCase {
     v.number("time_factor", time_factor, "-", positive(), "Tv = cv t / H^2 at which the field is compared");
     v.integer("steps", steps, between(1, 1e7), "time steps to Tv");
     v.number("alpha", alpha, "-", between(0.5, 1), "theta-scheme weight");
-    v.choice("solver", solver, {"direct", "cg", "fixed_point"}, "pressure solve");
+    enum_choice(v, "solver", solver, kSolverMethods, "pressure solve");
     v.integer("iterations", iterations, between(1, 100000), "fixed-point iterations per step");
   }
 };

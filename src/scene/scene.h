@@ -26,11 +26,15 @@ struct ContactMaterial {
   }
 };
 
+enum class Distribution { uniform_count, uniform_area };
+inline constexpr Named<Distribution> kDistributions[] = {{Distribution::uniform_count, "uniform_count"},
+                                                         {Distribution::uniform_area, "uniform_area"}};
+
 struct Grains {
   int count = 1228;                        // inner particles, -
   double diameter_min = 3.6e-3;            // m
   double diameter_max = 5.58e-3;           // m
-  std::string distribution = "uniform_count";
+  Distribution distribution = Distribution::uniform_count;
   double density = 2500;                   // kg/m^3
   double bulk_modulus = 35e9;              // Bp, Pa (mixture modulus, eq. 4)
   ContactMaterial contact{};               // grain-grain contact
@@ -40,7 +44,7 @@ struct Grains {
     v.integer("count", count, between(1, 5e6), "number of inner particles");
     v.number("diameter_min", diameter_min, "m", positive(), "smallest diameter");
     v.number("diameter_max", diameter_max, "m", positive(), "largest diameter");
-    v.choice("distribution", distribution, {"uniform_count", "uniform_area"},
+    enum_choice(v, "distribution", distribution, kDistributions,
              "diameters uniform by count, or by solid area (more small grains)");
     v.number("density", density, "kg/m^3", positive(), "grain density");
     v.number("bulk_modulus", bulk_modulus, "Pa", positive(), "grain bulk modulus Bp (eq. 4)");
@@ -50,17 +54,20 @@ struct Grains {
 
 // PFC local damping F_damp = -alpha |F| sign(v) per degree of freedom, and an
 // optional viscous normal dashpot as a fraction of critical damping.
+enum class ShearFrame { neighbours, rest };
+inline constexpr Named<ShearFrame> kShearFrames[] = {{ShearFrame::neighbours, "neighbours"}, {ShearFrame::rest, "rest"}};
+
 struct Damping {
   double local = 0.7;           // alpha, -
   double normal_viscous = 0.0;  // fraction of critical damping of the normal spring, -
-  std::string shear_frame = "neighbours";  // velocity local damping resists in shear
+  ShearFrame shear_frame = ShearFrame::neighbours;  // velocity local damping resists in shear
 
   template <class V>
   void fields(V& v) {
     v.number("local", local, "-", between(0, 1), "PFC local (non-viscous) damping alpha");
     v.number("normal_viscous", normal_viscous, "-", between(0, 1),
              "viscous normal dashpot, fraction of critical damping");
-    v.choice("shear_frame", shear_frame, {"neighbours", "rest"},
+    enum_choice(v, "shear_frame", shear_frame, kShearFrames,
              "during shear, local damping acts on a grain's velocity relative to the mean velocity of the "
              "bodies it touches (default: it damps fluctuations, not the deformation), or on its own velocity "
              "(PFC's classic form, which resists the imposed strain and makes strength rate-dependent); beads "
@@ -177,8 +184,14 @@ struct Consolidation {
   }
 };
 
+enum class ShearMethod { drained, undrained_coupled, constant_volume };
+inline constexpr Named<ShearMethod> kShearMethods[] = {{ShearMethod::drained, "drained"},
+                                                       {ShearMethod::undrained_coupled, "undrained_coupled"},
+                                                       {ShearMethod::constant_volume, "constant_volume"}};
+inline const char* name_of(ShearMethod m) { return enum_name(m, kShearMethods); }
+
 struct Shear {
-  std::string method = "drained";
+  ShearMethod method = ShearMethod::drained;
   double axial_strain_end = 0.10;  // -, stop at this axial strain
   double strain_rate = 0.5;        // 1/s, top wall velocity / initial height
   double servo_stiffness = 5e7;    // Pa, constant_volume: skeleton modulus estimate
@@ -186,7 +199,7 @@ struct Shear {
 
   template <class V>
   void fields(V& v) {
-    v.choice("method", method, {"drained", "undrained_coupled", "constant_volume"},
+    enum_choice(v, "method", method, kShearMethods,
              "test method (Table 6): drained (no fluid), undrained_coupled (needs fluid), or constant_volume "
              "(no fluid; the membrane pressure holds the area, u = sigma3 - sigma3')");
     v.number("servo_stiffness", servo_stiffness, "Pa", positive(),
@@ -214,6 +227,18 @@ struct SpecimenCache {
 };
 
 // The pore-pressure overlay of the coupled method (spec: "Pore-pressure overlay").
+enum class SolverMethod { direct, cg, fixed_point };
+inline constexpr Named<SolverMethod> kSolverMethods[] = {
+    {SolverMethod::direct, "direct"}, {SolverMethod::cg, "cg"}, {SolverMethod::fixed_point, "fixed_point"}};
+enum class CellStrain { pore_volume, paper_eq3 };
+inline constexpr Named<CellStrain> kCellStrains[] = {{CellStrain::pore_volume, "pore_volume"},
+                                                     {CellStrain::paper_eq3, "paper_eq3"}};
+enum class FlowBoundary { no_flow, drained };
+inline constexpr Named<FlowBoundary> kFlowBoundaries[] = {{FlowBoundary::no_flow, "no_flow"},
+                                                          {FlowBoundary::drained, "drained"}};
+enum class DragLaw { ergun, seepage };
+inline constexpr Named<DragLaw> kDragLaws[] = {{DragLaw::ergun, "ergun"}, {DragLaw::seepage, "seepage"}};
+
 struct Fluid {
   int cells_x = 3;                       // grid columns, -
   int cells_y = 6;                       // grid rows, -
@@ -223,13 +248,14 @@ struct Fluid {
   double unit_weight = 9810;             // gamma_w, N/m^3
   double permeability = 1e-5;            // k_initial, m/s
   double alpha = 0.6;                    // theta scheme weight (eq 14), -
-  std::string solver = "direct";         // "direct" (Eigen LDLT), "cg" or "fixed_point" (the paper's)
+  SolverMethod solver = SolverMethod::direct;  // Eigen LDLT, conjugate gradients, the paper's fixed point
   int iterations = 3;                    // fixed-point iterations per step, -
-  std::string strain = "pore_volume";    // per-cell volumetric strain: "pore_volume" or "paper_eq3"
-  std::string left = "no_flow", right = "no_flow", bottom = "no_flow", top = "no_flow";
+  CellStrain strain = CellStrain::pore_volume;  // per-cell volumetric strain
+  FlowBoundary left = FlowBoundary::no_flow, right = FlowBoundary::no_flow;
+  FlowBoundary bottom = FlowBoundary::no_flow, top = FlowBoundary::no_flow;
   bool buoyancy = true;                  // eqs (18), (19)
   bool drag = true;                      // eq (20)
-  std::string drag_law = "ergun";        // "ergun" (eq 20, the paper's) or "seepage" (n grad u)
+  DragLaw drag_law = DragLaw::ergun;     // eq (20), the paper's; or seepage, -n grad u
 
   template <class V>
   void fields(V& v) {
@@ -241,19 +267,19 @@ struct Fluid {
     v.number("unit_weight", unit_weight, "N/m^3", positive(), "water unit weight gamma_w (Darcy)");
     v.number("permeability", permeability, "m/s", positive(), "initial permeability k_initial (eq 13)");
     v.number("alpha", alpha, "-", between(0.5, 1), "theta-scheme weight of the new pressure (eq 14)");
-    v.choice("solver", solver, {"direct", "cg", "fixed_point"},
+    enum_choice(v, "solver", solver, kSolverMethods,
              "pressure solve: sparse Cholesky, conjugate gradients, or the paper's fixed-point iteration");
     v.integer("iterations", iterations, between(1, 100000), "fixed-point iterations per step");
-    v.choice("strain", strain, {"pore_volume", "paper_eq3"},
+    enum_choice(v, "strain", strain, kCellStrains,
              "cell volumetric strain: pore_volume = -d(n V)/V, conserving the specimen's pore volume as grains "
              "cross cells (default); paper_eq3 = (n1 - n2)/(1 - n2) as eq (3), which is not");
-    for (auto side : {std::pair<const char*, std::string*>{"left", &left}, {"right", &right},
+    for (auto side : {std::pair<const char*, FlowBoundary*>{"left", &left}, {"right", &right},
                       {"bottom", &bottom}, {"top", &top}})
-      v.choice(side.first, *side.second, {"no_flow", "drained"},
-               "boundary of that side: no flow (undrained membrane) or drained (u = 0)");
+      enum_choice(v, side.first, *side.second, kFlowBoundaries,
+                  "boundary of that side: no flow (undrained membrane) or drained (u = 0)");
     v.flag("buoyancy", buoyancy, "apply buoyancy -grad(u) Vp (eqs 18, 19)");
     v.flag("drag", drag, "apply Ergun drag (eq 20)");
-    v.choice("drag_law", drag_law, {"ergun", "seepage"},
+    enum_choice(v, "drag_law", drag_law, kDragLaws,
              "ergun: eq (20) on the Darcy velocity, the paper's (at its k far below the pressure gradient, so "
              "buoyancy and the membrane push leave a net force n grad(u) per unit volume on the solid); "
              "seepage: the drag that balances the fluid, -n grad(u) (Darcy's law as the fluid's momentum "
@@ -284,11 +310,18 @@ struct Output {
 
 // Frames rendered headlessly to PNG during shear (render_frame.h). Built only when
 // the scene declares `frames`.
+enum class FrameField { displacement, pore_pressure, rotation, shear_strain, none };
+inline constexpr Named<FrameField> kFrameFields[] = {{FrameField::displacement, "displacement"},
+                                                     {FrameField::pore_pressure, "pore_pressure"},
+                                                     {FrameField::rotation, "rotation"},
+                                                     {FrameField::shear_strain, "shear_strain"},
+                                                     {FrameField::none, "none"}};
+
 struct Frames {
   double interval_strain = 0.0;           // -, a frame every this much axial strain; 0 = only at_strains
   std::vector<double> at_strains{0.10};   // -, axial strains that get a frame
   int width = 900;                        // px, image width (height follows the specimen)
-  std::string field = "displacement";     // colour of the grains
+  FrameField field = FrameField::displacement;  // colour of the grains
   bool force_network = true;              // contact force lines, width proportional to force
   bool pressure_grid = true;              // translucent heat map of the pore grid (with fluid)
   bool displacement_vectors = false;      // arrows from the start of shear
@@ -300,7 +333,7 @@ struct Frames {
              "axial strain between frames; 0 = only at_strains");
     v.numbers("at_strains", at_strains, "-", between(0, 0.5), 0, 1000, "axial strains that get a frame");
     v.integer("width", width, between(200, 8000), "image width in pixels (height follows the specimen)");
-    v.choice("field", field, {"displacement", "pore_pressure", "rotation", "shear_strain", "none"},
+    enum_choice(v, "field", field, kFrameFields,
              "grain colour: displacement magnitude since shear began, pore pressure of the grain's cell, "
              "rotation since shear began, local shear strain (shear-band indicator), or none");
     v.flag("force_network", force_network, "draw contact forces as lines of width proportional to the force");

@@ -65,6 +65,33 @@ inline Range above_up_to(double a, double b) { return {a, b, true, false}; }
 
 std::string describe_json(const json& j);  // "-5", "string \"abc\"", ...
 
+// A choice among the named values of an enum class: scenes and outputs say the
+// names, the code compares the enum. The tables live beside the enums (scene.h).
+template <class E>
+struct Named {
+  E value;
+  const char* name;
+};
+
+template <class E, std::size_t N>
+const char* enum_name(E value, const Named<E> (&names)[N]) {
+  for (const Named<E>& n : names)
+    if (n.value == value) return n.name;
+  return "?";
+}
+
+// One field of a visitor (JsonReader, JsonWriter, DocWriter) whose value is an enum:
+// the visitor sees the string choice, and the enum takes what it read.
+template <class V, class E, std::size_t N>
+void enum_choice(V& v, const char* key, E& value, const Named<E> (&names)[N], const char* help) {
+  std::string text = enum_name(value, names);
+  std::vector<std::string> options;
+  for (const Named<E>& n : names) options.push_back(n.name);
+  v.choice(key, text, options, help);
+  for (const Named<E>& n : names)
+    if (text == n.name) value = n.value;
+}
+
 class JsonReader {
  public:
   JsonReader(const json& object, std::string path, const std::string& file);

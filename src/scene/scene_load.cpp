@@ -129,14 +129,14 @@ void check_scene(const Scene& s, const std::string& file) {
   if (s.shear && !s.consolidation)
     fail("/shear", "consolidation declared too (shear starts from a consolidated specimen)", "no consolidation");
   if (s.fluid && !s.shear) fail("/fluid", "shear declared too (the overlay runs during shear)", "no shear");
-  if (s.shear && s.shear->method == "undrained_coupled" && !s.fluid)
+  if (s.shear && s.shear->method == ShearMethod::undrained_coupled && !s.fluid)
     fail("/shear/method", "a fluid component for \"undrained_coupled\"", "no fluid");
-  if (s.shear && s.shear->method == "constant_volume" && s.fluid)
+  if (s.shear && s.shear->method == ShearMethod::constant_volume && s.fluid)
     fail("/fluid", "no fluid for a constant-volume test (the membrane servo stands for the water)", "a fluid component");
-  if (s.shear && s.shear->method == "drained" && s.fluid)
+  if (s.shear && s.shear->method == ShearMethod::drained && s.fluid)
     fail("/fluid", "no fluid for a drained test (use shear.method \"undrained_coupled\")", "a fluid component");
   if (s.frames && !s.shear) fail("/frames", "shear declared too (frames are taken while shearing)", "no shear");
-  if (s.frames && s.frames->field == "pore_pressure" && !s.fluid)
+  if (s.frames && s.frames->field == FrameField::pore_pressure && !s.fluid)
     fail("/frames/field", "a field the scene has (pore_pressure needs a fluid component)", "\"pore_pressure\"");
   if (s.membrane && s.membrane->bead_diameter > 0 && s.membrane->bead_diameter > g.diameter_min)
     fail("/membrane/bead_diameter", "a bead no larger than the smallest grain (" + format_number(g.diameter_min) +

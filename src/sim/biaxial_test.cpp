@@ -123,11 +123,11 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
     if (resumed) coupling.fluid->set_state(resumed->fluid);
   }
   // Constant volume: the membrane pressure is the servo's; u = sigma3 - sigma3'.
-  const bool constant_volume = shear.method == "constant_volume";
+  const bool constant_volume = shear.method == ShearMethod::constant_volume;
   const AreaServo area_servo{shear.servo_stiffness, shear.servo_time};
   const auto t_start = std::chrono::steady_clock::now();
   Snapshots snapshots = resumed ? Snapshots(scene, dir, resumed->snapshots) : Snapshots(scene, dir, poses(w));
-  Progress bar(progress, "shear " + shear.method);
+  Progress bar(progress, std::string("shear ") + name_of(shear.method));
   double strain = 0.0;
   std::vector<double> row;
   const json summary_before = summary;
@@ -151,7 +151,7 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
     c.wall_time = opt.wall_time_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - opt.run_start).count();
     save_checkpoint(opt.checkpoint_path, c);
   };
-  w.set_damping_relative_to_neighbours(scene.damping.shear_frame == "neighbours");
+  w.set_damping_relative_to_neighbours(scene.damping.shear_frame == ShearFrame::neighbours);
   EnergyGuard energy;
   StepPhases phases;
   phases.stage = "shear";
@@ -212,7 +212,7 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
   Curve curve{L.strain, L.sin_phi, L.deviator, L.e};
   const std::vector<double> smooth = curve.smoothed(curve.sin_phi, kPeakWindow);
   const auto peak = std::max_element(smooth.begin(), smooth.end()) - smooth.begin();
-  summary["method"] = shear.method;
+  summary["method"] = name_of(shear.method);
   summary["void_ratio_initial"] = L.e0;
   summary["sigma3_Pa"] = sigma3;
   summary["friction"] = scene.grains.contact.friction;

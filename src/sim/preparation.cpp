@@ -55,7 +55,7 @@ std::vector<double> draw_radii(const Scene& scene, Random& rng) {
   std::vector<double> r(g.count);
   for (double& x : r) {
     const double u = rng.uniform();
-    const double d = g.distribution == "uniform_area"
+    const double d = g.distribution == Distribution::uniform_area
                          ? 1.0 / (1.0 / g.diameter_min - u * (1.0 / g.diameter_min - 1.0 / g.diameter_max))
                          : g.diameter_min + u * (g.diameter_max - g.diameter_min);
     x = 0.5 * d;

@@ -43,7 +43,7 @@ StableTimeSteps stable_time_steps(const Scene& scene) {
   // The smallest box the grains could fill (void ratio of the densest disk packing),
   // so the bounds below hold for any specimen they make.
   const double a = g.diameter_min, b = g.diameter_max;
-  const double mean_d2 = g.distribution == "uniform_area" ? a * b : (a * a + a * b + b * b) / 3.0;
+  const double mean_d2 = g.distribution == Distribution::uniform_area ? a * b : (a * a + a * b + b * b) / 3.0;
   const double area = g.count * kPi * 0.25 * mean_d2 * (1.0 + kHexagonalVoidRatio);
   const double w = std::sqrt(area / scene.generation.aspect_ratio), h = w * scene.generation.aspect_ratio;
   double m_bead = INFINITY, spacing = 0;
@@ -97,7 +97,7 @@ StableTimeSteps stable_time_steps(const Scene& scene) {
     }
     // The paper's fixed-point iteration contracts by alpha (B dt / V) sum of 2 T per
     // iteration (pressure_solver.h); it converges for dt below the step where that is 1.
-    if (f.solver == "fixed_point") {
+    if (f.solver == SolverMethod::fixed_point) {
       const double T = f.permeability / f.unit_weight * (dy / dx + dx / dy);  // a face each way
       out.fixed_point = 1.0 / (f.alpha * B / (dx * dy) * 2.0 * 2.0 * T);
     }

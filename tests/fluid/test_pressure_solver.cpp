@@ -95,11 +95,12 @@ TEST_CASE("closed cells: the fluid taken in sums to zero (mass balance) for both
   std::vector<double> u, out;
   for (int i = 0; i < 18; ++i) u.push_back(1e4 * std::sin(i));
   PressureSolver s;
-  for (const char* method : {"direct", "cg", "fixed_point"}) {
+  for (const Named<SolverMethod>& m : kSolverMethods) {
+    const SolverMethod method = m.value;
     const FlowResult r = s.solve(c, u, 2e-6, 0.6, method, 10, out);
     double pore = 0;
     for (double v : c.volume) pore += 0.2 * v;
-    INFO(method);
+    INFO(m.name);
     CHECK(std::fabs(r.storage) / pore < 1e-12);
     CHECK(r.boundary_inflow == 0.0);
   }
@@ -110,11 +111,11 @@ TEST_CASE("fixed-point iteration converges to the direct solution where it is st
   std::vector<double> u{0, 2e4, 5e4, 1e5, 1e5, 1e5}, direct, fixed;
   PressureSolver s;
   const double dt = 1e-4;
-  s.solve(c.cells, u, dt, 0.6, "direct", 0, direct);
-  s.solve(c.cells, u, dt, 0.6, "fixed_point", 60, fixed);
+  s.solve(c.cells, u, dt, 0.6, SolverMethod::direct, 0, direct);
+  s.solve(c.cells, u, dt, 0.6, SolverMethod::fixed_point, 60, fixed);
   for (int i = 0; i < 6; ++i) CHECK(fixed[i] == doctest::Approx(direct[i]).epsilon(1e-9));
   std::vector<double> cg;
-  s.solve(c.cells, u, dt, 0.6, "cg", 0, cg);
+  s.solve(c.cells, u, dt, 0.6, SolverMethod::cg, 0, cg);
   for (int i = 0; i < 6; ++i) CHECK(cg[i] == doctest::Approx(direct[i]).epsilon(1e-9));
 }
 
@@ -142,9 +143,9 @@ TEST_CASE("direct solve: kept factors refined while the matrix drifts, within 1e
   const int steps = 40;
   for (int s = 0; s < steps; ++s) {
     const FlowCells c = drifting_cells(s, 1e-4);
-    kept.solve(c, u, dt, 0.6, "direct", 0, ours);
+    kept.solve(c, u, dt, 0.6, SolverMethod::direct, 0, ours);
     PressureSolver fresh;
-    fresh.solve(c, u, dt, 0.6, "direct", 0, fresh_u);
+    fresh.solve(c, u, dt, 0.6, SolverMethod::direct, 0, fresh_u);
     double err = 0, scale = 0;
     for (std::size_t i = 0; i < u.size(); ++i) {
       err = std::max(err, std::fabs(ours[i] - fresh_u[i]));
@@ -157,9 +158,9 @@ TEST_CASE("direct solve: kept factors refined while the matrix drifts, within 1e
   CHECK(kept.factorisations() < steps / 4);  // refactorised only when refinement slows
   // A large jump is refactorised, not refined badly.
   const long long before = kept.factorisations();
-  kept.solve(drifting_cells(1, 0.3), u, dt, 0.6, "direct", 0, ours);
+  kept.solve(drifting_cells(1, 0.3), u, dt, 0.6, SolverMethod::direct, 0, ours);
   PressureSolver fresh;
-  fresh.solve(drifting_cells(1, 0.3), u, dt, 0.6, "direct", 0, fresh_u);
+  fresh.solve(drifting_cells(1, 0.3), u, dt, 0.6, SolverMethod::direct, 0, fresh_u);
   for (std::size_t i = 0; i < u.size(); ++i) CHECK(ours[i] == doctest::Approx(fresh_u[i]).epsilon(1e-11));
   CHECK(kept.factorisations() == before + 1);
 }
@@ -169,7 +170,7 @@ TEST_CASE("direct solve: a solver restored from the kept matrix continues bit fo
   std::vector<double> u(24 * 48), ua, ub;
   for (int i = 0; i < int(u.size()); ++i) u[i] = 1e5 * std::cos(0.05 * i);
   for (int s = 0; s < 5; ++s) {
-    a.solve(drifting_cells(s, 1e-4), u, 1e-4, 0.6, "direct", 0, ua);
+    a.solve(drifting_cells(s, 1e-4), u, 1e-4, 0.6, SolverMethod::direct, 0, ua);
     u = ua;
   }
   PressureSolver b;
@@ -177,8 +178,8 @@ TEST_CASE("direct solve: a solver restored from the kept matrix continues bit fo
   for (int s = 5; s < 15; ++s) {
     const FlowCells c = drifting_cells(s, 1e-4);
     std::vector<double> u_a = u, u_b = u;
-    a.solve(c, u_a, 1e-4, 0.6, "direct", 0, ua);
-    b.solve(c, u_b, 1e-4, 0.6, "direct", 0, ub);
+    a.solve(c, u_a, 1e-4, 0.6, SolverMethod::direct, 0, ua);
+    b.solve(c, u_b, 1e-4, 0.6, SolverMethod::direct, 0, ub);
     CHECK(ua == ub);
     u = ua;
   }
