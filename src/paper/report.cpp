@@ -92,6 +92,235 @@ Observation decide(std::string text, std::string criterion, std::string measured
           !evaluable ? "not evaluated" : holds ? "reproduced" : "not reproduced"};
 }
 
+// The completed tests by number (1-9); null where a test is missing or did not complete.
+using ByTest = const TestResult* [10];
+
+// The report's row of one test: its summary's figures in the report's units.
+json test_row(const TestResult& t) {
+  json row = json::object();
+  row["test"] = t.number;
+  row["name"] = t.name;
+  row["status"] = t.status;
+  auto put = [&](const char* key, double v) { row[key] = std::isfinite(v) ? json(v) : json(nullptr); };
+  const TestResult* p = &t;
+  put("particles", num(p, "particles"));
+  put("sigma3_kPa", num(p, "sigma3_Pa") / 1e3);
+  put("friction", num(p, "friction"));
+  put("sin_phi_peak", num(p, "sin_phi_peak"));
+  put("sin_phi_at_1p6pct", num(p, "sin_phi_at_1p6pct"));
+  // At 10%, or at the end of a shorter (quick) test.
+  const double s10 = std::isfinite(num(p, "sin_phi_at_10pct")) ? num(p, "sin_phi_at_10pct") : num(p, "sin_phi_final");
+  put("sin_phi_at_10pct", s10);
+  put("phi_peak_deg", deg(num(p, "sin_phi_peak")));
+  put("phi_at_1p6pct_deg", deg(num(p, "sin_phi_at_1p6pct")));
+  put("phi_at_10pct_deg", deg(s10));
+  put("deviator_peak_kPa", num(p, "deviator_peak_Pa") / 1e3);
+  put("pore_pressure_max_kPa", num(p, "pore_pressure_max_Pa") / 1e3);
+  put("pore_pressure_min_kPa", num(p, "pore_pressure_min_Pa") / 1e3);
+  put("void_ratio_initial", num(p, "void_ratio_initial"));
+  put("void_ratio_min", num(p, "void_ratio_min"));
+  put("void_ratio_final", num(p, "void_ratio_final"));
+  put("axial_strain_final", num(p, "axial_strain_final"));
+  put("wall_time_s", num(p, "wall_time_s"));
+  if (t.summary.is_object() && t.summary.contains("message")) row["message"] = t.summary["message"];
+  return row;
+}
+
+// Observation 1: the drained dense specimen contracts, dilates, peaks and softens.
+void drained_contraction_then_dilation(const ByTest& by, [[maybe_unused]] double end, std::vector<Observation>& obs) {
+  const Curve e = curve(by[9], "void_ratio"), q = curve(by[9], "deviator_Pa", 1e-3);
+  const double e0 = e.ok() ? e.y.front() : NAN, emin = e.min(), ef = e.ok() ? e.y.back() : NAN;
+  const double qp = q.max(), qf = q.ok() ? q.y.back() : NAN, sp = q.argmax();
+  obs.push_back(decide(
+      "Drained dense specimen (test 9): e first decreases, then increases (dilation); the deviator peaks, then "
+      "falls to a residual value.",
+      "e_min < e_0 - 1e-4 and e_final > e_min + 0.002; q_final < 0.9 q_peak with the peak before 80% of the "
+      "strain range",
+      "e_0 " + fmt(e0, 4) + ", e_min " + fmt(emin, 4) + ", e_final " + fmt(ef, 4) + "; q_peak " + fmt(qp, 0) +
+          " kPa at " + fmt(100 * sp, 2) + "%, q_final " + fmt(qf, 0) + " kPa",
+      all_finite({e0, emin, ef, qp, qf}),
+      emin < e0 - 1e-4 && ef > emin + 0.002 && qf < 0.9 * qp && sp < 0.8 * end));
+}
+
+// Observation 2: the undrained void ratio stays constant.
+void undrained_void_ratio_constant(const ByTest& by, [[maybe_unused]] double end, std::vector<Observation>& obs) {
+  const Curve e1 = curve(by[1], "void_ratio"), e9 = curve(by[9], "void_ratio");
+  double r1 = NAN, r9 = NAN;
+  if (e1.ok() && e9.ok()) {
+    r1 = std::max(e1.max() - e1.y.front(), e1.y.front() - e1.min());
+    r9 = std::max(e9.max() - e9.y.front(), e9.y.front() - e9.min());
+  }
+  obs.push_back(decide("Undrained (test 1): e nearly constant.",
+                       "max |e - e_0| of test 1 < 0.2 x that of the drained test 9",
+                       "test 1: " + fmt(r1, 5) + ", test 9: " + fmt(r9, 5), all_finite({r1, r9}), r1 < 0.2 * r9));
+}
+
+// Observation 3: the undrained pore pressure is positive, then negative.
+void undrained_pore_pressure_sign(const ByTest& by, [[maybe_unused]] double end, std::vector<Observation>& obs) {
+  const Curve u = curve(by[1], "pore_pressure_Pa", 1e-3);
+  const double umax = u.max(), at = u.argmax(), uf = u.ok() ? u.y.back() : NAN;
+  obs.push_back(decide("Undrained (test 1): pore pressure positive at small strain, then negative.",
+                       "smoothed u has a positive maximum before 3% strain and is negative at the end",
+                       "u_max " + fmt(umax, 1) + " kPa at " + fmt(100 * at, 2) + "%, u_final " + fmt(uf, 1) + " kPa",
+                       all_finite({umax, uf}), umax > 0 && at < 0.03 && uf < 0));
+}
+
+// Observation 4: drained stronger below about 2% strain, undrained above.
+void drained_stronger_at_small_strain(const ByTest& by, [[maybe_unused]] double end, std::vector<Observation>& obs) {
+  const Curve q1 = curve(by[1], "deviator_Pa", 1e-3), q9 = curve(by[9], "deviator_Pa", 1e-3);
+  double cross = NAN;
+  if (q1.ok() && q9.ok())
+    for (double s = 0.001; s <= end; s += 0.0005)
+      if (q9.at(s) > q1.at(s) && q1.at(s + 0.0005) >= q9.at(s + 0.0005)) {
+        bool stays = true;  // undrained above from here to 5%
+        for (double t = s + 0.0005; t <= std::min(end, 0.05); t += 0.0005) stays = stays && q1.at(t) >= q9.at(t);
+        if (stays) {
+          cross = s + 0.0005;
+          break;
+        }
+      }
+  obs.push_back(decide(
+      "Below about 2% strain the drained specimen (test 9) is stronger, above it the undrained one (test 1).",
+      "q_9 > q_1 at small strain, crossing to q_1 >= q_9 (and staying so up to 5%) at a strain in [0.5%, 4%]",
+      "crossing at " + (std::isfinite(cross) ? fmt(100 * cross, 2) + "%" : std::string("none")) + "; q_1/q_9 at 1%: " +
+          fmt(q1.at(0.01), 0) + "/" + fmt(q9.at(0.01), 0) + " kPa, at 5%: " + fmt(q1.at(0.05), 0) + "/" +
+          fmt(q9.at(0.05), 0) + " kPa",
+      q1.ok() && q9.ok(), std::isfinite(cross) && cross >= 0.005 && cross <= 0.04));
+}
+
+// Observation 5: similar friction angles drained and undrained.
+void similar_friction_angles(const ByTest& by, [[maybe_unused]] double end, std::vector<Observation>& obs) {
+  const double p1 = deg(num(by[1], "sin_phi_peak")), p9 = deg(num(by[9], "sin_phi_peak"));
+  const double r1 = deg(sin_phi_late(by[1])), r9 = deg(sin_phi_late(by[9]));
+  obs.push_back(decide(
+      "Drained and undrained give similar effective friction angles, with a peak and a lower residual value.",
+      "|phi_peak(1) - phi_peak(9)| <= 2 deg, and phi at 10% at least 0.5 deg below the peak in both",
+      "phi_peak " + fmt(p1, 1) + " / " + fmt(p9, 1) + " deg, at 10% " + fmt(r1, 1) + " / " + fmt(r9, 1) + " deg",
+      all_finite({p1, p9, r1, r9}), std::fabs(p1 - p9) <= 2 && r1 <= p1 - 0.5 && r9 <= p9 - 0.5));
+}
+
+// Observation 6: larger initial void ratio (tests 1, 2, 3).
+void effect_of_void_ratio(const ByTest& by, [[maybe_unused]] double end, std::vector<Observation>& obs) {
+  const double q1 = num(by[1], "deviator_peak_Pa"), q2 = num(by[2], "deviator_peak_Pa"), q3 = num(by[3], "deviator_peak_Pa");
+  const double u1 = num(by[1], "pore_pressure_max_Pa"), u2 = num(by[2], "pore_pressure_max_Pa"),
+               u3 = num(by[3], "pore_pressure_max_Pa");
+  const double n2 = num(by[2], "pore_pressure_min_Pa"), n3 = num(by[3], "pore_pressure_min_Pa");
+  obs.push_back(decide(
+      "Larger initial e (tests 1, 2, 3): lower deviator, higher positive pore pressure peak, negative pressure later.",
+      "q_peak(1) > q_peak(2) > q_peak(3); u_max(1) < u_max(2) < u_max(3); u_min < 0 in tests 2 and 3",
+      "q_peak " + fmt(q1 / 1e3, 0) + ", " + fmt(q2 / 1e3, 0) + ", " + fmt(q3 / 1e3, 0) + " kPa; u_max " +
+          fmt(u1 / 1e3, 1) + ", " + fmt(u2 / 1e3, 1) + ", " + fmt(u3 / 1e3, 1) + " kPa; u_min(2, 3) " + fmt(n2 / 1e3, 1) +
+          ", " + fmt(n3 / 1e3, 1) + " kPa",
+      all_finite({q1, q2, q3, u1, u2, u3, n2, n3}), q1 > q2 && q2 > q3 && u1 < u2 && u2 < u3 && n2 < 0 && n3 < 0));
+}
+
+// Observation 7: larger sigma3 (tests 1, 4, 5).
+void effect_of_sigma3(const ByTest& by, double end, std::vector<Observation>& obs) {
+  const double q1 = num(by[1], "deviator_peak_Pa"), q4 = num(by[4], "deviator_peak_Pa"), q5 = num(by[5], "deviator_peak_Pa");
+  const double m1 = curve(by[1], "pore_pressure_Pa", 1e-3).mean(0, end),
+               m4 = curve(by[4], "pore_pressure_Pa", 1e-3).mean(0, end),
+               m5 = curve(by[5], "pore_pressure_Pa", 1e-3).mean(0, end);
+  const double p1 = deg(num(by[1], "sin_phi_peak")), p4 = deg(num(by[4], "sin_phi_peak")), p5 = deg(num(by[5], "sin_phi_peak"));
+  const double spread = std::max({p1, p4, p5}) - std::min({p1, p4, p5});
+  obs.push_back(decide(
+      "Larger sigma3 (tests 1, 4, 5: 100, 200, 300 kPa): larger deviator, the whole pore pressure curve shifted "
+      "upwards, effective friction angle almost independent of sigma3.",
+      "q_peak(1) < q_peak(4) < q_peak(5); mean u over the test increasing 1 < 4 < 5; phi_peak spread <= 2 deg",
+      "q_peak " + fmt(q1 / 1e3, 0) + ", " + fmt(q4 / 1e3, 0) + ", " + fmt(q5 / 1e3, 0) + " kPa; mean u " + fmt(m1, 1) +
+          ", " + fmt(m4, 1) + ", " + fmt(m5, 1) + " kPa; phi_peak " + fmt(p1, 1) + ", " + fmt(p4, 1) + ", " +
+          fmt(p5, 1) + " deg",
+      all_finite({q1, q4, q5, m1, m4, m5, spread}), q1 < q4 && q4 < q5 && m1 < m4 && m4 < m5 && spread <= 2));
+}
+
+// Observation 8: larger friction (tests 6, 1, 7).
+void effect_of_friction(const ByTest& by, [[maybe_unused]] double end, std::vector<Observation>& obs) {
+  const double q6 = num(by[6], "deviator_peak_Pa"), q1 = num(by[1], "deviator_peak_Pa"), q7 = num(by[7], "deviator_peak_Pa");
+  const double p6 = deg(num(by[6], "sin_phi_peak")), p1 = deg(num(by[1], "sin_phi_peak")), p7 = deg(num(by[7], "sin_phi_peak"));
+  const double r6 = deg(sin_phi_late(by[6])), r1 = deg(sin_phi_late(by[1])),
+               r7 = deg(sin_phi_late(by[7]));
+  const double sp = std::max({p6, p1, p7}) - std::min({p6, p1, p7}), sr = std::max({r6, r1, r7}) - std::min({r6, r1, r7});
+  obs.push_back(decide(
+      "Larger mu (tests 6, 1, 7: 0.4, 0.5, 0.6): larger deviator and peak friction angle; friction angles converge "
+      "at 10%.",
+      "q_peak and phi_peak increasing 6 < 1 < 7; spread of phi at 10% < spread of phi_peak",
+      "q_peak " + fmt(q6 / 1e3, 0) + ", " + fmt(q1 / 1e3, 0) + ", " + fmt(q7 / 1e3, 0) + " kPa; phi_peak " + fmt(p6, 1) +
+          ", " + fmt(p1, 1) + ", " + fmt(p7, 1) + " deg; at 10% " + fmt(r6, 1) + ", " + fmt(r1, 1) + ", " + fmt(r7, 1) +
+          " deg",
+      all_finite({q6, q1, q7, p6, p1, p7, sp, sr}), q6 < q1 && q1 < q7 && p6 < p1 && p1 < p7 && sr < sp));
+}
+
+// Observation 9: larger friction, and the pore pressures.
+void friction_and_pore_pressure(const ByTest& by, [[maybe_unused]] double end, std::vector<Observation>& obs) {
+  const double u6 = num(by[6], "pore_pressure_max_Pa"), u1 = num(by[1], "pore_pressure_max_Pa"),
+               u7 = num(by[7], "pore_pressure_max_Pa");
+  const double n6 = num(by[6], "pore_pressure_min_Pa"), n1 = num(by[1], "pore_pressure_min_Pa"),
+               n7 = num(by[7], "pore_pressure_min_Pa");
+  const double pos = std::max({u6, u1, u7}) - std::min({u6, u1, u7}), neg = std::max({n6, n1, n7}) - std::min({n6, n1, n7});
+  obs.push_back(decide("Larger mu: positive pore pressures similar, negative ones differ.",
+                       "spread of u_max over tests 6, 1, 7 < 0.5 x spread of u_min",
+                       "u_max " + fmt(u6 / 1e3, 1) + ", " + fmt(u1 / 1e3, 1) + ", " + fmt(u7 / 1e3, 1) + " kPa; u_min " +
+                           fmt(n6 / 1e3, 1) + ", " + fmt(n1 / 1e3, 1) + ", " + fmt(n7 / 1e3, 1) + " kPa",
+                       all_finite({pos, neg}), pos < 0.5 * neg));
+}
+
+// Observations 10 and 11: constant volume against coupled (curves; shear band against bulging).
+void constant_volume_against_coupled(const ByTest& by, [[maybe_unused]] double end, std::vector<Observation>& obs) {
+  const Curve q1 = curve(by[1], "deviator_Pa", 1e-3), q8 = curve(by[8], "deviator_Pa", 1e-3);
+  double d_all = NAN, d_early = NAN, d_68 = NAN;
+  if (q1.ok() && q8.ok()) {
+    auto mean_diff = [&](double a, double b) {
+      double s = 0;
+      int n = 0;
+      for (double x = a; x <= b + 1e-12; x += 0.0005, ++n) s += std::fabs(q1.at(x) - q8.at(x));
+      return n ? s / n : NAN;
+    };
+    d_all = mean_diff(0, end);
+    d_early = mean_diff(0, std::min(end, 0.06));
+    d_68 = end >= 0.08 ? mean_diff(0.06, 0.08) : NAN;
+  }
+  const double qp = q1.max();
+  obs.push_back(decide("Constant volume (test 8) vs coupled (test 1): similar overall, differing around 6-8% strain.",
+                       "mean |q_8 - q_1| over the test <= 0.15 q_peak(1), and larger over 6-8% than over 0-6%",
+                       "mean |q_8 - q_1|: all " + fmt(d_all, 0) + " kPa, 0-6% " + fmt(d_early, 0) + " kPa, 6-8% " +
+                           fmt(d_68, 0) + " kPa; q_peak(1) " + fmt(qp, 0) + " kPa",
+                       all_finite({d_all, d_early, d_68, qp}), d_all <= 0.15 * qp && d_68 > d_early));
+  const double l1 = num(by[1], "shear_localisation_index"), l8 = num(by[8], "shear_localisation_index");
+  const double b1 = num(by[1], "bulge_ratio"), b8 = num(by[8], "bulge_ratio");
+  obs.push_back(decide(
+      "The constant-volume specimen forms a shear band, the coupled one fails by bulging.",
+      "at the end, localisation index (mean local shear strain of the top tenth of grains / mean) larger in test 8 "
+      "than in test 1, and bulge ratio (membrane width at mid-height / near the ends) larger in test 1",
+      "localisation " + fmt(l8, 2) + " (8) vs " + fmt(l1, 2) + " (1); bulge " + fmt(b8, 3) + " (8) vs " + fmt(b1, 3) + " (1)",
+      all_finite({l1, l8, b1, b8}), l8 > l1 && b1 > b8));
+}
+
+// Observation 12: the fabric of test 1.
+void fabric_evolution(const ByTest& by, [[maybe_unused]] double end, std::vector<Observation>& obs) {
+  const json f0 = fabric_at(by[1], 0.0), f1 = fabric_at(by[1], 0.01);
+  const json fend = by[1] && by[1]->summary.contains("fabric") && !by[1]->summary["fabric"].empty()
+                        ? by[1]->summary["fabric"].back()
+                        : json(nullptr);
+  const bool ok = !f0.is_null() && !f1.is_null() && !fend.is_null();
+  double a0 = NAN, a1 = NAN, af0 = NAN, af1 = NAN, dir1 = NAN, c0 = NAN, cend = NAN;
+  if (ok) {
+    a0 = f0["orientation_anisotropy"].get<double>();
+    a1 = f1["orientation_anisotropy"].get<double>();
+    af0 = f0["force_anisotropy"].get<double>();
+    af1 = f1["force_anisotropy"].get<double>();
+    dir1 = f1["force_direction_deg"].get<double>();
+    c0 = f0["contacts"].get<double>();
+    cend = fend["contacts"].get<double>();
+  }
+  obs.push_back(decide(
+      "Fabric (test 1): isotropic at start; by 1% the contact forces are strongly anisotropic (vertical forces "
+      "grow) while contact orientations change little; the number of contacts falls as strain grows.",
+      "a(0) < 0.1; a_f(1%) >= 0.2 with its major direction within 20 deg of vertical, and a_f(1%) - a_f(0) > 2 x "
+      "(a(1%) - a(0)); grain-grain contacts at the last fabric strain < at 0",
+      "a " + fmt(a0) + " -> " + fmt(a1) + ", a_f " + fmt(af0) + " -> " + fmt(af1) + " (direction " + fmt(dir1, 1) +
+          " deg); contacts " + fmt(c0, 0) + " -> " + fmt(cend, 0),
+      ok, a0 < 0.1 && af1 >= 0.2 && std::fabs(dir1 - 90) <= 20 && af1 - af0 > 2 * (a1 - a0) && cend < c0));
+}
+
 }  // namespace
 
 const std::vector<double>& Series::operator[](const std::string& name) const {
@@ -130,212 +359,17 @@ json report_json(const std::vector<TestResult>& tests, double wall_time_s, bool 
   const TestResult* by[10] = {};
   for (const TestResult& t : tests) {
     if (t.number >= 1 && t.number <= 9 && t.status == "completed") by[t.number] = &t;
-    json row = json::object();
-    row["test"] = t.number;
-    row["name"] = t.name;
-    row["status"] = t.status;
-    auto put = [&](const char* key, double v) { row[key] = std::isfinite(v) ? json(v) : json(nullptr); };
-    const TestResult* p = &t;
-    put("particles", num(p, "particles"));
-    put("sigma3_kPa", num(p, "sigma3_Pa") / 1e3);
-    put("friction", num(p, "friction"));
-    put("sin_phi_peak", num(p, "sin_phi_peak"));
-    put("sin_phi_at_1p6pct", num(p, "sin_phi_at_1p6pct"));
-    // At 10%, or at the end of a shorter (quick) test.
-    const double s10 = std::isfinite(num(p, "sin_phi_at_10pct")) ? num(p, "sin_phi_at_10pct") : num(p, "sin_phi_final");
-    put("sin_phi_at_10pct", s10);
-    put("phi_peak_deg", deg(num(p, "sin_phi_peak")));
-    put("phi_at_1p6pct_deg", deg(num(p, "sin_phi_at_1p6pct")));
-    put("phi_at_10pct_deg", deg(s10));
-    put("deviator_peak_kPa", num(p, "deviator_peak_Pa") / 1e3);
-    put("pore_pressure_max_kPa", num(p, "pore_pressure_max_Pa") / 1e3);
-    put("pore_pressure_min_kPa", num(p, "pore_pressure_min_Pa") / 1e3);
-    put("void_ratio_initial", num(p, "void_ratio_initial"));
-    put("void_ratio_min", num(p, "void_ratio_min"));
-    put("void_ratio_final", num(p, "void_ratio_final"));
-    put("axial_strain_final", num(p, "axial_strain_final"));
-    put("wall_time_s", num(p, "wall_time_s"));
-    if (t.summary.is_object() && t.summary.contains("message")) row["message"] = t.summary["message"];
-    rows.push_back(row);
+    rows.push_back(test_row(t));
   }
   r["tests"] = rows;
 
   // Observations. Curves are smoothed over the window; q in kPa, u in kPa.
   std::vector<Observation> obs;
   const double end = num(by[1] ? by[1] : by[9], "axial_strain_final");
-  {
-    const Curve e = curve(by[9], "void_ratio"), q = curve(by[9], "deviator_Pa", 1e-3);
-    const double e0 = e.ok() ? e.y.front() : NAN, emin = e.min(), ef = e.ok() ? e.y.back() : NAN;
-    const double qp = q.max(), qf = q.ok() ? q.y.back() : NAN, sp = q.argmax();
-    obs.push_back(decide(
-        "Drained dense specimen (test 9): e first decreases, then increases (dilation); the deviator peaks, then "
-        "falls to a residual value.",
-        "e_min < e_0 - 1e-4 and e_final > e_min + 0.002; q_final < 0.9 q_peak with the peak before 80% of the "
-        "strain range",
-        "e_0 " + fmt(e0, 4) + ", e_min " + fmt(emin, 4) + ", e_final " + fmt(ef, 4) + "; q_peak " + fmt(qp, 0) +
-            " kPa at " + fmt(100 * sp, 2) + "%, q_final " + fmt(qf, 0) + " kPa",
-        all_finite({e0, emin, ef, qp, qf}),
-        emin < e0 - 1e-4 && ef > emin + 0.002 && qf < 0.9 * qp && sp < 0.8 * end));
-  }
-  {
-    const Curve e1 = curve(by[1], "void_ratio"), e9 = curve(by[9], "void_ratio");
-    double r1 = NAN, r9 = NAN;
-    if (e1.ok() && e9.ok()) {
-      r1 = std::max(e1.max() - e1.y.front(), e1.y.front() - e1.min());
-      r9 = std::max(e9.max() - e9.y.front(), e9.y.front() - e9.min());
-    }
-    obs.push_back(decide("Undrained (test 1): e nearly constant.",
-                         "max |e - e_0| of test 1 < 0.2 x that of the drained test 9",
-                         "test 1: " + fmt(r1, 5) + ", test 9: " + fmt(r9, 5), all_finite({r1, r9}), r1 < 0.2 * r9));
-  }
-  {
-    const Curve u = curve(by[1], "pore_pressure_Pa", 1e-3);
-    const double umax = u.max(), at = u.argmax(), uf = u.ok() ? u.y.back() : NAN;
-    obs.push_back(decide("Undrained (test 1): pore pressure positive at small strain, then negative.",
-                         "smoothed u has a positive maximum before 3% strain and is negative at the end",
-                         "u_max " + fmt(umax, 1) + " kPa at " + fmt(100 * at, 2) + "%, u_final " + fmt(uf, 1) + " kPa",
-                         all_finite({umax, uf}), umax > 0 && at < 0.03 && uf < 0));
-  }
-  {
-    const Curve q1 = curve(by[1], "deviator_Pa", 1e-3), q9 = curve(by[9], "deviator_Pa", 1e-3);
-    double cross = NAN;
-    if (q1.ok() && q9.ok())
-      for (double s = 0.001; s <= end; s += 0.0005)
-        if (q9.at(s) > q1.at(s) && q1.at(s + 0.0005) >= q9.at(s + 0.0005)) {
-          bool stays = true;  // undrained above from here to 5%
-          for (double t = s + 0.0005; t <= std::min(end, 0.05); t += 0.0005) stays = stays && q1.at(t) >= q9.at(t);
-          if (stays) {
-            cross = s + 0.0005;
-            break;
-          }
-        }
-    obs.push_back(decide(
-        "Below about 2% strain the drained specimen (test 9) is stronger, above it the undrained one (test 1).",
-        "q_9 > q_1 at small strain, crossing to q_1 >= q_9 (and staying so up to 5%) at a strain in [0.5%, 4%]",
-        "crossing at " + (std::isfinite(cross) ? fmt(100 * cross, 2) + "%" : std::string("none")) + "; q_1/q_9 at 1%: " +
-            fmt(q1.at(0.01), 0) + "/" + fmt(q9.at(0.01), 0) + " kPa, at 5%: " + fmt(q1.at(0.05), 0) + "/" +
-            fmt(q9.at(0.05), 0) + " kPa",
-        q1.ok() && q9.ok(), std::isfinite(cross) && cross >= 0.005 && cross <= 0.04));
-  }
-  {
-    const double p1 = deg(num(by[1], "sin_phi_peak")), p9 = deg(num(by[9], "sin_phi_peak"));
-    const double r1 = deg(sin_phi_late(by[1])), r9 = deg(sin_phi_late(by[9]));
-    obs.push_back(decide(
-        "Drained and undrained give similar effective friction angles, with a peak and a lower residual value.",
-        "|phi_peak(1) - phi_peak(9)| <= 2 deg, and phi at 10% at least 0.5 deg below the peak in both",
-        "phi_peak " + fmt(p1, 1) + " / " + fmt(p9, 1) + " deg, at 10% " + fmt(r1, 1) + " / " + fmt(r9, 1) + " deg",
-        all_finite({p1, p9, r1, r9}), std::fabs(p1 - p9) <= 2 && r1 <= p1 - 0.5 && r9 <= p9 - 0.5));
-  }
-  {
-    const double q1 = num(by[1], "deviator_peak_Pa"), q2 = num(by[2], "deviator_peak_Pa"), q3 = num(by[3], "deviator_peak_Pa");
-    const double u1 = num(by[1], "pore_pressure_max_Pa"), u2 = num(by[2], "pore_pressure_max_Pa"),
-                 u3 = num(by[3], "pore_pressure_max_Pa");
-    const double n2 = num(by[2], "pore_pressure_min_Pa"), n3 = num(by[3], "pore_pressure_min_Pa");
-    obs.push_back(decide(
-        "Larger initial e (tests 1, 2, 3): lower deviator, higher positive pore pressure peak, negative pressure later.",
-        "q_peak(1) > q_peak(2) > q_peak(3); u_max(1) < u_max(2) < u_max(3); u_min < 0 in tests 2 and 3",
-        "q_peak " + fmt(q1 / 1e3, 0) + ", " + fmt(q2 / 1e3, 0) + ", " + fmt(q3 / 1e3, 0) + " kPa; u_max " +
-            fmt(u1 / 1e3, 1) + ", " + fmt(u2 / 1e3, 1) + ", " + fmt(u3 / 1e3, 1) + " kPa; u_min(2, 3) " + fmt(n2 / 1e3, 1) +
-            ", " + fmt(n3 / 1e3, 1) + " kPa",
-        all_finite({q1, q2, q3, u1, u2, u3, n2, n3}), q1 > q2 && q2 > q3 && u1 < u2 && u2 < u3 && n2 < 0 && n3 < 0));
-  }
-  {
-    const double q1 = num(by[1], "deviator_peak_Pa"), q4 = num(by[4], "deviator_peak_Pa"), q5 = num(by[5], "deviator_peak_Pa");
-    const double m1 = curve(by[1], "pore_pressure_Pa", 1e-3).mean(0, end),
-                 m4 = curve(by[4], "pore_pressure_Pa", 1e-3).mean(0, end),
-                 m5 = curve(by[5], "pore_pressure_Pa", 1e-3).mean(0, end);
-    const double p1 = deg(num(by[1], "sin_phi_peak")), p4 = deg(num(by[4], "sin_phi_peak")), p5 = deg(num(by[5], "sin_phi_peak"));
-    const double spread = std::max({p1, p4, p5}) - std::min({p1, p4, p5});
-    obs.push_back(decide(
-        "Larger sigma3 (tests 1, 4, 5: 100, 200, 300 kPa): larger deviator, the whole pore pressure curve shifted "
-        "upwards, effective friction angle almost independent of sigma3.",
-        "q_peak(1) < q_peak(4) < q_peak(5); mean u over the test increasing 1 < 4 < 5; phi_peak spread <= 2 deg",
-        "q_peak " + fmt(q1 / 1e3, 0) + ", " + fmt(q4 / 1e3, 0) + ", " + fmt(q5 / 1e3, 0) + " kPa; mean u " + fmt(m1, 1) +
-            ", " + fmt(m4, 1) + ", " + fmt(m5, 1) + " kPa; phi_peak " + fmt(p1, 1) + ", " + fmt(p4, 1) + ", " +
-            fmt(p5, 1) + " deg",
-        all_finite({q1, q4, q5, m1, m4, m5, spread}), q1 < q4 && q4 < q5 && m1 < m4 && m4 < m5 && spread <= 2));
-  }
-  {
-    const double q6 = num(by[6], "deviator_peak_Pa"), q1 = num(by[1], "deviator_peak_Pa"), q7 = num(by[7], "deviator_peak_Pa");
-    const double p6 = deg(num(by[6], "sin_phi_peak")), p1 = deg(num(by[1], "sin_phi_peak")), p7 = deg(num(by[7], "sin_phi_peak"));
-    const double r6 = deg(sin_phi_late(by[6])), r1 = deg(sin_phi_late(by[1])),
-                 r7 = deg(sin_phi_late(by[7]));
-    const double sp = std::max({p6, p1, p7}) - std::min({p6, p1, p7}), sr = std::max({r6, r1, r7}) - std::min({r6, r1, r7});
-    obs.push_back(decide(
-        "Larger mu (tests 6, 1, 7: 0.4, 0.5, 0.6): larger deviator and peak friction angle; friction angles converge "
-        "at 10%.",
-        "q_peak and phi_peak increasing 6 < 1 < 7; spread of phi at 10% < spread of phi_peak",
-        "q_peak " + fmt(q6 / 1e3, 0) + ", " + fmt(q1 / 1e3, 0) + ", " + fmt(q7 / 1e3, 0) + " kPa; phi_peak " + fmt(p6, 1) +
-            ", " + fmt(p1, 1) + ", " + fmt(p7, 1) + " deg; at 10% " + fmt(r6, 1) + ", " + fmt(r1, 1) + ", " + fmt(r7, 1) +
-            " deg",
-        all_finite({q6, q1, q7, p6, p1, p7, sp, sr}), q6 < q1 && q1 < q7 && p6 < p1 && p1 < p7 && sr < sp));
-  }
-  {
-    const double u6 = num(by[6], "pore_pressure_max_Pa"), u1 = num(by[1], "pore_pressure_max_Pa"),
-                 u7 = num(by[7], "pore_pressure_max_Pa");
-    const double n6 = num(by[6], "pore_pressure_min_Pa"), n1 = num(by[1], "pore_pressure_min_Pa"),
-                 n7 = num(by[7], "pore_pressure_min_Pa");
-    const double pos = std::max({u6, u1, u7}) - std::min({u6, u1, u7}), neg = std::max({n6, n1, n7}) - std::min({n6, n1, n7});
-    obs.push_back(decide("Larger mu: positive pore pressures similar, negative ones differ.",
-                         "spread of u_max over tests 6, 1, 7 < 0.5 x spread of u_min",
-                         "u_max " + fmt(u6 / 1e3, 1) + ", " + fmt(u1 / 1e3, 1) + ", " + fmt(u7 / 1e3, 1) + " kPa; u_min " +
-                             fmt(n6 / 1e3, 1) + ", " + fmt(n1 / 1e3, 1) + ", " + fmt(n7 / 1e3, 1) + " kPa",
-                         all_finite({pos, neg}), pos < 0.5 * neg));
-  }
-  {
-    const Curve q1 = curve(by[1], "deviator_Pa", 1e-3), q8 = curve(by[8], "deviator_Pa", 1e-3);
-    double d_all = NAN, d_early = NAN, d_68 = NAN;
-    if (q1.ok() && q8.ok()) {
-      auto mean_diff = [&](double a, double b) {
-        double s = 0;
-        int n = 0;
-        for (double x = a; x <= b + 1e-12; x += 0.0005, ++n) s += std::fabs(q1.at(x) - q8.at(x));
-        return n ? s / n : NAN;
-      };
-      d_all = mean_diff(0, end);
-      d_early = mean_diff(0, std::min(end, 0.06));
-      d_68 = end >= 0.08 ? mean_diff(0.06, 0.08) : NAN;
-    }
-    const double qp = q1.max();
-    obs.push_back(decide("Constant volume (test 8) vs coupled (test 1): similar overall, differing around 6-8% strain.",
-                         "mean |q_8 - q_1| over the test <= 0.15 q_peak(1), and larger over 6-8% than over 0-6%",
-                         "mean |q_8 - q_1|: all " + fmt(d_all, 0) + " kPa, 0-6% " + fmt(d_early, 0) + " kPa, 6-8% " +
-                             fmt(d_68, 0) + " kPa; q_peak(1) " + fmt(qp, 0) + " kPa",
-                         all_finite({d_all, d_early, d_68, qp}), d_all <= 0.15 * qp && d_68 > d_early));
-    const double l1 = num(by[1], "shear_localisation_index"), l8 = num(by[8], "shear_localisation_index");
-    const double b1 = num(by[1], "bulge_ratio"), b8 = num(by[8], "bulge_ratio");
-    obs.push_back(decide(
-        "The constant-volume specimen forms a shear band, the coupled one fails by bulging.",
-        "at the end, localisation index (mean local shear strain of the top tenth of grains / mean) larger in test 8 "
-        "than in test 1, and bulge ratio (membrane width at mid-height / near the ends) larger in test 1",
-        "localisation " + fmt(l8, 2) + " (8) vs " + fmt(l1, 2) + " (1); bulge " + fmt(b8, 3) + " (8) vs " + fmt(b1, 3) + " (1)",
-        all_finite({l1, l8, b1, b8}), l8 > l1 && b1 > b8));
-  }
-  {
-    const json f0 = fabric_at(by[1], 0.0), f1 = fabric_at(by[1], 0.01);
-    const json fend = by[1] && by[1]->summary.contains("fabric") && !by[1]->summary["fabric"].empty()
-                          ? by[1]->summary["fabric"].back()
-                          : json(nullptr);
-    const bool ok = !f0.is_null() && !f1.is_null() && !fend.is_null();
-    double a0 = NAN, a1 = NAN, af0 = NAN, af1 = NAN, dir1 = NAN, c0 = NAN, cend = NAN;
-    if (ok) {
-      a0 = f0["orientation_anisotropy"].get<double>();
-      a1 = f1["orientation_anisotropy"].get<double>();
-      af0 = f0["force_anisotropy"].get<double>();
-      af1 = f1["force_anisotropy"].get<double>();
-      dir1 = f1["force_direction_deg"].get<double>();
-      c0 = f0["contacts"].get<double>();
-      cend = fend["contacts"].get<double>();
-    }
-    obs.push_back(decide(
-        "Fabric (test 1): isotropic at start; by 1% the contact forces are strongly anisotropic (vertical forces "
-        "grow) while contact orientations change little; the number of contacts falls as strain grows.",
-        "a(0) < 0.1; a_f(1%) >= 0.2 with its major direction within 20 deg of vertical, and a_f(1%) - a_f(0) > 2 x "
-        "(a(1%) - a(0)); grain-grain contacts at the last fabric strain < at 0",
-        "a " + fmt(a0) + " -> " + fmt(a1) + ", a_f " + fmt(af0) + " -> " + fmt(af1) + " (direction " + fmt(dir1, 1) +
-            " deg); contacts " + fmt(c0, 0) + " -> " + fmt(cend, 0),
-        ok, a0 < 0.1 && af1 >= 0.2 && std::fabs(dir1 - 90) <= 20 && af1 - af0 > 2 * (a1 - a0) && cend < c0));
-  }
+  for (auto* observe : {drained_contraction_then_dilation, undrained_void_ratio_constant, undrained_pore_pressure_sign,
+                        drained_stronger_at_small_strain, similar_friction_angles, effect_of_void_ratio, effect_of_sigma3,
+                        effect_of_friction, friction_and_pore_pressure, constant_volume_against_coupled, fabric_evolution})
+    observe(by, end, obs);
   json o = json::array();
   int reproduced = 0, evaluated = 0;
   for (const Observation& x : obs) {

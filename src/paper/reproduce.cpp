@@ -43,20 +43,14 @@ struct Job {
   PoolJob prepare, run;
 };
 
-}  // namespace
-
-int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err) {
-  const auto t0 = std::chrono::steady_clock::now();
-  // 1. The nine scenes.
-  std::vector<Job> jobs;
+// The nine scenes test1_*.json .. test9_*.json of `scenes_dir`, one each; "" or why not.
+std::string find_tests(const std::string& scenes_dir, std::vector<Job>& jobs) {
   std::error_code ec;
-  if (!fs::is_directory(opt.scenes_dir, ec)) {
-    err << "porebox reproduce: no scene directory " << opt.scenes_dir
-        << " (run from the porebox source tree, or give --scenes DIR with test1_*.json ... test9_*.json)\n";
-    return kExitBadInput;
-  }
+  if (!fs::is_directory(scenes_dir, ec))
+    return "no scene directory " + scenes_dir +
+           " (run from the porebox source tree, or give --scenes DIR with test1_*.json ... test9_*.json)";
   const std::regex name_re("test([1-9])_.*\\.json");
-  for (const auto& entry : fs::directory_iterator(opt.scenes_dir)) {
+  for (const auto& entry : fs::directory_iterator(scenes_dir)) {
     std::smatch m;
     const std::string file = entry.path().filename().string();
     if (!std::regex_match(file, m, name_re)) continue;
@@ -67,53 +61,43 @@ int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err)
   }
   std::sort(jobs.begin(), jobs.end(), [](const Job& a, const Job& b) { return a.number < b.number; });
   for (std::size_t i = 0; i < jobs.size(); ++i)
-    if (int(i) + 1 != jobs[i].number || (i + 1 < jobs.size() && jobs[i + 1].number == jobs[i].number)) {
-      err << "porebox reproduce: " << opt.scenes_dir << " must hold exactly one test<N>_*.json for N = 1..9\n";
-      return kExitBadInput;
-    }
-  if (jobs.size() != 9) {
-    err << "porebox reproduce: " << opt.scenes_dir << " holds " << jobs.size() << " of the nine test<N>_*.json scenes\n";
-    return kExitBadInput;
-  }
-  const std::string dir = opt.out_dir;
-  const std::string bad_dir = opt.report_only ? (fs::is_directory(dir, ec) ? "" : dir + " does not exist (nothing to report)")
-                                              : prepare_output_dir(dir, opt.force);
-  if (!bad_dir.empty()) {
-    err << "porebox reproduce: --out " << bad_dir << " (specimens prepared there are reused with --force)\n";
-    return kExitBadInput;
-  }
-  const std::string logs = dir + "/logs", specimens = dir + "/specimens";
-  fs::create_directories(logs);
-  fs::create_directories(specimens);
+    if (int(i) + 1 != jobs[i].number || (i + 1 < jobs.size() && jobs[i + 1].number == jobs[i].number))
+      return scenes_dir + " must hold exactly one test<N>_*.json for N = 1..9";
+  if (jobs.size() != 9)
+    return scenes_dir + " holds " + std::to_string(jobs.size()) + " of the nine test<N>_*.json scenes";
+  return "";
+}
+
+// Each test's name, specimen file and --set list (the quick variant's too). Throws
+// SceneError for a scene, or a variant of it, that does not load.
+void configure(std::vector<Job>& jobs, const ReproduceOptions& opt, const std::string& specimens) {
   for (Job& j : jobs) {
-    try {
-      const LoadedScene base = load_scene_file(j.scene_file, {});
-      const Scene& s = base.scene;
-      j.name = s.name;
-      j.has_frames = bool(s.frames);
-      j.end_strain = s.shear ? s.shear->axial_strain_end : 0.1;
-      const std::string spec = fs::path(s.specimen.file.empty() ? s.name + ".specimen" : s.specimen.file).filename().string();
-      j.specimen = specimens + "/" + (opt.quick ? "quick_" : "") + spec;
-      j.sets = {"specimen.file=" + j.specimen};
-      if (opt.quick) {
-        j.end_strain = std::min(j.end_strain, kQuickStrain);
-        const int grains = std::max(50, int(std::lround(s.grains.count * double(kQuickGrains) / 1228.0)));
-        j.sets.push_back("grains.count=" + std::to_string(grains));
-        j.sets.push_back("membrane.beads=" + std::to_string(kQuickBeads));
-        j.sets.push_back("shear.axial_strain_end=" + format_number(j.end_strain));
-        j.sets.push_back("output.fabric_strains=[0,0.01," + format_number(j.end_strain) + "]");
-        if (j.has_frames) j.sets.push_back("frames.at_strains=[" + format_number(j.end_strain) + "]");
-      }
-      load_scene_file(j.scene_file, j.sets);  // the variant must be valid too
-    } catch (const SceneError& e) {
-      err << "porebox reproduce: " << e.what() << "\n";
-      return kExitBadInput;
+    const LoadedScene base = load_scene_file(j.scene_file, {});
+    const Scene& s = base.scene;
+    j.name = s.name;
+    j.has_frames = bool(s.frames);
+    j.end_strain = s.shear ? s.shear->axial_strain_end : 0.1;
+    const std::string spec = fs::path(s.specimen.file.empty() ? s.name + ".specimen" : s.specimen.file).filename().string();
+    j.specimen = specimens + "/" + (opt.quick ? "quick_" : "") + spec;
+    j.sets = {"specimen.file=" + j.specimen};
+    if (opt.quick) {
+      j.end_strain = std::min(j.end_strain, kQuickStrain);
+      const int grains = std::max(50, int(std::lround(s.grains.count * double(kQuickGrains) / 1228.0)));
+      j.sets.push_back("grains.count=" + std::to_string(grains));
+      j.sets.push_back("membrane.beads=" + std::to_string(kQuickBeads));
+      j.sets.push_back("shear.axial_strain_end=" + format_number(j.end_strain));
+      j.sets.push_back("output.fabric_strains=[0,0.01," + format_number(j.end_strain) + "]");
+      if (j.has_frames) j.sets.push_back("frames.at_strains=[" + format_number(j.end_strain) + "]");
     }
+    load_scene_file(j.scene_file, j.sets);  // the variant must be valid too
   }
-  // Realisations 1 .. N-1: the same nine scenes with the seed moved on, each in its own
-  // directory with its own specimens.
+}
+
+// Realisations 1 .. N-1: the same nine scenes with the seed moved on, each in its own
+// directory with its own specimens.
+void add_realisations(std::vector<Job>& jobs, int seeds, const std::string& dir) {
   const int base_count = int(jobs.size());
-  for (int k = 1; k < opt.seeds; ++k)
+  for (int k = 1; k < seeds; ++k)
     for (int i = 0; i < base_count; ++i) {
       Job j = jobs[std::size_t(i)];
       const int seed = load_scene_file(j.scene_file, {}).scene.seed + k;
@@ -128,56 +112,45 @@ int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err)
     if (j.realisation == 0) j.dir = dir;
     fs::create_directories(j.dir + "/specimens");
   }
-  const int parallel = opt.jobs > 0 ? opt.jobs : std::max(1u, std::thread::hardware_concurrency());
-  install_interrupt_handlers();
-  const std::string self = self_executable();
-  out << "porebox reproduce: " << (opt.quick ? "quick" : "full-scale") << " Table 6 into " << dir << ", " << parallel
-      << " at a time\n";
+}
 
-  // 2. One preparation per distinct specimen file: the first test naming it, without shear.
-  std::map<std::string, Job*> first_of;
-  std::vector<Job*> prep;
-  for (Job& j : jobs)
-    if (!first_of.count(j.specimen)) {
-      first_of[j.specimen] = &j;
-      prep.push_back(&j);
-    }
-  std::vector<PoolJob*> prep_pool;
-  for (Job* j : prep) {
-    PoolJob& p = j->prepare;
-    p.name = j->name + (j->realisation > 0 ? "_" + fs::path(j->dir).filename().string() : "");
-    p.label = j->name.substr(0, j->name.find('_'));
-    if (j->realisation > 0) p.label += " " + fs::path(j->dir).filename().string();
-    p.argv = {self, "run", j->scene_file, "--out", j->dir + "/prepare/" + j->name, "--force", "--quiet"};
-    for (const auto& s : j->sets) p.argv.insert(p.argv.end(), {"--set", s});
+std::string job_name(const Job& j) { return j.name + (j.realisation > 0 ? "_" + fs::path(j.dir).filename().string() : ""); }
+std::string job_label(const Job& j) {
+  return j.name.substr(0, j.name.find('_')) + (j.realisation > 0 ? " " + fs::path(j.dir).filename().string() : "");
+}
+
+// One preparation per distinct specimen file: the first test naming it, without shear.
+std::vector<PoolJob*> preparations(std::vector<Job>& jobs, std::map<std::string, Job*>& first_of, const std::string& self) {
+  std::vector<PoolJob*> pool;
+  for (Job& j : jobs) {
+    if (first_of.count(j.specimen)) continue;
+    first_of[j.specimen] = &j;
+    PoolJob& p = j.prepare;
+    p.name = job_name(j);
+    p.label = job_label(j);
+    p.argv = {self, "run", j.scene_file, "--out", j.dir + "/prepare/" + j.name, "--force", "--quiet"};
+    for (const auto& s : j.sets) p.argv.insert(p.argv.end(), {"--set", s});
     p.argv.insert(p.argv.end(), {"--set", "shear=null", "--set", "fluid=null", "--set", "frames=null"});
-    prep_pool.push_back(&p);
+    pool.push_back(&p);
   }
-  PoolOptions pool{"porebox reproduce", "prepare", logs, opt.progress};
-  bool finished = opt.report_only || run_pool(prep_pool, parallel, pool, out, err);
-  if (opt.report_only)
-    for (Job& j : jobs) j.run.code = 0;
-  std::vector<PoolJob*> runs;
-  for (Job& j : jobs)
-    if (opt.report_only || first_of[j.specimen]->prepare.code == 0) runs.push_back(&j.run);
-    else j.run.code = first_of[j.specimen]->prepare.code;
+  return pool;
+}
 
-  // 3. The tests.
+// The tests' own runs.
+void describe_runs(std::vector<Job>& jobs, const std::string& self) {
   for (Job& j : jobs) {
     PoolJob& r = j.run;
-    r.name = j.name + (j.realisation > 0 ? "_" + fs::path(j.dir).filename().string() : "");
-    r.label = j.name.substr(0, j.name.find('_'));
+    r.name = job_name(j);
+    r.label = job_label(j);
     r.argv = {self, "run", j.scene_file, "--out", j.dir + "/" + j.name, "--force", "--quiet"};
     for (const auto& s : j.sets) r.argv.insert(r.argv.end(), {"--set", s});
     r.series_csv = j.dir + "/" + j.name + "/series.csv";
-    if (j.realisation > 0) r.label += " " + fs::path(j.dir).filename().string();
     r.end_strain = j.end_strain;
   }
-  pool.stage = "run";
-  if (finished && !opt.report_only) finished = run_pool(runs, parallel, pool, out, err);
+}
 
-  // 4. Comparisons and the report, per realisation.
-  auto results_of = [&](const std::vector<const Job*>& rjobs, const std::string& rdir, std::string& plot_note) {
+// What each test of a realisation left: its summary and series.
+std::vector<TestResult> results_of(const std::vector<const Job*>& rjobs, const std::string& rdir) {
   std::vector<TestResult> results;
   for (const Job* jp : rjobs) {
     const Job& j = *jp;
@@ -199,6 +172,12 @@ int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err)
     t.series = read_series(rdir + "/" + j.name + "/series.csv");
     results.push_back(std::move(t));
   }
+  return results;
+}
+
+// The paper's comparisons as gnuplot figures in rdir/plots; the first note on plotting
+// (no gnuplot) goes to plot_note.
+void plot_comparisons(const std::vector<const Job*>& rjobs, const std::string& rdir, std::string& plot_note) {
   fs::create_directories(rdir + "/plots");
   auto csv = [&](int n) { return "../" + rjobs[std::size_t(n - 1)]->name + "/series.csv"; };
   auto label = [&](int n, const std::string& what) { return "test " + std::to_string(n) + " (" + what + ")"; };
@@ -222,8 +201,61 @@ int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err)
         write_and_plot(rdir + "/plots", f.file + ".gp", compare_script(f.title, f.file + ".png", f.series));
     if (!note.empty() && plot_note.empty()) plot_note = note;
   }
-  return results;
-  };
+}
+
+}  // namespace
+
+int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err) {
+  const auto t0 = std::chrono::steady_clock::now();
+  // 1. The nine scenes, each test's runs, the realisations.
+  std::vector<Job> jobs;
+  std::error_code ec;
+  const std::string bad_scenes = find_tests(opt.scenes_dir, jobs);
+  if (!bad_scenes.empty()) {
+    err << "porebox reproduce: " << bad_scenes << "\n";
+    return kExitBadInput;
+  }
+  const std::string dir = opt.out_dir;
+  const std::string bad_dir = opt.report_only ? (fs::is_directory(dir, ec) ? "" : dir + " does not exist (nothing to report)")
+                                              : prepare_output_dir(dir, opt.force);
+  if (!bad_dir.empty()) {
+    err << "porebox reproduce: --out " << bad_dir << " (specimens prepared there are reused with --force)\n";
+    return kExitBadInput;
+  }
+  const std::string logs = dir + "/logs", specimens = dir + "/specimens";
+  fs::create_directories(logs);
+  fs::create_directories(specimens);
+  try {
+    configure(jobs, opt, specimens);
+  } catch (const SceneError& e) {
+    err << "porebox reproduce: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  add_realisations(jobs, opt.seeds, dir);
+  const int parallel = opt.jobs > 0 ? opt.jobs : std::max(1u, std::thread::hardware_concurrency());
+  install_interrupt_handlers();
+  const std::string self = self_executable();
+  out << "porebox reproduce: " << (opt.quick ? "quick" : "full-scale") << " Table 6 into " << dir << ", " << parallel
+      << " at a time\n";
+
+  // 2. The preparations.
+  std::map<std::string, Job*> first_of;
+  std::vector<PoolJob*> prep_pool = preparations(jobs, first_of, self);
+  PoolOptions pool{"porebox reproduce", "prepare", logs, opt.progress};
+  bool finished = opt.report_only || run_pool(prep_pool, parallel, pool, out, err);
+  if (opt.report_only)
+    for (Job& j : jobs) j.run.code = 0;
+  std::vector<PoolJob*> runs;
+  for (Job& j : jobs)
+    if (opt.report_only || first_of[j.specimen]->prepare.code == 0) runs.push_back(&j.run);
+    else j.run.code = first_of[j.specimen]->prepare.code;
+
+  // 3. The tests.
+  describe_runs(jobs, self);
+  pool.stage = "run";
+  if (finished && !opt.report_only) finished = run_pool(runs, parallel, pool, out, err);
+
+  // 4. Comparisons and the report, per realisation.
   double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (opt.report_only) {  // the wall time is the runs', from the report being rebuilt
     std::ifstream old(dir + "/report.json");
@@ -241,7 +273,8 @@ int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err)
     for (const Job& j : jobs)
       if (j.realisation == k) rjobs.push_back(&j);
     const std::string rdir = rjobs.front()->dir;
-    const std::vector<TestResult> results = results_of(rjobs, rdir, plot_note);
+    const std::vector<TestResult> results = results_of(rjobs, rdir);
+    plot_comparisons(rjobs, rdir, plot_note);
     json report = report_json(results, wall, opt.quick);
     report["parallel_jobs"] = parallel;
     report["interrupted"] = !finished;

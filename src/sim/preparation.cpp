@@ -112,18 +112,22 @@ std::vector<Vec2> place(const std::vector<double>& radii, double shrink, double 
   return pos;
 }
 
-// The four walls of the generation box close (servo) toward `pressure`.
+// A wall moves along its normal at the speed its servo asks for the stress it carried
+// last step (its load over `length`) against `target`, Pa.
+void drive_wall(DemWorld& w, int wall, const WallServo& servo, double target, double length, double dt) {
+  const double stress = wall_load(w, wall) / length;
+  const double v = servo.speed(target - stress, length, wall_contacts(w, wall), dt);
+  const Vec2 n = w.wall_normal(wall);
+  w.set_wall_velocity(wall, v * n.x, v * n.y);
+}
+
+// The four walls of the generation box close toward `pressure`.
 void servo_box(Assembly& a, const WallServo& servo, double pressure) {
   DemWorld& w = *a.world;
   const double width = w.position(a.right).x - w.position(a.left).x;
   const double height = w.position(a.top).y - w.position(a.bottom).y;
-  for (int wall : {a.left, a.right, a.bottom, a.top}) {
-    const double length = (wall == a.left || wall == a.right) ? height : width;
-    const double stress = wall_load(w, wall) / length;
-    const double v = servo.speed(pressure - stress, length, wall_contacts(w, wall), a.dt);
-    const Vec2 n = w.wall_normal(wall);
-    w.set_wall_velocity(wall, v * n.x, v * n.y);
-  }
+  for (int wall : {a.left, a.right, a.bottom, a.top})
+    drive_wall(w, wall, servo, pressure, (wall == a.left || wall == a.right) ? height : width, a.dt);
 }
 
 std::string settle_report(const Assembly& a, double sx, double sy, double target) {
@@ -163,7 +167,12 @@ double generation_time_step(const Scene& scene, double dt) {
   return std::max(dt, scene.time.safety * stable_time_steps(box).contact);
 }
 
-SpecimenState prepare_specimen(const Scene& scene, double dt, double generation_friction, const StageIO& io) {
+namespace {
+
+// Generation, Fig. 5: radii drawn, placed at random at radius / shrink in a box whose
+// area is the grains' area x (1 + initial void ratio), the box's four walls around.
+// Returns the full radii (index = position in a.grains).
+std::vector<double> generate_box(const Scene& scene, double dt, double generation_friction, Assembly& a) {
   const Generation& gen = scene.generation;
   Random rng(std::uint64_t(scene.seed));
   const std::vector<double> radii = draw_radii(scene, rng);
@@ -172,8 +181,6 @@ SpecimenState prepare_specimen(const Scene& scene, double dt, double generation_
   const double W = std::sqrt(solid * (1.0 + gen.initial_void_ratio) / gen.aspect_ratio);
   const double H = gen.aspect_ratio * W;
   const std::vector<Vec2> pos = place(radii, gen.shrink, W, H, rng);
-
-  Assembly a;
   // Grains and walls only until the membrane comes: the grains' own stable step, 2.2x
   // the consolidation's.
   a.dt = generation_time_step(scene, dt);
@@ -192,9 +199,15 @@ SpecimenState prepare_specimen(const Scene& scene, double dt, double generation_
   a.left = w.add_wall(-0.5 * W, 0, 1, 0, half);
   a.right = w.add_wall(0.5 * W, 0, -1, 0, half);
   w.refresh_pairs();
+  return radii;
+}
 
-  // Grow: radii from r/shrink to r over growth_time, walls still.
-  Progress grow(io.progress, "generation: growth");
+// Grow: radii from r / shrink to r over growth_time, walls still.
+void grow(const Scene& scene, const std::vector<double>& radii, double generation_friction, const StageIO& io,
+          Assembly& a) {
+  const Generation& gen = scene.generation;
+  DemWorld& w = *a.world;
+  Progress bar(io.progress, "generation: growth");
   const long long grow_steps = std::max<long long>(1, (long long)std::ceil(gen.growth_time / a.dt));
   long long k = 0;
   double f = 0;
@@ -212,12 +225,17 @@ SpecimenState prepare_specimen(const Scene& scene, double dt, double generation_
       box_stresses(a, sx, sy);
       row(io, 0, a, sx, sy, generation_friction);
     }
-    grow.update(a.steps, double(k + 1) / grow_steps, "radius " + std::to_string(int(100 * f)) + "%");
+    bar.update(a.steps, double(k + 1) / grow_steps, "radius " + std::to_string(int(100 * f)) + "%");
   }
-  grow.done("grown to full radii");
+  bar.done("grown to full radii");
   check_stability(a, "generation", {1.0});  // the growth's last steps, at the growth's bound
+}
 
-  // Close the box to the generation pressure.
+// The box's walls close to the generation pressure until the packing settles. Returns
+// its void ratio.
+double settle_box(const Scene& scene, double generation_friction, const StageIO& io, Assembly& a) {
+  const Generation& gen = scene.generation;
+  DemWorld& w = *a.world;
   const double kn_wall = w.law(Kind::wall, Kind::grain).kn;
   const WallServo box_servo{0.5, kn_wall, 0.1};
   Progress close(io.progress, "generation: settle");
@@ -241,19 +259,16 @@ SpecimenState prepare_specimen(const Scene& scene, double dt, double generation_
       throw StageFailed("generation did not settle within generation.max_time = " + format_number(gen.max_time) +
                         " s: " + settle_report(a, sx, sy, gen.pressure));
   }
-  const double generation_e = void_ratio(a);
-  close.done("settled at e = " + std::to_string(generation_e));
-  if (!scene.consolidation) {  // generation only: the settled box is the result
-    for (int wall : {a.left, a.right, a.bottom, a.top}) w.set_wall_velocity(wall, 0, 0);
-    SpecimenState s = capture(a);
-    s.void_ratio = s.generation_void_ratio = generation_e;
-    s.generation_friction = generation_friction;
-    s.preparation_key = preparation_key(scene);
-    return s;
-  }
+  const double e = void_ratio(a);
+  close.done("settled at e = " + std::to_string(e));
+  return e;
+}
 
-  // Enclose: membrane ring around the box's inner rectangle, walls onto the ring. From
-  // here the beads, lighter than the grains, set the step.
+// Enclose: the membrane ring around the box's inner rectangle, the side walls gone, top
+// and bottom walls onto the ring. From here the beads, lighter than the grains, set the
+// step (dt).
+void enclose(const Scene& scene, double dt, Assembly& a) {
+  DemWorld& w = *a.world;
   a.dt = dt;
   const double x0 = w.position(a.left).x, x1 = w.position(a.right).x;
   const double y0 = w.position(a.bottom).y, y1 = w.position(a.top).y;
@@ -270,14 +285,17 @@ SpecimenState prepare_specimen(const Scene& scene, double dt, double generation_
   a.top = w.add_wall(0.5 * (x0 + x1), y1 + 2 * rb, 0, -1, wall_half);
   configure_laws(w, scene, scene.consolidation->friction);
   w.refresh_pairs();
+}
 
-  // Consolidate at sigma3: the cell pressure on the whole membrane; the walls only
-  // keep touching it (servo to a deviator of 1e-3 sigma3).
+// Consolidate at sigma3: the cell pressure on the whole membrane; the walls only keep
+// touching it (servo to a deviator of 1e-3 sigma3).
+void consolidate(const Scene& scene, const StageIO& io, Assembly& a) {
+  DemWorld& w = *a.world;
   const Consolidation& con = *scene.consolidation;
   const double sigma3 = con.sigma3, touch = 1e-3 * sigma3;
   const WallServo wall_servo{0.5, scene.walls->contact.kn, 0.1};
   Progress cons(io.progress, "consolidation");
-  settled = 0;
+  int settled = 0;
   const double t_cons_end = a.time + con.max_time;
   double s1 = 0;
   // The walls keep touching the membrane: each moves at the speed its last load asks.
@@ -285,16 +303,11 @@ SpecimenState prepare_specimen(const Scene& scene, double dt, double generation_
   double width = 0;
   auto platens = [&](Assembly& s) {
     width = specimen_area(s) / specimen_height(s);
-    for (int wall : {s.bottom, s.top}) {
-      const double dev = wall_load(w, wall) / width;
-      const double v = wall_servo.speed(touch - dev, width, wall_contacts(w, wall), s.dt);
-      const Vec2 n = w.wall_normal(wall);
-      w.set_wall_velocity(wall, v * n.x, v * n.y);
-    }
+    for (int wall : {s.bottom, s.top}) drive_wall(w, wall, wall_servo, touch, width, s.dt);
   };
-  const StepPhases consolidate = preparation_phases("consolidation", platens, sigma3);
+  const StepPhases phases = preparation_phases("consolidation", platens, sigma3);
   while (settled < kSettledChecks) {
-    advance(a, consolidate);
+    advance(a, phases);
     if (a.steps % kCheckEvery != 0) continue;
     s1 = sigma3 + wall_deviator(a);
     const double top_dev = wall_load(w, a.top) / width, bottom_dev = wall_load(w, a.bottom) / width;
@@ -312,10 +325,28 @@ SpecimenState prepare_specimen(const Scene& scene, double dt, double generation_
   for (int wall : {a.bottom, a.top}) w.set_wall_velocity(wall, 0, 0);
   row(io, 1, a, sigma3, s1, con.friction);
   cons.done("equilibrium at e = " + std::to_string(void_ratio(a)));
+}
 
+}  // namespace
+
+SpecimenState prepare_specimen(const Scene& scene, double dt, double generation_friction, const StageIO& io) {
+  Assembly a;
+  const std::vector<double> radii = generate_box(scene, dt, generation_friction, a);
+  grow(scene, radii, generation_friction, io, a);
+  const double generation_e = settle_box(scene, generation_friction, io, a);
+  if (!scene.consolidation) {  // generation only: the settled box is the result
+    for (int wall : {a.left, a.right, a.bottom, a.top}) a.world->set_wall_velocity(wall, 0, 0);
+    SpecimenState s = capture(a);
+    s.void_ratio = s.generation_void_ratio = generation_e;
+    s.generation_friction = generation_friction;
+    s.preparation_key = preparation_key(scene);
+    return s;
+  }
+  enclose(scene, dt, a);
+  consolidate(scene, io, a);
   SpecimenState s = capture(a);
   s.void_ratio = void_ratio(a);
-  s.sigma3 = sigma3;
+  s.sigma3 = scene.consolidation->sigma3;
   s.generation_friction = generation_friction;
   s.generation_void_ratio = generation_e;
   s.preparation_key = preparation_key(scene);

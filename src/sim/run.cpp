@@ -67,6 +67,59 @@ SpecimenState obtain_specimen(const Scene& scene, double dt, const StageIO& io, 
 
 namespace {
 
+// The time step and the stable step of each mechanism, into the summary.
+void record_time_steps(const Scene& scene, double dt, json& summary) {
+  summary["dt_s"] = dt;
+  const StableTimeSteps stable = stable_time_steps(scene);
+  summary["dt_critical_contact_s"] = stable.contact;
+  if (std::isfinite(stable.fluid)) summary["dt_stable_fluid_s"] = stable.fluid;
+  if (std::isfinite(stable.grains_fluid)) summary["dt_stable_grains_fluid_s"] = stable.grains_fluid;
+  if (std::isfinite(stable.fixed_point)) summary["dt_stable_fixed_point_s"] = stable.fixed_point;
+  summary["dt_limited_by"] = scene.time.dt > 0 ? "scene (time.dt)" : stable.limited_by(scene.time.safety);
+}
+
+// Generation and consolidation (or the specimen file), preparation.csv and
+// specimen.bin, and what the summary keeps of them.
+SpecimenState prepare_stage(const Scene& scene, const RunOptions& opt, double dt, std::ostream* progress,
+                            std::ostream& out, json& summary) {
+  const std::string& dir = opt.out_dir;
+  SeriesWriter prep_csv;
+  prep_csv.open(dir + "/preparation.csv", preparation_columns());
+  StageIO io{&prep_csv, progress};
+  // Preparation has no pore fluid: its step is the dry one (the fluid bounds, which
+  // can be 100x smaller on fine grids, apply from shear on).
+  Scene dry = scene;
+  dry.fluid.reset();
+  const double prep_dt = scene.time.dt > 0 ? dt : choose_time_step(dry, opt.scene_file);
+  if (prep_dt != dt) summary["dt_preparation_s"] = prep_dt;
+  summary["dt_generation_s"] = generation_time_step(scene, prep_dt);
+  SpecimenState specimen = obtain_specimen(scene, prep_dt, io, out, summary);
+  save_specimen(dir + "/specimen.bin", specimen);
+  summary["void_ratio_prepared"] = specimen.void_ratio;
+  summary["void_ratio_generation"] = specimen.generation_void_ratio;
+  summary["generation_friction"] = specimen.generation_friction;
+  if (scene.generation.target_void_ratio > 0) {
+    summary["void_ratio_target"] = scene.generation.target_void_ratio;
+    summary["void_ratio_target_reached"] =
+        std::fabs(specimen.void_ratio - scene.generation.target_void_ratio) <= scene.generation.target_tolerance;
+  }
+  return specimen;
+}
+
+// plots.gp and curves.png; a run's results stand without them.
+void plot_curves(const Scene& scene, const std::string& dir, std::ostream& out) {
+  const std::vector<std::string> cols = series_columns(scene);
+  const auto first = std::find(cols.begin(), cols.end(), "u_r0_c0_Pa");
+  const int cells = scene.fluid ? scene.fluid->cells_x * scene.fluid->cells_y : 0;
+  std::string note;
+  try {
+    note = write_and_plot(dir, "plots.gp", curves_script(scene.name, int(first - cols.begin()) + 1, cells));
+  } catch (const std::exception& e) {
+    note = std::string("plots not made: ") + e.what();
+  }
+  if (!note.empty()) out << "porebox: " << note << "\n";
+}
+
 // A fresh run (resume == nullptr) or the rest of one from its checkpoint.
 int execute(const LoadedScene& loaded, const RunOptions& opt, const Checkpoint* resume, std::ostream& out,
             std::ostream& err) {
@@ -95,13 +148,7 @@ int execute(const LoadedScene& loaded, const RunOptions& opt, const Checkpoint* 
   } else {
     summary["test"] = scene.name;
     summary["particles"] = scene.grains.count;
-    summary["dt_s"] = dt;
-    const StableTimeSteps stable = stable_time_steps(scene);
-    summary["dt_critical_contact_s"] = stable.contact;
-    if (std::isfinite(stable.fluid)) summary["dt_stable_fluid_s"] = stable.fluid;
-    if (std::isfinite(stable.grains_fluid)) summary["dt_stable_grains_fluid_s"] = stable.grains_fluid;
-    if (std::isfinite(stable.fixed_point)) summary["dt_stable_fixed_point_s"] = stable.fixed_point;
-    summary["dt_limited_by"] = scene.time.dt > 0 ? "scene (time.dt)" : stable.limited_by(scene.time.safety);
+    record_time_steps(scene, dt, summary);
   }
   const double before = resume ? resume->wall_time : 0.0;
   std::ostream* progress = opt.progress ? &err : nullptr;
@@ -127,26 +174,7 @@ int execute(const LoadedScene& loaded, const RunOptions& opt, const Checkpoint* 
           << (resume->loop.strain.empty() ? 0.0 : resume->loop.strain.back()) << ")\n";
     } else {
       write_file_atomic(dir + "/scene.json", scene_record(loaded).dump(2) + "\n");
-      SeriesWriter prep_csv;
-      prep_csv.open(dir + "/preparation.csv", preparation_columns());
-      StageIO io{&prep_csv, progress};
-      // Preparation has no pore fluid: its step is the dry one (the fluid bounds, which
-      // can be 100x smaller on fine grids, apply from shear on).
-      Scene dry = scene;
-      dry.fluid.reset();
-      const double prep_dt = scene.time.dt > 0 ? dt : choose_time_step(dry, opt.scene_file);
-      if (prep_dt != dt) summary["dt_preparation_s"] = prep_dt;
-      summary["dt_generation_s"] = generation_time_step(scene, prep_dt);
-      specimen = obtain_specimen(scene, prep_dt, io, out, summary);
-      save_specimen(dir + "/specimen.bin", specimen);
-      summary["void_ratio_prepared"] = specimen.void_ratio;
-      summary["void_ratio_generation"] = specimen.generation_void_ratio;
-      summary["generation_friction"] = specimen.generation_friction;
-      if (scene.generation.target_void_ratio > 0) {
-        summary["void_ratio_target"] = scene.generation.target_void_ratio;
-        summary["void_ratio_target_reached"] =
-            std::fabs(specimen.void_ratio - scene.generation.target_void_ratio) <= scene.generation.target_tolerance;
-      }
+      specimen = prepare_stage(scene, opt, dt, progress, out, summary);
       if (scene.shear) series.open(dir + "/series.csv", series_columns(scene));
     }
     if (scene.shear) {
@@ -163,18 +191,7 @@ int execute(const LoadedScene& loaded, const RunOptions& opt, const Checkpoint* 
     finish("completed", "");
     std::error_code ec;
     std::filesystem::remove(checkpoint_path, ec);  // done: nothing to resume
-    if (scene.shear && scene.output.plots) {
-      const std::vector<std::string> cols = series_columns(scene);
-      const auto first = std::find(cols.begin(), cols.end(), "u_r0_c0_Pa");
-      const int cells = scene.fluid ? scene.fluid->cells_x * scene.fluid->cells_y : 0;
-      std::string note;
-      try {
-        note = write_and_plot(dir, "plots.gp", curves_script(scene.name, int(first - cols.begin()) + 1, cells));
-      } catch (const std::exception& e) {
-        note = std::string("plots not made: ") + e.what();  // the results stand without them
-      }
-      if (!note.empty()) out << "porebox: " << note << "\n";
-    }
+    if (scene.shear && scene.output.plots) plot_curves(scene, dir, out);
   } catch (const Interrupted& e) {
     const bool saved = shearing && std::filesystem::exists(checkpoint_path);
     err << "\nporebox: " << e.what() << "\nporebox: outputs so far kept in " << dir << "\n";
