@@ -1,6 +1,7 @@
 #include "paper/report.h"
 
 #include "base/curve.h"
+#include "observe/summary.h"
 
 #include <algorithm>
 #include <cmath>
@@ -49,21 +50,27 @@ Curve curve(const TestResult* t, const std::string& column, double scale = 1.0) 
   return c;
 }
 
-double num(const TestResult* t, const char* key) {
-  if (!t || !t->summary.is_object() || !t->summary.contains(key) || !t->summary[key].is_number()) return NAN;
-  return t->summary[key].get<double>();
+// A number of a test's summary.json, read through its typed record; NaN when the
+// test is missing or the run did not report it.
+double num(const TestResult* t, std::optional<double> Summary::*field) {
+  return t ? value_or_nan(read_summary(t->summary).*field) : NAN;
+}
+double num(const TestResult* t, std::optional<std::int64_t> Summary::*field) {
+  const auto v = t ? read_summary(t->summary).*field : std::nullopt;
+  return v ? double(*v) : NAN;
 }
 
 // sin phi' at 10%, or at the end of a test that stops short of it.
 double sin_phi_late(const TestResult* t) {
-  const double v = num(t, "sin_phi_at_10pct");
-  return std::isfinite(v) ? v : num(t, "sin_phi_final");
+  const double v = num(t, &Summary::sin_phi_at_10pct);
+  return std::isfinite(v) ? v : num(t, &Summary::sin_phi_final);
 }
 
 // The fabric record at a target strain from summary.json, or null.
 json fabric_at(const TestResult* t, double target) {
-  if (!t || !t->summary.is_object() || !t->summary.contains("fabric")) return nullptr;
-  for (const auto& f : t->summary["fabric"])
+  const std::optional<json> fabric = t ? read_summary(t->summary).fabric : std::nullopt;
+  if (!fabric || !fabric->is_array()) return nullptr;
+  for (const auto& f : *fabric)
     if (std::fabs(f["target_strain"].get<double>() - target) < 1e-9) return f;
   return nullptr;
 }
@@ -103,26 +110,26 @@ json test_row(const TestResult& t) {
   row["status"] = t.status;
   auto put = [&](const char* key, double v) { row[key] = std::isfinite(v) ? json(v) : json(nullptr); };
   const TestResult* p = &t;
-  put("particles", num(p, "particles"));
-  put("sigma3_kPa", num(p, "sigma3_Pa") / 1e3);
-  put("friction", num(p, "friction"));
-  put("sin_phi_peak", num(p, "sin_phi_peak"));
-  put("sin_phi_at_1p6pct", num(p, "sin_phi_at_1p6pct"));
+  put("particles", num(p, &Summary::particles));
+  put("sigma3_kPa", num(p, &Summary::sigma3_Pa) / 1e3);
+  put("friction", num(p, &Summary::friction));
+  put("sin_phi_peak", num(p, &Summary::sin_phi_peak));
+  put("sin_phi_at_1p6pct", num(p, &Summary::sin_phi_at_1p6pct));
   // At 10%, or at the end of a shorter (quick) test.
-  const double s10 = std::isfinite(num(p, "sin_phi_at_10pct")) ? num(p, "sin_phi_at_10pct") : num(p, "sin_phi_final");
+  const double s10 = std::isfinite(num(p, &Summary::sin_phi_at_10pct)) ? num(p, &Summary::sin_phi_at_10pct) : num(p, &Summary::sin_phi_final);
   put("sin_phi_at_10pct", s10);
-  put("phi_peak_deg", deg(num(p, "sin_phi_peak")));
-  put("phi_at_1p6pct_deg", deg(num(p, "sin_phi_at_1p6pct")));
+  put("phi_peak_deg", deg(num(p, &Summary::sin_phi_peak)));
+  put("phi_at_1p6pct_deg", deg(num(p, &Summary::sin_phi_at_1p6pct)));
   put("phi_at_10pct_deg", deg(s10));
-  put("deviator_peak_kPa", num(p, "deviator_peak_Pa") / 1e3);
-  put("pore_pressure_max_kPa", num(p, "pore_pressure_max_Pa") / 1e3);
-  put("pore_pressure_min_kPa", num(p, "pore_pressure_min_Pa") / 1e3);
-  put("void_ratio_initial", num(p, "void_ratio_initial"));
-  put("void_ratio_min", num(p, "void_ratio_min"));
-  put("void_ratio_final", num(p, "void_ratio_final"));
-  put("axial_strain_final", num(p, "axial_strain_final"));
-  put("wall_time_s", num(p, "wall_time_s"));
-  if (t.summary.is_object() && t.summary.contains("message")) row["message"] = t.summary["message"];
+  put("deviator_peak_kPa", num(p, &Summary::deviator_peak_Pa) / 1e3);
+  put("pore_pressure_max_kPa", num(p, &Summary::pore_pressure_max_Pa) / 1e3);
+  put("pore_pressure_min_kPa", num(p, &Summary::pore_pressure_min_Pa) / 1e3);
+  put("void_ratio_initial", num(p, &Summary::void_ratio_initial));
+  put("void_ratio_min", num(p, &Summary::void_ratio_min));
+  put("void_ratio_final", num(p, &Summary::void_ratio_final));
+  put("axial_strain_final", num(p, &Summary::axial_strain_final));
+  put("wall_time_s", num(p, &Summary::wall_time_s));
+  if (const std::optional<std::string> message = read_summary(t.summary).message) row["message"] = *message;
   return row;
 }
 
@@ -190,7 +197,7 @@ void drained_stronger_at_small_strain(const ByTest& by, [[maybe_unused]] double 
 
 // Observation 5: similar friction angles drained and undrained.
 void similar_friction_angles(const ByTest& by, [[maybe_unused]] double end, std::vector<Observation>& obs) {
-  const double p1 = deg(num(by[1], "sin_phi_peak")), p9 = deg(num(by[9], "sin_phi_peak"));
+  const double p1 = deg(num(by[1], &Summary::sin_phi_peak)), p9 = deg(num(by[9], &Summary::sin_phi_peak));
   const double r1 = deg(sin_phi_late(by[1])), r9 = deg(sin_phi_late(by[9]));
   obs.push_back(decide(
       "Drained and undrained give similar effective friction angles, with a peak and a lower residual value.",
@@ -201,10 +208,10 @@ void similar_friction_angles(const ByTest& by, [[maybe_unused]] double end, std:
 
 // Observation 6: larger initial void ratio (tests 1, 2, 3).
 void effect_of_void_ratio(const ByTest& by, [[maybe_unused]] double end, std::vector<Observation>& obs) {
-  const double q1 = num(by[1], "deviator_peak_Pa"), q2 = num(by[2], "deviator_peak_Pa"), q3 = num(by[3], "deviator_peak_Pa");
-  const double u1 = num(by[1], "pore_pressure_max_Pa"), u2 = num(by[2], "pore_pressure_max_Pa"),
-               u3 = num(by[3], "pore_pressure_max_Pa");
-  const double n2 = num(by[2], "pore_pressure_min_Pa"), n3 = num(by[3], "pore_pressure_min_Pa");
+  const double q1 = num(by[1], &Summary::deviator_peak_Pa), q2 = num(by[2], &Summary::deviator_peak_Pa), q3 = num(by[3], &Summary::deviator_peak_Pa);
+  const double u1 = num(by[1], &Summary::pore_pressure_max_Pa), u2 = num(by[2], &Summary::pore_pressure_max_Pa),
+               u3 = num(by[3], &Summary::pore_pressure_max_Pa);
+  const double n2 = num(by[2], &Summary::pore_pressure_min_Pa), n3 = num(by[3], &Summary::pore_pressure_min_Pa);
   obs.push_back(decide(
       "Larger initial e (tests 1, 2, 3): lower deviator, higher positive pore pressure peak, negative pressure later.",
       "q_peak(1) > q_peak(2) > q_peak(3); u_max(1) < u_max(2) < u_max(3); u_min < 0 in tests 2 and 3",
@@ -216,11 +223,11 @@ void effect_of_void_ratio(const ByTest& by, [[maybe_unused]] double end, std::ve
 
 // Observation 7: larger sigma3 (tests 1, 4, 5).
 void effect_of_sigma3(const ByTest& by, double end, std::vector<Observation>& obs) {
-  const double q1 = num(by[1], "deviator_peak_Pa"), q4 = num(by[4], "deviator_peak_Pa"), q5 = num(by[5], "deviator_peak_Pa");
+  const double q1 = num(by[1], &Summary::deviator_peak_Pa), q4 = num(by[4], &Summary::deviator_peak_Pa), q5 = num(by[5], &Summary::deviator_peak_Pa);
   const double m1 = curve(by[1], "pore_pressure_Pa", 1e-3).mean(0, end),
                m4 = curve(by[4], "pore_pressure_Pa", 1e-3).mean(0, end),
                m5 = curve(by[5], "pore_pressure_Pa", 1e-3).mean(0, end);
-  const double p1 = deg(num(by[1], "sin_phi_peak")), p4 = deg(num(by[4], "sin_phi_peak")), p5 = deg(num(by[5], "sin_phi_peak"));
+  const double p1 = deg(num(by[1], &Summary::sin_phi_peak)), p4 = deg(num(by[4], &Summary::sin_phi_peak)), p5 = deg(num(by[5], &Summary::sin_phi_peak));
   const double spread = std::max({p1, p4, p5}) - std::min({p1, p4, p5});
   obs.push_back(decide(
       "Larger sigma3 (tests 1, 4, 5: 100, 200, 300 kPa): larger deviator, the whole pore pressure curve shifted "
@@ -234,8 +241,8 @@ void effect_of_sigma3(const ByTest& by, double end, std::vector<Observation>& ob
 
 // Observation 8: larger friction (tests 6, 1, 7).
 void effect_of_friction(const ByTest& by, [[maybe_unused]] double end, std::vector<Observation>& obs) {
-  const double q6 = num(by[6], "deviator_peak_Pa"), q1 = num(by[1], "deviator_peak_Pa"), q7 = num(by[7], "deviator_peak_Pa");
-  const double p6 = deg(num(by[6], "sin_phi_peak")), p1 = deg(num(by[1], "sin_phi_peak")), p7 = deg(num(by[7], "sin_phi_peak"));
+  const double q6 = num(by[6], &Summary::deviator_peak_Pa), q1 = num(by[1], &Summary::deviator_peak_Pa), q7 = num(by[7], &Summary::deviator_peak_Pa);
+  const double p6 = deg(num(by[6], &Summary::sin_phi_peak)), p1 = deg(num(by[1], &Summary::sin_phi_peak)), p7 = deg(num(by[7], &Summary::sin_phi_peak));
   const double r6 = deg(sin_phi_late(by[6])), r1 = deg(sin_phi_late(by[1])),
                r7 = deg(sin_phi_late(by[7]));
   const double sp = std::max({p6, p1, p7}) - std::min({p6, p1, p7}), sr = std::max({r6, r1, r7}) - std::min({r6, r1, r7});
@@ -251,10 +258,10 @@ void effect_of_friction(const ByTest& by, [[maybe_unused]] double end, std::vect
 
 // Observation 9: larger friction, and the pore pressures.
 void friction_and_pore_pressure(const ByTest& by, [[maybe_unused]] double end, std::vector<Observation>& obs) {
-  const double u6 = num(by[6], "pore_pressure_max_Pa"), u1 = num(by[1], "pore_pressure_max_Pa"),
-               u7 = num(by[7], "pore_pressure_max_Pa");
-  const double n6 = num(by[6], "pore_pressure_min_Pa"), n1 = num(by[1], "pore_pressure_min_Pa"),
-               n7 = num(by[7], "pore_pressure_min_Pa");
+  const double u6 = num(by[6], &Summary::pore_pressure_max_Pa), u1 = num(by[1], &Summary::pore_pressure_max_Pa),
+               u7 = num(by[7], &Summary::pore_pressure_max_Pa);
+  const double n6 = num(by[6], &Summary::pore_pressure_min_Pa), n1 = num(by[1], &Summary::pore_pressure_min_Pa),
+               n7 = num(by[7], &Summary::pore_pressure_min_Pa);
   const double pos = std::max({u6, u1, u7}) - std::min({u6, u1, u7}), neg = std::max({n6, n1, n7}) - std::min({n6, n1, n7});
   obs.push_back(decide("Larger mu: positive pore pressures similar, negative ones differ.",
                        "spread of u_max over tests 6, 1, 7 < 0.5 x spread of u_min",
@@ -284,8 +291,8 @@ void constant_volume_against_coupled(const ByTest& by, [[maybe_unused]] double e
                        "mean |q_8 - q_1|: all " + fmt(d_all, 0) + " kPa, 0-6% " + fmt(d_early, 0) + " kPa, 6-8% " +
                            fmt(d_68, 0) + " kPa; q_peak(1) " + fmt(qp, 0) + " kPa",
                        all_finite({d_all, d_early, d_68, qp}), d_all <= 0.15 * qp && d_68 > d_early));
-  const double l1 = num(by[1], "shear_localisation_index"), l8 = num(by[8], "shear_localisation_index");
-  const double b1 = num(by[1], "bulge_ratio"), b8 = num(by[8], "bulge_ratio");
+  const double l1 = num(by[1], &Summary::shear_localisation_index), l8 = num(by[8], &Summary::shear_localisation_index);
+  const double b1 = num(by[1], &Summary::bulge_ratio), b8 = num(by[8], &Summary::bulge_ratio);
   obs.push_back(decide(
       "The constant-volume specimen forms a shear band, the coupled one fails by bulging.",
       "at the end, localisation index (mean local shear strain of the top tenth of grains / mean) larger in test 8 "
@@ -297,9 +304,8 @@ void constant_volume_against_coupled(const ByTest& by, [[maybe_unused]] double e
 // Observation 12: the fabric of test 1.
 void fabric_evolution(const ByTest& by, [[maybe_unused]] double end, std::vector<Observation>& obs) {
   const json f0 = fabric_at(by[1], 0.0), f1 = fabric_at(by[1], 0.01);
-  const json fend = by[1] && by[1]->summary.contains("fabric") && !by[1]->summary["fabric"].empty()
-                        ? by[1]->summary["fabric"].back()
-                        : json(nullptr);
+  const std::optional<json> fabric = by[1] ? read_summary(by[1]->summary).fabric : std::nullopt;
+  const json fend = fabric && fabric->is_array() && !fabric->empty() ? fabric->back() : json(nullptr);
   const bool ok = !f0.is_null() && !f1.is_null() && !fend.is_null();
   double a0 = NAN, a1 = NAN, af0 = NAN, af1 = NAN, dir1 = NAN, c0 = NAN, cend = NAN;
   if (ok) {
@@ -365,7 +371,7 @@ json report_json(const std::vector<TestResult>& tests, double wall_time_s, bool 
 
   // Observations. Curves are smoothed over the window; q in kPa, u in kPa.
   std::vector<Observation> obs;
-  const double end = num(by[1] ? by[1] : by[9], "axial_strain_final");
+  const double end = num(by[1] ? by[1] : by[9], &Summary::axial_strain_final);
   for (auto* observe : {drained_contraction_then_dilation, undrained_void_ratio_constant, undrained_pore_pressure_sign,
                         drained_stronger_at_small_strain, similar_friction_angles, effect_of_void_ratio, effect_of_sigma3,
                         effect_of_friction, friction_and_pore_pressure, constant_volume_against_coupled, fabric_evolution})

@@ -19,6 +19,7 @@
 #include "base/output_files.h"
 #include "observe/plot_scripts.h"
 #include "paper/report.h"
+#include "observe/summary.h"
 #include "scene/scene_load.h"
 #include "base/subprocess.h"
 
@@ -162,7 +163,7 @@ std::vector<TestResult> results_of(const std::vector<const Job*>& rjobs, const s
     if (in) {
       try {
         t.summary = json::parse(in);
-        t.status = t.summary.value("status", std::string("unknown"));
+        t.status = read_summary(t.summary).status.value_or("unknown");
       } catch (const std::exception&) {
         t.status = "unreadable summary.json";
       }

@@ -19,6 +19,7 @@
 #include "base/output_files.h"
 #include "observe/plot_scripts.h"
 #include "paper/report.h"
+#include "observe/summary.h"
 #include "sim/run.h"
 #include "scene/scene_load.h"
 #include "base/subprocess.h"
@@ -212,17 +213,17 @@ json run_variant(const Study& s, const StudyVariant& v, const std::string& out, 
     ro.force = true;
     code = run_scene(scene, ro, log, log);
     std::ifstream in(dir + "/summary.json");
-    json sum = json::object();
+    Summary sum;
     try {
-      if (in) sum = json::parse(in);
+      if (in) sum = read_summary(json::parse(in));
     } catch (const std::exception&) {
     }
     r["status"] = code == kExitOk ? "completed" : code == kExitUnstable ? "unstable" : "failed";
-    if (code != kExitOk) r["message"] = sum.value("message", "exit " + std::to_string(code));
-    r["wall_time_s"] = sum.value("shear_wall_time_s", NAN);
-    r["dt_s"] = sum.value("dt_s", NAN);
-    r["steps"] = sum.value("steps", 0);
-    r["sin_phi_peak"] = sum.value("sin_phi_peak", NAN);
+    if (code != kExitOk) r["message"] = sum.message.value_or("exit " + std::to_string(code));
+    r["wall_time_s"] = value_or_nan(sum.shear_wall_time_s);
+    r["dt_s"] = value_or_nan(sum.dt_s);
+    r["steps"] = sum.steps.value_or(0);
+    r["sin_phi_peak"] = value_or_nan(sum.sin_phi_peak);
   }
   return r;
 }

@@ -94,7 +94,7 @@ void record_row(const Assembly& a, const Scene& scene, const PoreFluid* fluid, b
 }  // namespace
 
 void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double dt, const std::string& dir,
-                      SeriesWriter& series, std::ostream* progress, json& summary, const ShearOptions& opt) {
+                      SeriesWriter& series, std::ostream* progress, Summary& summary, const ShearOptions& opt) {
   const Shear& shear = *scene.shear;
   const double sigma3 = specimen.sigma3;
   const Checkpoint* resumed = opt.resume;
@@ -130,7 +130,7 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
   Progress bar(progress, std::string("shear ") + name_of(shear.method));
   double strain = 0.0;
   std::vector<double> row;
-  const json summary_before = summary;
+  const Summary summary_before = summary;
   auto checkpoint = [&]() {
     if (opt.checkpoint_path.empty()) return;
     Checkpoint c;
@@ -146,7 +146,7 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
     c.loop.shear_wall_time = L.shear_wall_time + std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
     c.snapshots = snapshots.state();
     if (coupling.fluid) c.fluid = coupling.fluid->state();
-    c.summary = summary_before.dump();
+    c.summary = summary_json(summary_before).dump();
     c.series_bytes = series.bytes();
     c.wall_time = opt.wall_time_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - opt.run_start).count();
     save_checkpoint(opt.checkpoint_path, c);
@@ -196,7 +196,7 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
     // Between steps: the state is whole here, so checkpoints are taken here.
     const bool stopping = pending_signal() != 0;
     if (stopping || (opt.checkpoint_every > 0 && a.steps % opt.checkpoint_every == 0)) checkpoint();
-    if (stopping) summary["checkpoint_step"] = a.steps;
+    if (stopping) summary.checkpoint_step = a.steps;
     check_interrupt("shear", a.steps, a.time);
   }
   w.set_damping_relative_to_neighbours(false);
@@ -212,50 +212,50 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
   Curve curve{L.strain, L.sin_phi, L.deviator, L.e};
   const std::vector<double> smooth = curve.smoothed(curve.sin_phi, kPeakWindow);
   const auto peak = std::max_element(smooth.begin(), smooth.end()) - smooth.begin();
-  summary["method"] = name_of(shear.method);
-  summary["void_ratio_initial"] = L.e0;
-  summary["sigma3_Pa"] = sigma3;
-  summary["friction"] = scene.grains.contact.friction;
-  summary["sin_phi_peak"] = smooth[peak];
-  summary["sin_phi_peak_window"] = kPeakWindow;
-  summary["sin_phi_peak_raw"] = *std::max_element(curve.sin_phi.begin(), curve.sin_phi.end());
-  summary["axial_strain_at_peak"] = curve.strain[peak];
-  summary["sin_phi_at_1p6pct"] = curve.at(curve.sin_phi, 0.016);
+  summary.method = name_of(shear.method);
+  summary.void_ratio_initial = L.e0;
+  summary.sigma3_Pa = sigma3;
+  summary.friction = scene.grains.contact.friction;
+  summary.sin_phi_peak = smooth[peak];
+  summary.sin_phi_peak_window = kPeakWindow;
+  summary.sin_phi_peak_raw = *std::max_element(curve.sin_phi.begin(), curve.sin_phi.end());
+  summary.axial_strain_at_peak = curve.strain[peak];
+  summary.sin_phi_at_1p6pct = curve.at(curve.sin_phi, 0.016);
   // null when the test stops short of 10% (a shorter scene): not the end value in disguise.
-  summary["sin_phi_at_10pct"] = strain >= 0.10 - 1e-9 ? json(curve.at(curve.sin_phi, 0.10)) : json(nullptr);
-  summary["sin_phi_final"] = curve.sin_phi.back();
-  summary["deviator_peak_Pa"] = *std::max_element(curve.deviator.begin(), curve.deviator.end());
-  summary["void_ratio_min"] = *std::min_element(curve.e.begin(), curve.e.end());
-  summary["void_ratio_final"] = curve.e.back();
-  summary["axial_strain_final"] = strain;
-  summary["loading_velocity_m_per_s"] = L.v;
+  summary.sin_phi_at_10pct = strain >= 0.10 - 1e-9 ? curve.at(curve.sin_phi, 0.10) : NAN;
+  summary.sin_phi_final = curve.sin_phi.back();
+  summary.deviator_peak_Pa = *std::max_element(curve.deviator.begin(), curve.deviator.end());
+  summary.void_ratio_min = *std::min_element(curve.e.begin(), curve.e.end());
+  summary.void_ratio_final = curve.e.back();
+  summary.axial_strain_final = strain;
+  summary.loading_velocity_m_per_s = L.v;
   if (coupling.fluid || constant_volume) {
-    summary["pore_pressure_max_Pa"] = L.u_max;
-    summary["pore_pressure_min_Pa"] = L.u_min;
-    summary["axial_strain_at_zero_pore_pressure"] = std::isnan(L.strain_zero_u) ? json(nullptr) : json(L.strain_zero_u);
+    summary.pore_pressure_max_Pa = L.u_max;
+    summary.pore_pressure_min_Pa = L.u_min;
+    summary.axial_strain_at_zero_pore_pressure = L.strain_zero_u;  // NaN: written as null
   }
   if (coupling.fluid) {
-    summary["fluid_balance_max_rel_error"] = coupling.fluid->max_balance_error();
-    summary["fluid_cells"] = scene.fluid->cells_x * scene.fluid->cells_y;
+    summary.fluid_balance_max_rel_error = coupling.fluid->max_balance_error();
+    summary.fluid_cells = scene.fluid->cells_x * scene.fluid->cells_y;
   }
-  if (constant_volume) summary["area_error_max"] = L.area_error_max;
+  if (constant_volume) summary.area_error_max = L.area_error_max;
   // How the specimen failed: a shear band concentrates the local shear strain, bulging
   // widens the middle.
-  summary["shear_localisation_index"] = localisation_index(local_shear_strain(w, snapshots.reference()));
-  summary["bulge_ratio"] = bulge_ratio(a);
-  summary["lateral_drift_max_m"] = L.drift_max;
-  summary["contacts_final"] = w.contacts().size();
+  summary.shear_localisation_index = localisation_index(local_shear_strain(w, snapshots.reference()));
+  summary.bulge_ratio = bulge_ratio(a);
+  summary.lateral_drift_max_m = L.drift_max;
+  summary.contacts_final = std::int64_t(w.contacts().size());
   const json snaps = snapshots.record();
-  summary["fabric"] = snaps["fabric"];
-  summary["frames"] = snaps["frames"];
+  summary.fabric = snaps["fabric"];
+  summary.frames = snaps["frames"];
   const double shear_seconds =
       L.shear_wall_time + std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   int bodies = 0;
   for (int id = 0; id < w.size(); ++id) bodies += w.alive(id) && w.kind(id) != Kind::wall;
-  summary["shear_wall_time_s"] = shear_seconds;
-  summary["ns_per_particle_step"] = 1e9 * shear_seconds / (double(a.steps) * bodies);
-  summary["steps"] = a.steps;
-  summary["dt_s"] = dt;
+  summary.shear_wall_time_s = shear_seconds;
+  summary.ns_per_particle_step = 1e9 * shear_seconds / (double(a.steps) * bodies);
+  summary.steps = a.steps;
+  summary.dt_s = dt;
 }
 
 }  // namespace porebox

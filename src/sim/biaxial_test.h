@@ -9,6 +9,7 @@
 #include "specimen/assembly.h"
 #include "sim/checkpoint.h"
 #include "base/output_files.h"
+#include "observe/summary.h"
 
 namespace porebox {
 
@@ -21,9 +22,9 @@ struct ShearOptions {
   std::chrono::steady_clock::time_point run_start = std::chrono::steady_clock::now();
 };
 
-// Runs the shear of `specimen` (or continues opt.resume) and writes into `summary`
-// (a JSON object); fabric roses and frames go under `dir` (snapshots.h).
+// Runs the shear of `specimen` (or continues opt.resume) and writes its results into
+// `summary`; fabric roses and frames go under `dir` (snapshots.h).
 void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double dt, const std::string& dir,
-                      SeriesWriter& series, std::ostream* progress, json& summary, const ShearOptions& opt = {});
+                      SeriesWriter& series, std::ostream* progress, Summary& summary, const ShearOptions& opt = {});
 
 }  // namespace porebox

@@ -33,7 +33,7 @@ namespace {
 
 // The prepared specimen: from scene.specimen.file when it holds one made from the
 // same preparation settings, else prepared now (and saved there).
-SpecimenState obtain_specimen(const Scene& scene, double dt, const StageIO& io, std::ostream& out, json& summary) {
+SpecimenState obtain_specimen(const Scene& scene, double dt, const StageIO& io, std::ostream& out, Summary& summary) {
   const std::string& cache = scene.specimen.file;
   const std::string key = preparation_key(scene);
   if (!cache.empty() && std::filesystem::exists(cache)) {
@@ -42,8 +42,8 @@ SpecimenState obtain_specimen(const Scene& scene, double dt, const StageIO& io, 
       out << "porebox: specimen from " << cache << " (e = " << s.void_ratio << ")"
           << (s.preparation_key == key ? "" : ", prepared with other settings (specimen.same_preparation false)")
           << "\n";
-      summary["specimen_source"] = cache;
-      if (s.preparation_key != key) summary["specimen_prepared_with_other_settings"] = true;
+      summary.specimen_source = cache;
+      if (s.preparation_key != key) summary.specimen_prepared_with_other_settings = true;
       return s;
     }
     out << "porebox: " << cache << " was prepared with other settings; preparing a new specimen\n";
@@ -51,7 +51,7 @@ SpecimenState obtain_specimen(const Scene& scene, double dt, const StageIO& io, 
   std::string tuning;
   SpecimenState s = prepare(scene, dt, io, &tuning);
   if (!tuning.empty()) {
-    summary["void_ratio_tuning"] = tuning;
+    summary.void_ratio_tuning = tuning;
     out << tuning;
   }
   if (!cache.empty()) {
@@ -59,7 +59,7 @@ SpecimenState obtain_specimen(const Scene& scene, double dt, const StageIO& io, 
     if (!parent.empty()) std::filesystem::create_directories(parent);
     save_specimen(cache, s);
   }
-  summary["specimen_source"] = cache.empty() ? "prepared in this run" : "prepared in this run, saved to " + cache;
+  summary.specimen_source = cache.empty() ? "prepared in this run" : "prepared in this run, saved to " + cache;
   return s;
 }
 
@@ -68,20 +68,20 @@ SpecimenState obtain_specimen(const Scene& scene, double dt, const StageIO& io, 
 namespace {
 
 // The time step and the stable step of each mechanism, into the summary.
-void record_time_steps(const Scene& scene, double dt, json& summary) {
-  summary["dt_s"] = dt;
+void record_time_steps(const Scene& scene, double dt, Summary& summary) {
+  summary.dt_s = dt;
   const StableTimeSteps stable = stable_time_steps(scene);
-  summary["dt_critical_contact_s"] = stable.contact;
-  if (std::isfinite(stable.fluid)) summary["dt_stable_fluid_s"] = stable.fluid;
-  if (std::isfinite(stable.grains_fluid)) summary["dt_stable_grains_fluid_s"] = stable.grains_fluid;
-  if (std::isfinite(stable.fixed_point)) summary["dt_stable_fixed_point_s"] = stable.fixed_point;
-  summary["dt_limited_by"] = scene.time.dt > 0 ? "scene (time.dt)" : stable.limited_by(scene.time.safety);
+  summary.dt_critical_contact_s = stable.contact;
+  if (std::isfinite(stable.fluid)) summary.dt_stable_fluid_s = stable.fluid;
+  if (std::isfinite(stable.grains_fluid)) summary.dt_stable_grains_fluid_s = stable.grains_fluid;
+  if (std::isfinite(stable.fixed_point)) summary.dt_stable_fixed_point_s = stable.fixed_point;
+  summary.dt_limited_by = scene.time.dt > 0 ? "scene (time.dt)" : stable.limited_by(scene.time.safety);
 }
 
 // Generation and consolidation (or the specimen file), preparation.csv and
 // specimen.bin, and what the summary keeps of them.
 SpecimenState prepare_stage(const Scene& scene, const RunOptions& opt, double dt, std::ostream* progress,
-                            std::ostream& out, json& summary) {
+                            std::ostream& out, Summary& summary) {
   const std::string& dir = opt.out_dir;
   SeriesWriter prep_csv;
   prep_csv.open(dir + "/preparation.csv", preparation_columns());
@@ -91,16 +91,16 @@ SpecimenState prepare_stage(const Scene& scene, const RunOptions& opt, double dt
   Scene dry = scene;
   dry.fluid.reset();
   const double prep_dt = scene.time.dt > 0 ? dt : choose_time_step(dry, opt.scene_file);
-  if (prep_dt != dt) summary["dt_preparation_s"] = prep_dt;
-  summary["dt_generation_s"] = generation_time_step(scene, prep_dt);
+  if (prep_dt != dt) summary.dt_preparation_s = prep_dt;
+  summary.dt_generation_s = generation_time_step(scene, prep_dt);
   SpecimenState specimen = obtain_specimen(scene, prep_dt, io, out, summary);
   save_specimen(dir + "/specimen.bin", specimen);
-  summary["void_ratio_prepared"] = specimen.void_ratio;
-  summary["void_ratio_generation"] = specimen.generation_void_ratio;
-  summary["generation_friction"] = specimen.generation_friction;
+  summary.void_ratio_prepared = specimen.void_ratio;
+  summary.void_ratio_generation = specimen.generation_void_ratio;
+  summary.generation_friction = specimen.generation_friction;
   if (scene.generation.target_void_ratio > 0) {
-    summary["void_ratio_target"] = scene.generation.target_void_ratio;
-    summary["void_ratio_target_reached"] =
+    summary.void_ratio_target = scene.generation.target_void_ratio;
+    summary.void_ratio_target_reached =
         std::fabs(specimen.void_ratio - scene.generation.target_void_ratio) <= scene.generation.target_tolerance;
   }
   return specimen;
@@ -142,23 +142,23 @@ int execute(const LoadedScene& loaded, const RunOptions& opt, const Checkpoint* 
   const std::string dir = opt.out_dir;
   const std::string checkpoint_path = dir + "/checkpoint.pbox";
   install_interrupt_handlers();
-  json summary = json::object();
+  Summary summary;
   if (resume) {
-    summary = json::parse(resume->summary);
+    summary = read_summary(json::parse(resume->summary));
   } else {
-    summary["test"] = scene.name;
-    summary["particles"] = scene.grains.count;
+    summary.test = scene.name;
+    summary.particles = scene.grains.count;
     record_time_steps(scene, dt, summary);
   }
   const double before = resume ? resume->wall_time : 0.0;
   std::ostream* progress = opt.progress ? &err : nullptr;
   auto finish = [&](const std::string& status, const std::string& message) {
-    summary["status"] = status;
-    if (!message.empty()) summary["message"] = message;
-    summary["wall_time_s"] = before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    summary.status = status;
+    if (!message.empty()) summary.message = message;
+    summary.wall_time_s = before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     struct rusage ru {};
-    if (::getrusage(RUSAGE_SELF, &ru) == 0) summary["peak_memory_MB"] = double(ru.ru_maxrss) / 1024.0;  // this process
-    write_file_atomic(dir + "/summary.json", summary.dump(2) + "\n");
+    if (::getrusage(RUSAGE_SELF, &ru) == 0) summary.peak_memory_MB = double(ru.ru_maxrss) / 1024.0;  // this process
+    write_file_atomic(dir + "/summary.json", summary_json(summary).dump(2) + "\n");
   };
   bool shearing = false;
   try {
@@ -167,9 +167,9 @@ int execute(const LoadedScene& loaded, const RunOptions& opt, const Checkpoint* 
     if (resume) {
       specimen = resume->bodies;
       series.reopen(dir + "/series.csv", series_columns(scene).size(), resume->series_bytes);
-      summary.erase("status");
-      summary.erase("message");
-      summary["resumed_from_step"] = resume->loop.steps;
+      summary.status.reset();
+      summary.message.reset();
+      summary.resumed_from_step = resume->loop.steps;
       out << "porebox: resuming " << scene.name << " at step " << resume->loop.steps << " (axial strain "
           << (resume->loop.strain.empty() ? 0.0 : resume->loop.strain.back()) << ")\n";
     } else {
@@ -217,7 +217,7 @@ int execute(const LoadedScene& loaded, const RunOptions& opt, const Checkpoint* 
     }
     return kExitFailed;
   }
-  out << "porebox: " << scene.name << " done in " << summary["wall_time_s"].get<double>() << " s; outputs in "
+  out << "porebox: " << scene.name << " done in " << *summary.wall_time_s << " s; outputs in "
       << dir << "\n";
   return kExitOk;
 }
@@ -243,7 +243,7 @@ int resume_run(const std::string& dir, RunOptions opt, std::ostream& out, std::o
     std::ifstream s(dir + "/summary.json");
     std::string status;
     try {
-      if (s) status = json::parse(s).value("status", std::string());
+      if (s) status = read_summary(json::parse(s)).status.value_or("");
     } catch (const std::exception&) {
     }
     err << "porebox resume: " << ck_file << " does not exist"
