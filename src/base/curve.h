@@ -1,6 +1,7 @@
 #pragma once
-// A measured curve y(x) (x = axial strain, rising): the two operations the summary
-// and the report both need.
+// A measured curve y(x) (x = axial strain, rising), as the summary, the report and the
+// studies read it: interpolation, a centred moving average, extremes, means.
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -32,5 +33,28 @@ inline std::vector<double> smoothed(const std::vector<double>& x, const std::vec
   }
   return out;
 }
+
+// One curve: y against x, x rising.
+struct Curve {
+  std::vector<double> x, y;
+  bool empty() const { return x.empty(); }
+  double at(double s) const { return interpolate(x, y, s); }
+  Curve smoothed(double window) const { return {x, porebox::smoothed(x, y, window)}; }
+  double max() const { return empty() ? NAN : *std::max_element(y.begin(), y.end()); }
+  double min() const { return empty() ? NAN : *std::min_element(y.begin(), y.end()); }
+  double argmax() const { return empty() ? NAN : x[std::size_t(std::max_element(y.begin(), y.end()) - y.begin())]; }
+  double argmin() const { return empty() ? NAN : x[std::size_t(std::min_element(y.begin(), y.end()) - y.begin())]; }
+  // Mean over [a, b] of x (trapezoid on the interpolated curve); NaN if they do not meet.
+  double mean(double a, double b) const {
+    double sum = 0, len = 0;
+    for (std::size_t i = 1; i < x.size(); ++i) {
+      const double lo = std::max(a, x[i - 1]), hi = std::min(b, x[i]);
+      if (hi <= lo) continue;
+      sum += 0.5 * (at(lo) + at(hi)) * (hi - lo);
+      len += hi - lo;
+    }
+    return len > 0 ? sum / len : NAN;
+  }
+};
 
 }  // namespace porebox

@@ -17,35 +17,11 @@ constexpr double kWindow = 0.005;  // axial strain window of the smoothed curves
 
 double deg(double sin_phi) { return std::asin(std::clamp(sin_phi, -1.0, 1.0)) * 180.0 / kPi; }
 
-// The series' column y, smoothed over kWindow of axial strain, at strain s (linear).
-struct Curve {
-  std::vector<double> x, y;
-  bool ok() const { return x.size() >= 2; }
-  double at(double s) const { return ok() ? interpolate(x, y, s) : NAN; }
-  double max() const { return ok() ? *std::max_element(y.begin(), y.end()) : NAN; }
-  double min() const { return ok() ? *std::min_element(y.begin(), y.end()) : NAN; }
-  double argmax() const { return ok() ? x[std::size_t(std::max_element(y.begin(), y.end()) - y.begin())] : NAN; }
-  double argmin() const { return ok() ? x[std::size_t(std::min_element(y.begin(), y.end()) - y.begin())] : NAN; }
-  // Mean over [a, b] of strain (trapezoid).
-  double mean(double a, double b) const {
-    double sum = 0, len = 0;
-    for (std::size_t i = 1; i < x.size(); ++i) {
-      const double lo = std::max(a, x[i - 1]), hi = std::min(b, x[i]);
-      if (hi <= lo) continue;
-      sum += 0.5 * (at(lo) + at(hi)) * (hi - lo);
-      len += hi - lo;
-    }
-    return len > 0 ? sum / len : NAN;
-  }
-};
-
+// The series' column, smoothed over kWindow of axial strain and scaled; empty when the
+// test, the column or a second row is missing.
 Curve curve(const TestResult* t, const std::string& column, double scale = 1.0) {
-  Curve c;
-  if (!t || t->series.empty() || !t->series.col.count(column)) return c;
-  const auto& x = t->series["axial_strain"];
-  const auto& y = t->series[column];
-  c.x = x;
-  c.y = smoothed(x, y, kWindow);
+  if (!t || t->series.empty() || !t->series.col.count(column) || t->series["axial_strain"].size() < 2) return {};
+  Curve c = Curve{t->series["axial_strain"], t->series[column]}.smoothed(kWindow);
   for (double& v : c.y) v *= scale;
   return c;
 }
@@ -136,8 +112,8 @@ json test_row(const TestResult& t) {
 // Observation 1: the drained dense specimen contracts, dilates, peaks and softens.
 void drained_contraction_then_dilation(const ByTest& by, [[maybe_unused]] double end, std::vector<Observation>& obs) {
   const Curve e = curve(by[9], "void_ratio"), q = curve(by[9], "deviator_Pa", 1e-3);
-  const double e0 = e.ok() ? e.y.front() : NAN, emin = e.min(), ef = e.ok() ? e.y.back() : NAN;
-  const double qp = q.max(), qf = q.ok() ? q.y.back() : NAN, sp = q.argmax();
+  const double e0 = !e.empty() ? e.y.front() : NAN, emin = e.min(), ef = !e.empty() ? e.y.back() : NAN;
+  const double qp = q.max(), qf = !q.empty() ? q.y.back() : NAN, sp = q.argmax();
   obs.push_back(decide(
       "Drained dense specimen (test 9): e first decreases, then increases (dilation); the deviator peaks, then "
       "falls to a residual value.",
@@ -153,7 +129,7 @@ void drained_contraction_then_dilation(const ByTest& by, [[maybe_unused]] double
 void undrained_void_ratio_constant(const ByTest& by, [[maybe_unused]] double end, std::vector<Observation>& obs) {
   const Curve e1 = curve(by[1], "void_ratio"), e9 = curve(by[9], "void_ratio");
   double r1 = NAN, r9 = NAN;
-  if (e1.ok() && e9.ok()) {
+  if (!e1.empty() && !e9.empty()) {
     r1 = std::max(e1.max() - e1.y.front(), e1.y.front() - e1.min());
     r9 = std::max(e9.max() - e9.y.front(), e9.y.front() - e9.min());
   }
@@ -165,7 +141,7 @@ void undrained_void_ratio_constant(const ByTest& by, [[maybe_unused]] double end
 // Observation 3: the undrained pore pressure is positive, then negative.
 void undrained_pore_pressure_sign(const ByTest& by, [[maybe_unused]] double end, std::vector<Observation>& obs) {
   const Curve u = curve(by[1], "pore_pressure_Pa", 1e-3);
-  const double umax = u.max(), at = u.argmax(), uf = u.ok() ? u.y.back() : NAN;
+  const double umax = u.max(), at = u.argmax(), uf = !u.empty() ? u.y.back() : NAN;
   obs.push_back(decide("Undrained (test 1): pore pressure positive at small strain, then negative.",
                        "smoothed u has a positive maximum before 3% strain and is negative at the end",
                        "u_max " + fmt(umax, 1) + " kPa at " + fmt(100 * at, 2) + "%, u_final " + fmt(uf, 1) + " kPa",
@@ -176,7 +152,7 @@ void undrained_pore_pressure_sign(const ByTest& by, [[maybe_unused]] double end,
 void drained_stronger_at_small_strain(const ByTest& by, [[maybe_unused]] double end, std::vector<Observation>& obs) {
   const Curve q1 = curve(by[1], "deviator_Pa", 1e-3), q9 = curve(by[9], "deviator_Pa", 1e-3);
   double cross = NAN;
-  if (q1.ok() && q9.ok())
+  if (!q1.empty() && !q9.empty())
     for (double s = 0.001; s <= end; s += 0.0005)
       if (q9.at(s) > q1.at(s) && q1.at(s + 0.0005) >= q9.at(s + 0.0005)) {
         bool stays = true;  // undrained above from here to 5%
@@ -192,7 +168,7 @@ void drained_stronger_at_small_strain(const ByTest& by, [[maybe_unused]] double 
       "crossing at " + (std::isfinite(cross) ? fmt(100 * cross, 2) + "%" : std::string("none")) + "; q_1/q_9 at 1%: " +
           fmt(q1.at(0.01), 0) + "/" + fmt(q9.at(0.01), 0) + " kPa, at 5%: " + fmt(q1.at(0.05), 0) + "/" +
           fmt(q9.at(0.05), 0) + " kPa",
-      q1.ok() && q9.ok(), std::isfinite(cross) && cross >= 0.005 && cross <= 0.04));
+      !q1.empty() && !q9.empty(), std::isfinite(cross) && cross >= 0.005 && cross <= 0.04));
 }
 
 // Observation 5: similar friction angles drained and undrained.
@@ -274,7 +250,7 @@ void friction_and_pore_pressure(const ByTest& by, [[maybe_unused]] double end, s
 void constant_volume_against_coupled(const ByTest& by, [[maybe_unused]] double end, std::vector<Observation>& obs) {
   const Curve q1 = curve(by[1], "deviator_Pa", 1e-3), q8 = curve(by[8], "deviator_Pa", 1e-3);
   double d_all = NAN, d_early = NAN, d_68 = NAN;
-  if (q1.ok() && q8.ok()) {
+  if (!q1.empty() && !q8.empty()) {
     auto mean_diff = [&](double a, double b) {
       double s = 0;
       int n = 0;

@@ -228,30 +228,30 @@ json run_variant(const Study& s, const StudyVariant& v, const std::string& out, 
   return r;
 }
 
-struct Curves {
-  std::vector<double> strain, deviator, u;
+// A variant's deviator and pore-pressure curves, smoothed as the peak is (empty where
+// its series lacks them).
+struct VariantCurves {
+  Curve deviator, u;
 };
 
-Curves smoothed_curves(const std::string& csv) {
+VariantCurves smoothed_curves(const std::string& csv) {
   const Series s = read_series(csv);
-  Curves c;
+  VariantCurves c;
   if (s.empty() || !s.col.count("axial_strain") || !s.col.count("deviator_Pa")) return c;
-  c.strain = s["axial_strain"];
-  c.deviator = smoothed(c.strain, s["deviator_Pa"], kPeakWindow);
-  if (s.col.count("pore_pressure_Pa")) c.u = smoothed(c.strain, s["pore_pressure_Pa"], kPeakWindow);
+  c.deviator = Curve{s["axial_strain"], s["deviator_Pa"]}.smoothed(kPeakWindow);
+  if (s.col.count("pore_pressure_Pa")) c.u = Curve{s["axial_strain"], s["pore_pressure_Pa"]}.smoothed(kPeakWindow);
   return c;
 }
 
 // max over the reference's strains (up to the shorter curve's end) of |y - y_ref| / max |y_ref|.
-double curve_error(const Curves& v, const std::vector<double>& y, const Curves& ref, const std::vector<double>& y_ref) {
-  if (v.strain.empty() || ref.strain.empty() || y.empty() || y_ref.empty()) return NAN;
+double curve_error(const Curve& v, const Curve& ref) {
+  if (v.empty() || ref.empty() || v.y.empty() || ref.y.empty()) return NAN;
   double scale = 0;
-  for (double q : y_ref) scale = std::max(scale, std::fabs(q));
+  for (double q : ref.y) scale = std::max(scale, std::fabs(q));
   if (!(scale > 0)) return NAN;  // nothing to compare (a drained test's pore pressure)
-  const double end = std::min(v.strain.back(), ref.strain.back());
+  const double end = std::min(v.x.back(), ref.x.back());
   double e = 0;
-  for (std::size_t i = 0; i < ref.strain.size() && ref.strain[i] <= end; ++i)
-    e = std::max(e, std::fabs(interpolate(v.strain, y, ref.strain[i]) - y_ref[i]));
+  for (std::size_t i = 0; i < ref.x.size() && ref.x[i] <= end; ++i) e = std::max(e, std::fabs(v.at(ref.x[i]) - ref.y[i]));
   return e / scale;
 }
 
@@ -275,10 +275,10 @@ void compute_errors(const Study& s, const std::string& out, std::vector<json>& r
       r["duration_error_exact"] = std::fabs(r["duration_s"].get<double>() / r["duration_exact_s"].get<double>() - 1);
     } else {
       r["sin_phi_peak_error"] = std::fabs(r["sin_phi_peak"].get<double>() - (*ref)["sin_phi_peak"].get<double>());
-      const Curves a = smoothed_curves(variant_dir(out, r["id"]) + "/series.csv");
-      const Curves b = smoothed_curves(variant_dir(out, (*ref)["id"]) + "/series.csv");
-      r["deviator_curve_error"] = curve_error(a, a.deviator, b, b.deviator);
-      r["pore_pressure_curve_error"] = curve_error(a, a.u, b, b.u);
+      const VariantCurves a = smoothed_curves(variant_dir(out, r["id"]) + "/series.csv");
+      const VariantCurves b = smoothed_curves(variant_dir(out, (*ref)["id"]) + "/series.csv");
+      r["deviator_curve_error"] = curve_error(a.deviator, b.deviator);
+      r["pore_pressure_curve_error"] = curve_error(a.u, b.u);
     }
     // The reference against itself is 0, not the rounding of interpolating a curve at
     // its own points; and so is a variant that reproduced the reference to 1e-12.

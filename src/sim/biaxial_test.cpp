@@ -24,14 +24,6 @@ namespace {
 
 constexpr int kCheckEvery = 100;
 
-// The curve as far as it has been written, for the summary.
-struct Curve {
-  std::vector<double> strain, sin_phi, deviator, e;
-  double at(const std::vector<double>& y, double s) const { return interpolate(strain, y, s); }
-  std::vector<double> smoothed(const std::vector<double>& y, double window) const {
-    return porebox::smoothed(strain, y, window);
-  }
-};
 
 // One series.csv row at this step's positions and forces, and what the summary keeps
 // of it (the curve, the pore pressure's extremes).
@@ -209,8 +201,8 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
   // Peak of the curve smoothed over a centred window of kPeakWindow axial strain: the
   // wall force carries dynamic noise of a few percent, and a raw maximum would
   // measure the noise (the raw one is reported too).
-  Curve curve{L.strain, L.sin_phi, L.deviator, L.e};
-  const std::vector<double> smooth = curve.smoothed(curve.sin_phi, kPeakWindow);
+  const Curve sin_phi{L.strain, L.sin_phi};
+  const std::vector<double> smooth = sin_phi.smoothed(kPeakWindow).y;
   const auto peak = std::max_element(smooth.begin(), smooth.end()) - smooth.begin();
   summary.method = name_of(shear.method);
   summary.void_ratio_initial = L.e0;
@@ -218,15 +210,15 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
   summary.friction = scene.grains.contact.friction;
   summary.sin_phi_peak = smooth[peak];
   summary.sin_phi_peak_window = kPeakWindow;
-  summary.sin_phi_peak_raw = *std::max_element(curve.sin_phi.begin(), curve.sin_phi.end());
-  summary.axial_strain_at_peak = curve.strain[peak];
-  summary.sin_phi_at_1p6pct = curve.at(curve.sin_phi, 0.016);
+  summary.sin_phi_peak_raw = sin_phi.max();
+  summary.axial_strain_at_peak = L.strain[peak];
+  summary.sin_phi_at_1p6pct = sin_phi.at(0.016);
   // null when the test stops short of 10% (a shorter scene): not the end value in disguise.
-  summary.sin_phi_at_10pct = strain >= 0.10 - 1e-9 ? curve.at(curve.sin_phi, 0.10) : NAN;
-  summary.sin_phi_final = curve.sin_phi.back();
-  summary.deviator_peak_Pa = *std::max_element(curve.deviator.begin(), curve.deviator.end());
-  summary.void_ratio_min = *std::min_element(curve.e.begin(), curve.e.end());
-  summary.void_ratio_final = curve.e.back();
+  summary.sin_phi_at_10pct = strain >= 0.10 - 1e-9 ? sin_phi.at(0.10) : NAN;
+  summary.sin_phi_final = L.sin_phi.back();
+  summary.deviator_peak_Pa = Curve{L.strain, L.deviator}.max();
+  summary.void_ratio_min = Curve{L.strain, L.e}.min();
+  summary.void_ratio_final = L.e.back();
   summary.axial_strain_final = strain;
   summary.loading_velocity_m_per_s = L.v;
   if (coupling.fluid || constant_volume) {
