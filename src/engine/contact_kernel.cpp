@@ -1,13 +1,9 @@
-// DemWorld's contact pass: the spring law (contact_law.h) on every pair Box2D's broad
-// phase keeps, forces summed per body in fixed point (order-free).
+#include "engine/contact_kernel.h"
+
 #include <algorithm>
 #include <cmath>
-#include <cstddef>
-#include <cstdint>
 #include <stdexcept>
 
-#include "engine/box2d_world.h"
-#include "engine/dem_world.h"
 #include "engine/fixed_point.h"
 
 namespace porebox {
@@ -15,10 +11,38 @@ namespace porebox {
 using fixed_point::fixed;
 using fixed_point::unfixed;
 
-// A new deepest overlap.
-void DemWorld::note_deepest(double ratio, int a, int b, double x, double y) { deepest_ = {ratio, a, b, x, y, steps_}; }
+void ContactKernel::set_law(Kind a, Kind b, const PairLaw& law) {
+  laws_[int(a)][int(b)] = law;
+  laws_[int(b)][int(a)] = law;
+}
 
-const std::vector<ContactRecord>& DemWorld::records() const {
+void ContactKernel::add_body() {
+  q_.push_back(FixedForce());
+  fixed_v_.push_back(FixedVelocity());
+  contact_count_.push_back(0);
+}
+
+void ContactKernel::set_velocity(int id, const HotState& s) {
+  bool overflow = false;  // |v| beyond 1e9 m/s: the energy and overlap guards stop such a run
+  fixed_v_[id].x = fixed(s.vx, overflow);
+  fixed_v_[id].y = fixed(s.vy, overflow);
+}
+
+void ContactKernel::clear(std::size_t bodies) {
+  std::fill(q_.begin(), q_.end(), FixedForce());
+  contacts_.clear();
+  contact_count_.assign(bodies, 0);
+}
+
+void ContactKernel::add_totals(Bodies& bodies) const {
+  for (std::size_t i = 0; i < bodies.fx.size(); ++i) {
+    bodies.fx[i] += unfixed(q_[i].x);
+    bodies.fy[i] += unfixed(q_[i].y);
+    bodies.tq[i] += unfixed(q_[i].torque);
+  }
+}
+
+const std::vector<ContactRecord>& ContactKernel::records() const {
   if (!recorded_)
     throw std::logic_error("DemWorld: contact records read after a contact pass that made none (set_recording(false))");
   return contacts_;
@@ -27,7 +51,7 @@ const std::vector<ContactRecord>& DemWorld::records() const {
 // Written field by field into the vector's own storage: a record built on the stack
 // and copied in stalls the store-to-load forwarding (its bool is a narrow store read
 // back as part of a wide copy).
-void DemWorld::record_contact(int a, int b, Vec2 n, Vec2 point, const ContactForce& f, double overlap) {
+void ContactKernel::record_contact(int a, int b, Vec2 n, Vec2 point, const ContactForce& f, double overlap) {
   ContactRecord& r = contacts_.emplace_back();
   r.a = a;
   r.b = b;
@@ -43,9 +67,9 @@ void DemWorld::record_contact(int a, int b, Vec2 n, Vec2 point, const ContactFor
 
 // Disk-disk contact on the current positions. n from A to B, lever arms to the
 // middle of the overlap, l = r - delta/2.
-bool DemWorld::disk_contact(double& shear, int a, int b, double dt) {
-  const HotState& A = state_[a];
-  const HotState& B = state_[b];
+bool ContactKernel::disk_contact(double& shear, int a, int b, const Bodies& bodies, double dt) {
+  const HotState& A = bodies.state[a];
+  const HotState& B = bodies.state[b];
   const double dx = B.x - A.x, dy = B.y - A.y;
   const double ra = A.radius, rb = B.radius;
   const double dist2 = dx * dx + dy * dy, reach = ra + rb;
@@ -62,9 +86,8 @@ bool DemWorld::disk_contact(double& shear, int a, int b, double dt) {
   const Vec2 ub(B.vx + B.w * lb * n.y, B.vy - B.w * lb * n.x);
   const Vec2 rel = ub - ua;
   const double ma = A.mass, mb = B.mass;
-  const ContactForce f =
-      contact_force(laws_[int(kind_[a])][int(kind_[b])], overlap, -dot(rel, n), dot(rel, t),
-                    ma * mb / (ma + mb), dt, shear);
+  const ContactForce f = contact_force(laws_[int(bodies.kind[a])][int(bodies.kind[b])], overlap, -dot(rel, n),
+                                       dot(rel, t), ma * mb / (ma + mb), dt, shear);
   const Vec2 F = f.fn * n + f.fs * t;  // on b
   const std::int64_t qx = fixed(F.x, force_overflow_), qy = fixed(F.y, force_overflow_);
   FixedForce& qa = q_[a];
@@ -92,14 +115,14 @@ bool DemWorld::disk_contact(double& shear, int a, int b, double dt) {
 
 // Disk-wall contact: the wall is a line through its body position with a fixed
 // normal pointing at the disks it holds.
-bool DemWorld::wall_contact(double& shear, int w, int b, double dt) {
-  const HotState& W = state_[w];
-  const HotState& B = state_[b];
-  const Vec2 n = wall_n_[w], t(-n.y, n.x);
+bool ContactKernel::wall_contact(double& shear, int w, int b, const Bodies& bodies, double dt) {
+  const HotState& W = bodies.state[w];
+  const HotState& B = bodies.state[b];
+  const Vec2 n = bodies.wall_normal[w], t(-n.y, n.x);
   const Vec2 d(B.x - W.x, B.y - W.y);
   const double rb = B.radius;
   const double dist = dot(d, n);
-  if (dist >= rb || dist <= -rb || std::fabs(dot(d, t)) > wall_half_[w]) {
+  if (dist >= rb || dist <= -rb || std::fabs(dot(d, t)) > bodies.wall_half[w]) {
     shear = 0.0;
     return false;
   }
@@ -107,7 +130,7 @@ bool DemWorld::wall_contact(double& shear, int w, int b, double dt) {
   const double lb = rb - 0.5 * overlap;
   const Vec2 ub(B.vx + B.w * lb * n.y, B.vy - B.w * lb * n.x);
   const Vec2 rel = ub - Vec2(W.vx, W.vy);
-  const ContactForce f = contact_force(laws_[int(Kind::wall)][int(kind_[b])], overlap, -dot(rel, n),
+  const ContactForce f = contact_force(laws_[int(Kind::wall)][int(bodies.kind[b])], overlap, -dot(rel, n),
                                        dot(rel, t), B.mass, dt, shear);
   const Vec2 F = f.fn * n + f.fs * t;
   const std::int64_t qx = fixed(F.x, force_overflow_), qy = fixed(F.y, force_overflow_);
@@ -128,136 +151,6 @@ bool DemWorld::wall_contact(double& shear, int w, int b, double dt) {
   ++contact_count_[b];
   if (overlap > deepest_.ratio * rb) note_deepest(overlap / rb, w, b, point.x, point.y);
   return true;
-}
-
-DemWorld::Pair DemWorld::Box2D::pair_of(b2Contact* c, const std::vector<Kind>& kind_) {
-  b2ContactUserData& u = c->GetUserData();
-  if (u.index[0] == 0) {
-    int a = id_of(c->GetFixtureA()), b = id_of(c->GetFixtureB());
-    if (kind_[b] == Kind::wall || (kind_[a] != Kind::wall && a > b)) std::swap(a, b);
-    u.index[0] = a + 1;
-    u.index[1] = b + 1;
-  }
-  return {u.index[0] - 1, u.index[1] - 1, u.value[0], &u.value[0]};
-}
-
-void DemWorld::flush_histories() const {
-  if (!pairs_live_) return;
-  if (b2_->world->GetContactListEdits() != pairs_edits_)
-    throw std::logic_error("DemWorld: Box2D destroyed contacts while their histories were held in pairs_");
-  for (const Pair& p : pairs_) *p.home = p.shear;
-}
-
-bool DemWorld::evaluate_contact(Pair p, double dt) {
-  const bool touching = evaluate(p, dt);
-  *p.home = p.shear;
-  // A pair that does not touch is kept without Box2D's AABB test except every
-  // kProximityTestEvery steps: the test reads two fixtures and two tree nodes, four
-  // cache misses on a large specimen, and a pair kept a few steps after its boxes
-  // parted costs only its evaluation (its force is zero and its history already
-  // dropped). Which pairs exist, and when they go, changes no force (the sums are in
-  // fixed point, the histories reset on parting); grains in a shear need some 10^4
-  // steps to move their boxes apart.
-  return touching || proximity_pass_ % kProximityTestEvery != 0;
-}
-
-void DemWorld::rebuild_pairs() {
-  pairs_.clear();
-  for (b2Contact* c = b2_->world->GetContactList(); c; c = c->GetNext()) pairs_.push_back(Box2D::pair_of(c, kind_));
-  std::reverse(pairs_.begin(), pairs_.end());
-  pairs_created_ = b2_->world->GetContactsCreated();
-  pairs_edits_ = b2_->world->GetContactListEdits();
-  pairs_live_ = true;
-}
-
-void DemWorld::append_new_pairs() {
-  const unsigned long long created = b2_->world->GetContactsCreated();
-  const std::size_t old_size = pairs_.size();
-  b2Contact* c = b2_->world->GetContactList();
-  for (unsigned long long k = pairs_created_; k < created; ++k, c = c->GetNext()) pairs_.push_back(Box2D::pair_of(c, kind_));
-  std::reverse(pairs_.begin() + old_size, pairs_.end());  // oldest of the new first
-  pairs_created_ = created;
-}
-
-// The contact pass. On the steps that test parted pairs' boxes, or after Box2D edited
-// its list, it walks Box2D's list (patch proximity-contacts' callback) and rebuilds pairs_; on the
-// others it evaluates pairs_, a contiguous array in the list's order: no virtual call
-// and no pointer chase per contact (patch proximity-contacts tells when the array is still the list).
-// Both ways evaluate the same pairs in the same order.
-void DemWorld::find_pairs() { b2_->world->FindPendingContacts(); }
-
-void DemWorld::compute_contact_forces(double dt) {
-  recorded_ = record_next_;
-  if (proximity_pass_ % kProximityTestEvery == 0 || b2_->world->GetContactListEdits() != pairs_edits_ || !pairs_live_) {
-    flush_histories();  // the walk evaluates the contacts' own copies
-    struct Pass : b2ProximityCallback {
-      DemWorld* world;
-      double dt;
-      bool Evaluate(b2Contact* c) override { return world->evaluate_contact(Box2D::pair_of(c, world->kind_), dt); }
-    } pass;
-    pass.world = this;
-    pass.dt = dt;
-    b2_->world->UpdateProximity(&pass);
-    rebuild_pairs();
-  } else {
-    append_new_pairs();
-    // The pairs' bodies a few pairs ahead asked for while this one is evaluated: on a
-    // large specimen their state is out of cache.
-    constexpr std::size_t ahead = 8;
-    for (std::size_t k = pairs_.size(); k-- > 0;) {
-      if (k >= ahead) {
-        const Pair& next = pairs_[k - ahead];
-        __builtin_prefetch(&state_[next.a]);
-        __builtin_prefetch(&state_[next.b]);
-        __builtin_prefetch(&q_[next.a], 1);
-        __builtin_prefetch(&q_[next.b], 1);
-      }
-      evaluate(pairs_[k], dt);
-    }
-  }
-  ++proximity_pass_;
-  for (std::size_t i = 0; i < fx_.size(); ++i) {
-    fx_[i] += unfixed(q_[i].x);
-    fy_[i] += unfixed(q_[i].y);
-    tq_[i] += unfixed(q_[i].torque);
-  }
-}
-
-std::vector<ContactRecord> DemWorld::contacts_in_pair_order() const {
-  std::vector<ContactRecord> c = records();
-  std::sort(c.begin(), c.end(), [](const ContactRecord& x, const ContactRecord& y) {
-    return x.a != y.a ? x.a < y.a : x.b < y.b;
-  });
-  return c;
-}
-
-double DemWorld::elastic_energy() const {
-  double e = 0;
-  for (const ContactRecord& c : records()) {
-    const PairLaw& l = laws_[int(kind_[c.a])][int(kind_[c.b])];
-    if (l.kn > 0) e += 0.5 * c.fn * c.fn / l.kn;
-    if (l.ks > 0) e += 0.5 * c.fs * c.fs / l.ks;
-  }
-  return e;
-}
-
-double DemWorld::unbalanced_ratio() const {
-  double net = 0, contact = 0;
-  int grains = 0;
-  for (int i = 0, n = size(); i < n; ++i) {
-    if (!alive_[i] || kind_[i] != Kind::grain) continue;
-    net += std::sqrt(fx_[i] * fx_[i] + fy_[i] * fy_[i]);
-    ++grains;
-  }
-  // Summed in fixed point from this step's records: independent of the contacts' order.
-  // (Here, not in the contact pass: only the preparation's settling checks ask.)
-  std::int64_t magnitude = 0;
-  bool overflow = false;
-  const std::vector<ContactRecord>& records = this->records();
-  for (const ContactRecord& c : records) magnitude += fixed(std::sqrt(c.fn * c.fn + c.fs * c.fs), overflow);
-  contact = unfixed(magnitude);
-  if (grains == 0 || records.empty() || contact == 0) return records.empty() ? 1.0 : 0.0;
-  return (net / grains) / (contact / double(records.size()));
 }
 
 }  // namespace porebox

@@ -1,5 +1,5 @@
 // DemWorld's building and state: bodies, walls and links made in Box2D, the state
-// porebox keeps beside them, what a checkpoint carries.
+// porebox keeps beside them, the ends of a step, what a checkpoint carries.
 #include "engine/dem_world.h"
 
 #include <algorithm>
@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "engine/box2d_world.h"
+#include "engine/fixed_point.h"
 
 namespace porebox {
 
@@ -57,32 +58,31 @@ int DemWorld::add_disk(Kind kind, double x, double y, double radius, double dens
 int DemWorld::append_body(Kind kind, double radius, double density, double mass, double inertia, Vec2 normal,
                           double half_length) {
   const b2Body* body = b2_->body.back();
-  alive_.push_back(1);
-  kind_.push_back(kind);
+  Bodies& b = bodies_;
+  b.alive.push_back(1);
+  b.kind.push_back(kind);
   HotState st;
   st.x = body->GetPosition().x;
   st.y = body->GetPosition().y;
   st.radius = radius;
   st.mass = mass;
-  const HotState* state_was = state_.data();
+  const HotState* state_was = b.state.data();
   const b2Vec2* force_was = b2_->force.data();
-  state_.push_back(st);
+  b.state.push_back(st);
   b2_->force.push_back(b2Vec2(0, 0));
-  if (state_.data() != state_was || b2_->force.data() != force_was) {
-    for (int i = 0; i + 1 < int(kind_.size()); ++i)
-      if (alive_[i]) point_box2d_at_state(i);
+  if (b.state.data() != state_was || b2_->force.data() != force_was) {
+    for (int i = 0; i + 1 < b.size(); ++i)
+      if (b.alive[i]) point_box2d_at_state(i);
   }
-  point_box2d_at_state(int(kind_.size()) - 1);
-  density_.push_back(density);
-  inertia_.push_back(inertia);
-  inv_inertia_.push_back(inertia > 0 ? 1.0 / inertia : 0.0);
-  fixed_rotation_.push_back(kind == Kind::bead && !beads_rotate_);
-  for (auto* v : {&fx_, &fy_, &tq_}) v->push_back(0.0);
-  q_.push_back(FixedForce());
-  fixed_v_.push_back(FixedVelocity());
-  wall_n_.push_back(normal);
-  wall_half_.push_back(half_length);
-  contact_count_.push_back(0);
+  point_box2d_at_state(b.size() - 1);
+  b.density.push_back(density);
+  b.inertia.push_back(inertia);
+  b.inv_inertia.push_back(inertia > 0 ? 1.0 / inertia : 0.0);
+  b.fixed_rotation.push_back(kind == Kind::bead && !beads_rotate_);
+  for (auto* v : {&b.fx, &b.fy, &b.tq}) v->push_back(0.0);
+  b.wall_normal.push_back(normal);
+  b.wall_half.push_back(half_length);
+  kernel_.add_body();
   return size() - 1;
 }
 
@@ -105,12 +105,12 @@ int DemWorld::add_wall(double x, double y, double nx, double ny, double half_len
 }
 
 void DemWorld::remove_body(int id) {
-  if (!alive_[id]) return;
+  if (!bodies_.alive[id]) return;
   flush_histories();  // before its contacts go: pairs_ points into them
   pairs_live_ = false;
   b2_->world->DestroyBody(b2_->body[id]);  // destroys its contacts and joints too
   b2_->body[id] = nullptr;
-  alive_[id] = 0;
+  bodies_.alive[id] = 0;
 }
 
 int DemWorld::link(int a, int b, double length) {
@@ -132,18 +132,13 @@ int DemWorld::link(int a, int b, double length) {
   return int(b2_->links.size()) - 1;
 }
 
-void DemWorld::set_law(Kind a, Kind b, const PairLaw& law) {
-  laws_[int(a)][int(b)] = law;
-  laws_[int(b)][int(a)] = law;
-}
-
 void DemWorld::set_radius_keep_mass(int id, double radius) {
   // Only the shape changes: Box2D's mass data (mass, centre) stays as it is, and the
   // broad phase picks the new radius up when it syncs the fixture after the next step
   // (patch proximity-island: told to, rather than skipping the sync while the body stays put).
   static_cast<b2CircleShape*>(b2_->body[id]->GetFixtureList()->GetShape())->m_radius = radius;
   b2_->body[id]->ResetProxyBox();
-  state_[id].radius = radius;
+  bodies_.state[id].radius = radius;
 }
 
 void DemWorld::set_mass(int id, double mass, double inertia) {
@@ -152,48 +147,48 @@ void DemWorld::set_mass(int id, double mass, double inertia) {
   md.center.SetZero();
   md.I = 0;  // Box2D does not turn disks (fixed rotation); the inertia is ours
   b2_->body[id]->SetMassData(&md);
-  state_[id].mass = mass;
-  inertia_[id] = inertia;
-  inv_inertia_[id] = inertia > 0 ? 1.0 / inertia : 0.0;
+  bodies_.state[id].mass = mass;
+  bodies_.inertia[id] = inertia;
+  bodies_.inv_inertia[id] = inertia > 0 ? 1.0 / inertia : 0.0;
 }
 
 void DemWorld::set_beads_rotate(bool on) {
   beads_rotate_ = on;
   for (int id = 0, n = size(); id < n; ++id)
-    if (kind_[id] == Kind::bead) set_fixed_rotation(id, !on);
+    if (bodies_.kind[id] == Kind::bead) set_fixed_rotation(id, !on);
 }
 
 void DemWorld::set_fixed_rotation(int id, bool fixed) {
-  fixed_rotation_[id] = fixed;
-  if (fixed) state_[id].w = 0;
+  bodies_.fixed_rotation[id] = fixed;
+  if (fixed) bodies_.state[id].w = 0;
 }
 
 void DemWorld::set_velocity(int id, double vx, double vy, double w) {
   b2_->body[id]->SetLinearVelocity(b2Vec2(vx, vy));
-  state_[id].vx = vx;
-  state_[id].vy = vy;
-  set_fixed_velocity(id);
-  if (!fixed_rotation_[id] && kind_[id] != Kind::wall) state_[id].w = w;
+  bodies_.state[id].vx = vx;
+  bodies_.state[id].vy = vy;
+  kernel_.set_velocity(id, bodies_.state[id]);
+  if (!bodies_.fixed_rotation[id] && bodies_.kind[id] != Kind::wall) bodies_.state[id].w = w;
 }
 
 void DemWorld::set_position(int id, double x, double y, double angle) {
   b2_->body[id]->SetTransform(b2Vec2(x, y), 0.0);  // Box2D's angle stays 0 (ours is in state_)
-  state_[id].x = x;
-  state_[id].y = y;
-  state_[id].angle = angle;
+  bodies_.state[id].x = x;
+  bodies_.state[id].y = y;
+  bodies_.state[id].angle = angle;
 }
 
 void DemWorld::set_wall_velocity(int id, double vx, double vy) {
   b2_->body[id]->SetLinearVelocity(b2Vec2(vx, vy));
-  state_[id].vx = vx;
-  state_[id].vy = vy;
-  set_fixed_velocity(id);
+  bodies_.state[id].vx = vx;
+  bodies_.state[id].vy = vy;
+  kernel_.set_velocity(id, bodies_.state[id]);
 }
 
 void DemWorld::refresh_pairs() { b2_->world->Step(0.0, 0, 0); }
 
 // Patch external-state: the island adds b2_->force[id] to the body's applied force and
-// copies the solved position and velocity into state_[id].x, y, vx, vy (HotState's
+// copies the solved position and velocity into bodies_.state[id].x, y, vx, vy (HotState's
 // first four doubles), in the pass that already holds the body's record, so porebox
 // makes no passes of its own over the 300-byte bodies before and after the step.
 void DemWorld::point_box2d_at_state(int id) {
@@ -201,15 +196,15 @@ void DemWorld::point_box2d_at_state(int id) {
                     offsetof(HotState, vx) == offsetof(HotState, x) + 2 * sizeof(double) &&
                     offsetof(HotState, vy) == offsetof(HotState, x) + 3 * sizeof(double),
                 "patch external-state writes x, y, vx, vy as four consecutive doubles");
-  b2_->body[id]->SetExternalState(&b2_->force[id], &state_[id].x);
+  b2_->body[id]->SetExternalState(&b2_->force[id], &bodies_.state[id].x);
 }
 
 double DemWorld::kinetic_energy() const {
   double e = 0;
   for (int i = 0, n = size(); i < n; ++i) {
-    if (!alive_[i] || kind_[i] == Kind::wall) continue;
-    const HotState& b = state_[i];
-    e += 0.5 * (b.mass * (b.vx * b.vx + b.vy * b.vy) + inertia_[i] * b.w * b.w);
+    if (!bodies_.alive[i] || bodies_.kind[i] == Kind::wall) continue;
+    const HotState& b = bodies_.state[i];
+    e += 0.5 * (b.mass * (b.vx * b.vx + b.vy * b.vy) + bodies_.inertia[i] * b.w * b.w);
   }
   return e;
 }
@@ -239,21 +234,41 @@ void DemWorld::set_solver_state(const SolverState& s) {
   for (std::size_t k = 0; k < s.link_forces.size() / 2; ++k) link_force_.push_back(Vec2(s.link_forces[2 * k], s.link_forces[2 * k + 1]));
 }
 
-std::vector<DemWorld::History> DemWorld::histories() const {
-  flush_histories();
-  std::vector<History> out;
-  for (b2Contact* c = b2_->world->GetContactList(); c; c = c->GetNext()) {
-    const int a = Box2D::id_of(c->GetFixtureA()), b = Box2D::id_of(c->GetFixtureB());
-    out.push_back({std::min(a, b), std::max(a, b), c->GetUserData().value[0]});
+
+
+void DemWorld::begin_step() {
+  Bodies& b = bodies_;
+  std::fill(b.fx.begin(), b.fx.end(), 0.0);
+  std::fill(b.fy.begin(), b.fy.end(), 0.0);
+  std::fill(b.tq.begin(), b.tq.end(), 0.0);
+  if (gx_ != 0.0 || gy_ != 0.0) {
+    for (int i = 0, n = size(); i < n; ++i) {
+      if (!b.alive[i] || b.kind[i] == Kind::wall) continue;
+      b.fx[i] += b.state[i].mass * gx_;
+      b.fy[i] += b.state[i].mass * gy_;
+    }
   }
-  return out;
+  kernel_.clear(b.kind.size());
 }
 
-void DemWorld::restore_histories(const std::function<double(int, int)>& shear_of) {
-  flush_histories();
-  pairs_live_ = false;  // the contacts' values are the ones now: pairs_ is rebuilt from them
-  for (b2Contact* c = b2_->world->GetContactList(); c; c = c->GetNext())
-    c->GetUserData().value[0] = shear_of(Box2D::id_of(c->GetFixtureA()), Box2D::id_of(c->GetFixtureB()));
+void DemWorld::integrate(double dt) {
+  ++steps_;
+  integrator_.gather_link_reactions(bodies_, link_a_, link_b_, link_force_);
+  std::vector<b2Vec2>& force = b2_->force;
+  integrator_.damp_and_rotate(bodies_, kernel_, dt, [&force](int i, double fx, double fy) {
+    force[i] = b2Vec2(fx, fy);  // Box2D's island reads it (patch external-state)
+  });
+  // Box2D's contacts are proximity records, so iterations only serve the membrane's joints.
+  b2_->world->Step(dt, link_velocity_iterations_, link_position_iterations_);  // writes bodies_.state (patch external-state)
+  for (int i = 0, n = size(); i < n; ++i)
+    if (bodies_.alive[i]) kernel_.set_velocity(i, bodies_.state[i]);
+  if (!b2_->links.empty()) {
+    link_force_.resize(b2_->links.size());
+    for (std::size_t k = 0; k < b2_->links.size(); ++k)
+      link_force_[k] = bodies_.alive[link_a_[k]] && bodies_.alive[link_b_[k]]
+                           ? from_b2(b2_->links[k]->GetReactionForce(1.0 / dt))
+                           : Vec2(0, 0);
+  }
 }
 
 const char* engine_version() { return kBox2DVersion; }

@@ -1,8 +1,8 @@
 #pragma once
 // The granular engine on Box2D: disks (grains, membrane beads) and walls as Box2D
-// bodies, Box2D's broad phase finding the pairs, its rigid contact response off,
-// our spring law applied as forces, Box2D integrating them (and solving the
-// membrane's distance joints).
+// bodies, Box2D's broad phase finding the pairs, its rigid contact response off, our
+// spring law applied as forces, Box2D integrating them (and solving the membrane's
+// distance joints).
 //
 // One time step reads like its phases (sim/step.h runs them):
 //   begin_step()               clear force accumulators, add gravity
@@ -10,39 +10,24 @@
 //   compute_contact_forces()   spring law on the current positions (all pairs)
 //   add_force(...)             external loads: membrane pressure, fluid, servo
 //   integrate()                local damping on each body's total force, b2World::Step
-// A bead's total force includes its links' tension, which Box2D solves inside Step;
-// local damping sees it through the links' reactions of the previous step.
-// Body data is kept in contiguous arrays indexed by our body id (fixture user data);
-// the state the contact pass reads is one cache line per body (HotState), which
-// Box2D's island writes after each Step (patch external-state). Box2D itself stays
-// behind this header (engine/box2d_world.h, included by the engine's sources only).
-// The class is written in three files: dem_world.cpp (building, the Box2D adapter),
-// contact_kernel.cpp (the contact pass), integrator.cpp (damping and the step). Box2D integrates translation; a disk's rotation, which
-// no Box2D shape sees (circles centred on their bodies), is integrated here with
-// Box2D's own scheme, so Box2D does not evaluate sin and cos of every body's angle
-// twice a step.
+// DemWorld is the Box2D adapter and composes three parts of its own: Bodies (the
+// per-body arrays, engine/bodies.h), ContactKernel (the spring law and the fixed-point
+// sums, engine/contact_kernel.h) and Integrator (damping and rotation,
+// engine/integrator.h). Box2D itself stays behind this header (engine/box2d_world.h,
+// included by the engine's sources only). Its sources: dem_world.cpp (building, state,
+// the step's ends), contact_pass.cpp (the walk over Box2D's proximity records).
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <vector>
 
+#include "engine/bodies.h"
+#include "engine/contact_kernel.h"
 #include "engine/contact_law.h"
+#include "engine/integrator.h"
 #include "engine/vec2.h"
 
 namespace porebox {
-
-enum class Kind : std::uint8_t { grain = 0, bead = 1, wall = 2 };
-constexpr int kKinds = 3;
-
-// One touching pair this step, as the contact law saw it.
-struct ContactRecord {
-  int a = 0, b = 0;        // body ids (a < b for disks; a is the wall for wall contacts)
-  double nx = 0, ny = 0;   // unit normal from a to b
-  double cx = 0, cy = 0;   // contact point, m
-  double fn = 0, fs = 0;   // normal and tangential force on b, N
-  double overlap = 0;      // m
-  bool sliding = false;
-};
 
 class DemWorld {
  public:
@@ -60,8 +45,8 @@ class DemWorld {
   // Tension-only link: resists separation beyond `length`, not approach. Returns the
   // link's index.
   int link(int a, int b, double length);
-  void set_law(Kind a, Kind b, const PairLaw& law);
-  const PairLaw& law(Kind a, Kind b) const { return laws_[int(a)][int(b)]; }
+  void set_law(Kind a, Kind b, const PairLaw& law) { kernel_.set_law(a, b, law); }
+  const PairLaw& law(Kind a, Kind b) const { return kernel_.law(a, b); }
   // Radius changes, mass and inertia stay (specimen growth: the time step is set by
   // the final masses).
   void set_radius_keep_mass(int id, double radius);
@@ -75,7 +60,7 @@ class DemWorld {
   // and membrane push do not cancel where Ergun drag is far below n grad u) carried
   // whole specimens sideways at 2 m/s until beads fell off a platen's end.
   void set_beads_rotate(bool on);
-  void set_local_damping(double alpha) { alpha_ = alpha; }
+  void set_local_damping(double alpha) { integrator_.set_local_damping(alpha); }
   // Box2D's solver passes per step; with contacts as proximity records they serve the
   // membrane's links only.
   void set_link_iterations(int velocity, int position) {
@@ -90,7 +75,10 @@ class DemWorld {
   // 10-25 kPa more than the grains at 0.5/s and sin phi' peak falls 0.02-0.04 per
   // halving of the loading rate (docs/decisions/damping-frame.md). Beads are damped
   // against rest in either case.
-  void set_damping_relative_to_neighbours(bool on) { damp_relative_ = on; }
+  void set_damping_relative_to_neighbours(bool on) {
+    kernel_.set_damping_relative_to_neighbours(on);
+    integrator_.set_damping_relative_to_neighbours(on);
+  }
 
   // --- energy (the run guard's blow-up check) --------------------------------------
   // Kinetic energy of every moving body and the elastic energy of the contact springs
@@ -101,7 +89,7 @@ class DemWorld {
   // moving, cell and pore pressure, fluid forces, gravity, local damping), J per metre:
   // what could have fed the kinetic energy. Damping is counted because in the mean
   // deformation frame it can push a body along.
-  double work_in() const { return work_in_; }
+  double work_in() const { return integrator_.work_in(); }
   void set_velocity(int id, double vx, double vy, double w);
   void set_position(int id, double x, double y, double angle);
   void set_wall_velocity(int id, double vx, double vy);
@@ -113,56 +101,53 @@ class DemWorld {
   // Box2D's broad phase: the pairs whose fattened boxes overlap after the last move.
   void find_pairs();
   void compute_contact_forces(double dt);  // after find_pairs()
-  void add_force(int id, double fx, double fy) { fx_[id] += fx; fy_[id] += fy; }
-  void add_torque(int id, double t) { tq_[id] += t; }
+  void add_force(int id, double fx, double fy) {
+    bodies_.fx[id] += fx;
+    bodies_.fy[id] += fy;
+  }
+  void add_torque(int id, double t) { bodies_.tq[id] += t; }
   void integrate(double dt);
 
   // --- state --------------------------------------------------------------------
-  int size() const { return int(kind_.size()); }
-  bool alive(int id) const { return alive_[id] != 0; }
-  Kind kind(int id) const { return kind_[id]; }
-  double radius(int id) const { return state_[id].radius; }
-  double mass(int id) const { return state_[id].mass; }
-  double inertia(int id) const { return inertia_[id]; }
-  double density(int id) const { return density_[id]; }
-  double wall_half_length(int id) const { return wall_half_[id]; }
-  Vec2 position(int id) const { return Vec2(state_[id].x, state_[id].y); }
-  double angle(int id) const { return state_[id].angle; }
-  Vec2 velocity(int id) const { return Vec2(state_[id].vx, state_[id].vy); }
-  double spin(int id) const { return state_[id].w; }
-  Vec2 wall_normal(int id) const { return wall_n_[id]; }
+  int size() const { return bodies_.size(); }
+  bool alive(int id) const { return bodies_.alive[id] != 0; }
+  Kind kind(int id) const { return bodies_.kind[id]; }
+  double radius(int id) const { return bodies_.state[id].radius; }
+  double mass(int id) const { return bodies_.state[id].mass; }
+  double inertia(int id) const { return bodies_.inertia[id]; }
+  double density(int id) const { return bodies_.density[id]; }
+  double wall_half_length(int id) const { return bodies_.wall_half[id]; }
+  Vec2 position(int id) const { return Vec2(bodies_.state[id].x, bodies_.state[id].y); }
+  double angle(int id) const { return bodies_.state[id].angle; }
+  Vec2 velocity(int id) const { return Vec2(bodies_.state[id].vx, bodies_.state[id].vy); }
+  double spin(int id) const { return bodies_.state[id].w; }
+  Vec2 wall_normal(int id) const { return bodies_.wall_normal[id]; }
   // Total force of this step on a body before damping: contacts + external, N.
-  double force_x(int id) const { return fx_[id]; }
-  double force_y(int id) const { return fy_[id]; }
-  double torque(int id) const { return tq_[id]; }
+  double force_x(int id) const { return bodies_.fx[id]; }
+  double force_y(int id) const { return bodies_.fy[id]; }
+  double torque(int id) const { return bodies_.tq[id]; }
   // This step's touching pairs, in Box2D's list order (which depends on the broad
   // phase's history): for counts and maxima. Sums that reach the outputs use
   // contacts_in_pair_order(), so they are the same in a run resumed from a checkpoint.
-  const std::vector<ContactRecord>& contacts() const { return records(); }
+  const std::vector<ContactRecord>& contacts() const { return kernel_.records(); }
   std::vector<ContactRecord> contacts_in_pair_order() const;  // sorted by (a, b)
   // Whether the contact passes record their touching pairs (contacts(), elastic_energy(),
   // unbalanced_ratio() read the records; on by default). Writing records costs a pass
   // over memory, so a loop that reads them on some steps only turns it off for the
   // others; reading records of a pass that made none throws std::logic_error.
-  void set_recording(bool on) { record_next_ = on; }
-  bool recorded() const { return recorded_; }  // the last contact pass made records
+  void set_recording(bool on) { kernel_.set_recording(on); }
+  bool recorded() const { return kernel_.recorded(); }  // the last contact pass made records
   // A contact force beyond the fixed-point range (1e9 N) was seen: the run is unstable.
-  bool force_overflow() const { return force_overflow_; }
-  int contact_count(int id) const { return contact_count_[id]; }  // touching pairs of a body this step
+  bool force_overflow() const { return kernel_.force_overflow(); }
+  int contact_count(int id) const { return kernel_.contact_count(id); }  // touching pairs of a body this step
   // Mean |net force| on dynamic disks over mean contact force (this step), -.
   double unbalanced_ratio() const;
   // The deepest overlap since the last reset_max_overlap(), over every step in
   // between (the run guard looks every 100 steps; a bead can pass through a wall in
   // fewer), and where it was.
-  struct DeepestOverlap {
-    double ratio = 0;  // overlap / smaller radius (the disk's for a wall), -
-    int a = -1, b = -1;  // body ids (a is the wall for wall contacts)
-    double x = 0, y = 0;  // contact point, m
-    long long step = -1;  // steps since the world was built
-  };
-  double max_overlap_ratio() const { return deepest_.ratio; }
-  const DeepestOverlap& deepest_overlap() const { return deepest_; }
-  void reset_max_overlap() { deepest_ = DeepestOverlap(); }
+  double max_overlap_ratio() const { return kernel_.deepest().ratio; }
+  const DeepestOverlap& deepest_overlap() const { return kernel_.deepest(); }
+  void reset_max_overlap() { kernel_.reset_deepest(); }
   long long steps() const { return steps_; }  // integrate() calls since the world was built
 
   // Contact histories (tangential spring force) by body pair, a < b.
@@ -204,10 +189,7 @@ class DemWorld {
     double* home = nullptr;  // where Box2D's contact keeps it
   };
   // The contact law on one pair; true if touching.
-  bool evaluate(Pair& p, double dt) {
-    return kind_[p.a] == Kind::wall ? kind_[p.b] != Kind::wall && wall_contact(p.shear, p.a, p.b, dt)
-                                    : disk_contact(p.shear, p.a, p.b, dt);
-  }
+  bool evaluate(Pair& p, double dt) { return kernel_.evaluate(p.shear, p.a, p.b, bodies_, dt); }
   // pairs_' histories into Box2D's contacts (pairs_ stays live: both agree after).
   // Only while no contact was destroyed since pairs_ was built: every path that
   // destroys contacts outside the list walk (remove_body) flushes first.
@@ -215,69 +197,26 @@ class DemWorld {
   bool evaluate_contact(Pair p, double dt);  // one record of the walk of Box2D's list
   void rebuild_pairs();      // pairs_ from Box2D's list
   void append_new_pairs();   // the contacts Box2D created since (the head of its list)
-  bool wall_contact(double& shear, int wall, int disk, double dt);
-  bool disk_contact(double& shear, int a, int b, double dt);
-  void record_contact(int a, int b, Vec2 n, Vec2 point, const ContactForce& f, double overlap);
   // Box2D reads each body's force from Box2D::force and writes its solved position and
-  // velocity into state_ (patch external-state); both arrays move when they grow.
+  // velocity into bodies_.state (patch external-state); both arrays move when they grow.
   void point_box2d_at_state(int id);
-  void set_fixed_velocity(int id);
-
-  // What the contact pass reads of a body: one cache line.
-  struct HotState {
-    double x = 0, y = 0;    // position, m
-    double vx = 0, vy = 0;  // velocity, m/s
-    double w = 0;           // angular velocity, rad/s (integrated here, not by Box2D)
-    double angle = 0;       // rad (integrated here)
-    double radius = 0;      // m (0 for walls)
-    double mass = 0;        // kg (0 for walls)
-  };
-  // Contact forces on a body this step in 64-bit fixed point (contact_kernel.cpp), and the
-  // sum of the velocities of the bodies it touches (damping relative to neighbours).
-  struct FixedForce {
-    std::int64_t x = 0, y = 0, torque = 0;
-    std::int64_t vx = 0, vy = 0;
-  };
-  struct FixedVelocity {
-    std::int64_t x = 0, y = 0;  // the body's velocity in fixed point, refreshed with state_
-  };
 
   std::unique_ptr<Box2D> b2_;
-  std::vector<std::uint8_t> alive_;  // 0 once removed
-  std::vector<Kind> kind_;
-  std::vector<HotState> state_;  // x, y, vx, vy written by Box2D's island (patch external-state)
-  std::vector<double> density_, inertia_, inv_inertia_;  // kg/m^3, kg m^2, 1/(kg m^2) (0: does not turn)
-  std::vector<std::uint8_t> fixed_rotation_;
+  Bodies bodies_;
+  ContactKernel kernel_;
+  Integrator integrator_;
   bool beads_rotate_ = false;
-  std::vector<double> fx_, fy_, tq_;
-  std::vector<FixedForce> q_;
-  std::vector<FixedVelocity> fixed_v_;
-  bool force_overflow_ = false;
-  std::vector<Vec2> wall_n_;
-  std::vector<double> wall_half_;
   std::vector<int> link_a_, link_b_;
-  std::vector<double> jx_, jy_;  // joint reaction on each body in the last step, N
   std::vector<Vec2> link_force_;  // each link's reaction in the last step (on b), N; empty = none yet
-  std::vector<ContactRecord> contacts_;
-  std::vector<int> contact_count_;
-  PairLaw laws_[kKinds][kKinds];
   double gx_ = 0.0, gy_ = 0.0;  // gravity, m/s^2 (applied by us, so damping sees it)
-  double alpha_ = 0.0;
   int link_velocity_iterations_ = 8, link_position_iterations_ = 3;
-  bool damp_relative_ = false;
-  double work_in_ = 0.0;
-  DeepestOverlap deepest_;
   long long steps_ = 0;  // integrate() calls
-  void note_deepest(double ratio, int a, int b, double x, double y);
-  // This step's records; throws if the last contact pass made none (set_recording).
-  const std::vector<ContactRecord>& records() const;
-  bool record_next_ = true, recorded_ = true;
   static constexpr int kProximityTestEvery = 64;  // steps between AABB tests of pairs apart
   unsigned proximity_pass_ = 0;
   // Box2D's proximity records as a contiguous array, oldest first, so that evaluating
   // it from the end follows Box2D's list (newest first). Valid while Box2D has made no
-  // edit of its list since it was built (patch proximity-contacts); contacts created since are the
-  // head of the list and are appended.
+  // edit of its list since it was built (patch proximity-contacts); contacts created
+  // since are the head of the list and are appended.
   std::vector<Pair> pairs_;
   unsigned long long pairs_created_ = 0, pairs_edits_ = ~0ull;
   bool pairs_live_ = false;  // pairs_ holds the histories (else Box2D's contacts do)

@@ -49,7 +49,7 @@ void check_stability(const Assembly& a, const std::string& stage, const GuardLim
     throw UnstableRun("unstable: a contact force beyond 1e9 N (the range of the force sums): the stiffness or "
                       "loading is far beyond what the time step resolves" + when());
   // The deepest overlap of every step since the last check, not only this one's.
-  const DemWorld::DeepestOverlap d = w.deepest_overlap();
+  const DeepestOverlap d = w.deepest_overlap();
   a.world->reset_max_overlap();
   if (d.ratio > limits.max_overlap_ratio) {
     std::ostringstream s;

@@ -1,0 +1,98 @@
+#pragma once
+// The contact pass's arithmetic: the spring law (contact_law.h) on one pair at this
+// step's positions, and its forces summed per body in 64-bit fixed point
+// (fixed_point.h), so a body's total does not depend on the order the pairs come in.
+// It also keeps this pass's contact records, each body's contact count, the deepest
+// overlap, and (for damping relative to the neighbours) the sum of the velocities of
+// the bodies each one touches.
+#include <cstdint>
+#include <vector>
+
+#include "engine/bodies.h"
+#include "engine/contact_law.h"
+
+namespace porebox {
+
+// One touching pair this step, as the contact law saw it.
+struct ContactRecord {
+  int a = 0, b = 0;        // body ids (a < b for disks; a is the wall for wall contacts)
+  double nx = 0, ny = 0;   // unit normal from a to b
+  double cx = 0, cy = 0;   // contact point, m
+  double fn = 0, fs = 0;   // normal and tangential force on b, N
+  double overlap = 0;      // m
+  bool sliding = false;
+};
+
+// The deepest overlap since the last reset, and where it was.
+struct DeepestOverlap {
+  double ratio = 0;     // overlap / smaller radius (the disk's for a wall), -
+  int a = -1, b = -1;   // body ids (a is the wall for wall contacts)
+  double x = 0, y = 0;  // contact point, m
+  long long step = -1;  // steps since the world was built
+};
+
+class ContactKernel {
+ public:
+  // Contact forces on a body this pass in fixed point, and the sum of the velocities of
+  // the bodies it touches (damping relative to neighbours).
+  struct FixedForce {
+    std::int64_t x = 0, y = 0, torque = 0;
+    std::int64_t vx = 0, vy = 0;
+  };
+  struct FixedVelocity {
+    std::int64_t x = 0, y = 0;  // the body's velocity in fixed point, refreshed after each step
+  };
+
+  void set_law(Kind a, Kind b, const PairLaw& law);
+  const PairLaw& law(Kind a, Kind b) const { return laws_[int(a)][int(b)]; }
+  void set_damping_relative_to_neighbours(bool on) { damp_relative_ = on; }
+
+  void add_body();                              // a new body: no contacts yet
+  void set_velocity(int id, const HotState& s);  // its velocity in fixed point
+  // A new pass over `bodies` bodies: sums, records and counts cleared.
+  void clear(std::size_t bodies);
+  // The pass starts: records kept if set_recording(true) was asked for it; `step`
+  // dates a new deepest overlap.
+  void start(long long step) {
+    recorded_ = record_next_;
+    step_ = step;
+  }
+  // The law on one pair (the wall first, else the smaller id first); true if touching.
+  bool evaluate(double& shear, int a, int b, const Bodies& bodies, double dt) {
+    return bodies.kind[a] == Kind::wall ? bodies.kind[b] != Kind::wall && wall_contact(shear, a, b, bodies, dt)
+                                        : disk_contact(shear, a, b, bodies, dt);
+  }
+  void add_totals(Bodies& bodies) const;  // this pass's sums into each body's force
+
+  // What the pass found.
+  const FixedForce& sums(int id) const { return q_[id]; }
+  const FixedVelocity& velocity(int id) const { return fixed_v_[id]; }
+  int contact_count(int id) const { return contact_count_[id]; }
+  const std::vector<ContactRecord>& records() const;  // throws if the pass made none
+  void set_recording(bool on) { record_next_ = on; }
+  bool recorded() const { return recorded_; }
+  bool force_overflow() const { return force_overflow_; }
+  const DeepestOverlap& deepest() const { return deepest_; }
+  void reset_deepest() { deepest_ = DeepestOverlap(); }
+  // Addresses the contact pass will read soon (it prefetches them).
+  const FixedForce* sums_data() const { return q_.data(); }
+
+ private:
+  bool disk_contact(double& shear, int a, int b, const Bodies& bodies, double dt);
+  bool wall_contact(double& shear, int wall, int disk, const Bodies& bodies, double dt);
+  void record_contact(int a, int b, Vec2 n, Vec2 point, const ContactForce& f, double overlap);
+  void note_deepest(double ratio, int a, int b, double x, double y) { deepest_ = {ratio, a, b, x, y, step_}; }
+
+  PairLaw laws_[kKinds][kKinds];
+  bool damp_relative_ = false;
+  std::vector<FixedForce> q_;
+  std::vector<FixedVelocity> fixed_v_;
+  std::vector<ContactRecord> contacts_;
+  std::vector<int> contact_count_;
+  bool force_overflow_ = false;
+  DeepestOverlap deepest_;
+  long long step_ = 0;
+  bool record_next_ = true, recorded_ = true;
+};
+
+}  // namespace porebox

@@ -1,0 +1,166 @@
+// DemWorld's contact pass: every proximity record Box2D's broad phase keeps, evaluated
+// by the contact kernel, and the contact histories kept with them.
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <stdexcept>
+
+#include "engine/box2d_world.h"
+#include "engine/dem_world.h"
+#include "engine/fixed_point.h"
+
+namespace porebox {
+
+using fixed_point::fixed;
+using fixed_point::unfixed;
+
+DemWorld::Pair DemWorld::Box2D::pair_of(b2Contact* c, const std::vector<Kind>& kind) {
+  b2ContactUserData& u = c->GetUserData();
+  if (u.index[0] == 0) {
+    int a = id_of(c->GetFixtureA()), b = id_of(c->GetFixtureB());
+    if (kind[b] == Kind::wall || (kind[a] != Kind::wall && a > b)) std::swap(a, b);
+    u.index[0] = a + 1;
+    u.index[1] = b + 1;
+  }
+  return {u.index[0] - 1, u.index[1] - 1, u.value[0], &u.value[0]};
+}
+
+void DemWorld::flush_histories() const {
+  if (!pairs_live_) return;
+  if (b2_->world->GetContactListEdits() != pairs_edits_)
+    throw std::logic_error("DemWorld: Box2D destroyed contacts while their histories were held in pairs_");
+  for (const Pair& p : pairs_) *p.home = p.shear;
+}
+
+bool DemWorld::evaluate_contact(Pair p, double dt) {
+  const bool touching = evaluate(p, dt);
+  *p.home = p.shear;
+  // A pair that does not touch is kept without Box2D's AABB test except every
+  // kProximityTestEvery steps: the test reads two fixtures and two tree nodes, four
+  // cache misses on a large specimen, and a pair kept a few steps after its boxes
+  // parted costs only its evaluation (its force is zero and its history already
+  // dropped). Which pairs exist, and when they go, changes no force (the sums are in
+  // fixed point, the histories reset on parting); grains in a shear need some 10^4
+  // steps to move their boxes apart.
+  return touching || proximity_pass_ % kProximityTestEvery != 0;
+}
+
+void DemWorld::rebuild_pairs() {
+  pairs_.clear();
+  for (b2Contact* c = b2_->world->GetContactList(); c; c = c->GetNext()) pairs_.push_back(Box2D::pair_of(c, bodies_.kind));
+  std::reverse(pairs_.begin(), pairs_.end());
+  pairs_created_ = b2_->world->GetContactsCreated();
+  pairs_edits_ = b2_->world->GetContactListEdits();
+  pairs_live_ = true;
+}
+
+void DemWorld::append_new_pairs() {
+  const unsigned long long created = b2_->world->GetContactsCreated();
+  const std::size_t old_size = pairs_.size();
+  b2Contact* c = b2_->world->GetContactList();
+  for (unsigned long long k = pairs_created_; k < created; ++k, c = c->GetNext())
+    pairs_.push_back(Box2D::pair_of(c, bodies_.kind));
+  std::reverse(pairs_.begin() + old_size, pairs_.end());  // oldest of the new first
+  pairs_created_ = created;
+}
+
+void DemWorld::find_pairs() { b2_->world->FindPendingContacts(); }
+
+// The contact pass. On the steps that test parted pairs' boxes, or after Box2D edited
+// its list, it walks Box2D's list (patch proximity-contacts' callback) and rebuilds
+// pairs_; on the others it evaluates pairs_, a contiguous array in the list's order: no
+// virtual call and no pointer chase per contact (patch proximity-contacts tells when
+// the array is still the list). Both ways evaluate the same pairs in the same order.
+void DemWorld::compute_contact_forces(double dt) {
+  kernel_.start(steps_);
+  if (proximity_pass_ % kProximityTestEvery == 0 || b2_->world->GetContactListEdits() != pairs_edits_ || !pairs_live_) {
+    flush_histories();  // the walk evaluates the contacts' own copies
+    struct Pass : b2ProximityCallback {
+      DemWorld* world;
+      double dt;
+      bool Evaluate(b2Contact* c) override {
+        return world->evaluate_contact(Box2D::pair_of(c, world->bodies_.kind), dt);
+      }
+    } pass;
+    pass.world = this;
+    pass.dt = dt;
+    b2_->world->UpdateProximity(&pass);
+    rebuild_pairs();
+  } else {
+    append_new_pairs();
+    // The pairs' bodies a few pairs ahead asked for while this one is evaluated: on a
+    // large specimen their state is out of cache.
+    constexpr std::size_t ahead = 8;
+    const HotState* state = bodies_.state.data();
+    const ContactKernel::FixedForce* sums = kernel_.sums_data();
+    for (std::size_t k = pairs_.size(); k-- > 0;) {
+      if (k >= ahead) {
+        const Pair& next = pairs_[k - ahead];
+        __builtin_prefetch(state + next.a);
+        __builtin_prefetch(state + next.b);
+        __builtin_prefetch(sums + next.a, 1);
+        __builtin_prefetch(sums + next.b, 1);
+      }
+      evaluate(pairs_[k], dt);
+    }
+  }
+  ++proximity_pass_;
+  kernel_.add_totals(bodies_);
+}
+
+std::vector<ContactRecord> DemWorld::contacts_in_pair_order() const {
+  std::vector<ContactRecord> c = kernel_.records();
+  std::sort(c.begin(), c.end(), [](const ContactRecord& x, const ContactRecord& y) {
+    return x.a != y.a ? x.a < y.a : x.b < y.b;
+  });
+  return c;
+}
+
+double DemWorld::elastic_energy() const {
+  double e = 0;
+  for (const ContactRecord& c : kernel_.records()) {
+    const PairLaw& l = kernel_.law(bodies_.kind[c.a], bodies_.kind[c.b]);
+    if (l.kn > 0) e += 0.5 * c.fn * c.fn / l.kn;
+    if (l.ks > 0) e += 0.5 * c.fs * c.fs / l.ks;
+  }
+  return e;
+}
+
+double DemWorld::unbalanced_ratio() const {
+  double net = 0, contact = 0;
+  int grains = 0;
+  for (int i = 0, n = size(); i < n; ++i) {
+    if (!bodies_.alive[i] || bodies_.kind[i] != Kind::grain) continue;
+    net += std::sqrt(bodies_.fx[i] * bodies_.fx[i] + bodies_.fy[i] * bodies_.fy[i]);
+    ++grains;
+  }
+  // Summed in fixed point from this step's records: independent of the contacts' order.
+  // (Here, not in the contact pass: only the preparation's settling checks ask.)
+  std::int64_t magnitude = 0;
+  bool overflow = false;
+  const std::vector<ContactRecord>& records = kernel_.records();
+  for (const ContactRecord& c : records) magnitude += fixed(std::sqrt(c.fn * c.fn + c.fs * c.fs), overflow);
+  contact = unfixed(magnitude);
+  if (grains == 0 || records.empty() || contact == 0) return records.empty() ? 1.0 : 0.0;
+  return (net / grains) / (contact / double(records.size()));
+}
+
+std::vector<DemWorld::History> DemWorld::histories() const {
+  flush_histories();
+  std::vector<History> out;
+  for (b2Contact* c = b2_->world->GetContactList(); c; c = c->GetNext()) {
+    const int a = Box2D::id_of(c->GetFixtureA()), b = Box2D::id_of(c->GetFixtureB());
+    out.push_back({std::min(a, b), std::max(a, b), c->GetUserData().value[0]});
+  }
+  return out;
+}
+
+void DemWorld::restore_histories(const std::function<double(int, int)>& shear_of) {
+  flush_histories();
+  pairs_live_ = false;  // the contacts' values are the ones now: pairs_ is rebuilt from them
+  for (b2Contact* c = b2_->world->GetContactList(); c; c = c->GetNext())
+    c->GetUserData().value[0] = shear_of(Box2D::id_of(c->GetFixtureA()), Box2D::id_of(c->GetFixtureB()));
+}
+
+}  // namespace porebox

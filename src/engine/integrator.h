@@ -1,0 +1,84 @@
+#pragma once
+// Local damping on each body's total force and the disks' rotation, before Box2D
+// integrates translation and solves the membrane's links. A disk's rotation, which no
+// Box2D shape sees (circles centred on their bodies), is integrated here with Box2D's
+// own scheme, so Box2D does not evaluate sin and cos of every body's angle twice a step.
+// A bead's total force includes its links' tension, which Box2D solves inside its step;
+// damping sees it through the links' reactions of the previous step.
+#include <cmath>
+#include <vector>
+
+#include "engine/bodies.h"
+#include "engine/contact_kernel.h"
+#include "engine/contact_law.h"
+#include "engine/fixed_point.h"
+
+namespace porebox {
+
+class Integrator {
+ public:
+  void set_local_damping(double alpha) { alpha_ = alpha; }
+  double local_damping() const { return alpha_; }
+  // During shear: damping acts on a grain's velocity relative to the mean of itself and
+  // the bodies it touches (ContactKernel sums their velocities).
+  void set_damping_relative_to_neighbours(bool on) { damp_relative_ = on; }
+  // Running sum of |power| of every force that is not a contact between bodies, J/m.
+  double work_in() const { return work_in_; }
+
+  // The links' reactions of the last step summed on their bodies, N (link k joins
+  // link_a[k] to link_b[k]; link_force[k] acts on link_b[k]). Only while damping is on.
+  void gather_link_reactions(const Bodies& bodies, const std::vector<int>& link_a, const std::vector<int>& link_b,
+                             const std::vector<Vec2>& link_force);
+
+  // Damping and rotation of every moving body; apply(id, fx, fy) hands each one's damped
+  // force to the integration of its translation.
+  template <class Apply>
+  void damp_and_rotate(Bodies& b, const ContactKernel& k, double dt, Apply apply);
+
+ private:
+  double alpha_ = 0.0;
+  bool damp_relative_ = false;
+  double work_in_ = 0.0;
+  std::vector<double> jx_, jy_;  // the links' reactions on each body in the last step, N
+};
+
+template <class Apply>
+void Integrator::damp_and_rotate(Bodies& b, const ContactKernel& k, double dt, Apply apply) {
+  using fixed_point::unfixed;
+  const bool joints = !jx_.empty();
+  // damp_relative_: the mean velocity of each grain with the bodies it touches (walls
+  // included) is (own + the neighbours' sum) / (1 + contacts), summed in fixed point by
+  // the contact pass (so the order of the contact list does not matter).
+  double power = 0;  // |P| of the non-contact forces, W per metre
+  for (int i = 0, n = b.size(); i < n; ++i) {
+    if (!b.alive[i] || b.kind[i] == Kind::wall) continue;
+    HotState& st = b.state[i];
+    double fx = b.fx[i], fy = b.fy[i], tq = b.tq[i];
+    const ContactKernel::FixedForce& q = k.sums(i);
+    if (alpha_ > 0) {
+      Vec2 v(st.vx, st.vy);
+      if (damp_relative_ && b.kind[i] == Kind::grain) {
+        const double inv_n = 1.0 / (1.0 + k.contact_count(i));
+        v.x -= unfixed(k.velocity(i).x + q.vx) * inv_n;
+        v.y -= unfixed(k.velocity(i).y + q.vy) * inv_n;
+      }
+      // Damping -alpha |F_total| sign(v) with F_total = ours + the links' (last step).
+      const double tx = joints ? fx + jx_[i] : fx, ty = joints ? fy + jy_[i] : fy;
+      fx += locally_damped(tx, v.x, alpha_) - tx;
+      fy += locally_damped(ty, v.y, alpha_) - ty;
+      tq = locally_damped(tq, st.w, alpha_);
+    }
+    power += std::fabs((fx - unfixed(q.x)) * st.vx + (fy - unfixed(q.y)) * st.vy) +
+             std::fabs((tq - unfixed(q.torque)) * st.w);
+    apply(i, fx, fy);
+    // Rotation, as Box2D would integrate it (symplectic Euler, b2Island::Solve):
+    // w += dt tq / I, then angle += dt w.
+    if (!b.fixed_rotation[i]) st.w += dt * b.inv_inertia[i] * tq;
+    st.angle += dt * st.w;
+  }
+  for (int i = 0, n = b.size(); i < n; ++i)  // moving walls: their contact force times their velocity
+    if (b.alive[i] && b.kind[i] == Kind::wall) power += std::fabs(b.fx[i] * b.state[i].vx + b.fy[i] * b.state[i].vy);
+  work_in_ += power * dt;
+}
+
+}  // namespace porebox
