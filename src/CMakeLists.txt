@@ -36,3 +36,5 @@ target_link_libraries(porebox_all INTERFACE porebox_app)
 add_executable(porebox app/main.cpp)
 target_link_libraries(porebox PRIVATE porebox_app)
 target_compile_options(porebox PRIVATE ${POREBOX_WARNINGS})
+# ./build/porebox, where the README and the tools call it.
+set_target_properties(porebox PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
