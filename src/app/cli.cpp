@@ -20,40 +20,76 @@ namespace porebox {
 
 namespace {
 
-const char* kUsage =
-    "usage: porebox <command> [options]\n"
-    "\n"
-    "commands:\n"
-    "  run SCENE [--out DIR] [--quiet] [--force] [--checkpoint-every N] [--set path=value]...\n"
-    "        run a scene; writes DIR/scene.json, DIR/series.csv, DIR/summary.json\n"
-    "        (DIR defaults to runs/<scene name>); while shearing, a checkpoint every\n"
-    "        N steps and on SIGINT/SIGTERM (DIR/checkpoint.pbox)\n"
-    "  resume DIR [--quiet] [--checkpoint-every N]\n"
-    "        continue a stopped run from DIR/checkpoint.pbox; the outputs equal\n"
-    "        those of the run had it not stopped\n"
-    "  check SCENE [--set path=value]...\n"
-    "        validate a scene and print it fully resolved\n"
-    "  reproduce [--out DIR] [--jobs N] [--seeds N] [--quick] [--scenes DIR] [--quiet] [--force] [--report-only]\n"
-    "        Table 6: prepares the specimens once, runs the nine tests of scenes/paper\n"
-    "        N at a time (default: the cores), writes comparison plots and\n"
-    "        DIR/report.md + report.json (DIR defaults to runs/reproduce[_quick]);\n"
-    "        --quick: 300-grain specimens sheared to 4% (a smoke test);\n"
-    "        --report-only: rebuild plots and report from the runs in DIR;\n"
-    "        --seeds N: N realisations (seeds s .. s + N - 1, the others in DIR/seed<k>/),\n"
-    "        each observation's verdict counted over them\n"
-    "  study STUDY [--out DIR] [--jobs N] [--quiet] [--force]\n"
-    "        run a study's variants N at a time and write DIR/study.csv, study.json and\n"
-    "        study.png: each variant's error (against the closed form, or its curve's\n"
-    "        reference run) against its wall time (DIR defaults to runs/study_<name>)\n"
-    "  study STUDY --emit-jobs [--out DIR]\n"
-    "        write DIR/jobs.txt, one self-contained command per variant (GNU parallel,\n"
-    "        a Slurm array); then: study STUDY --collect DIR\n"
-    "  study STUDY --variant ID [--out DIR]    run one variant (what jobs.txt holds)\n"
-    "  keys  list every scene key with its type, default, unit and meaning\n"
-    "  --version, help\n"
-    "\n"
+// Every verb once: its synopsis and what it does. The general usage, `porebox help VERB`
+// and `porebox VERB --help` are written from this table.
+struct Verb {
+  const char* name;
+  const char* synopsis;  // after "porebox "
+  const char* help;      // lines, each indented by the writer
+};
+
+const Verb kVerbs[] = {
+    {"run", "run SCENE [--out DIR] [--quiet] [--force] [--checkpoint-every N] [--set path=value]...",
+     "run a scene; writes DIR/scene.json, DIR/series.csv, DIR/summary.json\n"
+     "(DIR defaults to runs/<scene name>); while shearing, a checkpoint every\n"
+     "N steps and on SIGINT/SIGTERM (DIR/checkpoint.pbox)\n"
+     "--set path=value overrides a scene value (consolidation.sigma3=200e3, or the\n"
+     "JSON pointer form /grains/contact/kn=2e8); --force writes into a non-empty DIR;\n"
+     "--quiet: no progress line"},
+    {"resume", "resume DIR [--quiet] [--checkpoint-every N]",
+     "continue a stopped run from DIR/checkpoint.pbox; the outputs equal\n"
+     "those of the run had it not stopped"},
+    {"check", "check SCENE [--set path=value]...",
+     "validate a scene and print it fully resolved; the time step chosen and the\n"
+     "stable step of each mechanism go to stderr"},
+    {"reproduce", "reproduce [--out DIR] [--jobs N] [--seeds N] [--quick] [--scenes DIR] [--quiet] [--force] [--report-only]",
+     "Table 6: prepares the specimens once, runs the nine tests of scenes/paper\n"
+     "N at a time (default: the cores), writes comparison plots and\n"
+     "DIR/report.md + report.json (DIR defaults to runs/reproduce[_quick]);\n"
+     "--quick: 300-grain specimens sheared to 4% (a smoke test);\n"
+     "--report-only: rebuild plots and report from the runs in DIR;\n"
+     "--seeds N: N realisations (seeds s .. s + N - 1, the others in DIR/seed<k>/),\n"
+     "each observation's verdict counted over them"},
+    {"study", "study STUDY [--out DIR] [--jobs N] [--quiet] [--force] [--emit-jobs | --collect DIR | --variant ID]",
+     "run a study's variants N at a time and write DIR/study.csv, study.json and\n"
+     "study.png: each variant's error (against the closed form, or its curve's\n"
+     "reference run) against its wall time (DIR defaults to runs/study_<name>);\n"
+     "--emit-jobs: write DIR/jobs.txt, one self-contained command per variant (GNU\n"
+     "parallel, a Slurm array), then --collect DIR builds the outputs from them;\n"
+     "--variant ID: run one variant (what jobs.txt holds)"},
+    {"keys", "keys", "list every scene key with its type, default, unit and meaning (Markdown)"},
+    {"help", "help [VERB]", "this text, or one verb's (also: porebox VERB --help)"},
+    {"version", "--version", "porebox, Box2D and its precision"},
+};
+
+const char* kExitCodes =
     "exit codes: 0 done, 1 failed, 2 bad input, 3 run stopped as unstable,\n"
     "            130/143 stopped by SIGINT/SIGTERM (resumable when it says so)\n";
+
+std::string indented(const char* text) {
+  std::string out = "        ";
+  for (const char* c = text; *c; ++c) {
+    out += *c;
+    if (*c == '\n') out += "        ";
+  }
+  return out + "\n";
+}
+
+std::string usage() {
+  std::string u = "usage: porebox <command> [options]\n\ncommands:\n";
+  for (const Verb& v : kVerbs) u += std::string("  ") + v.synopsis + "\n" + indented(v.help);
+  return u + "\n" + kExitCodes;
+}
+
+const Verb* find_verb(const std::string& name) {
+  for (const Verb& v : kVerbs)
+    if (name == v.name || (std::string(v.name) == "version" && name == "--version")) return &v;
+  return nullptr;
+}
+
+std::string verb_usage(const Verb& v) {
+  return std::string("usage: porebox ") + v.synopsis + "\n\n" + indented(v.help) + "\n" + kExitCodes;
+}
 
 struct Args {
   std::string command, scene, out, scenes, collect, variant;
@@ -124,15 +160,30 @@ int cli_main(const std::vector<std::string>& argv, std::ostream& out, std::ostre
         << ", sizeof(b2Vec2::x) = " << engine_real_bytes() << ")\n";
     return kExitOk;
   }
-  if (argv.empty() || argv[0] == "help" || argv[0] == "--help" || argv[0] == "-h") {
-    (argv.empty() ? err : out) << kUsage;
+  if (argv.empty() || argv[0] == "--help" || argv[0] == "-h" || (argv[0] == "help" && argv.size() == 1)) {
+    (argv.empty() ? err : out) << usage();
     return argv.empty() ? kExitBadInput : kExitOk;
   }
+  if (argv[0] == "help") {  // porebox help VERB (help --help: help's own)
+    const Verb* v = find_verb(argv[1] == "--help" || argv[1] == "-h" ? "help" : argv[1]);
+    if (!v) {
+      err << "porebox help: no command '" << argv[1] << "'\n" << usage();
+      return kExitBadInput;
+    }
+    out << verb_usage(*v);
+    return kExitOk;
+  }
+  if (const Verb* v = find_verb(argv[0]))  // porebox VERB --help (anywhere among its arguments)
+    for (std::size_t i = 1; i < argv.size(); ++i)
+      if (argv[i] == "--help" || argv[i] == "-h") {
+        out << verb_usage(*v);
+        return kExitOk;
+      }
   Args a;
   try {
     const std::string bad = parse(argv, a);
     if (!bad.empty()) {
-      err << "porebox: " << bad << "\n" << kUsage;
+      err << "porebox: " << bad << "\n" << usage();
       return kExitBadInput;
     }
   } catch (const std::string& bad) {
@@ -201,7 +252,7 @@ int cli_main(const std::vector<std::string>& argv, std::ostream& out, std::ostre
     return resume_run(a.scene, opt, out, err);
   }
   if (a.command != "run" && a.command != "check") {
-    err << "porebox: unknown command '" << a.command << "'\n" << kUsage;
+    err << "porebox: unknown command '" << a.command << "'\n" << usage();
     return kExitBadInput;
   }
   if (a.scene.empty()) {

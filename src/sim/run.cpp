@@ -3,6 +3,8 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <sstream>
+#include <iomanip>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -120,6 +122,40 @@ void plot_curves(const Scene& scene, const std::string& dir, std::ostream& out) 
   if (!note.empty()) out << "porebox: " << note << "\n";
 }
 
+// What a finished run says on the terminal: its status, the strength, the void
+// ratios, the pore pressures, the wall time, and the files to open.
+std::string headline(const Scene& scene, const Summary& s, const std::string& dir) {
+  std::ostringstream h;
+  h << std::fixed;
+  h << "porebox: " << scene.name << " " << s.status.value_or("done") << " in " << std::setprecision(1)
+    << value_or_nan(s.wall_time_s) << " s; outputs in " << dir << "\n";
+  if (s.sin_phi_peak)
+    h << "  sin phi' peak " << std::setprecision(3) << *s.sin_phi_peak << " at " << std::setprecision(2)
+      << 100 * value_or_nan(s.axial_strain_at_peak) << "% axial strain, " << std::setprecision(3)
+      << value_or_nan(s.sin_phi_final) << " at the end (" << std::setprecision(2)
+      << 100 * value_or_nan(s.axial_strain_final) << "%)\n";
+  if (s.void_ratio_initial)
+    h << "  void ratio " << std::setprecision(4) << *s.void_ratio_initial << " -> " << value_or_nan(s.void_ratio_final)
+      << " (min " << value_or_nan(s.void_ratio_min) << ")\n";
+  else if (s.void_ratio_prepared)
+    h << "  prepared at void ratio " << std::setprecision(4) << *s.void_ratio_prepared << "\n";
+  if (s.pore_pressure_max_Pa)
+    h << "  pore pressure " << std::showpos << std::setprecision(1) << *s.pore_pressure_max_Pa / 1e3 << " / "
+      << value_or_nan(s.pore_pressure_min_Pa) / 1e3 << std::noshowpos << " kPa (max / min)\n";
+  std::vector<std::string> files;
+  namespace fs = std::filesystem;
+  if (fs::exists(dir + "/curves.png")) files.push_back(dir + "/curves.png");
+  if (s.frames && s.frames->is_array() && !s.frames->empty())
+    files.push_back(dir + "/frames/ (" + std::to_string(s.frames->size()) + " frames)");
+  if (fs::exists(dir + "/vtk/bodies.pvd")) files.push_back(dir + "/vtk/bodies.pvd (ParaView)");
+  if (!files.empty()) {
+    h << "  open:";
+    for (const std::string& f : files) h << " " << f;
+    h << "\n";
+  }
+  return h.str();
+}
+
 // A fresh run (resume == nullptr) or the rest of one from its checkpoint.
 int execute(const LoadedScene& loaded, const RunOptions& opt, const Checkpoint* resume, std::ostream& out,
             std::ostream& err) {
@@ -217,8 +253,7 @@ int execute(const LoadedScene& loaded, const RunOptions& opt, const Checkpoint* 
     }
     return kExitFailed;
   }
-  out << "porebox: " << scene.name << " done in " << *summary.wall_time_s << " s; outputs in "
-      << dir << "\n";
+  out << headline(scene, summary, dir);
   return kExitOk;
 }
 

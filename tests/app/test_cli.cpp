@@ -207,3 +207,24 @@ TEST_CASE("docs/scene-keys.md is what porebox keys prints (tools/scene_keys_doc 
   REQUIRE(table != std::string::npos);
   CHECK_MESSAGE(doc.substr(table) == r.out, "docs/scene-keys.md is out of date: run tools/scene_keys_doc");
 }
+
+TEST_CASE("every verb answers --help and help VERB with its usage and exit 0") {
+  for (const char* verb : {"run", "resume", "check", "reproduce", "study", "keys", "help"}) {
+    INFO(verb);
+    const Result a = cli({verb, "--help"});
+    CHECK(a.code == 0);
+    CHECK(a.out.rfind(std::string("usage: porebox ") + verb, 0) == 0);
+    const Result b = cli({"help", verb});
+    CHECK(b.code == 0);
+    CHECK(b.out == a.out);
+  }
+  CHECK(cli({"run", "scenes/default.json", "-h"}).code == 0);  // anywhere among the arguments
+  const Result bad = cli({"help", "nosuch"});
+  CHECK(bad.code == 2);
+  CHECK(bad.err.find("no command 'nosuch'") != std::string::npos);
+  // The general usage lists every verb's synopsis from the same table.
+  const Result all = cli({"help"});
+  CHECK(all.code == 0);
+  for (const char* verb : {"run", "resume", "check", "reproduce", "study", "keys"})
+    CHECK(all.out.find(std::string("  ") + verb) != std::string::npos);
+}
