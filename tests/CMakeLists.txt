@@ -21,3 +21,15 @@ doctest_discover_tests(porebox_tests WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_D
 # libraries' include directories; this names the offending line).
 add_test(NAME "architecture: rooms include only the rooms below them, Box2D only in the engine"
          COMMAND sh "${CMAKE_SOURCE_DIR}/tools/check_rooms" "${CMAKE_SOURCE_DIR}/src")
+
+# porebox's VTK output read by VTK's own XML readers: Debian's python3-vtk9, which
+# tools/bootstrap installs for Debian's python3 (another python3 on the PATH may lack it).
+find_program(POREBOX_VTK_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT POREBOX_VTK_PYTHON)
+  find_program(POREBOX_VTK_PYTHON NAMES python3 REQUIRED)
+endif()
+add_test(NAME "vtk: the bodies, contacts, pore grid and walls read by VTK's XML readers match the run"
+         COMMAND "${POREBOX_VTK_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/observe/vtk_read.py" "$<TARGET_FILE:porebox>"
+                 "${CMAKE_SOURCE_DIR}")
+set_tests_properties("vtk: the bodies, contacts, pore grid and walls read by VTK's XML readers match the run"
+                     PROPERTIES LABELS slow)

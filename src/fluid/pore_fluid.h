@@ -51,6 +51,8 @@ class PoreFluid {
   }
   bool seepage_drag() const { return coupling_.seepage; }
   const std::vector<double>& pressure() const { return u_; }  // per cell, row-major from the bottom, Pa
+  const std::vector<double>& porosity() const { return n2_; }  // per cell, this step's, -
+  const std::vector<double>& permeability() const { return cells_.conductivity; }  // per cell, eq (13), m/s
   double mean_pressure() const;                                // volume-weighted, Pa
   double balance_error() const { return balance_; }            // |storage - boundary inflow| / pore volume, -
   double max_balance_error() const { return max_balance_; }

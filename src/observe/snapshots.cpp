@@ -22,13 +22,6 @@ std::string strain_label(double strain) {
 namespace {
 
 // Targets up to the end strain, sorted, duplicates (within 1e-9) removed.
-std::vector<double> targets(std::vector<double> t, double end) {
-  t.erase(std::remove_if(t.begin(), t.end(), [&](double s) { return s > end + 1e-12; }), t.end());
-  std::sort(t.begin(), t.end());
-  t.erase(std::unique(t.begin(), t.end(), [](double a, double b) { return std::fabs(a - b) < 1e-9; }), t.end());
-  return t;
-}
-
 std::string caption(const Scene& scene, const Assembly& a, double strain) {
   std::ostringstream s;
   s.precision(2);
@@ -40,16 +33,23 @@ std::string caption(const Scene& scene, const Assembly& a, double strain) {
 
 }  // namespace
 
+std::vector<double> strain_targets(std::vector<double> t, double end) {
+  t.erase(std::remove_if(t.begin(), t.end(), [&](double s) { return s > end + 1e-12; }), t.end());
+  std::sort(t.begin(), t.end());
+  t.erase(std::unique(t.begin(), t.end(), [](double a, double b) { return std::fabs(a - b) < 1e-9; }), t.end());
+  return t;
+}
+
 Snapshots::Snapshots(const Scene& scene, std::string dir, std::vector<BodyPose> reference)
     : scene_(scene), dir_(std::move(dir)), reference_(std::move(reference)) {
   const double end = scene.shear->axial_strain_end;
-  fabric_at_ = targets(scene.output.fabric_strains, end);
+  fabric_at_ = strain_targets(scene.output.fabric_strains, end);
   if (scene.frames) {
     std::vector<double> f = scene.frames->at_strains;
     if (scene.frames->interval_strain > 0)
       for (int k = 0; k * scene.frames->interval_strain <= end + 1e-12; ++k)
         f.push_back(k * scene.frames->interval_strain);
-    frame_at_ = targets(f, end);
+    frame_at_ = strain_targets(f, end);
   }
   if (!fabric_at_.empty()) std::filesystem::create_directories(dir_ + "/fabric");
   if (!frame_at_.empty()) std::filesystem::create_directories(dir_ + "/frames");

@@ -22,6 +22,9 @@ struct SnapshotState {
   std::string record;                            // JSON of those taken
 };
 
+// Axial strains at which something is taken: `t` up to `end`, sorted, without repeats.
+std::vector<double> strain_targets(std::vector<double> t, double end);
+
 class Snapshots {
  public:
   Snapshots(const Scene& scene, std::string dir, std::vector<BodyPose> reference);

@@ -51,6 +51,7 @@ struct Summary {
   Opt<double> shear_localisation_index, bulge_ratio, lateral_drift_max_m;
   Opt<std::int64_t> contacts_final;
   Opt<json> fabric, frames;    // the snapshots' records (observe/snapshots.h)
+  Opt<std::int64_t> vtk_frames;  // VTK frames written (observe/vtk_output.h)
   Opt<double> shear_wall_time_s, ns_per_particle_step;
   Opt<std::int64_t> steps;
 
@@ -109,6 +110,7 @@ struct Summary {
     v("contacts_final", s.contacts_final);
     v("fabric", s.fabric);
     v("frames", s.frames);
+    v("vtk_frames", s.vtk_frames);
     v("shear_wall_time_s", s.shear_wall_time_s);
     v("ns_per_particle_step", s.ns_per_particle_step);
     v("steps", s.steps);

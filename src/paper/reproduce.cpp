@@ -9,7 +9,6 @@
 #include <iomanip>
 #include <map>
 #include <ostream>
-#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -50,13 +49,15 @@ std::string find_tests(const std::string& scenes_dir, std::vector<Job>& jobs) {
   if (!fs::is_directory(scenes_dir, ec))
     return "no scene directory " + scenes_dir +
            " (run from the porebox source tree, or give --scenes DIR with test1_*.json ... test9_*.json)";
-  const std::regex name_re("test([1-9])_.*\\.json");
   for (const auto& entry : fs::directory_iterator(scenes_dir)) {
-    std::smatch m;
+    // test<N>_<anything>.json, N = 1..9
     const std::string file = entry.path().filename().string();
-    if (!std::regex_match(file, m, name_re)) continue;
+    const std::string ext = ".json";
+    if (file.size() < 6 + ext.size() || file.compare(0, 4, "test") != 0 || file[4] < '1' || file[4] > '9' ||
+        file[5] != '_' || file.compare(file.size() - ext.size(), ext.size(), ext) != 0)
+      continue;
     Job j;
-    j.number = std::stoi(m[1]);
+    j.number = file[4] - '0';
     j.scene_file = entry.path().string();
     jobs.push_back(j);
   }

@@ -343,6 +343,29 @@ struct Frames {
   }
 };
 
+// ParaView output of the shear (observe/vtk_output.h): the bodies, their contacts, the
+// pore grid and the walls as VTK XML files under DIR/vtk/, binary appended, with one
+// .pvd collection per kind. Built only when the scene declares `vtk`.
+struct Vtk {
+  int every_steps = 0;                // -, a frame every this many steps; 0 = none
+  double interval_strain = 0.001;     // -, a frame every this much axial strain; 0 = none
+  std::vector<double> at_strains{};   // -, axial strains that get a frame
+  bool contacts = true;               // the contacts as lines (contacts_*.vtp)
+  bool pore_grid = true;              // the pore grid's cells (pore_grid_*.vtr), with a fluid
+  bool walls = true;                  // the platens as lines (walls_*.vtp)
+
+  template <class V>
+  void fields(V& v) {
+    v.integer("every_steps", every_steps, between(0, 1e9), "steps between frames; 0 = not by steps");
+    v.number("interval_strain", interval_strain, "-", between(0, 0.5),
+             "axial strain between frames (the first at 0); 0 = not by strain");
+    v.numbers("at_strains", at_strains, "-", between(0, 0.5), 0, 1000, "axial strains that get a frame too");
+    v.flag("contacts", contacts, "write the contacts as lines with their forces");
+    v.flag("pore_grid", pore_grid, "write the pore grid's cells with u, porosity, permeability (needs fluid)");
+    v.flag("walls", walls, "write the platens as lines");
+  }
+};
+
 // Written by `porebox run` into the resolved scene.json: what produced it. Read
 // back without effect, so a resolved scene runs again as it is.
 struct Provenance {
@@ -373,6 +396,7 @@ struct Scene {
   SpecimenCache specimen{};
   Output output{};
   std::optional<Frames> frames;
+  std::optional<Vtk> vtk;
   std::optional<Provenance> porebox;
 
   template <class V>
@@ -393,6 +417,7 @@ struct Scene {
     v.object("specimen", specimen, "sharing a prepared specimen between runs");
     v.object("output", output, "what is written and how often");
     v.component("frames", frames, "PNG frames of the specimen during shear");
+    v.component("vtk", vtk, "ParaView files of the specimen, its contacts and the pore grid during shear");
     v.component("porebox", porebox, "provenance written by porebox run (informational, ignored)");
   }
 };

@@ -138,6 +138,10 @@ void check_scene(const Scene& s, const std::string& file) {
   if (s.frames && !s.shear) fail("/frames", "shear declared too (frames are taken while shearing)", "no shear");
   if (s.frames && s.frames->field == FrameField::pore_pressure && !s.fluid)
     fail("/frames/field", "a field the scene has (pore_pressure needs a fluid component)", "\"pore_pressure\"");
+  if (s.vtk && !s.shear) fail("/vtk", "shear declared too (VTK frames are written while shearing)", "no shear");
+  if (s.vtk && s.vtk->every_steps == 0 && s.vtk->interval_strain == 0 && s.vtk->at_strains.empty())
+    fail("/vtk", "when to write: every_steps > 0, interval_strain > 0 or at_strains",
+         "every_steps 0, interval_strain 0, no at_strains");
   if (s.membrane && s.membrane->bead_diameter > 0 && s.membrane->bead_diameter > g.diameter_min)
     fail("/membrane/bead_diameter", "a bead no larger than the smallest grain (" + format_number(g.diameter_min) +
          " m), so beads keep grains in", format_number(s.membrane->bead_diameter));

@@ -17,6 +17,7 @@
 #include "specimen/servo.h"
 #include "sim/step.h"
 #include "observe/series_row.h"
+#include "observe/vtk_output.h"
 
 namespace porebox {
 
@@ -119,6 +120,8 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
   const AreaServo area_servo{shear.servo_stiffness, shear.servo_time};
   const auto t_start = std::chrono::steady_clock::now();
   Snapshots snapshots = resumed ? Snapshots(scene, dir, resumed->snapshots) : Snapshots(scene, dir, poses(w));
+  std::unique_ptr<VtkOutput> vtk;  // built only when the scene declares it
+  if (scene.vtk) vtk = resumed ? std::make_unique<VtkOutput>(scene, dir, resumed->vtk) : std::make_unique<VtkOutput>(scene, dir);
   Progress bar(progress, std::string("shear ") + name_of(shear.method));
   double strain = 0.0;
   std::vector<double> row;
@@ -137,6 +140,7 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
     c.loop.time = a.time;
     c.loop.shear_wall_time = L.shear_wall_time + std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
     c.snapshots = snapshots.state();
+    if (vtk) c.vtk = vtk->state();
     if (coupling.fluid) c.fluid = coupling.fluid->state();
     c.summary = summary_json(summary_before).dump();
     c.series_bytes = series.bytes();
@@ -165,6 +169,7 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
     strain = (L.H0 - H) / L.H0;
     last = strain >= shear.axial_strain_end;
     snapshots.take(s, coupling.fluid.get(), strain, last);
+    if (vtk) vtk->take(s, coupling.fluid.get(), snapshots.reference(), strain, sigma3, last);
     if (strain >= L.next_row || last || s.steps - L.last_row_step >= scene.output.series_every_steps)
       record_row(s, scene, coupling.fluid.get(), constant_volume, sigma3, strain, L, series);
     return last;
@@ -176,7 +181,8 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
       const double strain_now = (L.H0 - specimen_height(a)) / L.H0;  // as observe: the forces move nothing
       const bool last_now = strain_now >= shear.axial_strain_end;
       const bool record = last_now || strain_now >= L.next_row || a.steps - L.last_row_step >= scene.output.series_every_steps ||
-                          snapshots.due(strain_now, last_now) || (a.steps + 1) % kCheckEvery == 0;
+                          snapshots.due(strain_now, last_now) || (vtk && vtk->due(strain_now, a.steps, last_now)) ||
+                          (a.steps + 1) % kCheckEvery == 0;
       if (!step(a, phases, record)) break;
     }
     if (a.steps % kCheckEvery == 0) {
@@ -240,6 +246,7 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
   const json snaps = snapshots.record();
   summary.fabric = snaps["fabric"];
   summary.frames = snaps["frames"];
+  if (vtk) summary.vtk_frames = vtk->frames();
   const double shear_seconds =
       L.shear_wall_time + std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   int bodies = 0;

@@ -21,7 +21,7 @@
 
 namespace porebox {
 
-constexpr std::uint32_t kCheckpointFormatVersion = 2;  // 2: drift_max, area_strain_prev, the pressure solver's factored matrix
+constexpr std::uint32_t kCheckpointFormatVersion = 3;  // 3: the VTK output's state
 
 // The shear loop's state besides the world (biaxial_test.cpp).
 struct ShearLoopState {
@@ -46,6 +46,7 @@ struct Checkpoint {
   DemWorld::SolverState solver;
   ShearLoopState loop;
   SnapshotState snapshots;
+  std::string vtk;           // VtkOutput::state() (JSON; empty: no VTK output)
   FluidState fluid;
   std::string summary;       // summary.json so far (JSON text)
   std::uint64_t series_bytes = 0;  // length of series.csv when it was written

@@ -220,3 +220,29 @@ TEST_CASE("paper scale: the corner-pinch specimen stays between the platens past
   CHECK(r.summary["axial_strain_final"].get<double>() >= 0.075);
   CHECK(r.summary["lateral_drift_max_m"].get<double>() < 0.01);  // 1.2 mm measured; 0.13 m with rolling beads
 }
+
+// A VTK file that cannot be written (here: a directory where its temp file goes, as a
+// full disk refuses a write) stops the run with the file named; the collections list
+// only the frames written whole before it.
+TEST_CASE("VTK output: a write that fails stops the run, and the collections list only complete files" * doctest::test_suite("slow")) {
+  const std::string out = (fs::temp_directory_path() / ("porebox_vtkfail_" + std::to_string(::getpid()))).string();
+  fs::remove_all(out);
+  fs::create_directories(out + "/vtk/bodies_000002.vtu.tmp");
+  std::ostringstream o, e;
+  const int code = cli_main({"run", std::string(POREBOX_SOURCE_DIR) + "/scenes/default.json", "--out", out, "--quiet",
+                             "--force", "--set", R"(vtk={"interval_strain": 0.01})"},
+                            o, e);
+  CHECK(code == kExitFailed);
+  CHECK(e.str().find("bodies_000002.vtu.tmp") != std::string::npos);
+  std::ifstream s(out + "/summary.json");
+  REQUIRE(s);
+  const json summary = json::parse(s);
+  CHECK(summary["status"] == "failed");
+  std::ifstream pvd(out + "/vtk/bodies.pvd");
+  std::stringstream text;
+  text << pvd.rdbuf();
+  CHECK(text.str().find("bodies_000001.vtu") != std::string::npos);
+  CHECK(text.str().find("bodies_000002.vtu") == std::string::npos);
+  CHECK(fs::file_size(out + "/vtk/bodies_000001.vtu") > 1000);
+  fs::remove_all(out);
+}

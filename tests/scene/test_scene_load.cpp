@@ -189,3 +189,13 @@ TEST_CASE("docs/scene-keys.md documents every scene key") {
     CHECK(readme.find("| `" + k.path + "` |") != std::string::npos);
   }
 }
+
+TEST_CASE("vtk: only with shear, with a trigger, and no unknown keys") {
+  const std::string base = R"("walls": {}, "membrane": {}, "consolidation": {}, "shear": {}, )";
+  CHECK(rejection(R"({"vtk": {}})") == "s.json: at /vtk: expected shear declared too (VTK frames are written while shearing), found no shear");
+  CHECK(rejection("{" + base + R"("vtk": {"interval_strain": 0}})") ==
+        "s.json: at /vtk: expected when to write: every_steps > 0, interval_strain > 0 or at_strains, found every_steps 0, "
+        "interval_strain 0, no at_strains");
+  CHECK(rejection("{" + base + R"("vtk": {"every": 10}})").find("at /vtk/every") != std::string::npos);
+  CHECK(rejection("{" + base + R"("vtk": {"every_steps": -1}})").find("at /vtk/every_steps") != std::string::npos);
+}

@@ -23,6 +23,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// DataSet entries of a .pvd collection.
+int whole_frames(const std::string& pvd) {
+  std::ifstream in(pvd);
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) n += line.find("<DataSet") != std::string::npos;
+  return n;
+}
+
 std::string temp_dir(const std::string& name) {
   const auto d = fs::temp_directory_path() / ("porebox_ck_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
@@ -114,6 +123,30 @@ TEST_CASE("resume after SIGKILL (coupled - with fluid): series - summary and fab
   std::string err;
   CHECK(cli({"resume", d + "/killed"}, &err) == kExitBadInput);
   CHECK(err.find("the run completed: nothing to resume") != std::string::npos);
+  fs::remove_all(d);
+}
+
+TEST_CASE("resume after SIGKILL with VTK output: every collection and frame equal the uninterrupted run's" * doctest::test_suite("slow")) {
+  const std::string d = temp_dir("killvtk");
+  const std::string scene = "scenes/verify/undrained_small.json";
+  const std::vector<std::string> vtk{"--set", R"(vtk={"every_steps": 500, "interval_strain": 0})"};
+  REQUIRE(cli(run_args(scene, d + "/whole", vtk)) == 0);
+  std::vector<std::string> killed_args = vtk;
+  killed_args.insert(killed_args.end(), {"--checkpoint-every", "400"});
+  const int code = run_and_signal(run_args(scene, d + "/killed", killed_args), d + "/killed/series.csv", 30, SIGKILL,
+                                  d + "/log");
+  REQUIRE(code == 128 + SIGKILL);
+  REQUIRE(cli({"resume", d + "/killed", "--quiet"}) == 0);
+  for (const char* kind : {"bodies.pvd", "contacts.pvd", "pore_grid.pvd", "walls.pvd"}) {
+    const std::string whole = slurp(d + "/whole/vtk/" + kind);
+    CHECK_MESSAGE(slurp(d + "/killed/vtk/" + kind) == whole, kind);
+    // Every file the collection lists, byte for byte.
+    for (std::size_t at = whole.find("file=\""); at != std::string::npos; at = whole.find("file=\"", at + 1)) {
+      const std::string file = whole.substr(at + 6, whole.find('"', at + 6) - at - 6);
+      CHECK_MESSAGE(slurp(d + "/killed/vtk/" + file) == slurp(d + "/whole/vtk/" + file), file);
+    }
+  }
+  CHECK(whole_frames(d + "/whole/vtk/bodies.pvd") > 2);
   fs::remove_all(d);
 }
 

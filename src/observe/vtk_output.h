@@ -1,0 +1,54 @@
+#pragma once
+// ParaView output of a shear (the scene's `vtk`): at each of its triggers, under DIR/vtk/,
+//   bodies_NNNNNN.vtu      grains and beads as points: kind, radius, velocity, angular
+//                          velocity, displacement and rotation since shear began, the
+//                          contact force sum, contacts, local shear strain, the pore
+//                          pressure of the body's cell
+//   contacts_NNNNNN.vtp    the touching pairs as lines: normal and tangential force,
+//                          sliding, overlap, normal
+//   pore_grid_NNNNNN.vtr   the pore grid's cells (with a fluid): u, u / sigma3',
+//                          porosity, permeability
+//   walls_NNNNNN.vtp       the platens as lines, with the force they carry
+// and one collection per kind (bodies.pvd, ...) that ties the frames to their time;
+// each file's field data holds TimeValue, axial_strain and step. Every file is written
+// whole (temp file, rename) before the collections list it, so a run that stops (a
+// full disk included) leaves collections of complete files only.
+#include <string>
+#include <vector>
+
+#include "fluid/pore_fluid.h"
+#include "observe/local_strain.h"
+#include "scene/scene.h"
+#include "specimen/assembly.h"
+
+namespace porebox {
+
+class VtkOutput {
+ public:
+  VtkOutput(const Scene& scene, std::string dir);                            // a fresh shear
+  VtkOutput(const Scene& scene, std::string dir, const std::string& saved);  // resumed: state()
+  // What a checkpoint keeps: the strain targets left and the frames written (JSON).
+  std::string state() const;
+  // Whether take() at this step would write (it reads the contact records).
+  bool due(double strain, long long step, bool last) const;
+  // At this step's positions and forces.
+  void take(const Assembly& a, const PoreFluid* fluid, const std::vector<BodyPose>& reference, double strain,
+            double sigma3, bool last);
+  int frames() const { return int(frames_.size()); }
+
+ private:
+  struct Frame {
+    double time = 0, strain = 0;
+    long long step = 0;
+  };
+  bool strain_due(double strain, bool last) const;
+  void write_collections() const;
+
+  const Scene& scene_;
+  const Vtk& params_;
+  std::string dir_;
+  std::vector<double> strain_at_;  // sorted targets still to take
+  std::vector<Frame> frames_;
+};
+
+}  // namespace porebox
