@@ -224,7 +224,7 @@ TEST_CASE("paper scale: the corner-pinch specimen stays between the platens past
 // A VTK file that cannot be written (here: a directory where its temp file goes, as a
 // full disk refuses a write) stops the run with the file named; the collections list
 // only the frames written whole before it.
-TEST_CASE("VTK output: a write that fails stops the run, and the collections list only complete files" * doctest::test_suite("slow")) {
+TEST_CASE("VTK output: a write that fails stops the run and the collections list only complete files" * doctest::test_suite("slow")) {
   const std::string out = (fs::temp_directory_path() / ("porebox_vtkfail_" + std::to_string(::getpid()))).string();
   fs::remove_all(out);
   fs::create_directories(out + "/vtk/bodies_000002.vtu.tmp");
