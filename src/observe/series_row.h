@@ -20,6 +20,7 @@ struct SeriesRow {
   double fabric_anisotropy = 0, fabric_direction = 0;              // -, deg
   double force_anisotropy = 0, force_direction = 0;                // -, deg
   double sigma_xx_grains = 0, sigma_yy_grains = 0;                 // Pa (Love-Weber)
+  double sin_phi_contacts = 0;  // (syy - sxx) / (syy + sxx) of the grains' contact stress, -
   // With a pore fluid:
   bool fluid = false;
   double fluid_balance_error = 0;   // -
@@ -54,6 +55,7 @@ struct SeriesRow {
     f("force_direction_deg", force_direction);
     f("sigma_xx_grains_Pa", sigma_xx_grains);
     f("sigma_yy_grains_Pa", sigma_yy_grains);
+    f("sin_phi_contacts", sin_phi_contacts);
     if (!fluid) return;
     f("fluid_balance_rel_error", fluid_balance_error);
     for (int j = 0; j < cells_y; ++j)

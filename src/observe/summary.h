@@ -41,6 +41,10 @@ struct Summary {
   Opt<double> void_ratio_initial, sigma3_Pa, friction;
   Opt<double> sin_phi_peak, sin_phi_peak_window, sin_phi_peak_raw, axial_strain_at_peak;
   Opt<double> sin_phi_at_1p6pct, sin_phi_at_10pct, sin_phi_final;  // NaN (null): not reached
+  // From the grains' Love-Weber contact stress (the skeleton's own), and plateau means
+  // over 5-10% axial strain (NaN: the test stopped short of 10%).
+  Opt<double> sin_phi_contacts_peak, sin_phi_contacts_at_1p6pct, sin_phi_contacts_at_10pct;
+  Opt<double> sin_phi_mean_5_10pct, sin_phi_contacts_mean_5_10pct;
   Opt<double> deviator_peak_Pa, void_ratio_min, void_ratio_final, axial_strain_final;
   Opt<double> loading_velocity_m_per_s;
   Opt<double> pore_pressure_max_Pa, pore_pressure_min_Pa;
@@ -93,6 +97,11 @@ struct Summary {
     v("sin_phi_at_1p6pct", s.sin_phi_at_1p6pct);
     v("sin_phi_at_10pct", s.sin_phi_at_10pct);
     v("sin_phi_final", s.sin_phi_final);
+    v("sin_phi_contacts_peak", s.sin_phi_contacts_peak);
+    v("sin_phi_contacts_at_1p6pct", s.sin_phi_contacts_at_1p6pct);
+    v("sin_phi_contacts_at_10pct", s.sin_phi_contacts_at_10pct);
+    v("sin_phi_mean_5_10pct", s.sin_phi_mean_5_10pct);
+    v("sin_phi_contacts_mean_5_10pct", s.sin_phi_contacts_mean_5_10pct);
     v("deviator_peak_Pa", s.deviator_peak_Pa);
     v("void_ratio_min", s.void_ratio_min);
     v("void_ratio_final", s.void_ratio_final);

@@ -65,6 +65,7 @@ void record_row(const Assembly& a, const Scene& scene, const PoreFluid* fluid, b
   // sigma1 and the cell's sigma3 it shows what the boundary adds (inertia, beads).
   double lw_xy = 0;
   love_weber_stress(a, r.sigma_xx_grains, r.sigma_yy_grains, lw_xy);
+  r.sin_phi_contacts = (r.sigma_yy_grains - r.sigma_xx_grains) / (r.sigma_yy_grains + r.sigma_xx_grains);
   if (fluid) {
     r.fluid_balance_error = fluid->balance_error();
     r.cell_pressure = fluid->pressure();
@@ -78,6 +79,7 @@ void record_row(const Assembly& a, const Scene& scene, const PoreFluid* fluid, b
   series.row(r.values());
   L.strain.push_back(strain);
   L.sin_phi.push_back(r.sin_phi);
+  L.sin_phi_contacts.push_back(r.sin_phi_contacts);
   L.deviator.push_back(r.deviator);
   L.e.push_back(r.void_ratio);
   L.last_row_step = a.steps;
@@ -222,6 +224,14 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
   // null when the test stops short of 10% (a shorter scene): not the end value in disguise.
   summary.sin_phi_at_10pct = strain >= 0.10 - 1e-9 ? sin_phi.at(0.10) : NAN;
   summary.sin_phi_final = L.sin_phi.back();
+  // The same from the skeleton's own contact stress, and both as plateau means over
+  // 5-10% axial strain (a single strain's value is noise at 0.02-0.05).
+  const Curve contacts{L.strain, L.sin_phi_contacts};
+  summary.sin_phi_contacts_peak = contacts.smoothed(kPeakWindow).max();
+  summary.sin_phi_contacts_at_1p6pct = contacts.at(0.016);
+  summary.sin_phi_contacts_at_10pct = strain >= 0.10 - 1e-9 ? contacts.at(0.10) : NAN;
+  summary.sin_phi_mean_5_10pct = strain >= 0.10 - 1e-9 ? sin_phi.mean(0.05, 0.10) : NAN;
+  summary.sin_phi_contacts_mean_5_10pct = strain >= 0.10 - 1e-9 ? contacts.mean(0.05, 0.10) : NAN;
   summary.deviator_peak_Pa = Curve{L.strain, L.deviator}.max();
   summary.void_ratio_min = Curve{L.strain, L.e}.min();
   summary.void_ratio_final = L.e.back();

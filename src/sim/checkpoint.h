@@ -21,7 +21,7 @@
 
 namespace porebox {
 
-constexpr std::uint32_t kCheckpointFormatVersion = 3;  // 3: the VTK output's state
+constexpr std::uint32_t kCheckpointFormatVersion = 3;  // 3: the VTK output's state, the contact-stress curve
 
 // The shear loop's state besides the world (biaxial_test.cpp).
 struct ShearLoopState {
@@ -35,6 +35,7 @@ struct ShearLoopState {
   long long steps = 0;
   double time = 0;
   std::vector<double> strain, sin_phi, deviator, e;  // the curve so far (series rows)
+  std::vector<double> sin_phi_contacts;              // the same from the grains' contact stress
   double shear_wall_time = 0;                        // s spent shearing before this process
 };
 

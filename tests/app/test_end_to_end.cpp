@@ -246,3 +246,42 @@ TEST_CASE("VTK output: a write that fails stops the run and the collections list
   CHECK(fs::file_size(out + "/vtk/bodies_000001.vtu") > 1000);
   fs::remove_all(out);
 }
+
+// The skeleton's own stress ratio beside the boundary's: the series column from the
+// grains' Love-Weber stress, and the plateau means over 5-10% strain by both.
+TEST_CASE("sin phi' from the contacts: the series column and the summary's plateau means" * doctest::test_suite("slow")) {
+  const Run r = run_scene("scenes/default.json", "contacts", {"--set", "shear.axial_strain_end=0.1"});
+  REQUIRE(r.code == 0);
+  const int sxx = r.column("sigma_xx_grains_Pa"), syy = r.column("sigma_yy_grains_Pa");
+  const int sc = r.column("sin_phi_contacts"), sb = r.column("sin_phi"), e = r.column("axial_strain");
+  REQUIRE(sc >= 0);
+  for (const auto& row : r.rows)
+    CHECK(row[std::size_t(sc)] == doctest::Approx((row[std::size_t(syy)] - row[std::size_t(sxx)]) /
+                                                   (row[std::size_t(syy)] + row[std::size_t(sxx)])).epsilon(1e-12));
+  // Trapezoid means over [5%, 10%] of the rows' values, interpolated at the ends.
+  auto mean = [&](int col) {
+    double sum = 0, len = 0;
+    auto at = [&](double s) {
+      for (std::size_t i = 1; i < r.rows.size(); ++i)
+        if (r.rows[i][std::size_t(e)] >= s) {
+          const auto &p = r.rows[i - 1], &q = r.rows[i];
+          return p[std::size_t(col)] + (s - p[std::size_t(e)]) / (q[std::size_t(e)] - p[std::size_t(e)]) *
+                                           (q[std::size_t(col)] - p[std::size_t(col)]);
+        }
+      return r.rows.back()[std::size_t(col)];
+    };
+    for (std::size_t i = 1; i < r.rows.size(); ++i) {
+      const double lo = std::max(0.05, r.rows[i - 1][std::size_t(e)]), hi = std::min(0.10, r.rows[i][std::size_t(e)]);
+      if (hi <= lo) continue;
+      sum += 0.5 * (at(lo) + at(hi)) * (hi - lo);
+      len += hi - lo;
+    }
+    return sum / len;
+  };
+  CHECK(r.summary["sin_phi_contacts_mean_5_10pct"].get<double>() == doctest::Approx(mean(sc)).epsilon(1e-9));
+  CHECK(r.summary["sin_phi_mean_5_10pct"].get<double>() == doctest::Approx(mean(sb)).epsilon(1e-9));
+  for (const char* k : {"sin_phi_contacts_peak", "sin_phi_contacts_at_1p6pct", "sin_phi_contacts_at_10pct"})
+    CHECK_MESSAGE(r.summary[k].is_number(), k);
+  // Drained, no fluid: the boundary and the contacts agree within the dynamic noise.
+  CHECK(std::fabs(r.summary["sin_phi_mean_5_10pct"].get<double>() - r.summary["sin_phi_contacts_mean_5_10pct"].get<double>()) < 0.05);
+}
