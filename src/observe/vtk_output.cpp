@@ -103,6 +103,15 @@ std::string bodies_file(const Assembly& a, const PoreFluid* fluid, const std::ve
   return x.str();
 }
 
+// A .vtp of line cells: the points (x, y, z each) and the lines through them.
+std::string with_lines(VtkXml& x, const std::vector<double>& points, const std::vector<std::int64_t>& connectivity,
+                       const std::vector<std::int64_t>& offsets) {
+  x.add(Section::points, "", points, 3);
+  x.add(Section::lines, "connectivity", connectivity);
+  x.add(Section::lines, "offsets", offsets);
+  return x.str();
+}
+
 std::string contacts_file(const DemWorld& w, double time, double strain, long long step) {
   const std::vector<ContactRecord> c = w.contacts_in_pair_order();
   const std::size_t n = c.size();
@@ -133,10 +142,7 @@ std::string contacts_file(const DemWorld& w, double time, double strain, long lo
   x.add(Section::cell, "sliding", sliding);
   x.add(Section::cell, "overlap", overlap);
   x.add(Section::cell, "normal", normal, 3);
-  x.add(Section::points, "", points, 3);
-  x.add(Section::lines, "connectivity", connectivity);
-  x.add(Section::lines, "offsets", offsets);
-  return x.str();
+  return with_lines(x, points, connectivity, offsets);
 }
 
 std::string pore_grid_file(const PoreFluid& fluid, double sigma3, double time, double strain, long long step) {
@@ -177,10 +183,7 @@ std::string walls_file(const DemWorld& w, double time, double strain, long long 
   add_time(x, time, strain, step);
   x.add(Section::cell, "id", ids);
   x.add(Section::cell, "force", force, 3);
-  x.add(Section::points, "", points, 3);
-  x.add(Section::lines, "connectivity", connectivity);
-  x.add(Section::lines, "offsets", offsets);
-  return x.str();
+  return with_lines(x, points, connectivity, offsets);
 }
 
 }  // namespace
