@@ -24,6 +24,11 @@ struct SeriesRow {
   // With a pore fluid:
   bool fluid = false;
   double fluid_balance_error = 0;   // -
+  // The fluid's forces on the solid, N per metre: on the grains, the pore push on the
+  // membrane, their sum, and the platens' lateral load (what holds the solid sideways).
+  double fluid_force_grains_x = 0, fluid_force_grains_y = 0;
+  double fluid_force_membrane_x = 0, fluid_force_membrane_y = 0;
+  double platens_lateral_force = 0;
   int cells_x = 0, cells_y = 0;
   std::vector<double> cell_pressure;  // Pa, row-major from the bottom
 
@@ -58,6 +63,13 @@ struct SeriesRow {
     f("sin_phi_contacts", sin_phi_contacts);
     if (!fluid) return;
     f("fluid_balance_rel_error", fluid_balance_error);
+    f("fluid_force_grains_x_N", fluid_force_grains_x);
+    f("fluid_force_grains_y_N", fluid_force_grains_y);
+    f("fluid_force_membrane_x_N", fluid_force_membrane_x);
+    f("fluid_force_membrane_y_N", fluid_force_membrane_y);
+    f("fluid_force_net_x_N", fluid_force_grains_x + fluid_force_membrane_x);
+    f("fluid_force_net_y_N", fluid_force_grains_y + fluid_force_membrane_y);
+    f("platens_lateral_force_N", platens_lateral_force);
     for (int j = 0; j < cells_y; ++j)
       for (int i = 0; i < cells_x; ++i) {
         const std::size_t c = std::size_t(j) * std::size_t(cells_x) + std::size_t(i);

@@ -28,9 +28,10 @@ constexpr int kCheckEvery = 100;
 
 // One series.csv row at this step's positions and forces, and what the summary keeps
 // of it (the curve, the pore pressure's extremes).
-void record_row(const Assembly& a, const Scene& scene, const PoreFluid* fluid, bool constant_volume, double sigma3,
+void record_row(const Assembly& a, const Scene& scene, const FluidCoupling& coupling, bool constant_volume, double sigma3,
                 double strain, ShearLoopState& L, SeriesWriter& series) {
   const DemWorld& w = *a.world;
+  const PoreFluid* fluid = coupling.fluid.get();
   const double A = specimen_area(a), H = specimen_height(a);
   const double s3 = sigma3, s1 = s3 + wall_deviator(a);
   const double u = fluid ? fluid->mean_pressure() : sigma3 - L.cell_pressure;
@@ -69,6 +70,11 @@ void record_row(const Assembly& a, const Scene& scene, const PoreFluid* fluid, b
   if (fluid) {
     r.fluid_balance_error = fluid->balance_error();
     r.cell_pressure = fluid->pressure();
+    r.fluid_force_grains_x = coupling.grains_fx;
+    r.fluid_force_grains_y = coupling.grains_fy;
+    r.fluid_force_membrane_x = coupling.membrane_fx;
+    r.fluid_force_membrane_y = coupling.membrane_fy;
+    r.platens_lateral_force = w.force_x(a.top) + w.force_x(a.bottom);
   }
   if (fluid || constant_volume) {
     L.u_max = std::max(L.u_max, u);
@@ -173,7 +179,7 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
     snapshots.take(s, coupling.fluid.get(), strain, last);
     if (vtk) vtk->take(s, coupling.fluid.get(), snapshots.reference(), strain, sigma3, last);
     if (strain >= L.next_row || last || s.steps - L.last_row_step >= scene.output.series_every_steps)
-      record_row(s, scene, coupling.fluid.get(), constant_volume, sigma3, strain, L, series);
+      record_row(s, scene, coupling, constant_volume, sigma3, strain, L, series);
     return last;
   };
   while (true) {

@@ -16,6 +16,10 @@ struct FluidCoupling {
   std::vector<GrainView> grains;
   std::vector<Point> boundary;  // bead centres
   std::vector<double> bead_pressure;
+  // The fluid's forces on the solid this step, N per metre: summed over the grains
+  // (buoyancy and drag), and the pore pressure's push on the membrane (the -u part of
+  // each bead's load; the cell pressure's part sums to zero over the closed ring).
+  double grains_fx = 0, grains_fy = 0, membrane_fx = 0, membrane_fy = 0;
 
   // Grid over the bead disks: laterally the ring's extent, vertically the walls.
   void step(Assembly& a, double sigma3);

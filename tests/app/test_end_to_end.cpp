@@ -101,6 +101,16 @@ TEST_CASE("undrained coupled, reduced: void ratio near constant, pore pressure b
   CHECK(r.summary["fluid_balance_max_rel_error"].get<double>() < 1e-9);
   CHECK(r.column("u_r5_c2_Pa") >= 0);
   CHECK(r.column("sigma1_eff_Pa") >= 0);
+  // The force audit: the net fluid force on the solid is the grains' plus the membrane's.
+  const int gx = r.column("fluid_force_grains_x_N"), mx = r.column("fluid_force_membrane_x_N");
+  const int nx = r.column("fluid_force_net_x_N"), px = r.column("platens_lateral_force_N");
+  REQUIRE((gx >= 0 && mx >= 0 && nx >= 0 && px >= 0));
+  double grains_max = 0;
+  for (const auto& row : r.rows) {
+    CHECK(row[std::size_t(nx)] == row[std::size_t(gx)] + row[std::size_t(mx)]);
+    grains_max = std::max(grains_max, std::fabs(row[std::size_t(gx)]));
+  }
+  CHECK(grains_max > 1e3);  // buoyancy on the grains: kN per metre once u varies across cells
   // sin_phi uses effective stresses.
   const auto& last = r.rows.back();
   const double s1e = last[r.column("sigma1_eff_Pa")], s3e = last[r.column("sigma3_eff_Pa")];
