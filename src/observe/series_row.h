@@ -14,6 +14,7 @@ struct SeriesRow {
   double sigma1 = 0, sigma3 = 0, deviator = 0, pore_pressure = 0;  // Pa (boundary, u)
   double sigma1_eff = 0, sigma3_eff = 0, sin_phi = 0;              // Pa, Pa, -
   double void_ratio = 0, volumetric_strain = 0;                    // -
+  double void_ratio_interior = 0;  // - (observe/interior_void_ratio.h)
   double contacts = 0, coordination_number = 0, unbalanced_force_ratio = 0;
   double width = 0, height = 0;                                    // m
   double top_wall_load = 0, bottom_wall_load = 0;                  // N per metre
@@ -47,6 +48,7 @@ struct SeriesRow {
     f("sin_phi", sin_phi);
     f("void_ratio", void_ratio);
     f("volumetric_strain", volumetric_strain);
+    f("void_ratio_interior", void_ratio_interior);
     f("contacts", contacts);
     f("coordination_number", coordination_number);
     f("unbalanced_force_ratio", unbalanced_force_ratio);

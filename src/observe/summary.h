@@ -39,6 +39,7 @@ struct Summary {
   // The shear.
   Opt<std::string> method;
   Opt<double> void_ratio_initial, sigma3_Pa, friction;
+  Opt<double> void_ratio_interior_initial;  // - (observe/interior_void_ratio.h)
   Opt<double> sin_phi_peak, sin_phi_peak_window, sin_phi_peak_raw, axial_strain_at_peak;
   Opt<double> sin_phi_at_1p6pct, sin_phi_at_10pct, sin_phi_final;  // NaN (null): not reached
   // From the grains' Love-Weber contact stress (the skeleton's own), and plateau means
@@ -88,6 +89,7 @@ struct Summary {
     v("void_ratio_target_reached", s.void_ratio_target_reached);
     v("method", s.method);
     v("void_ratio_initial", s.void_ratio_initial);
+    v("void_ratio_interior_initial", s.void_ratio_interior_initial);
     v("sigma3_Pa", s.sigma3_Pa);
     v("friction", s.friction);
     v("sin_phi_peak", s.sin_phi_peak);

@@ -18,6 +18,7 @@
 #include "sim/step.h"
 #include "observe/series_row.h"
 #include "observe/vtk_output.h"
+#include "observe/interior_void_ratio.h"
 
 namespace porebox {
 
@@ -49,6 +50,7 @@ void record_row(const Assembly& a, const Scene& scene, const FluidCoupling& coup
   r.sigma3_eff = s3 - u;
   r.sin_phi = (r.sigma1_eff - r.sigma3_eff) / (r.sigma1_eff + r.sigma3_eff);
   r.void_ratio = void_ratio(a);
+  r.void_ratio_interior = interior_void_ratio(a, 0.5 * (scene.grains.diameter_min + scene.grains.diameter_max));
   r.volumetric_strain = (L.A0 - A) / L.A0;
   r.contacts = double(w.contacts().size());
   r.coordination_number = coordination_number(a);
@@ -88,6 +90,7 @@ void record_row(const Assembly& a, const Scene& scene, const FluidCoupling& coup
   L.sin_phi_contacts.push_back(r.sin_phi_contacts);
   L.deviator.push_back(r.deviator);
   L.e.push_back(r.void_ratio);
+  L.e_interior.push_back(r.void_ratio_interior);
   L.last_row_step = a.steps;
   while (L.next_row <= strain) L.next_row += scene.output.series_strain_interval;
 }
@@ -220,6 +223,7 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
   const auto peak = std::max_element(smooth.begin(), smooth.end()) - smooth.begin();
   summary.method = name_of(shear.method);
   summary.void_ratio_initial = L.e0;
+  summary.void_ratio_interior_initial = L.e_interior.empty() ? NAN : L.e_interior.front();
   summary.sigma3_Pa = sigma3;
   summary.friction = scene.grains.contact.friction;
   summary.sin_phi_peak = smooth[peak];

@@ -36,6 +36,7 @@ struct ShearLoopState {
   double time = 0;
   std::vector<double> strain, sin_phi, deviator, e;  // the curve so far (series rows)
   std::vector<double> sin_phi_contacts;              // the same from the grains' contact stress
+  std::vector<double> e_interior;                    // the interior region's void ratio
   double shear_wall_time = 0;                        // s spent shearing before this process
 };
 

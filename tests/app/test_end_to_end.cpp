@@ -111,6 +111,12 @@ TEST_CASE("undrained coupled, reduced: void ratio near constant, pore pressure b
     grains_max = std::max(grains_max, std::fabs(row[std::size_t(gx)]));
   }
   CHECK(grains_max > 1e3);  // buoyancy on the grains: kN per metre once u varies across cells
+  // The interior region's void ratio (three mean diameters inside the boundary): finite
+  // and near the specimen's, which also counts the water between the beads.
+  const int ei = r.column("void_ratio_interior");
+  REQUIRE(ei >= 0);
+  for (const auto& row : r.rows) CHECK(std::fabs(row[std::size_t(ei)] - row[std::size_t(e)]) < 0.05);
+  CHECK(r.summary["void_ratio_interior_initial"].get<double>() == r.rows.front()[std::size_t(ei)]);
   // sin_phi uses effective stresses.
   const auto& last = r.rows.back();
   const double s1e = last[r.column("sigma1_eff_Pa")], s3e = last[r.column("sigma3_eff_Pa")];
