@@ -72,10 +72,11 @@ void record_row(const Assembly& a, const Scene& scene, const FluidCoupling& coup
   if (fluid) {
     r.fluid_balance_error = fluid->balance_error();
     r.cell_pressure = fluid->pressure();
-    r.fluid_force_grains_x = coupling.grains_fx;
-    r.fluid_force_grains_y = coupling.grains_fy;
-    r.fluid_force_membrane_x = coupling.membrane_fx;
-    r.fluid_force_membrane_y = coupling.membrane_fy;
+    const FluidCoupling::Forces f = coupling.forces_on_solid(a);
+    r.fluid_force_grains_x = f.grains_x;
+    r.fluid_force_grains_y = f.grains_y;
+    r.fluid_force_membrane_x = f.membrane_x;
+    r.fluid_force_membrane_y = f.membrane_y;
     r.platens_lateral_force = w.force_x(a.top) + w.force_x(a.bottom);
   }
   if (fluid || constant_volume) {

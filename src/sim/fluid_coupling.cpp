@@ -33,12 +33,7 @@ void FluidCoupling::step(Assembly& a, double sigma3) {
   }
   const double y0 = w.position(a.bottom).y, y1 = w.position(a.top).y;
   fluid->step(boundary, rb, x0, y0, x1, y1, grains, a.dt);
-  grains_fx = grains_fy = 0;
-  for (std::size_t g = 0; g < a.grains.size(); ++g) {
-    w.add_force(a.grains[g], fluid->grain_fx()[g], fluid->grain_fy()[g]);
-    grains_fx += fluid->grain_fx()[g];
-    grains_fy += fluid->grain_fy()[g];
-  }
+  for (std::size_t g = 0; g < a.grains.size(); ++g) w.add_force(a.grains[g], fluid->grain_fx()[g], fluid->grain_fy()[g]);
   // Cell pressure in, pore pressure of the bead's cell out: sigma3 - u on each bead.
   inner_points(w, a.ring, a.ring.scratch);
   bead_pressure.resize(nb);
@@ -52,14 +47,24 @@ void FluidCoupling::step(Assembly& a, double sigma3) {
     for (std::size_t i = 0; i < nb; ++i) bead_pressure[i] = sigma3 - fluid->pressure_at(boundary[i].x, boundary[i].y);
   }
   apply_membrane_pressures(w, a.ring, bead_pressure);
-  membrane_fx = membrane_fy = 0;
-  const std::vector<Vec2>& q = a.ring.scratch;
+  this->sigma3 = sigma3;
+}
+
+FluidCoupling::Forces FluidCoupling::forces_on_solid(const Assembly& a) const {
+  Forces f;
+  for (std::size_t g = 0; g < a.grains.size(); ++g) {
+    f.grains_x += fluid->grain_fx()[g];
+    f.grains_y += fluid->grain_fy()[g];
+  }
+  const std::vector<Vec2>& q = a.ring.scratch;  // this step's inner points (step() laid them)
+  const std::size_t nb = bead_pressure.size();
   for (std::size_t i = 0; i < nb; ++i) {
     const double u = sigma3 - bead_pressure[i];
     const Vec2 chord = q[(i + 1) % nb] - q[(i + nb - 1) % nb];
-    membrane_fx += 0.5 * u * chord.y;
-    membrane_fy -= 0.5 * u * chord.x;
+    f.membrane_x += 0.5 * u * chord.y;
+    f.membrane_y -= 0.5 * u * chord.x;
   }
+  return f;
 }
 
 }  // namespace porebox

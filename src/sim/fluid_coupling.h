@@ -16,10 +16,16 @@ struct FluidCoupling {
   std::vector<GrainView> grains;
   std::vector<Point> boundary;  // bead centres
   std::vector<double> bead_pressure;
-  // The fluid's forces on the solid this step, N per metre: summed over the grains
-  // (buoyancy and drag), and the pore pressure's push on the membrane (the -u part of
-  // each bead's load; the cell pressure's part sums to zero over the closed ring).
-  double grains_fx = 0, grains_fy = 0, membrane_fx = 0, membrane_fy = 0;
+  double sigma3 = 0;  // Pa, the cell pressure of the last step
+
+  // The fluid's forces on the solid in the last step, N per metre: summed over the
+  // grains (buoyancy and drag), and the pore pressure's push on the membrane (the -u part
+  // of each bead's load; the cell pressure's part sums to zero over the closed ring).
+  // Read between the step's forces and its integration (a series row).
+  struct Forces {
+    double grains_x = 0, grains_y = 0, membrane_x = 0, membrane_y = 0;
+  };
+  Forces forces_on_solid(const Assembly& a) const;
 
   // Grid over the bead disks: laterally the ring's extent, vertically the walls.
   void step(Assembly& a, double sigma3);
