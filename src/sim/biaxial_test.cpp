@@ -91,7 +91,7 @@ void record_row(const Assembly& a, const Scene& scene, const FluidCoupling& coup
   L.sin_phi_contacts.push_back(r.sin_phi_contacts);
   L.deviator.push_back(r.deviator);
   L.e.push_back(r.void_ratio);
-  L.e_interior.push_back(r.void_ratio_interior);
+  if (L.strain.size() == 1) L.e_interior0 = r.void_ratio_interior;
   L.last_row_step = a.steps;
   while (L.next_row <= strain) L.next_row += scene.output.series_strain_interval;
 }
@@ -224,7 +224,7 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
   const auto peak = std::max_element(smooth.begin(), smooth.end()) - smooth.begin();
   summary.method = name_of(shear.method);
   summary.void_ratio_initial = L.e0;
-  summary.void_ratio_interior_initial = L.e_interior.empty() ? NAN : L.e_interior.front();
+  summary.void_ratio_interior_initial = L.e_interior0;
   summary.sigma3_Pa = sigma3;
   summary.friction = scene.grains.contact.friction;
   summary.sin_phi_peak = smooth[peak];

@@ -28,11 +28,11 @@ std::string encode_checkpoint(const Checkpoint& c) {
   w.doubles(c.solver.link_forces);
   const ShearLoopState& l = c.loop;
   for (double v : {l.H0, l.A0, l.e0, l.v, l.cell_pressure, l.area_error_max, l.u_max, l.u_min, l.strain_zero_u, l.u_prev,
-                   l.next_row, l.drift_max, l.area_strain_prev, l.time, l.shear_wall_time})
+                   l.next_row, l.drift_max, l.area_strain_prev, l.time, l.shear_wall_time, l.e_interior0})
     w.put<double>(v);
   w.put<std::int64_t>(l.last_row_step);
   w.put<std::int64_t>(l.steps);
-  for (const auto* v : {&l.strain, &l.sin_phi, &l.deviator, &l.e, &l.sin_phi_contacts, &l.e_interior}) w.doubles(*v);
+  for (const auto* v : {&l.strain, &l.sin_phi, &l.deviator, &l.e, &l.sin_phi_contacts}) w.doubles(*v);
   w.put<std::uint64_t>(c.snapshots.reference.size());
   for (const BodyPose& p : c.snapshots.reference) {
     w.put<double>(p.x);
@@ -74,12 +74,12 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& name) 
   c.solver.link_forces = r.doubles();
   ShearLoopState& l = c.loop;
   for (double* v : {&l.H0, &l.A0, &l.e0, &l.v, &l.cell_pressure, &l.area_error_max, &l.u_max, &l.u_min,
-                    &l.strain_zero_u, &l.u_prev, &l.next_row, &l.drift_max, &l.area_strain_prev, &l.time, &l.shear_wall_time})
+                    &l.strain_zero_u, &l.u_prev, &l.next_row, &l.drift_max, &l.area_strain_prev, &l.time, &l.shear_wall_time, &l.e_interior0})
     *v = r.get<double>();
   l.last_row_step = r.get<std::int64_t>();
   l.steps = r.get<std::int64_t>();
-  for (auto* v : {&l.strain, &l.sin_phi, &l.deviator, &l.e, &l.sin_phi_contacts, &l.e_interior}) *v = r.doubles();
-  if (l.sin_phi.size() != l.strain.size() || l.sin_phi_contacts.size() != l.strain.size() || l.e_interior.size() != l.strain.size() || l.deviator.size() != l.strain.size() || l.e.size() != l.strain.size())
+  for (auto* v : {&l.strain, &l.sin_phi, &l.deviator, &l.e, &l.sin_phi_contacts}) *v = r.doubles();
+  if (l.sin_phi.size() != l.strain.size() || l.sin_phi_contacts.size() != l.strain.size() || l.deviator.size() != l.strain.size() || l.e.size() != l.strain.size())
     r.fail("curve columns of different lengths");
   c.snapshots.reference.resize(r.count(24));
   for (BodyPose& p : c.snapshots.reference) {

@@ -30,13 +30,13 @@ struct ShearLoopState {
   double u_max = -INFINITY, u_min = INFINITY, strain_zero_u = NAN, u_prev = 0;
   double next_row = 0;
   double area_strain_prev = 0;  // -, the constant-volume servo's last area strain
+  double e_interior0 = NAN;  // -, the interior region's void ratio at the first row
   double drift_max = 0;  // m, largest |grains' centroid x - bottom wall x| at a series row
   long long last_row_step = -1;
   long long steps = 0;
   double time = 0;
   std::vector<double> strain, sin_phi, deviator, e;  // the curve so far (series rows)
   std::vector<double> sin_phi_contacts;              // the same from the grains' contact stress
-  std::vector<double> e_interior;                    // the interior region's void ratio
   double shear_wall_time = 0;                        // s spent shearing before this process
 };
 
