@@ -43,13 +43,15 @@ const Verb kVerbs[] = {
      "validate a scene and print it fully resolved; the time step chosen and the\n"
      "stable step of each mechanism go to stderr"},
     {"reproduce", "reproduce [--out DIR] [--jobs N] [--seeds N] [--quick] [--scenes DIR] [--quiet] [--force] [--report-only]",
-     "Table 6: prepares the specimens once, runs the nine tests of scenes/paper\n"
+     "Table 6: prepares the specimens once, runs the nine tests of --scenes DIR\n"
+     "(default scenes/paper: the paper's system; scenes/consistent: ours)\n"
      "N at a time (default: the cores), writes comparison plots and\n"
      "DIR/report.md + report.json (DIR defaults to runs/reproduce[_quick]);\n"
      "--quick: 300-grain specimens sheared to 4% (a smoke test);\n"
      "--report-only: rebuild plots and report from the runs in DIR;\n"
      "--seeds N: N realisations (seeds s .. s + N - 1, the others in DIR/seed<k>/),\n"
-     "each observation's verdict counted over them"},
+     "the report and plots of their means, each observation decided on them\n"
+     "against their standard errors"},
     {"study", "study STUDY [--out DIR] [--jobs N] [--quiet] [--force] [--emit-jobs | --collect DIR | --variant ID]",
      "run a study's variants N at a time and write DIR/study.csv, study.json and\n"
      "study.png: each variant's error (against the closed form, or its curve's\n"

@@ -62,17 +62,29 @@ std::string compare_script(const std::string& title, const std::string& png, con
     << "set terminal pngcairo noenhanced size 1400,1000 font ',11'\n"
     << "set output " << quoted(png) << "\n"
     << kPreamble << "set multiplot layout 2,2 title " << quoted(title) << " font ',14'\n";
-  auto panel = [&](const std::string& ylabel, const std::string& expr) {
+  // A panel of one column (scaled); a series with a band shades mean +- the column "<name>_sd".
+  auto panel = [&](const std::string& ylabel, const std::string& column, const std::string& scale) {
     s << "set ylabel " << quoted(ylabel) << "\nplot ";
-    for (std::size_t i = 0; i < ss.size(); ++i)
-      s << (i ? ", \\\n     " : "") << quoted(ss[i].csv) << " using (100*column('axial_strain')):(" << expr
-        << ") with lines lw 2 title " << quoted(ss[i].label);
+    const std::string y = "column('" + column + "')" + scale, sd = "column('" + column + "_sd')" + scale;
+    bool first = true;
+    for (std::size_t i = 0; i < ss.size(); ++i) {
+      if (!ss[i].band) continue;
+      s << (first ? "" : ", \\\n     ") << quoted(ss[i].csv) << " using (100*column('axial_strain')):(" << y << " - "
+        << sd << "):(" << y << " + " << sd << ") with filledcurves lc " << i + 1
+        << " fs transparent solid 0.2 noborder notitle";
+      first = false;
+    }
+    for (std::size_t i = 0; i < ss.size(); ++i) {
+      s << (first ? "" : ", \\\n     ") << quoted(ss[i].csv) << " using (100*column('axial_strain')):(" << y
+        << ") with lines lc " << i + 1 << " lw 2 title " << quoted(ss[i].label);
+      first = false;
+    }
     s << "\n";
   };
-  panel("void ratio e", "column('void_ratio')");
-  panel("deviator (kPa)", "column('deviator_Pa')/1e3");
-  panel("pore pressure (kPa)", "column('pore_pressure_Pa')/1e3");
-  panel("sin(phi')", "column('sin_phi')");
+  panel("void ratio e", "void_ratio", "");
+  panel("deviator (kPa)", "deviator_Pa", "/1e3");
+  panel("pore pressure (kPa)", "pore_pressure_Pa", "/1e3");
+  panel("sin(phi')", "sin_phi", "");
   s << "unset multiplot\n";
   return s.str();
 }

@@ -16,6 +16,7 @@ std::string curves_script(const std::string& title, int first_cell_column, int c
 struct CompareSeries {
   std::string label;  // legend entry
   std::string csv;    // path of its series.csv, relative to the script's directory
+  bool band = false;  // shade +- the "<column>_sd" columns (a mean over realisations)
 };
 // One figure (png) comparing several tests: void ratio, deviator, pore pressure, sin phi'.
 std::string compare_script(const std::string& title, const std::string& png, const std::vector<CompareSeries>& s);

@@ -2,6 +2,7 @@
 
 #include "base/curve.h"
 #include "observe/summary.h"
+#include "paper/realisations.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +14,10 @@ namespace porebox {
 
 namespace {
 
-constexpr double kWindow = 0.005;  // axial strain window of the smoothed curves (as the peak in summary.json)
+constexpr double kWindow = 0.005;
+// A margin of a criterion counts as holding (or failing) when it is this many of its
+// standard errors above (below) zero; between, the realisations cannot tell.
+constexpr double kSignificance = 2.0;  // axial strain window of the smoothed curves (as the peak in summary.json)
 
 double deg(double sin_phi) { return std::asin(std::clamp(sin_phi, -1.0, 1.0)) * 180.0 / kPi; }
 
@@ -59,9 +63,13 @@ std::string fmt(double v, int digits = 3) {
   return s.str();
 }
 
+// One of the paper's observations and its criterion as margins: each a number that is
+// positive when its part of the criterion holds (a "similar" is two: tol - d, tol + d).
 struct Observation {
   std::string text, criterion, measured;
-  std::string verdict;  // "reproduced", "not reproduced", "not evaluated"
+  bool evaluable = false;
+  std::vector<double> margins;
+  std::string verdict;  // "reproduced", "not reproduced", "within noise", "not evaluated"
 };
 
 bool all_finite(std::initializer_list<double> v) {
@@ -70,9 +78,9 @@ bool all_finite(std::initializer_list<double> v) {
   return true;
 }
 
-Observation decide(std::string text, std::string criterion, std::string measured, bool evaluable, bool holds) {
-  return {std::move(text), std::move(criterion), std::move(measured),
-          !evaluable ? "not evaluated" : holds ? "reproduced" : "not reproduced"};
+Observation decide(std::string text, std::string criterion, std::string measured, bool evaluable,
+                   std::vector<double> margins) {
+  return {std::move(text), std::move(criterion), std::move(measured), evaluable, std::move(margins), ""};
 }
 
 // The completed tests by number (1-9); null where a test is missing or did not complete.
@@ -122,7 +130,7 @@ void drained_contraction_then_dilation(const ByTest& by, [[maybe_unused]] double
       "e_0 " + fmt(e0, 4) + ", e_min " + fmt(emin, 4) + ", e_final " + fmt(ef, 4) + "; q_peak " + fmt(qp, 0) +
           " kPa at " + fmt(100 * sp, 2) + "%, q_final " + fmt(qf, 0) + " kPa",
       all_finite({e0, emin, ef, qp, qf}),
-      emin < e0 - 1e-4 && ef > emin + 0.002 && qf < 0.9 * qp && sp < 0.8 * end));
+      {e0 - 1e-4 - emin, ef - emin - 0.002, 0.9 * qp - qf, 0.8 * end - sp}));
 }
 
 // Observation 2: the undrained void ratio stays constant.
@@ -135,7 +143,7 @@ void undrained_void_ratio_constant(const ByTest& by, [[maybe_unused]] double end
   }
   obs.push_back(decide("Undrained (test 1): e nearly constant.",
                        "max |e - e_0| of test 1 < 0.2 x that of the drained test 9",
-                       "test 1: " + fmt(r1, 5) + ", test 9: " + fmt(r9, 5), all_finite({r1, r9}), r1 < 0.2 * r9));
+                       "test 1: " + fmt(r1, 5) + ", test 9: " + fmt(r9, 5), all_finite({r1, r9}), {0.2 * r9 - r1}));
 }
 
 // Observation 3: the undrained pore pressure is positive, then negative.
@@ -145,11 +153,11 @@ void undrained_pore_pressure_sign(const ByTest& by, [[maybe_unused]] double end,
   obs.push_back(decide("Undrained (test 1): pore pressure positive at small strain, then negative.",
                        "smoothed u has a positive maximum before 3% strain and is negative at the end",
                        "u_max " + fmt(umax, 1) + " kPa at " + fmt(100 * at, 2) + "%, u_final " + fmt(uf, 1) + " kPa",
-                       all_finite({umax, uf}), umax > 0 && at < 0.03 && uf < 0));
+                       all_finite({umax, uf}), {umax, 0.03 - at, -uf}));
 }
 
 // Observation 4: drained stronger below about 2% strain, undrained above.
-void drained_stronger_at_small_strain(const ByTest& by, [[maybe_unused]] double end, std::vector<Observation>& obs) {
+void drained_stronger_at_small_strain(const ByTest& by, double end, std::vector<Observation>& obs) {
   const Curve q1 = curve(by[1], "deviator_Pa", 1e-3), q9 = curve(by[9], "deviator_Pa", 1e-3);
   double cross = NAN;
   if (!q1.empty() && !q9.empty())
@@ -162,24 +170,35 @@ void drained_stronger_at_small_strain(const ByTest& by, [[maybe_unused]] double 
           break;
         }
       }
+  // Mean differences over a strain range before and after 2%, linear in the curves.
+  const double small = q9.mean(0.0025, 0.01) - q1.mean(0.0025, 0.01);
+  const double large = q1.mean(0.03, std::min(end, 0.05)) - q9.mean(0.03, std::min(end, 0.05));
   obs.push_back(decide(
       "Below about 2% strain the drained specimen (test 9) is stronger, above it the undrained one (test 1).",
-      "q_9 > q_1 at small strain, crossing to q_1 >= q_9 (and staying so up to 5%) at a strain in [0.5%, 4%]",
-      "crossing at " + (std::isfinite(cross) ? fmt(100 * cross, 2) + "%" : std::string("none")) + "; q_1/q_9 at 1%: " +
-          fmt(q1.at(0.01), 0) + "/" + fmt(q9.at(0.01), 0) + " kPa, at 5%: " + fmt(q1.at(0.05), 0) + "/" +
-          fmt(q9.at(0.05), 0) + " kPa",
-      !q1.empty() && !q9.empty(), std::isfinite(cross) && cross >= 0.005 && cross <= 0.04));
+      "mean of q_9 - q_1 over 0.25-1% strain > 0 and mean of q_1 - q_9 over 3-5% > 0",
+      "q_9 - q_1 over 0.25-1%: " + fmt(small, 0) + " kPa, q_1 - q_9 over 3-5%: " + fmt(large, 0) +
+          " kPa; crossing (q_1 above q_9 from there to 5%) at " +
+          (std::isfinite(cross) ? fmt(100 * cross, 2) + "%" : std::string("none")),
+      all_finite({small, large}), {small, large}));
+}
+
+// sin phi' of the residual state: the mean over 5-10% strain (a single strain's value
+// is noise at 0.02-0.05), else at 10% or the end of a shorter test.
+double sin_phi_residual(const TestResult* t) {
+  const double v = num(t, &Summary::sin_phi_mean_5_10pct);
+  return std::isfinite(v) ? v : sin_phi_late(t);
 }
 
 // Observation 5: similar friction angles drained and undrained.
 void similar_friction_angles(const ByTest& by, [[maybe_unused]] double end, std::vector<Observation>& obs) {
   const double p1 = deg(num(by[1], &Summary::sin_phi_peak)), p9 = deg(num(by[9], &Summary::sin_phi_peak));
-  const double r1 = deg(sin_phi_late(by[1])), r9 = deg(sin_phi_late(by[9]));
+  const double r1 = deg(sin_phi_residual(by[1])), r9 = deg(sin_phi_residual(by[9]));
   obs.push_back(decide(
       "Drained and undrained give similar effective friction angles, with a peak and a lower residual value.",
-      "|phi_peak(1) - phi_peak(9)| <= 2 deg, and phi at 10% at least 0.5 deg below the peak in both",
-      "phi_peak " + fmt(p1, 1) + " / " + fmt(p9, 1) + " deg, at 10% " + fmt(r1, 1) + " / " + fmt(r9, 1) + " deg",
-      all_finite({p1, p9, r1, r9}), std::fabs(p1 - p9) <= 2 && r1 <= p1 - 0.5 && r9 <= p9 - 0.5));
+      "|phi_peak(1) - phi_peak(9)| <= 2 deg and |phi_res(1) - phi_res(9)| <= 2 deg (phi_res: mean of sin phi' "
+      "over 5-10% strain), and phi_res at least 0.5 deg below the peak in both",
+      "phi_peak " + fmt(p1, 1) + " / " + fmt(p9, 1) + " deg, phi_res " + fmt(r1, 1) + " / " + fmt(r9, 1) + " deg",
+      all_finite({p1, p9, r1, r9}), {2 - (p1 - p9), 2 + (p1 - p9), 2 - (r1 - r9), 2 + (r1 - r9), p1 - r1 - 0.5, p9 - r9 - 0.5}));
 }
 
 // Observation 6: larger initial void ratio (tests 1, 2, 3).
@@ -194,7 +213,7 @@ void effect_of_void_ratio(const ByTest& by, [[maybe_unused]] double end, std::ve
       "q_peak " + fmt(q1 / 1e3, 0) + ", " + fmt(q2 / 1e3, 0) + ", " + fmt(q3 / 1e3, 0) + " kPa; u_max " +
           fmt(u1 / 1e3, 1) + ", " + fmt(u2 / 1e3, 1) + ", " + fmt(u3 / 1e3, 1) + " kPa; u_min(2, 3) " + fmt(n2 / 1e3, 1) +
           ", " + fmt(n3 / 1e3, 1) + " kPa",
-      all_finite({q1, q2, q3, u1, u2, u3, n2, n3}), q1 > q2 && q2 > q3 && u1 < u2 && u2 < u3 && n2 < 0 && n3 < 0));
+      all_finite({q1, q2, q3, u1, u2, u3, n2, n3}), {q1 - q2, q2 - q3, u2 - u1, u3 - u2, -n2, -n3}));
 }
 
 // Observation 7: larger sigma3 (tests 1, 4, 5).
@@ -212,7 +231,7 @@ void effect_of_sigma3(const ByTest& by, double end, std::vector<Observation>& ob
       "q_peak " + fmt(q1 / 1e3, 0) + ", " + fmt(q4 / 1e3, 0) + ", " + fmt(q5 / 1e3, 0) + " kPa; mean u " + fmt(m1, 1) +
           ", " + fmt(m4, 1) + ", " + fmt(m5, 1) + " kPa; phi_peak " + fmt(p1, 1) + ", " + fmt(p4, 1) + ", " +
           fmt(p5, 1) + " deg",
-      all_finite({q1, q4, q5, m1, m4, m5, spread}), q1 < q4 && q4 < q5 && m1 < m4 && m4 < m5 && spread <= 2));
+      all_finite({q1, q4, q5, m1, m4, m5, spread}), {q4 - q1, q5 - q4, m4 - m1, m5 - m4, 2 - spread}));
 }
 
 // Observation 8: larger friction (tests 6, 1, 7).
@@ -229,7 +248,7 @@ void effect_of_friction(const ByTest& by, [[maybe_unused]] double end, std::vect
       "q_peak " + fmt(q6 / 1e3, 0) + ", " + fmt(q1 / 1e3, 0) + ", " + fmt(q7 / 1e3, 0) + " kPa; phi_peak " + fmt(p6, 1) +
           ", " + fmt(p1, 1) + ", " + fmt(p7, 1) + " deg; at 10% " + fmt(r6, 1) + ", " + fmt(r1, 1) + ", " + fmt(r7, 1) +
           " deg",
-      all_finite({q6, q1, q7, p6, p1, p7, sp, sr}), q6 < q1 && q1 < q7 && p6 < p1 && p1 < p7 && sr < sp));
+      all_finite({q6, q1, q7, p6, p1, p7, sp, sr}), {q1 - q6, q7 - q1, p1 - p6, p7 - p1, sp - sr}));
 }
 
 // Observation 9: larger friction, and the pore pressures.
@@ -243,7 +262,7 @@ void friction_and_pore_pressure(const ByTest& by, [[maybe_unused]] double end, s
                        "spread of u_max over tests 6, 1, 7 < 0.5 x spread of u_min",
                        "u_max " + fmt(u6 / 1e3, 1) + ", " + fmt(u1 / 1e3, 1) + ", " + fmt(u7 / 1e3, 1) + " kPa; u_min " +
                            fmt(n6 / 1e3, 1) + ", " + fmt(n1 / 1e3, 1) + ", " + fmt(n7 / 1e3, 1) + " kPa",
-                       all_finite({pos, neg}), pos < 0.5 * neg));
+                       all_finite({pos, neg}), {0.5 * neg - pos}));
 }
 
 // Observations 10 and 11: constant volume against coupled (curves; shear band against bulging).
@@ -266,7 +285,7 @@ void constant_volume_against_coupled(const ByTest& by, [[maybe_unused]] double e
                        "mean |q_8 - q_1| over the test <= 0.15 q_peak(1), and larger over 6-8% than over 0-6%",
                        "mean |q_8 - q_1|: all " + fmt(d_all, 0) + " kPa, 0-6% " + fmt(d_early, 0) + " kPa, 6-8% " +
                            fmt(d_68, 0) + " kPa; q_peak(1) " + fmt(qp, 0) + " kPa",
-                       all_finite({d_all, d_early, d_68, qp}), d_all <= 0.15 * qp && d_68 > d_early));
+                       all_finite({d_all, d_early, d_68, qp}), {0.15 * qp - d_all, d_68 - d_early}));
   const double l1 = num(by[1], &Summary::shear_localisation_index), l8 = num(by[8], &Summary::shear_localisation_index);
   const double b1 = num(by[1], &Summary::bulge_ratio), b8 = num(by[8], &Summary::bulge_ratio);
   obs.push_back(decide(
@@ -274,7 +293,7 @@ void constant_volume_against_coupled(const ByTest& by, [[maybe_unused]] double e
       "at the end, localisation index (mean local shear strain of the top tenth of grains / mean) larger in test 8 "
       "than in test 1, and bulge ratio (membrane width at mid-height / near the ends) larger in test 1",
       "localisation " + fmt(l8, 2) + " (8) vs " + fmt(l1, 2) + " (1); bulge " + fmt(b8, 3) + " (8) vs " + fmt(b1, 3) + " (1)",
-      all_finite({l1, l8, b1, b8}), l8 > l1 && b1 > b8));
+      all_finite({l1, l8, b1, b8}), {l8 - l1, b1 - b8}));
 }
 
 // Observation 12: the fabric of test 1.
@@ -300,7 +319,7 @@ void fabric_evolution(const ByTest& by, [[maybe_unused]] double end, std::vector
       "(a(1%) - a(0)); grain-grain contacts at the last fabric strain < at 0",
       "a " + fmt(a0) + " -> " + fmt(a1) + ", a_f " + fmt(af0) + " -> " + fmt(af1) + " (direction " + fmt(dir1, 1) +
           " deg); contacts " + fmt(c0, 0) + " -> " + fmt(cend, 0),
-      ok, a0 < 0.1 && af1 >= 0.2 && std::fabs(dir1 - 90) <= 20 && af1 - af0 > 2 * (a1 - a0) && cend < c0));
+      ok, {0.1 - a0, af1 - 0.2, 20 - std::fabs(dir1 - 90), af1 - af0 - 2 * (a1 - a0), c0 - cend}));
 }
 
 }  // namespace
@@ -331,125 +350,250 @@ Series read_series(const std::string& path) {
   return s;
 }
 
+namespace {
+
+using Observer = void (*)(const ByTest&, double, std::vector<Observation>&);
+constexpr Observer kObservers[] = {drained_contraction_then_dilation, undrained_void_ratio_constant,
+                                   undrained_pore_pressure_sign, drained_stronger_at_small_strain,
+                                   similar_friction_angles, effect_of_void_ratio, effect_of_sigma3,
+                                   effect_of_friction, friction_and_pore_pressure, constant_volume_against_coupled,
+                                   fabric_evolution};
+
+// The observations on one set of tests (a realisation, or the mean of several).
+std::vector<Observation> observe_all(const ByTest& by) {
+  std::vector<Observation> obs;
+  const double end = num(by[1] ? by[1] : by[9], &Summary::axial_strain_final);
+  for (Observer observe : kObservers) observe(by, end, obs);
+  return obs;
+}
+
+// The summary keys a report gives as mean and sd per test, and the paper's stated values.
+const char* const kStatKeys[] = {"sin_phi_peak", "sin_phi_at_1p6pct", "sin_phi_at_10pct", "sin_phi_mean_5_10pct",
+                                 "sin_phi_contacts_peak", "sin_phi_contacts_at_1p6pct", "sin_phi_contacts_at_10pct",
+                                 "sin_phi_contacts_mean_5_10pct", "deviator_peak_Pa", "pore_pressure_max_Pa",
+                                 "pore_pressure_min_Pa", "void_ratio_initial", "void_ratio_interior_initial"};
+
+// What the paper states of each test (Table 6's void ratios; tests 1 and 9: "a peak at
+// approximately 0.44 and a residual value of 0.36 of sin(phi)", read as the 5-10% plateau;
+// test 1: 26.4 deg at 1.6% and 22.6 deg at 10%).
+json paper_values(int test) {
+  static const double e0[10] = {NAN, 0.158, 0.170, 0.176, 0.153, 0.148, 0.158, 0.158, 0.158, 0.158};
+  json p = json::object();
+  if (test < 1 || test > 9) return p;
+  p["void_ratio_initial"] = e0[test];
+  if (test == 1 || test == 9) {
+    p["sin_phi_peak"] = 0.44;
+    p["sin_phi_mean_5_10pct"] = 0.36;
+  }
+  if (test == 1) {
+    p["sin_phi_at_1p6pct"] = std::sin(26.4 * kPi / 180.0);
+    p["sin_phi_at_10pct"] = std::sin(22.6 * kPi / 180.0);
+  }
+  return p;
+}
+
+json stat_keys(const json& summary) {
+  json out = json::object();
+  for (const char* k : kStatKeys) out[k] = summary.is_object() && summary.contains(k) ? summary[k] : json(nullptr);
+  return out;
+}
+
+// The completed runs of each test over the realisations `use` (indices into `sets`).
+std::vector<TestResult> means_over(const std::vector<std::vector<TestResult>>& sets, const std::vector<std::size_t>& use) {
+  std::vector<TestResult> means;
+  for (int n = 1; n <= 9; ++n) {
+    std::vector<const TestResult*> runs;
+    for (std::size_t k : use)
+      for (const TestResult& t : sets[k])
+        if (t.number == n && t.status == "completed") runs.push_back(&t);
+    if (!runs.empty()) means.push_back(mean_result(runs));
+  }
+  return means;
+}
+
+void index_tests(const std::vector<TestResult>& tests, const TestResult* (&by)[10]) {
+  for (const TestResult& t : tests)
+    if (t.number >= 1 && t.number <= 9 && t.status == "completed") by[t.number] = &t;
+}
+
+// The jackknife standard error of a statistic from its leave-one-out values (for a
+// mean it is the standard error of the mean); NaN if any is not finite.
+double jackknife_se(const std::vector<double>& loo) {
+  const double n = double(loo.size());
+  double m = 0;
+  for (double v : loo) {
+    if (!std::isfinite(v)) return NAN;
+    m += v / n;
+  }
+  double s = 0;
+  for (double v : loo) s += (v - m) * (v - m);
+  return std::sqrt((n - 1) / n * s);
+}
+
+}  // namespace
+
 json report_json(const std::vector<TestResult>& tests, double wall_time_s, bool quick) {
+  return report_json(std::vector<std::vector<TestResult>>{tests}, wall_time_s, quick);
+}
+
+json report_json(const std::vector<std::vector<TestResult>>& realisations, double wall_time_s, bool quick) {
   json r = json::object();
+  const std::size_t n = realisations.size();
   r["porebox_reproduce"] = quick ? "quick (reduced specimens, shorter shear: a smoke test, not the paper's scale)"
                                  : "full scale (Table 6)";
   r["wall_time_s"] = std::isfinite(wall_time_s) ? json(wall_time_s) : json(nullptr);
   r["smoothing_window_axial_strain"] = kWindow;
+  r["realisation_count"] = n;
+  r["significance_standard_errors"] = kSignificance;
+
+  // Each test: the mean of its completed realisations (the run itself for one).
+  std::vector<std::size_t> all(n);
+  for (std::size_t k = 0; k < n; ++k) all[k] = k;
+  const std::vector<TestResult> means = n == 1 ? realisations.front() : means_over(realisations, all);
   json rows = json::array();
-  const TestResult* by[10] = {};
-  for (const TestResult& t : tests) {
-    if (t.number >= 1 && t.number <= 9 && t.status == "completed") by[t.number] = &t;
-    rows.push_back(test_row(t));
+  for (int number = 1; number <= 9; ++number) {
+    std::vector<json> summaries;
+    const TestResult* first = nullptr;
+    for (const auto& set : realisations)
+      for (const TestResult& t : set)
+        if (t.number == number) {
+          if (!first) first = &t;
+          if (t.status == "completed") summaries.push_back(stat_keys(t.summary));
+        }
+    if (!first) continue;
+    const TestResult* mean = nullptr;
+    for (const TestResult& t : means)
+      if (t.number == number) mean = &t;
+    json row = test_row(mean ? *mean : *first);
+    row["realisations_completed"] = summaries.size();
+    row["mean"] = summaries.empty() ? stat_keys(json(nullptr)) : mean_json(summaries);
+    row["sd"] = summaries.empty() ? stat_keys(json(nullptr)) : sd_json(summaries);
+    row["paper"] = paper_values(number);
+    rows.push_back(row);
   }
   r["tests"] = rows;
 
-  // Observations. Curves are smoothed over the window; q in kPa, u in kPa.
-  std::vector<Observation> obs;
-  const double end = num(by[1] ? by[1] : by[9], &Summary::axial_strain_final);
-  for (auto* observe : {drained_contraction_then_dilation, undrained_void_ratio_constant, undrained_pore_pressure_sign,
-                        drained_stronger_at_small_strain, similar_friction_angles, effect_of_void_ratio, effect_of_sigma3,
-                        effect_of_friction, friction_and_pore_pressure, constant_volume_against_coupled, fabric_evolution})
-    observe(by, end, obs);
+  // Observations on the means; with several realisations each margin is weighed against
+  // its jackknife standard error (the same observation on the means without one
+  // realisation at a time).
+  const TestResult* by[10] = {};
+  index_tests(means, by);
+  std::vector<Observation> obs = observe_all(by);
+  std::vector<std::vector<Observation>> loo;
+  if (n > 1)
+    for (std::size_t leave = 0; leave < n; ++leave) {
+      std::vector<std::size_t> use;
+      for (std::size_t k = 0; k < n; ++k)
+        if (k != leave) use.push_back(k);
+      const std::vector<TestResult> m = means_over(realisations, use);
+      const TestResult* b[10] = {};
+      index_tests(m, b);
+      loo.push_back(observe_all(b));
+    }
   json o = json::array();
-  int reproduced = 0, evaluated = 0;
-  for (const Observation& x : obs) {
-    o.push_back({{"observation", x.text}, {"criterion", x.criterion}, {"measured", x.measured}, {"verdict", x.verdict}});
+  int reproduced = 0, evaluated = 0, within_noise = 0;
+  for (std::size_t i = 0; i < obs.size(); ++i) {
+    Observation& x = obs[i];
+    json margins = json::array();
+    bool fails = false, undecided = false;
+    for (std::size_t j = 0; j < x.margins.size(); ++j) {
+      const double m = x.margins[j];
+      double se = 0;
+      if (n > 1) {
+        std::vector<double> v;
+        for (const auto& l : loo) v.push_back(l[i].margins[j]);
+        se = jackknife_se(v);
+      }
+      bool holds = false, fail = false;
+      if (!std::isfinite(m)) {
+        fail = n == 1;  // one realisation: a criterion that cannot be computed does not hold
+      } else if (std::isfinite(se)) {
+        holds = m > 0 && m > kSignificance * se;
+        fail = m < -kSignificance * se || (se == 0 && m <= 0);
+      }
+      fails = fails || fail;
+      undecided = undecided || (!holds && !fail);
+      margins.push_back({{"margin", std::isfinite(m) ? json(m) : json(nullptr)},
+                         {"standard_error", n > 1 && std::isfinite(se) ? json(se) : json(nullptr)}});
+    }
+    x.verdict = !x.evaluable ? "not evaluated" : fails ? "not reproduced" : undecided ? "within noise" : "reproduced";
+    o.push_back({{"observation", x.text}, {"criterion", x.criterion}, {"measured", x.measured}, {"verdict", x.verdict},
+                 {"margins", margins}});
     evaluated += x.verdict != "not evaluated";
     reproduced += x.verdict == "reproduced";
+    within_noise += x.verdict == "within noise";
   }
   r["observations"] = o;
   r["observations_reproduced"] = reproduced;
+  r["observations_within_noise"] = within_noise;
   r["observations_evaluated"] = evaluated;
   return r;
 }
 
-json across_realisations(const std::vector<json>& reports) {
-  json out = json::object();
-  out["count"] = reports.size();
-  json list = json::array();
-  int all = 0, majority = 0, none = 0;
-  const json& first = reports.front()["observations"];
-  for (std::size_t i = 0; i < first.size(); ++i) {
-    json verdicts = json::array();
-    int reproduced = 0, evaluated = 0;
-    for (const json& r : reports) {
-      const std::string v = r["observations"][i]["verdict"].get<std::string>();
-      verdicts.push_back(v);
-      reproduced += v == "reproduced";
-      evaluated += v != "not evaluated";
-    }
-    list.push_back({{"observation", first[i]["observation"]}, {"verdicts", verdicts}, {"reproduced_in", reproduced},
-                    {"evaluated_in", evaluated}});
-    if (evaluated == 0) continue;
-    all += reproduced == evaluated;
-    majority += 2 * reproduced > evaluated;
-    none += reproduced == 0;
-  }
-  out["observations"] = list;
-  out["in_all"] = all;
-  out["in_majority"] = majority;
-  out["in_none"] = none;
-  return out;
-}
-
 std::string report_markdown(const json& r) {
   std::ostringstream s;
+  const int n = r.value("realisation_count", 1);
   s << "# porebox reproduce: Table 6\n\n"
     << "Mode: " << r["porebox_reproduce"].get<std::string>() << ". Wall time " << (r["wall_time_s"].is_number() ? fmt(r["wall_time_s"].get<double>(), 0) : std::string("n/a"))
-    << " s. Made by `porebox reproduce`; every number below is read from the runs in this directory.\n\n"
-    << "| test | status | sigma3 (kPa) | mu | e0 | sin phi' peak | at 1.6% | at 10% | phi' peak (deg) | at 1.6% | at 10% "
-       "| q peak (kPa) | u max (kPa) | u min (kPa) | e min | e final | wall (s) |\n"
-    << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    << " s. Made by `porebox reproduce`; every number below is read from the runs in this directory.";
+  if (n > 1)
+    s << " Each figure is the mean over " << n << " realisations (the scenes' seeds and " << n - 1
+      << " more, in `seed<s>/`) +- their standard deviation; the paper's stated value in brackets.";
+  s << "\n\n| test | status | sigma3 (kPa) | mu | e0 | sin phi' peak | at 1.6% | at 10% | mean 5-10% | contacts: "
+       "peak | contacts: mean 5-10% | q peak (kPa) | u max (kPa) | u min (kPa) | wall (s) |\n"
+    << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   auto cell = [&](const json& row, const char* key, int digits) {
     return row.contains(key) && row[key].is_number() ? fmt(row[key].get<double>(), digits) : std::string("-");
   };
-  for (const auto& row : r["tests"])
-    s << "| " << row["test"].get<int>() << " " << row["name"].get<std::string>() << " | " << row["status"].get<std::string>()
-      << " | " << cell(row, "sigma3_kPa", 0) << " | " << cell(row, "friction", 2) << " | "
-      << cell(row, "void_ratio_initial", 4) << " | " << cell(row, "sin_phi_peak", 3) << " | "
-      << cell(row, "sin_phi_at_1p6pct", 3) << " | " << cell(row, "sin_phi_at_10pct", 3) << " | "
-      << cell(row, "phi_peak_deg", 1) << " | " << cell(row, "phi_at_1p6pct_deg", 1) << " | "
-      << cell(row, "phi_at_10pct_deg", 1) << " | " << cell(row, "deviator_peak_kPa", 0) << " | "
-      << cell(row, "pore_pressure_max_kPa", 1) << " | " << cell(row, "pore_pressure_min_kPa", 1) << " | "
-      << cell(row, "void_ratio_min", 4) << " | " << cell(row, "void_ratio_final", 4) << " | "
-      << cell(row, "wall_time_s", 0) << " |\n";
-  s << "\nat 10%: of a test that stops earlier (quick), at its end. sin phi' peak: maximum of the curve smoothed over " << fmt(100 * r["smoothing_window_axial_strain"].get<double>(), 1)
+  // mean +- sd of a summary key, scaled, and the paper's value where it states one.
+  auto stat = [&](const json& row, const char* key, int digits, double scale = 1.0) {
+    const json& m = row.contains("mean") ? row["mean"] : json(nullptr);
+    if (!m.is_object() || !m.contains(key) || !m[key].is_number()) return std::string("-");
+    std::string t = fmt(m[key].get<double>() * scale, digits);
+    const json& sd = row["sd"];
+    if (n > 1 && sd.is_object() && sd.contains(key) && sd[key].is_number()) t += " +- " + fmt(sd[key].get<double>() * scale, digits);
+    const json& p = row.contains("paper") ? row["paper"] : json(nullptr);
+    if (p.is_object() && p.contains(key) && p[key].is_number()) t += " (" + fmt(p[key].get<double>() * scale, digits) + ")";
+    return t;
+  };
+  for (const auto& row : r["tests"]) {
+    std::string status = row["status"].get<std::string>();
+    if (n > 1) status = std::to_string(row.value("realisations_completed", 0)) + " of " + std::to_string(n) + " completed";
+    s << "| " << row["test"].get<int>() << " " << row["name"].get<std::string>() << " | " << status << " | "
+      << cell(row, "sigma3_kPa", 0) << " | " << cell(row, "friction", 2) << " | " << stat(row, "void_ratio_initial", 4)
+      << " | " << stat(row, "sin_phi_peak", 3) << " | " << stat(row, "sin_phi_at_1p6pct", 3) << " | "
+      << stat(row, "sin_phi_at_10pct", 3) << " | " << stat(row, "sin_phi_mean_5_10pct", 3) << " | "
+      << stat(row, "sin_phi_contacts_peak", 3) << " | " << stat(row, "sin_phi_contacts_mean_5_10pct", 3) << " | "
+      << stat(row, "deviator_peak_Pa", 0, 1e-3) << " | " << stat(row, "pore_pressure_max_Pa", 1, 1e-3) << " | "
+      << stat(row, "pore_pressure_min_Pa", 1, 1e-3) << " | " << cell(row, "wall_time_s", 0) << " |\n";
+  }
+  s << "\nsin phi' by the boundary stresses less u; contacts: by the grains' own contact stress (Love-Weber). at 10%: "
+       "of a test that stops earlier (quick), at its end. Peaks: maximum of the curve smoothed over "
+    << fmt(100 * r["smoothing_window_axial_strain"].get<double>(), 1)
     << "% axial strain; u: mean pore pressure (test 8: sigma3 - sigma3'); q = sigma1 - sigma3.\n\n"
     << "## The paper's observations\n\n"
     << r["observations_reproduced"].get<int>() << " of " << r["observations_evaluated"].get<int>()
-    << " evaluated observations reproduced.";
-  if (!r.contains("realisations"))
-    s << " These verdicts are one realisation's: those near their bounds change with the seed, and the coupled "
-         "tests' q peak (reached late, after trajectories have diverged) moves by up to about 20% with rounding "
-         "alone (README, Results); `porebox reproduce --seeds 3` decides each over three realisations.";
+    << " evaluated observations reproduced";
+  if (n > 1)
+    s << ", " << r.value("observations_within_noise", 0) << " within noise. Each is decided on the mean curves and "
+      << "numbers over the " << n << " realisations: every part of its criterion is a margin, positive when it holds, "
+      << "and counts only when it is more than " << fmt(r.value("significance_standard_errors", 2.0), 0)
+      << " standard errors from zero (jackknife over the realisations: the criterion again on the means without one "
+         "realisation at a time). Reproduced: every margin holds; not reproduced: one fails; within noise: none "
+         "fails but not all hold. The measured values are those of the means.";
+  else
+    s << ". These verdicts are one realisation's: those near their bounds change with the seed, and the coupled "
+         "tests' q peak moves by up to about 20% with rounding alone (README, Results); `porebox reproduce --seeds 5` "
+         "decides each on the means of five realisations.";
   s << "\n\n| observation | criterion | measured | verdict |\n|---|---|---|---|\n";
   for (const auto& o : r["observations"])
     s << "| " << o["observation"].get<std::string>() << " | " << o["criterion"].get<std::string>() << " | "
       << o["measured"].get<std::string>() << " | **" << o["verdict"].get<std::string>() << "** |\n";
-  if (r.contains("realisations")) {
-    const json& a = r["realisations"];
-    const int n = a["count"].get<int>();
-    s << "\n## Across " << n << " realisations\n\n"
-      << "The tables above are the scenes' own seeds; realisation k adds k to every seed (new specimens, in "
-         "`seed<s>/`, each with its own report). Reproduced in every realisation: "
-      << a["in_all"].get<int>() << "; in a majority: " << a["in_majority"].get<int>() << "; in none: "
-      << a["in_none"].get<int>() << ".\n\n| observation | verdicts | reproduced in |\n|---|---|---|\n";
-    for (const auto& o : a["observations"]) {
-      std::string v;
-      for (const auto& x : o["verdicts"]) {
-        const std::string t = x.get<std::string>();
-        v += (v.empty() ? "" : ", ") + std::string(t == "reproduced" ? "yes" : t == "not reproduced" ? "no" : "-");
-      }
-      s << "| " << o["observation"].get<std::string>() << " | " << v << " | " << o["reproduced_in"].get<int>() << " of "
-        << o["evaluated_in"].get<int>() << " |\n";
-    }
-  }
   s << "\n## Figures\n\n"
     << "- comparisons: `plots/compare_1_9.png` (drained vs undrained), `plots/compare_1_2_3.png` (void ratio), "
        "`plots/compare_1_4_5.png` (sigma3), `plots/compare_1_6_7.png` (friction), `plots/compare_1_8.png` "
-       "(coupled vs constant volume)\n"
+       "(coupled vs constant volume)"
+    << (n > 1 ? ": mean curves with a band of +- one standard deviation (`mean/<test>.csv`)" : "") << "\n"
     << "- per test: `<test>/curves.png`; fabric roses `<test>/fabric/rose_*.png`; frames of tests 1 and 8 "
        "`<test>/frames/*.png`\n";
   return s.str();

@@ -27,11 +27,12 @@ struct TestResult {
 };
 
 // Rows and observations as JSON (report.json) and the same as Markdown (report.md).
+// Several realisations (each the nine tests with other seeds): every row and every
+// observation is of the means over them, each test with "mean" and "sd" objects of the
+// summary's keys and "paper" with the paper's stated values; an observation's
+// verdict weighs each margin of its criterion against its standard error.
 json report_json(const std::vector<TestResult>& tests, double wall_time_s, bool quick);
+json report_json(const std::vector<std::vector<TestResult>>& realisations, double wall_time_s, bool quick);
 std::string report_markdown(const json& report);
-// Each observation's verdicts over several realisations (the same nine tests with other
-// seeds): {"count", "observations": [{observation, verdicts, reproduced_in,
-// evaluated_in}], "in_all", "in_majority", "in_none"}; report_markdown shows it.
-json across_realisations(const std::vector<json>& reports);
 
 }  // namespace porebox

@@ -17,6 +17,7 @@
 #include "base/job_pool.h"
 #include "base/output_files.h"
 #include "observe/plot_scripts.h"
+#include "paper/realisations.h"
 #include "paper/report.h"
 #include "observe/summary.h"
 #include "scene/scene_load.h"
@@ -179,9 +180,13 @@ std::vector<TestResult> results_of(const std::vector<const Job*>& rjobs, const s
 
 // The paper's comparisons as gnuplot figures in rdir/plots; the first note on plotting
 // (no gnuplot) goes to plot_note.
-void plot_comparisons(const std::vector<const Job*>& rjobs, const std::string& rdir, std::string& plot_note) {
+// With `means`, the curves are the means over the realisations with a band (rdir/mean/<test>.csv).
+void plot_comparisons(const std::vector<const Job*>& rjobs, const std::string& rdir, bool means, std::string& plot_note) {
   fs::create_directories(rdir + "/plots");
-  auto csv = [&](int n) { return "../" + rjobs[std::size_t(n - 1)]->name + "/series.csv"; };
+  auto csv = [&](int n) {
+    const std::string& name = rjobs[std::size_t(n - 1)]->name;
+    return means ? "../mean/" + name + ".csv" : "../" + name + "/series.csv";
+  };
   auto label = [&](int n, const std::string& what) { return "test " + std::to_string(n) + " (" + what + ")"; };
   struct Figure {
     std::string file, title;
@@ -194,6 +199,7 @@ void plot_comparisons(const std::vector<const Job*>& rjobs, const std::string& r
       {"compare_1_6_7", "Tests 6, 1, 7: interparticle friction mu", {{label(6, "mu 0.4"), csv(6)}, {label(1, "mu 0.5"), csv(1)}, {label(7, "mu 0.6"), csv(7)}}},
       {"compare_1_8", "Tests 1 and 8: coupled vs constant volume", {{label(1, "coupled"), csv(1)}, {label(8, "constant volume"), csv(8)}}}};
   for (Figure f : figures) {
+    for (CompareSeries& c : f.series) c.band = means;
     // Only the tests that wrote a series (a failed or unfinished test is left out).
     f.series.erase(std::remove_if(f.series.begin(), f.series.end(),
                                   [&](const CompareSeries& c) { return !fs::exists(rdir + "/plots/" + c.csv); }),
@@ -269,6 +275,7 @@ int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err)
   }
   std::string plot_note;
   std::vector<json> reports;
+  std::vector<std::vector<TestResult>> realisations;
   int failed = 0;
   for (int k = 0; k < opt.seeds; ++k) {
     std::vector<const Job*> rjobs;
@@ -276,7 +283,7 @@ int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err)
       if (j.realisation == k) rjobs.push_back(&j);
     const std::string rdir = rjobs.front()->dir;
     const std::vector<TestResult> results = results_of(rjobs, rdir);
-    plot_comparisons(rjobs, rdir, plot_note);
+    plot_comparisons(rjobs, rdir, false, plot_note);
     json report = report_json(results, wall, opt.quick);
     report["parallel_jobs"] = parallel;
     report["interrupted"] = !finished;
@@ -287,21 +294,36 @@ int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err)
       write_file_atomic(rdir + "/report.md", report_markdown(report));
     }
     reports.push_back(report);
+    realisations.push_back(results);
   }
   json report = reports.front();
-  if (opt.seeds > 1) report["realisations"] = across_realisations(reports);
+  if (opt.seeds > 1) {
+    // Decided on the means: mean curves with their spread for the plots, the report on them.
+    std::vector<const Job*> first;
+    for (const Job& j : jobs)
+      if (j.realisation == 0) first.push_back(&j);
+    fs::create_directories(dir + "/mean");
+    for (std::size_t i = 0; i < first.size(); ++i) {
+      std::vector<const TestResult*> runs;
+      for (const auto& set : realisations)
+        if (set[i].status == "completed") runs.push_back(&set[i]);
+      if (!runs.empty()) write_series_csv(dir + "/mean/" + first[i]->name + ".csv", mean_series_with_sd(runs));
+    }
+    plot_comparisons(first, dir, true, plot_note);
+    report = report_json(realisations, wall, opt.quick);
+    report["parallel_jobs"] = parallel;
+    report["interrupted"] = !finished;
+  }
   write_file_atomic(dir + "/report.json", report.dump(2) + "\n");
   write_file_atomic(dir + "/report.md", report_markdown(report));
   if (!plot_note.empty()) out << "porebox reproduce: " << plot_note << "\n";
   const int total = 9 * opt.seeds;
   out << "porebox reproduce: " << (total - failed) << " of " << total << " tests completed; "
       << report["observations_reproduced"].get<int>() << " of " << report["observations_evaluated"].get<int>()
-      << " observations reproduced" << (opt.seeds > 1 ? " with the scenes' seeds" : "") << "; " << std::fixed
-      << std::setprecision(0) << wall << " s; report in " << dir << "/report.md\n";
-  if (opt.seeds > 1)
-    out << "porebox reproduce: over " << opt.seeds << " realisations, " << report["realisations"]["in_all"].get<int>()
-        << " observations reproduced in every one, " << report["realisations"]["in_majority"].get<int>()
-        << " in a majority, " << report["realisations"]["in_none"].get<int>() << " in none\n";
+      << " observations reproduced" << (opt.seeds > 1 ? " on the means over " + std::to_string(opt.seeds) + " realisations, " +
+                                                 std::to_string(report["observations_within_noise"].get<int>()) + " within noise"
+                                           : std::string())
+      << "; " << std::fixed << std::setprecision(0) << wall << " s; report in " << dir << "/report.md\n";
   if (!finished) {
     err << "porebox reproduce: interrupted; the report covers what finished (run again with --force to redo; "
            "prepared specimens are reused)\n";

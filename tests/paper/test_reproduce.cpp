@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "paper/realisations.h"
 #include "paper/report.h"
 #include "base/subprocess.h"
 
@@ -114,23 +115,57 @@ TEST_CASE("porebox reproduce --quick: nine tests - report - plots - roses and fr
   fs::remove(out + ".log");
 }
 
-TEST_CASE("report: verdicts counted over realisations (reproduce --seeds)") {
-  const json yes = report_json({drained(0.002, 0.02, 0.3)}, 1.0, false);
-  const json no = report_json({drained(0.002, -0.001, 0.3)}, 1.0, false);
-  const json a = across_realisations({yes, no, yes});
-  CHECK(a["count"] == 3);
-  const json& drained_row = a["observations"][0];
-  CHECK(drained_row["observation"].get<std::string>().rfind("Drained dense", 0) == 0);
-  CHECK(drained_row["verdicts"] == json::array({"reproduced", "not reproduced", "reproduced"}));
-  CHECK(drained_row["reproduced_in"] == 2);
-  CHECK(drained_row["evaluated_in"] == 3);
-  // Only the drained observation is evaluable here: in a majority, not in all, not in none.
-  CHECK(a["in_all"] == 0);
-  CHECK(a["in_majority"] == 1);
-  CHECK(a["in_none"] == 0);
-  json top = yes;
-  top["realisations"] = a;
-  const std::string md = report_markdown(top);
-  CHECK(md.find("## Across 3 realisations") != std::string::npos);
-  CHECK(md.find("| yes, no, yes | 2 of 3 |") != std::string::npos);
+TEST_CASE("report over realisations: decided on the means against the jackknife standard error") {
+  // Dilation after the dip (e_final - e_min - 0.002 > 0): clear in all three, absent in
+  // all three, and mixed (two yes, one no) so that the mean's margin is within two
+  // standard errors of zero.
+  const auto three = [](double a, double b, double c) {
+    return std::vector<std::vector<TestResult>>{{drained(0.002, a, 0.3)}, {drained(0.002, b, 0.3)}, {drained(0.002, c, 0.3)}};
+  };
+  CHECK(observation(report_json(three(0.020, 0.021, 0.019), 1.0, false), "Drained dense")["verdict"] == "reproduced");
+  CHECK(observation(report_json(three(-0.001, -0.002, -0.0015), 1.0, false), "Drained dense")["verdict"] ==
+        "not reproduced");
+  const json mixed = report_json(three(0.020, -0.001, 0.020), 1.0, false);
+  const json& o = observation(mixed, "Drained dense");
+  CHECK(o["verdict"] == "within noise");
+  // This margin is nearly linear in the curves (only the smoothed minimum's row moves):
+  // the margin of the means is close to the mean of each realisation's margin, and its
+  // jackknife standard error to the standard error of that mean, sd / sqrt(3).
+  std::vector<double> each;
+  for (double rise : {0.020, -0.001, 0.020})
+    each.push_back(observation(report_json({drained(0.002, rise, 0.3)}, 1.0, false), "Drained dense")["margins"][1]["margin"].get<double>());
+  const double m = (each[0] + each[1] + each[2]) / 3;
+  const double sd = std::sqrt((std::pow(each[0] - m, 2) + std::pow(each[1] - m, 2) + std::pow(each[2] - m, 2)) / 2);
+  CHECK(o["margins"][1]["margin"].get<double>() == doctest::Approx(m).epsilon(0.01));
+  CHECK(o["margins"][1]["standard_error"].get<double>() == doctest::Approx(sd / std::sqrt(3.0)).epsilon(0.01));
+  CHECK(m < 2 * sd / std::sqrt(3.0));
+  CHECK(mixed["realisation_count"] == 3);
+  CHECK(mixed["observations_within_noise"] == 1);
+  // Per test: mean and sd of the summary's keys, the paper's stated values.
+  const json& row = mixed["tests"][0];
+  CHECK(row["realisations_completed"] == 3);
+  CHECK(row["mean"].contains("sin_phi_mean_5_10pct"));
+  CHECK(row["paper"]["sin_phi_peak"] == 0.44);
+  CHECK(row["paper"]["void_ratio_initial"] == 0.158);
+  const std::string md = report_markdown(mixed);
+  CHECK(md.find("mean over 3 realisations") != std::string::npos);
+  CHECK(md.find("**within noise**") != std::string::npos);
+}
+
+TEST_CASE("mean over realisations: series on the first run's strains, summaries element by element") {
+  TestResult a = drained(0.002, 0.02, 0.3), b = drained(0.004, 0.02, 0.3);
+  a.summary["fabric"] = json::array({{{"contacts", 100.0}}, {{"contacts", 90.0}}});
+  b.summary["fabric"] = json::array({{{"contacts", 110.0}}, {{"contacts", 94.0}}});
+  b.series.col["axial_strain"].pop_back();  // b ends one row earlier
+  for (auto& [name, c] : b.series.col) c.resize(b.series.col["axial_strain"].size());
+  const TestResult m = mean_result({&a, &b});
+  CHECK(m.series["axial_strain"].size() == a.series["axial_strain"].size() - 1);
+  // At 2% both are at their dip: 0.198 and 0.196.
+  CHECK(m.series["void_ratio"][200] == doctest::Approx(0.197).epsilon(1e-12));
+  CHECK(m.summary["fabric"][1]["contacts"] == 92.0);
+  CHECK(m.summary["status"] == "completed");
+  const json sd = sd_json({a.summary, b.summary});
+  CHECK(sd["fabric"][0]["contacts"].get<double>() == doctest::Approx(std::sqrt(50.0)));
+  const Series s = mean_series_with_sd({&a, &b});
+  CHECK(s["void_ratio_sd"][200] == doctest::Approx(std::sqrt(2e-6)).epsilon(1e-9));
 }
