@@ -52,6 +52,7 @@ struct Summary {
   Opt<double> axial_strain_at_zero_pore_pressure;  // NaN (null): u never crossed zero
   Opt<double> fluid_balance_max_rel_error;
   Opt<std::int64_t> fluid_cells;
+  Opt<double> permeability_m_per_s;  // k_initial used (scaled by fluid.laboratory_strain_rate)
   Opt<double> area_error_max;  // constant volume: largest relative area change
   Opt<double> shear_localisation_index, bulge_ratio, lateral_drift_max_m;
   Opt<std::int64_t> contacts_final;
@@ -114,6 +115,7 @@ struct Summary {
     v("axial_strain_at_zero_pore_pressure", s.axial_strain_at_zero_pore_pressure);
     v("fluid_balance_max_rel_error", s.fluid_balance_max_rel_error);
     v("fluid_cells", s.fluid_cells);
+    v("permeability_m_per_s", s.permeability_m_per_s);
     v("area_error_max", s.area_error_max);
     v("shear_localisation_index", s.shear_localisation_index);
     v("bulge_ratio", s.bulge_ratio);

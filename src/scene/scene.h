@@ -247,6 +247,7 @@ struct Fluid {
   double density = 1000;                 // rho_f, kg/m^3
   double unit_weight = 9810;             // gamma_w, N/m^3
   double permeability = 1e-5;            // k_initial, m/s
+  double laboratory_strain_rate = 0;     // 1/s; > 0: k scaled by the model's speed-up over it
   double alpha = 0.6;                    // theta scheme weight (eq 14), -
   SolverMethod solver = SolverMethod::direct;  // Eigen LDLT, conjugate gradients, the paper's fixed point
   int iterations = 3;                    // fixed-point iterations per step, -
@@ -257,6 +258,12 @@ struct Fluid {
   bool drag = true;                      // eq (20)
   DragLaw drag_law = DragLaw::ergun;     // eq (20), the paper's; or seepage, -n grad u
 
+  // k_initial at the model's loading rate, m/s: with a laboratory rate the drainage number
+  // L^2 gamma_w rate / (k M) is kept by scaling k as the rate is sped up.
+  double permeability_at(double strain_rate) const {
+    return laboratory_strain_rate > 0 ? permeability * strain_rate / laboratory_strain_rate : permeability;
+  }
+
   template <class V>
   void fields(V& v) {
     v.integer("cells_x", cells_x, between(1, 4096), "grid columns (3 in the paper)");
@@ -266,6 +273,10 @@ struct Fluid {
     v.number("density", density, "kg/m^3", positive(), "water density rho_f (eq 20)");
     v.number("unit_weight", unit_weight, "N/m^3", positive(), "water unit weight gamma_w (Darcy)");
     v.number("permeability", permeability, "m/s", positive(), "initial permeability k_initial (eq 13)");
+    v.number("laboratory_strain_rate", laboratory_strain_rate, "1/s", at_least(0),
+             "the laboratory's axial strain rate the test stands for (0 = off): k_initial is then scaled by "
+             "shear.strain_rate / this, so that the drainage number (a cell's consolidation time against the "
+             "loading time) is the laboratory's, not the sped-up model's");
     v.number("alpha", alpha, "-", between(0.5, 1), "theta-scheme weight of the new pressure (eq 14)");
     enum_choice(v, "solver", solver, kSolverMethods,
              "pressure solve: sparse Cholesky, conjugate gradients, or the paper's fixed-point iteration");

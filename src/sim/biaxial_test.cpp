@@ -124,7 +124,9 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
   }
   FluidCoupling coupling;
   if (scene.fluid) {
-    coupling.fluid = std::make_unique<PoreFluid>(*scene.fluid, scene.grains.bulk_modulus, median_diameter(a), L.e0);
+    Fluid fluid = *scene.fluid;
+    fluid.permeability = fluid.permeability_at(shear.strain_rate);
+    coupling.fluid = std::make_unique<PoreFluid>(fluid, scene.grains.bulk_modulus, median_diameter(a), L.e0);
     if (resumed) coupling.fluid->set_state(resumed->fluid);
   }
   // Constant volume: the membrane pressure is the servo's; u = sigma3 - sigma3'.
@@ -256,6 +258,7 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
   if (coupling.fluid) {
     summary.fluid_balance_max_rel_error = coupling.fluid->max_balance_error();
     summary.fluid_cells = scene.fluid->cells_x * scene.fluid->cells_y;
+    summary.permeability_m_per_s = scene.fluid->permeability_at(shear.strain_rate);
   }
   if (constant_volume) summary.area_error_max = L.area_error_max;
   // How the specimen failed: a shear band concentrates the local shear strain, bulging

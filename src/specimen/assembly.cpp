@@ -90,7 +90,8 @@ StableTimeSteps stable_time_steps(const Scene& scene) {
     // m x'' = -k (x_n - x_(n-1)) the explicit step is stable for dt^2 k / m <= 2,
     // against 4 for the spring: both fluid bounds shrink by sqrt(2).
     const double dt = std::min(out.fluid, out.grains_fluid);
-    const double cv = f.permeability * B / f.unit_weight;
+    const double k = f.permeability_at(scene.shear ? scene.shear->strain_rate : 0.0);
+    const double cv = k * B / f.unit_weight;
     if (cv * dt / (std::min(dx, dy) * std::min(dx, dy)) > 0.5) {
       out.fluid /= std::sqrt(2.0);
       out.grains_fluid /= std::sqrt(2.0);
@@ -98,7 +99,7 @@ StableTimeSteps stable_time_steps(const Scene& scene) {
     // The paper's fixed-point iteration contracts by alpha (B dt / V) sum of 2 T per
     // iteration (pressure_solver.h); it converges for dt below the step where that is 1.
     if (f.solver == SolverMethod::fixed_point) {
-      const double T = f.permeability / f.unit_weight * (dy / dx + dx / dy);  // a face each way
+      const double T = k / f.unit_weight * (dy / dx + dx / dy);  // a face each way
       out.fixed_point = 1.0 / (f.alpha * B / (dx * dy) * 2.0 * 2.0 * T);
     }
   }

@@ -184,3 +184,36 @@ TEST_CASE("direct solve: a solver restored from the kept matrix continues bit fo
     u = ua;
   }
 }
+
+TEST_CASE("fluid.laboratory_strain_rate: k scaled with the loading's speed-up keeps the drainage number") {
+  // A column consolidating while the model shears to 1% axial strain: at any loading
+  // rate the scaled k gives the pressure of the laboratory test at that strain, i.e.
+  // Terzaghi's series at Tv = k_lab B t_lab / (gamma_w H^2), t_lab = 1% / rate_lab.
+  Fluid f;
+  f.permeability = 1e-8;
+  f.laboratory_strain_rate = 1.0 / 6000.0;  // 1%/min
+  const double H = 0.2, B = 1e8, strain = 0.01;
+  const double Tv = f.permeability * B / 9810.0 * (strain / f.laboratory_strain_rate) / (H * H);
+  std::vector<std::vector<double>> profiles;
+  for (double rate : {0.5, 0.05}) {
+    Column c = column(48, H);
+    c.cells.conductivity.assign(48, f.permeability_at(rate));
+    const int steps = 400;
+    const double dt = strain / rate / steps;
+    std::vector<double> u(48, 1.0), next;
+    PressureSolver solver;
+    for (int s = 0; s < steps; ++s) {
+      solver.solve(c.cells, u, dt, 0.6, SolverMethod::direct, 1, next);
+      u.swap(next);
+    }
+    double err = 0;
+    for (int row = 0; row < 48; ++row) err = std::max(err, std::fabs(u[row] - terzaghi_pressure(H - (row + 0.5) * H / 48, H, Tv)));
+    INFO("rate " << rate << "/s: k " << f.permeability_at(rate) << " m/s, Tv " << Tv << ", max error " << err);
+    CHECK(err < 2e-3);
+    profiles.push_back(u);
+  }
+  for (int row = 0; row < 48; ++row) CHECK(profiles[0][row] == doctest::Approx(profiles[1][row]).epsilon(1e-9));
+  CHECK(f.permeability_at(0.5) == doctest::Approx(3000 * f.permeability));
+  f.laboratory_strain_rate = 0;  // off: k as given
+  CHECK(f.permeability_at(0.5) == f.permeability);
+}
