@@ -56,6 +56,37 @@ std::string curves_script(const std::string& title, int first_cell_column, int c
   return s.str();
 }
 
+std::string cyclic_script(const std::string& title, int first_ru_column, int cells) {
+  std::ostringstream s;
+  s << "# porebox: the curves of this cyclic test, from series.csv. Restyle freely and run `gnuplot plots.gp`.\n"
+    << "set terminal pngcairo noenhanced size 1400,1500 font ',11'\n"
+    << "set output 'curves.png'\n"
+    << "set datafile separator ','\nset datafile columnheaders\nset grid lc rgb '#dddddd'\nset key top right font ',10'\n"
+    << "d = 'series.csv'\n"
+    << "set multiplot layout 3,2 title " << quoted(title) << " font ',14'\n"
+    << "set xlabel \"mean effective stress p' (kPa)\"\nset ylabel 'deviator q (kPa)'\n"
+    << "plot d using (column('mean_effective_stress_Pa')/1e3):(column('deviator_Pa')/1e3) with lines lw 1 title "
+       "'effective stress path'\n"
+    << "set xlabel 'axial strain (%)'\nset ylabel 'deviator q (kPa)'\n"
+    << "plot d using (100*column('axial_strain')):(column('deviator_Pa')/1e3) with lines lw 1 title 'q'\n"
+    << "set xlabel 'cycles'\nset ylabel 'excess pore-pressure ratio ru'\nplot ";
+  if (cells > 0)
+    s << "for [k=0:" << cells - 1 << "] d using (column('cycles')):(column(" << first_ru_column
+      << "+k)) with lines lw 1 lc rgb '#bbbbbb' title (k == 0 ? 'cells' : ''), ";
+  s << "d using (column('cycles')):(column('ru')) with lines lw 2 lc rgb '#c03020' title 'mean ru'\n"
+    << "set ylabel 'axial strain (%)'\n"
+    << "plot d using (column('cycles')):(100*column('axial_strain')) with lines lw 1 title 'axial strain', "
+       "d using (column('cycles')):(100*column('double_amplitude_strain')) with lines lw 2 title 'double amplitude "
+       "(this cycle)'\n"
+    << "set ylabel 'deviator q (kPa)'\n"
+    << "plot d using (column('cycles')):(column('deviator_Pa')/1e3) with lines lw 1 title 'q', "
+       "d using (column('cycles')):(column('deviator_target_Pa')/1e3) with lines lw 1 dt 2 title 'q target'\n"
+    << "set ylabel 'coordination number'\n"
+    << "plot d using (column('cycles')):(column('coordination_number')) with lines lw 2 title 'contacts per grain'\n"
+    << "unset multiplot\n";
+  return s.str();
+}
+
 std::string compare_script(const std::string& title, const std::string& png, const std::vector<CompareSeries>& ss) {
   std::ostringstream s;
   s << "# porebox: tests compared, from their series.csv. Restyle freely and run gnuplot on this file.\n"

@@ -13,6 +13,12 @@ namespace porebox {
 // start at column `first_cell_column` (1-based) of series.csv.
 std::string curves_script(const std::string& title, int first_cell_column, int cells);
 
+// The per-test figure of a cyclic test (curves.png): the effective stress path p'-q,
+// the q-strain loops, ru against cycles (mean and per cell, from column
+// first_ru_column, 1-based), the axial strain and its double amplitude, q and its
+// target, and the coordination number against cycles.
+std::string cyclic_script(const std::string& title, int first_ru_column, int cells);
+
 struct CompareSeries {
   std::string label;  // legend entry
   std::string csv;    // path of its series.csv, relative to the script's directory

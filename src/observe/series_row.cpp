@@ -9,6 +9,7 @@ SeriesRow series_layout(const Scene& scene) {
     r.cells_x = scene.fluid->cells_x;
     r.cells_y = scene.fluid->cells_y;
   }
+  r.cyclic = scene.shear && scene.shear->cyclic;
   return r;
 }
 

@@ -32,6 +32,16 @@ struct SeriesRow {
   double platens_lateral_force = 0;
   int cells_x = 0, cells_y = 0;
   std::vector<double> cell_pressure;  // Pa, row-major from the bottom
+  // With cyclic loading (after the cells, so their columns keep their places):
+  bool cyclic = false;
+  double cycles = 0;                  // -, f t
+  double deviator_target = 0;         // Pa (stress control; 0 under strain control)
+  double mean_effective_stress = 0;   // p' = (sigma1' + sigma3') / 2, Pa
+  double ru = 0;                      // - du / sigma3' (mean pore pressure)
+  double ru_filtered = 0;             // -, averaged over 1% of a period (the criterion's)
+  double double_amplitude_strain = 0;  // -, max - min axial strain in this cycle so far
+  double end_cap_pressure = 0;        // Pa, the end caps' pull (<= 0)
+  double sigma3_eff0 = 0;             // Pa, for the cells' ru
 
   // f(column name, value) for every column, in order.
   template <class F>
@@ -63,7 +73,11 @@ struct SeriesRow {
     f("sigma_xx_grains_Pa", sigma_xx_grains);
     f("sigma_yy_grains_Pa", sigma_yy_grains);
     f("sin_phi_contacts", sin_phi_contacts);
-    if (!fluid) return;
+    if (fluid) fluid_fields(f);
+    if (cyclic) cyclic_fields(f);
+  }
+  template <class F>
+  void fluid_fields(F&& f) const {
     f("fluid_balance_rel_error", fluid_balance_error);
     f("fluid_force_grains_x_N", fluid_force_grains_x);
     f("fluid_force_grains_y_N", fluid_force_grains_y);
@@ -76,6 +90,22 @@ struct SeriesRow {
       for (int i = 0; i < cells_x; ++i) {
         const std::size_t c = std::size_t(j) * std::size_t(cells_x) + std::size_t(i);
         f("u_r" + std::to_string(j) + "_c" + std::to_string(i) + "_Pa", c < cell_pressure.size() ? cell_pressure[c] : 0.0);
+      }
+  }
+  template <class F>
+  void cyclic_fields(F&& f) const {
+    f("cycles", cycles);
+    f("deviator_target_Pa", deviator_target);
+    f("mean_effective_stress_Pa", mean_effective_stress);
+    f("ru", ru);
+    f("ru_filtered", ru_filtered);
+    f("double_amplitude_strain", double_amplitude_strain);
+    f("end_cap_pressure_Pa", end_cap_pressure);
+    for (int j = 0; j < cells_y; ++j)
+      for (int i = 0; i < cells_x; ++i) {
+        const std::size_t c = std::size_t(j) * std::size_t(cells_x) + std::size_t(i);
+        f("ru_r" + std::to_string(j) + "_c" + std::to_string(i),
+          c < cell_pressure.size() && sigma3_eff0 > 0 ? cell_pressure[c] / sigma3_eff0 : 0.0);
       }
   }
   std::vector<double> values() const {

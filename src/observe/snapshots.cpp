@@ -40,11 +40,23 @@ std::vector<double> strain_targets(std::vector<double> t, double end) {
   return t;
 }
 
+std::string cycle_label(double cycles) {
+  char b[32];
+  std::snprintf(b, sizeof b, "cycle%07.2f", cycles);
+  return b;
+}
+
 Snapshots::Snapshots(const Scene& scene, std::string dir, std::vector<BodyPose> reference)
     : scene_(scene), dir_(std::move(dir)), reference_(std::move(reference)) {
-  const double end = scene.shear->axial_strain_end;
-  fabric_at_ = strain_targets(scene.output.fabric_strains, end);
-  if (scene.frames) {
+  const double end = axis_end();
+  if (scene.shear->cyclic) {
+    // A cyclic test's axis is its cycles: a rose (and a frame) at each chosen cycle.
+    fabric_at_ = strain_targets(scene.shear->cyclic->frames_at_cycles, end);
+    if (scene.frames) frame_at_ = fabric_at_;
+  } else {
+    fabric_at_ = strain_targets(scene.output.fabric_strains, end);
+  }
+  if (scene.frames && !scene.shear->cyclic) {
     std::vector<double> f = scene.frames->at_strains;
     if (scene.frames->interval_strain > 0)
       for (int k = 0; k * scene.frames->interval_strain <= end + 1e-12; ++k)
@@ -66,37 +78,59 @@ Snapshots::Snapshots(const Scene& scene, std::string dir, const SnapshotState& s
 
 SnapshotState Snapshots::state() const { return {reference_, fabric_at_, frame_at_, record_.dump()}; }
 
-bool Snapshots::due(const std::vector<double>& t, double strain, bool last) const {
-  return !t.empty() && (strain >= t.front() - 1e-12 || (last && t.front() >= scene_.shear->axial_strain_end - 1e-9));
+double Snapshots::axis_end() const {
+  return scene_.shear->cyclic ? scene_.shear->cyclic->cycles : scene_.shear->axial_strain_end;
 }
 
-void Snapshots::take(const Assembly& a, const PoreFluid* fluid, double strain, bool last) {
-  while (due(fabric_at_, strain, last)) {
+bool Snapshots::due(const std::vector<double>& t, double at, bool last) const {
+  return !t.empty() && (at >= t.front() - 1e-12 || (last && t.front() >= axis_end() - 1e-9));
+}
+
+void Snapshots::rose(const Assembly& a, const std::string& label, const char* target_key, double target, double strain) {
+  std::filesystem::create_directories(dir_ + "/fabric");
+  const Fabric f = measure_fabric(*a.world);
+  const std::string name = "fabric/fabric_" + label;
+  write_file_atomic(dir_ + "/" + name + ".csv", fabric_csv(f));
+  const std::string rose = "fabric/rose_" + label + ".png";
+  render_rose(f, caption(scene_, a, strain)).save_png(dir_ + "/" + rose);
+  record_["fabric"].push_back({{target_key, target},
+                               {"axial_strain", strain},
+                               {"contacts", f.contacts},
+                               {"orientation_anisotropy", f.orientation.a},
+                               {"orientation_direction_deg", f.orientation.direction_deg},
+                               {"force_anisotropy", f.force.a},
+                               {"force_direction_deg", f.force.direction_deg},
+                               {"csv", name + ".csv"},
+                               {"rose_png", rose}});
+}
+
+void Snapshots::frame(const Assembly& a, const PoreFluid* fluid, const std::string& label, double strain) {
+  std::filesystem::create_directories(dir_ + "/frames");
+  FrameInput in{&a, &reference_, fluid, caption(scene_, a, strain)};
+  const std::string name = "frames/frame_" + label + ".png";
+  render_frame(in, *scene_.frames).save_png(dir_ + "/" + name);
+  record_["frames"].push_back(name);
+}
+
+void Snapshots::take(const Assembly& a, const PoreFluid* fluid, double at, bool last, double strain) {
+  const bool cyclic = bool(scene_.shear->cyclic);
+  if (!cyclic) strain = at;
+  const auto label = [&](double target) { return cyclic ? cycle_label(target) : strain_label(target); };
+  while (due(fabric_at_, at, last)) {
     const double target = fabric_at_.front();
     fabric_at_.erase(fabric_at_.begin());
-    const Fabric f = measure_fabric(*a.world);
-    const std::string name = "fabric/fabric_" + strain_label(target);
-    write_file_atomic(dir_ + "/" + name + ".csv", fabric_csv(f));
-    const std::string rose = "fabric/rose_" + strain_label(target) + ".png";
-    render_rose(f, caption(scene_, a, strain)).save_png(dir_ + "/" + rose);
-    record_["fabric"].push_back({{"target_strain", target},
-                                 {"axial_strain", strain},
-                                 {"contacts", f.contacts},
-                                 {"orientation_anisotropy", f.orientation.a},
-                                 {"orientation_direction_deg", f.orientation.direction_deg},
-                                 {"force_anisotropy", f.force.a},
-                                 {"force_direction_deg", f.force.direction_deg},
-                                 {"csv", name + ".csv"},
-                                 {"rose_png", rose}});
+    rose(a, label(target), cyclic ? "target_cycles" : "target_strain", target, strain);
   }
-  while (due(frame_at_, strain, last)) {
+  while (due(frame_at_, at, last)) {
     const double target = frame_at_.front();
     frame_at_.erase(frame_at_.begin());
-    FrameInput in{&a, &reference_, fluid, caption(scene_, a, strain)};
-    const std::string name = "frames/frame_" + strain_label(target) + ".png";
-    render_frame(in, *scene_.frames).save_png(dir_ + "/" + name);
-    record_["frames"].push_back(name);
+    frame(a, fluid, label(target), strain);
   }
+}
+
+void Snapshots::take_named(const Assembly& a, const PoreFluid* fluid, const std::string& label, double at, double strain) {
+  rose(a, label, scene_.shear->cyclic ? "target_cycles" : "target_strain", at, strain);
+  if (scene_.frames) frame(a, fluid, label, strain);
 }
 
 }  // namespace porebox

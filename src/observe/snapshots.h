@@ -30,10 +30,14 @@ class Snapshots {
   Snapshots(const Scene& scene, std::string dir, std::vector<BodyPose> reference);
   Snapshots(const Scene& scene, std::string dir, const SnapshotState& saved);  // resumed
   SnapshotState state() const;
-  // At this step's positions and forces; `last`: the final step of the test.
-  void take(const Assembly& a, const PoreFluid* fluid, double strain, bool last);
-  // Whether take() at this strain would write anything (it reads the contact records).
-  bool due(double strain, bool last) const { return due(fabric_at_, strain, last) || due(frame_at_, strain, last); }
+  // At this step's positions and forces; `at`: the axial strain, or the cycles of a
+  // cyclic test (shear.cyclic.frames_at_cycles; `strain` is then its axial strain);
+  // `last`: the final step of the test.
+  void take(const Assembly& a, const PoreFluid* fluid, double at, bool last, double strain = 0);
+  // A rose (and a frame, with frames declared) now, named by `label` ("liquefaction").
+  void take_named(const Assembly& a, const PoreFluid* fluid, const std::string& label, double at, double strain);
+  // Whether take() at this point would write anything (it reads the contact records).
+  bool due(double at, bool last) const { return due(fabric_at_, at, last) || due(frame_at_, at, last); }
   // Written into summary.json: the fabric at each target and the files made.
   json record() const { return record_; }
   const std::vector<BodyPose>& reference() const { return reference_; }
@@ -45,11 +49,15 @@ class Snapshots {
   std::vector<double> fabric_at_, frame_at_;  // sorted targets still to take
   // The first target of t is reached (the end strain counts as reached on the last
   // step: it may stop a hair short).
-  bool due(const std::vector<double>& t, double strain, bool last) const;
+  bool due(const std::vector<double>& t, double at, bool last) const;
+  double axis_end() const;  // the end of the test on its axis
+  void rose(const Assembly& a, const std::string& label, const char* target_key, double target, double strain);
+  void frame(const Assembly& a, const PoreFluid* fluid, const std::string& label, double strain);
   json record_ = json::object();
 };
 
-// "06.10pct": an axial strain as it appears in file names.
+// "06.10pct": an axial strain as it appears in file names; "cycle0003.00": cycles.
 std::string strain_label(double strain);
+std::string cycle_label(double cycles);
 
 }  // namespace porebox

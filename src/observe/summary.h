@@ -58,6 +58,13 @@ struct Summary {
   Opt<std::int64_t> contacts_final;
   Opt<json> fabric, frames;    // the snapshots' records (observe/snapshots.h)
   Opt<std::int64_t> vtk_frames;  // VTK frames written (observe/vtk_output.h)
+  // Cyclic loading (sim/cyclic_loading.h); cycles to liquefaction NaN (null): not reached.
+  Opt<std::string> cyclic_control, stop_reason;
+  Opt<double> cyclic_stress_ratio, cyclic_strain_amplitude, frequency_Hz, cycles_completed;
+  Opt<double> cycles_to_liquefaction_ru, cycles_to_liquefaction_strain, pore_pressure_ratio_max;
+  Opt<double> mean_effective_stress_min_Pa;
+  Opt<json> state_at_liquefaction_ru, state_at_liquefaction_strain;  // contacts, fabric, stresses then
+  Opt<json> per_cycle;  // per completed cycle: double-amplitude strain, ru max, p' min, contacts at its end
   Opt<double> shear_wall_time_s, ns_per_particle_step;
   Opt<std::int64_t> steps;
 
@@ -124,6 +131,19 @@ struct Summary {
     v("fabric", s.fabric);
     v("frames", s.frames);
     v("vtk_frames", s.vtk_frames);
+    v("cyclic_control", s.cyclic_control);
+    v("stop_reason", s.stop_reason);
+    v("cyclic_stress_ratio", s.cyclic_stress_ratio);
+    v("cyclic_strain_amplitude", s.cyclic_strain_amplitude);
+    v("frequency_Hz", s.frequency_Hz);
+    v("cycles_completed", s.cycles_completed);
+    v("cycles_to_liquefaction_ru", s.cycles_to_liquefaction_ru);
+    v("cycles_to_liquefaction_strain", s.cycles_to_liquefaction_strain);
+    v("pore_pressure_ratio_max", s.pore_pressure_ratio_max);
+    v("mean_effective_stress_min_Pa", s.mean_effective_stress_min_Pa);
+    v("state_at_liquefaction_ru", s.state_at_liquefaction_ru);
+    v("state_at_liquefaction_strain", s.state_at_liquefaction_strain);
+    v("per_cycle", s.per_cycle);
     v("shear_wall_time_s", s.shear_wall_time_s);
     v("ns_per_particle_step", s.ns_per_particle_step);
     v("steps", s.steps);

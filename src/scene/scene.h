@@ -190,12 +190,74 @@ inline constexpr Named<ShearMethod> kShearMethods[] = {{ShearMethod::drained, "d
                                                        {ShearMethod::constant_volume, "constant_volume"}};
 inline const char* name_of(ShearMethod m) { return enum_name(m, kShearMethods); }
 
+// Cyclic loading of an undrained test (instead of the monotonic compression to
+// axial_strain_end): two-way, sinusoidal, from the consolidated state.
+enum class CyclicControl { stress, strain };
+inline constexpr Named<CyclicControl> kCyclicControls[] = {{CyclicControl::stress, "stress"},
+                                                           {CyclicControl::strain, "strain"}};
+struct Cyclic {
+  CyclicControl control = CyclicControl::stress;
+  double csr = 0.2;                    // -, cyclic stress ratio q_amplitude / (2 sigma3')
+  double strain_amplitude = 0.005;     // -, axial strain amplitude (strain control)
+  double frequency = 10;               // Hz
+  double cycles = 20;                  // -, cycles to run
+  bool stop_at_liquefaction = false;   // stop once both criteria are met
+  double ru_liquefaction = 0.95;       // -, criterion: excess pore-pressure ratio
+  double strain_liquefaction = 0.05;   // -, criterion: double-amplitude axial strain in a cycle
+  double axial_strain_limit = 0.15;    // -, |axial strain| at which the test stops (platen travel)
+  double servo_gain = 0.3;             // -, stress control: fraction of the deviator error removed per step
+  double max_strain_rate = 2;          // 1/s, stress control: the top platen's speed limit / H0
+  double end_cap_time = 1e-3;          // s, strain control: time constant of the end caps' pull
+  double seating = 0.02;               // -, the platen's least load, x sigma3'
+  int rows_per_cycle = 200;            // -, series rows per cycle
+  std::vector<double> frames_at_cycles{};  // cycles that get a frame and a fabric rose
+  double laboratory_frequency = 0;     // Hz; > 0: k scaled by frequency / this
+
+  template <class V>
+  void fields(V& v) {
+    enum_choice(v, "control", control, kCyclicControls,
+                "stress: the deviator q = sigma1 - sigma3 follows q_amplitude sin(2 pi f t), q_amplitude = "
+                "2 csr sigma3' (the top platen's servo); strain: the axial strain follows strain_amplitude "
+                "sin(2 pi f t)");
+    v.number("csr", csr, "-", above_up_to(0, 2), "cyclic stress ratio q_amplitude / (2 sigma3') (stress control)");
+    v.number("strain_amplitude", strain_amplitude, "-", above_up_to(0, 0.2), "axial strain amplitude (strain control)");
+    v.number("frequency", frequency, "Hz", positive(), "loading frequency");
+    v.number("cycles", cycles, "-", above_up_to(0, 1e6), "cycles to run (the test ends there unless it stops earlier)");
+    v.flag("stop_at_liquefaction", stop_at_liquefaction,
+           "stop once both liquefaction criteria are met (else run on to `cycles`)");
+    v.number("ru_liquefaction", ru_liquefaction, "-", above_up_to(0, 1), "liquefaction criterion: ru = du / sigma3' reaches this");
+    v.number("strain_liquefaction", strain_liquefaction, "-", above_up_to(0, 1),
+             "liquefaction criterion: double-amplitude axial strain within one period reaches this");
+    v.number("axial_strain_limit", axial_strain_limit, "-", above_up_to(0, 0.5),
+             "|axial strain| at which the test stops (the platens' travel), status completed with stop_reason");
+    v.number("servo_gain", servo_gain, "-", above_up_to(0, 1),
+             "stress control: fraction of the deviator error the top platen removes per step, on the stiffness "
+             "of its contacts");
+    v.number("max_strain_rate", max_strain_rate, "1/s", positive(),
+             "stress control: the top platen's speed limit over the initial height (keeps the servo from "
+             "ringing once the skeleton has lost its stiffness)");
+    v.number("end_cap_time", end_cap_time, "s", positive(),
+             "strain control: time over which the end caps' pull works off a seating-load error (extension)");
+    v.number("seating", seating, "-", above_up_to(0, 0.5),
+             "the top platen's least load over W, as a fraction of sigma3': it keeps touching the specimen, "
+             "whose height it measures, while the end caps carry the extension");
+    v.integer("rows_per_cycle", rows_per_cycle, between(8, 100000), "series rows per cycle");
+    v.numbers("frames_at_cycles", frames_at_cycles, "-", between(0, 1e6), 0, 1000,
+              "cycles that get a frame (with frames declared) and a fabric rose; one is also taken at "
+              "liquefaction and at the end");
+    v.number("laboratory_frequency", laboratory_frequency, "Hz", at_least(0),
+             "the laboratory's frequency the test stands for (0 = off): with a fluid, k_initial is scaled by "
+             "frequency / this, so that the drainage number is the laboratory's");
+  }
+};
+
 struct Shear {
   ShearMethod method = ShearMethod::drained;
   double axial_strain_end = 0.10;  // -, stop at this axial strain
   double strain_rate = 0.5;        // 1/s, top wall velocity / initial height
   double servo_stiffness = 5e7;    // Pa, constant_volume: skeleton modulus estimate
   double servo_time = 1e-3;        // s, constant_volume: servo time constant
+  std::optional<Cyclic> cyclic;    // cyclic loading instead of monotonic compression
 
   template <class V>
   void fields(V& v) {
@@ -207,6 +269,9 @@ struct Shear {
     v.number("servo_time", servo_time, "s", positive(), "constant_volume: time constant of the area servo");
     v.number("axial_strain_end", axial_strain_end, "-", above_up_to(0, 0.5), "axial strain at which shearing stops");
     v.number("strain_rate", strain_rate, "1/s", positive(), "axial strain rate (top wall velocity / height)");
+    v.component("cyclic", cyclic,
+                "cyclic undrained loading to liquefaction instead of compression to axial_strain_end "
+                "(undrained_coupled or constant_volume)");
   }
 };
 
@@ -432,5 +497,17 @@ struct Scene {
     v.component("porebox", porebox, "provenance written by porebox run (informational, ignored)");
   }
 };
+
+// k_initial the scene's pore fluid runs with, m/s: fluid.permeability, scaled by the
+// loading's speed-up over the laboratory's when the scene names the laboratory's rate
+// (monotonic: fluid.laboratory_strain_rate; cyclic: shear.cyclic.laboratory_frequency).
+inline double permeability_used(const Scene& s) {
+  if (!s.fluid) return 0;
+  if (s.shear && s.shear->cyclic)
+    return s.shear->cyclic->laboratory_frequency > 0
+               ? s.fluid->permeability * s.shear->cyclic->frequency / s.shear->cyclic->laboratory_frequency
+               : s.fluid->permeability;
+  return s.fluid->permeability_at(s.shear ? s.shear->strain_rate : 0.0);
+}
 
 }  // namespace porebox

@@ -142,6 +142,22 @@ void check_scene(const Scene& s, const std::string& file) {
   if (s.vtk && s.vtk->every_steps == 0 && s.vtk->interval_strain == 0 && s.vtk->at_strains.empty())
     fail("/vtk", "when to write: every_steps > 0, interval_strain > 0 or at_strains",
          "every_steps 0, interval_strain 0, no at_strains");
+  if (s.shear && s.shear->cyclic) {
+    const Cyclic& c = *s.shear->cyclic;
+    if (s.shear->method == ShearMethod::drained)
+      fail("/shear/cyclic", "an undrained method for cyclic loading (undrained_coupled or constant_volume)",
+           "shear.method \"drained\"");
+    if (s.fluid && s.fluid->laboratory_strain_rate > 0)
+      fail("/fluid/laboratory_strain_rate", "0 in a cyclic test (its laboratory rate is shear.cyclic.laboratory_frequency)",
+           format_number(s.fluid->laboratory_strain_rate));
+    if (s.vtk) fail("/vtk", "no VTK output in a cyclic test (its triggers are axial strains; use frames)", "a vtk component");
+    if (s.frames && (s.frames->interval_strain > 0 || !(s.frames->at_strains.empty() || s.frames->at_strains == Frames{}.at_strains)))
+      fail("/frames", "frames of a cyclic test at shear.cyclic.frames_at_cycles (leave at_strains and interval_strain unset)",
+           "at_strains or interval_strain set");
+    if (c.control == CyclicControl::strain && c.strain_amplitude >= c.axial_strain_limit)
+      fail("/shear/cyclic/strain_amplitude", "an amplitude below axial_strain_limit (" + format_number(c.axial_strain_limit) + ")",
+           format_number(c.strain_amplitude));
+  }
   if (s.membrane && s.membrane->bead_diameter > 0 && s.membrane->bead_diameter > g.diameter_min)
     fail("/membrane/bead_diameter", "a bead no larger than the smallest grain (" + format_number(g.diameter_min) +
          " m), so beads keep grains in", format_number(s.membrane->bead_diameter));

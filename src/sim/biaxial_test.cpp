@@ -19,6 +19,7 @@
 #include "observe/series_row.h"
 #include "observe/vtk_output.h"
 #include "observe/interior_void_ratio.h"
+#include "sim/cyclic_loading.h"
 
 namespace porebox {
 
@@ -29,12 +30,14 @@ constexpr int kCheckEvery = 100;
 
 // One series.csv row at this step's positions and forces, and what the summary keeps
 // of it (the curve, the pore pressure's extremes).
+// With cyclic loading the deviator includes the end caps' pull, and the row carries the
+// cycles' columns; rows then come every 1 / rows_per_cycle of a cycle.
 void record_row(const Assembly& a, const Scene& scene, const FluidCoupling& coupling, bool constant_volume, double sigma3,
-                double strain, ShearLoopState& L, SeriesWriter& series) {
+                double strain, const CyclicLoading* cyclic, ShearLoopState& L, SeriesWriter& series) {
   const DemWorld& w = *a.world;
   const PoreFluid* fluid = coupling.fluid.get();
   const double A = specimen_area(a), H = specimen_height(a);
-  const double s3 = sigma3, s1 = s3 + wall_deviator(a);
+  const double s3 = sigma3, s1 = s3 + (cyclic ? cyclic->deviator(a) : wall_deviator(a));
   const double u = fluid ? fluid->mean_pressure() : sigma3 - L.cell_pressure;
   if (constant_volume) L.area_error_max = std::max(L.area_error_max, std::fabs(A - L.A0) / L.A0);
   L.drift_max = std::max(L.drift_max, std::fabs(lateral_drift(a)));
@@ -79,6 +82,16 @@ void record_row(const Assembly& a, const Scene& scene, const FluidCoupling& coup
     r.fluid_force_membrane_y = f.membrane_y;
     r.platens_lateral_force = w.force_x(a.top) + w.force_x(a.bottom);
   }
+  if (cyclic) {
+    r.cycles = cyclic->cycles(a.time);
+    r.deviator_target = scene.shear->cyclic->control == CyclicControl::stress ? cyclic->deviator_target(a.time) : 0.0;
+    r.mean_effective_stress = 0.5 * (r.sigma1_eff + r.sigma3_eff);
+    r.ru = cyclic->ru(u);
+    r.ru_filtered = cyclic->ru_filtered();
+    r.double_amplitude_strain = cyclic->double_amplitude();
+    r.end_cap_pressure = cyclic->end_cap_pressure();
+    r.sigma3_eff0 = sigma3;
+  }
   if (fluid || constant_volume) {
     L.u_max = std::max(L.u_max, u);
     L.u_min = std::min(L.u_min, u);
@@ -93,7 +106,17 @@ void record_row(const Assembly& a, const Scene& scene, const FluidCoupling& coup
   L.e.push_back(r.void_ratio);
   if (L.strain.size() == 1) L.e_interior0 = r.void_ratio_interior;
   L.last_row_step = a.steps;
-  while (L.next_row <= strain) L.next_row += scene.output.series_strain_interval;
+  if (cyclic) {
+    const double every = 1.0 / scene.shear->cyclic->rows_per_cycle;
+    while (L.next_row <= cyclic->cycles(a.time)) L.next_row += every;
+  } else {
+    while (L.next_row <= strain) L.next_row += scene.output.series_strain_interval;
+  }
+}
+
+// The mean pore pressure: the fluid's, or sigma3 - sigma3' of constant volume, Pa.
+double mean_pore_pressure(const FluidCoupling& coupling, double sigma3, double cell_pressure) {
+  return coupling.fluid ? coupling.fluid->mean_pressure() : sigma3 - cell_pressure;
 }
 
 }  // namespace
@@ -117,15 +140,21 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
     L.H0 = specimen_height(a);
     L.A0 = specimen_area(a);
     L.e0 = void_ratio(a);
-    L.v = shear.strain_rate * L.H0;
+    L.v = shear.cyclic ? 0.0 : shear.strain_rate * L.H0;  // cyclic: the loading drives the platen
     L.cell_pressure = sigma3;
     w.set_wall_velocity(a.top, 0, -L.v);
     w.set_wall_velocity(a.bottom, 0, 0);
   }
+  std::unique_ptr<CyclicLoading> cyclic;
+  if (shear.cyclic) {
+    const double kn_wall = scene.walls->contact.kn;
+    cyclic = resumed ? std::make_unique<CyclicLoading>(*shear.cyclic, sigma3, L.H0, kn_wall, resumed->cyclic)
+                     : std::make_unique<CyclicLoading>(*shear.cyclic, sigma3, L.H0, kn_wall);
+  }
   FluidCoupling coupling;
   if (scene.fluid) {
     Fluid fluid = *scene.fluid;
-    fluid.permeability = fluid.permeability_at(shear.strain_rate);
+    fluid.permeability = permeability_used(scene);
     coupling.fluid = std::make_unique<PoreFluid>(fluid, scene.grains.bulk_modulus, median_diameter(a), L.e0);
     if (resumed) coupling.fluid->set_state(resumed->fluid);
   }
@@ -156,6 +185,7 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
     c.snapshots = snapshots.state();
     if (vtk) c.vtk = vtk->state();
     if (coupling.fluid) c.fluid = coupling.fluid->state();
+    if (cyclic) c.cyclic = cyclic->state();
     c.summary = summary_json(summary_before).dump();
     c.series_bytes = series.bytes();
     c.wall_time = opt.wall_time_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - opt.run_start).count();
@@ -167,25 +197,40 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
   phases.stage = "shear";
   phases.check_every = kCheckEvery;
   phases.energy = &energy;
+  if (cyclic) phases.motion = [&](Assembly& s) { cyclic->drive(s, dt); };
   if (coupling.fluid) {
     phases.fluid = &coupling;  // the membrane carries sigma3 - u
     phases.cell_pressure = sigma3;
+    if (cyclic) phases.boundary = [&](Assembly& s) { cyclic->pull_end_caps(s, dt); };
   } else {
     phases.boundary = [&](Assembly& s) {
       if (constant_volume) L.cell_pressure = area_servo.update(L.cell_pressure, specimen_area(s), L.A0, dt, L.area_strain_prev);
       apply_confining_pressure(w, s.ring, L.cell_pressure);
+      if (cyclic) cyclic->pull_end_caps(s, dt);
     };
   }
+  // What snapshots and rows are taken at: the axial strain, or the cycles of a cyclic test.
+  auto axis = [&](const Assembly& s, double e) { return cyclic ? cyclic->cycles(s.time) : e; };
+  auto ends = [&](const Assembly& s, double e) { return cyclic ? cyclic->end_reason(s, e) != nullptr : e >= shear.axial_strain_end; };
   bool last = false;
   phases.observe = [&](Assembly& s) {
     // Measured on this step's forces, at this step's positions.
     const double H = specimen_height(s);
     strain = (L.H0 - H) / L.H0;
-    last = strain >= shear.axial_strain_end;
-    snapshots.take(s, coupling.fluid.get(), strain, last);
+    if (cyclic) {
+      const double u = mean_pore_pressure(coupling, sigma3, L.cell_pressure);
+      const double p_eff = sigma3 + 0.5 * cyclic->deviator(s) - u;
+      if (cyclic->capture_due())  // this step kept its contact records
+        for (const std::string& moment : cyclic->capture(s, strain, u, p_eff))
+          snapshots.take_named(s, coupling.fluid.get(), moment, cyclic->cycles(s.time), strain);
+      cyclic->observe(s, strain, u, p_eff);
+      if (const char* why = cyclic->end_reason(s, strain)) cyclic->stop(why);
+    }
+    last = ends(s, strain);
+    snapshots.take(s, coupling.fluid.get(), axis(s, strain), last, strain);
     if (vtk) vtk->take(s, coupling.fluid.get(), snapshots.reference(), strain, sigma3, last);
-    if (strain >= L.next_row || last || s.steps - L.last_row_step >= scene.output.series_every_steps)
-      record_row(s, scene, coupling, constant_volume, sigma3, strain, L, series);
+    if (axis(s, strain) >= L.next_row || last || s.steps - L.last_row_step >= scene.output.series_every_steps)
+      record_row(s, scene, coupling, constant_volume, sigma3, strain, cyclic.get(), L, series);
     return last;
   };
   while (true) {
@@ -193,17 +238,24 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
       // Contact records only on the steps that read them (a row, a snapshot, the
       // stability check after this step): writing them costs a pass over memory.
       const double strain_now = (L.H0 - specimen_height(a)) / L.H0;  // as observe: the forces move nothing
-      const bool last_now = strain_now >= shear.axial_strain_end;
-      const bool record = last_now || strain_now >= L.next_row || a.steps - L.last_row_step >= scene.output.series_every_steps ||
-                          snapshots.due(strain_now, last_now) || (vtk && vtk->due(strain_now, a.steps, last_now)) ||
-                          (a.steps + 1) % kCheckEvery == 0;
+      const bool last_now = ends(a, strain_now);
+      const double at = axis(a, strain_now);
+      const bool record = last_now || at >= L.next_row || a.steps - L.last_row_step >= scene.output.series_every_steps ||
+                          snapshots.due(at, last_now) || (vtk && vtk->due(strain_now, a.steps, last_now)) ||
+                          (cyclic && cyclic->capture_due()) || (a.steps + 1) % kCheckEvery == 0;
       if (!step(a, phases, record)) break;
     }
     if (a.steps % kCheckEvery == 0) {
       std::ostringstream d;
       d.precision(2);
-      d << std::fixed << "strain " << 100 * strain << "%";
-      bar.update(a.steps, strain / shear.axial_strain_end, d.str());
+      if (cyclic) {
+        d << std::fixed << "cycle " << cyclic->cycles(a.time) << ", ru " << cyclic->ru(mean_pore_pressure(coupling, sigma3, L.cell_pressure))
+          << ", strain " << 100 * strain << "%";
+        bar.update(a.steps, cyclic->cycles(a.time) / shear.cyclic->cycles, d.str());
+      } else {
+        d << std::fixed << "strain " << 100 * strain << "%";
+        bar.update(a.steps, strain / shear.axial_strain_end, d.str());
+      }
     }
     // Between steps: the state is whole here, so checkpoints are taken here.
     const bool stopping = pending_signal() != 0;
@@ -215,36 +267,41 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
   w.set_recording(true);
   std::ostringstream d;
   d.precision(2);
-  d << std::fixed << "reached " << 100 * strain << "% axial strain";
+  if (cyclic) d << std::fixed << "cycle " << cyclic->cycles(a.time) << " (" << cyclic->stop_reason() << ")";
+  else d << std::fixed << "reached " << 100 * strain << "% axial strain";
   bar.done(d.str());
 
-  // Peak of the curve smoothed over a centred window of kPeakWindow axial strain: the
-  // wall force carries dynamic noise of a few percent, and a raw maximum would
-  // measure the noise (the raw one is reported too).
-  const Curve sin_phi{L.strain, L.sin_phi};
-  const std::vector<double> smooth = sin_phi.smoothed(kPeakWindow).y;
-  const auto peak = std::max_element(smooth.begin(), smooth.end()) - smooth.begin();
   summary.method = name_of(shear.method);
   summary.void_ratio_initial = L.e0;
   summary.void_ratio_interior_initial = L.e_interior0;
   summary.sigma3_Pa = sigma3;
   summary.friction = scene.grains.contact.friction;
-  summary.sin_phi_peak = smooth[peak];
-  summary.sin_phi_peak_window = kPeakWindow;
-  summary.sin_phi_peak_raw = sin_phi.max();
-  summary.axial_strain_at_peak = L.strain[peak];
-  summary.sin_phi_at_1p6pct = sin_phi.at(0.016);
-  // null when the test stops short of 10% (a shorter scene): not the end value in disguise.
-  summary.sin_phi_at_10pct = strain >= 0.10 - 1e-9 ? sin_phi.at(0.10) : NAN;
-  summary.sin_phi_final = L.sin_phi.back();
-  // The same from the skeleton's own contact stress, and both as plateau means over
-  // 5-10% axial strain (a single strain's value is noise at 0.02-0.05).
-  const Curve contacts{L.strain, L.sin_phi_contacts};
-  summary.sin_phi_contacts_peak = contacts.smoothed(kPeakWindow).max();
-  summary.sin_phi_contacts_at_1p6pct = contacts.at(0.016);
-  summary.sin_phi_contacts_at_10pct = strain >= 0.10 - 1e-9 ? contacts.at(0.10) : NAN;
-  summary.sin_phi_mean_5_10pct = strain >= 0.10 - 1e-9 ? sin_phi.mean(0.05, 0.10) : NAN;
-  summary.sin_phi_contacts_mean_5_10pct = strain >= 0.10 - 1e-9 ? contacts.mean(0.05, 0.10) : NAN;
+  if (cyclic) {
+    cyclic->summarise(summary, a.time);
+  } else {
+    // Peak of the curve smoothed over a centred window of kPeakWindow axial strain: the
+    // wall force carries dynamic noise of a few percent, and a raw maximum would
+    // measure the noise (the raw one is reported too).
+    const Curve sin_phi{L.strain, L.sin_phi};
+    const std::vector<double> smooth = sin_phi.smoothed(kPeakWindow).y;
+    const auto peak = std::max_element(smooth.begin(), smooth.end()) - smooth.begin();
+    summary.sin_phi_peak = smooth[peak];
+    summary.sin_phi_peak_window = kPeakWindow;
+    summary.sin_phi_peak_raw = sin_phi.max();
+    summary.axial_strain_at_peak = L.strain[peak];
+    summary.sin_phi_at_1p6pct = sin_phi.at(0.016);
+    // null when the test stops short of 10% (a shorter scene): not the end value in disguise.
+    summary.sin_phi_at_10pct = strain >= 0.10 - 1e-9 ? sin_phi.at(0.10) : NAN;
+    summary.sin_phi_final = L.sin_phi.back();
+    // The same from the skeleton's own contact stress, and both as plateau means over
+    // 5-10% axial strain (a single strain's value is noise at 0.02-0.05).
+    const Curve contacts{L.strain, L.sin_phi_contacts};
+    summary.sin_phi_contacts_peak = contacts.smoothed(kPeakWindow).max();
+    summary.sin_phi_contacts_at_1p6pct = contacts.at(0.016);
+    summary.sin_phi_contacts_at_10pct = strain >= 0.10 - 1e-9 ? contacts.at(0.10) : NAN;
+    summary.sin_phi_mean_5_10pct = strain >= 0.10 - 1e-9 ? sin_phi.mean(0.05, 0.10) : NAN;
+    summary.sin_phi_contacts_mean_5_10pct = strain >= 0.10 - 1e-9 ? contacts.mean(0.05, 0.10) : NAN;
+  }
   summary.deviator_peak_Pa = Curve{L.strain, L.deviator}.max();
   summary.void_ratio_min = Curve{L.strain, L.e}.min();
   summary.void_ratio_final = L.e.back();
@@ -258,7 +315,7 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
   if (coupling.fluid) {
     summary.fluid_balance_max_rel_error = coupling.fluid->max_balance_error();
     summary.fluid_cells = scene.fluid->cells_x * scene.fluid->cells_y;
-    summary.permeability_m_per_s = scene.fluid->permeability_at(shear.strain_rate);
+    summary.permeability_m_per_s = permeability_used(scene);
   }
   if (constant_volume) summary.area_error_max = L.area_error_max;
   // How the specimen failed: a shear band concentrates the local shear strain, bulging

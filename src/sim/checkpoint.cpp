@@ -43,6 +43,7 @@ std::string encode_checkpoint(const Checkpoint& c) {
   w.doubles(c.snapshots.frames_left);
   w.str(c.snapshots.record);
   w.str(c.vtk);
+  w.str(c.cyclic);
   w.put<std::uint8_t>(c.fluid.present);
   if (c.fluid.present) {
     for (const auto* v : {&c.fluid.u, &c.fluid.u_star, &c.fluid.n1, &c.fluid.pore1, &c.fluid.factored}) w.doubles(*v);
@@ -91,6 +92,7 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& name) 
   c.snapshots.frames_left = r.doubles();
   c.snapshots.record = r.str();
   c.vtk = r.str();
+  c.cyclic = r.str();
   c.fluid.present = r.get<std::uint8_t>() != 0;
   if (c.fluid.present) {
     for (auto* v : {&c.fluid.u, &c.fluid.u_star, &c.fluid.n1, &c.fluid.pore1, &c.fluid.factored}) *v = r.doubles();

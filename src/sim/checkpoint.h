@@ -21,7 +21,7 @@
 
 namespace porebox {
 
-constexpr std::uint32_t kCheckpointFormatVersion = 3;  // 3: the VTK output's state, the contact-stress curve
+constexpr std::uint32_t kCheckpointFormatVersion = 4;  // 4: the cyclic loading's state
 
 // The shear loop's state besides the world (biaxial_test.cpp).
 struct ShearLoopState {
@@ -49,6 +49,7 @@ struct Checkpoint {
   ShearLoopState loop;
   SnapshotState snapshots;
   std::string vtk;           // VtkOutput::state() (JSON; empty: no VTK output)
+  std::string cyclic;        // CyclicLoading::state() (JSON; empty: monotonic loading)
   FluidState fluid;
   std::string summary;       // summary.json so far (JSON text)
   std::uint64_t series_bytes = 0;  // length of series.csv when it was written

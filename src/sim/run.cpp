@@ -3,6 +3,7 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <iomanip>
 #include <chrono>
@@ -115,7 +116,12 @@ void plot_curves(const Scene& scene, const std::string& dir, std::ostream& out) 
   const int cells = scene.fluid ? scene.fluid->cells_x * scene.fluid->cells_y : 0;
   std::string note;
   try {
-    note = write_and_plot(dir, "plots.gp", curves_script(scene.name, int(first - cols.begin()) + 1, cells));
+    if (scene.shear && scene.shear->cyclic) {
+      const auto ru = std::find(cols.begin(), cols.end(), "ru_r0_c0");
+      note = write_and_plot(dir, "plots.gp", cyclic_script(scene.name, int(ru - cols.begin()) + 1, cells));
+    } else {
+      note = write_and_plot(dir, "plots.gp", curves_script(scene.name, int(first - cols.begin()) + 1, cells));
+    }
   } catch (const std::exception& e) {
     note = std::string("plots not made: ") + e.what();
   }
@@ -134,6 +140,18 @@ std::string headline(const Scene& scene, const Summary& s, const std::string& di
       << 100 * value_or_nan(s.axial_strain_at_peak) << "% axial strain, " << std::setprecision(3)
       << value_or_nan(s.sin_phi_final) << " at the end (" << std::setprecision(2)
       << 100 * value_or_nan(s.axial_strain_final) << "%)\n";
+  if (s.cyclic_control) {
+    auto cycles = [&](const std::optional<double>& n) {
+      std::ostringstream c;
+      if (n && std::isfinite(*n)) c << std::setprecision(2) << std::fixed << *n << " cycles";
+      else c << "not reached";
+      return c.str();
+    };
+    h << "  cyclic (" << *s.cyclic_control << "), " << std::setprecision(2) << value_or_nan(s.cycles_completed)
+      << " cycles, stopped at " << s.stop_reason.value_or("?") << "; liquefaction by ru: "
+      << cycles(s.cycles_to_liquefaction_ru) << ", by double-amplitude strain: " << cycles(s.cycles_to_liquefaction_strain)
+      << "; ru max " << value_or_nan(s.pore_pressure_ratio_max) << "\n";
+  }
   if (s.void_ratio_initial)
     h << "  void ratio " << std::setprecision(4) << *s.void_ratio_initial << " -> " << value_or_nan(s.void_ratio_final)
       << " (min " << value_or_nan(s.void_ratio_min) << ")\n";

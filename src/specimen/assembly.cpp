@@ -90,7 +90,7 @@ StableTimeSteps stable_time_steps(const Scene& scene) {
     // m x'' = -k (x_n - x_(n-1)) the explicit step is stable for dt^2 k / m <= 2,
     // against 4 for the spring: both fluid bounds shrink by sqrt(2).
     const double dt = std::min(out.fluid, out.grains_fluid);
-    const double k = f.permeability_at(scene.shear ? scene.shear->strain_rate : 0.0);
+    const double k = permeability_used(scene);
     const double cv = k * B / f.unit_weight;
     if (cv * dt / (std::min(dx, dy) * std::min(dx, dy)) > 0.5) {
       out.fluid /= std::sqrt(2.0);

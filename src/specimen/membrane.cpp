@@ -150,6 +150,21 @@ void apply_membrane_pressures(DemWorld& world, const MembraneRing& ring, const s
   }
 }
 
+double apply_end_cap_pressure(DemWorld& world, const MembraneRing& ring, double dp, double y_mid) {
+  const int n = int(ring.beads.size());
+  std::vector<Vec2>& q = ring.scratch;
+  inner_points(world, ring, q);
+  double top = 0;
+  for (int i = 0; i < n; ++i) {
+    const Vec2 chord = q[(i + 1) % n] - q[(i + n - 1) % n];
+    if (std::fabs(chord.x) <= std::fabs(chord.y)) continue;  // a side bead
+    const double fy = 0.5 * dp * chord.x;
+    world.add_force(ring.beads[i], -0.5 * dp * chord.y, fy);
+    if (q[i].y > y_mid) top += fy;
+  }
+  return top;
+}
+
 double boundary_area(const DemWorld& world, const MembraneRing& ring) {
   const int n = int(ring.beads.size());
   std::vector<Vec2>& q = ring.scratch;

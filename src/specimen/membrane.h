@@ -49,6 +49,14 @@ void apply_confining_pressure(DemWorld& world, const MembraneRing& ring, double 
 // to it), Pa; the inner points are those `inner_points` gave this step (ring.scratch).
 void apply_membrane_pressures(DemWorld& world, const MembraneRing& ring, const std::vector<double>& p);
 
+// An extra pressure dp (Pa; negative: a pull) on the beads between the grains and the
+// platens only, the ends of the ring (those whose boundary runs within 45 degrees of
+// horizontal), as a triaxial piston pulling on the top cap lowers the axial stress
+// below the cell pressure: a cyclic test's extension, which the platens cannot pull
+// themselves. Recomputes the inner points. Returns the extra force's vertical
+// resultant on the upper end, N per metre (negative: downward, into the specimen).
+double apply_end_cap_pressure(DemWorld& world, const MembraneRing& ring, double dp, double y_mid);
+
 // The specimen's area: the polygon through the bead centres less the beads' inner
 // halves, A = A_centres - N pi r^2 / 2, m^2 (spec's suggestion). The one definition
 // of the specimen's area, used for void ratio, width, volumetric strain and, cell by

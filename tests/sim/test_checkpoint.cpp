@@ -183,7 +183,7 @@ TEST_CASE("resume refuses a changed scene, a missing or damaged checkpoint, with
   v2[8] = 7;
   std::ofstream(d + "/r/checkpoint.pbox", std::ios::binary) << v2;
   CHECK(cli({"resume", d + "/r"}, &err) == kExitBadInput);
-  CHECK(err.find("checkpoint format version 7; this porebox reads version 3 (run the scene again)") != std::string::npos);
+  CHECK(err.find("checkpoint format version 7; this porebox reads version 4 (run the scene again)") != std::string::npos);
   // A specimen file is not a checkpoint.
   fs::copy_file(d + "/r/specimen.bin", d + "/r/checkpoint.pbox", fs::copy_options::overwrite_existing);
   CHECK(cli({"resume", d + "/r"}, &err) == kExitBadInput);
