@@ -1,0 +1,165 @@
+// Cyclic undrained loading (shear.cyclic) on the reduced scene scenes/cyclic/small.json:
+// stress control to liquefaction and past it, the constant-volume method, strain
+// control with its extension, and the scenes a cyclic test refuses.
+#include <doctest/doctest.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "app/cli.h"
+#include "paper/report.h"
+#include "scene/scene_load.h"
+
+using namespace porebox;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+  int code = -1;
+  std::string err;
+  json summary;
+  Series series;
+};
+
+Run run_small(const std::string& tag, const std::vector<std::string>& sets) {
+  const std::string out = (fs::temp_directory_path() / ("porebox_cyclic_" + tag + "_" + std::to_string(::getpid()))).string();
+  fs::remove_all(out);
+  std::vector<std::string> args = {"run", std::string(POREBOX_SOURCE_DIR) + "/scenes/cyclic/small.json", "--out", out, "--quiet"};
+  for (const auto& s : sets) args.insert(args.end(), {"--set", s});
+  std::ostringstream o, e;
+  Run r;
+  r.code = cli_main(args, o, e);
+  r.err = e.str();
+  std::ifstream s(out + "/summary.json");
+  if (s) r.summary = json::parse(s);
+  r.series = read_series(out + "/series.csv");
+  fs::remove_all(out);
+  return r;
+}
+
+bool all_finite(const Series& s) {
+  for (const auto& [name, v] : s.col)
+    for (double x : v)
+      if (!std::isfinite(x)) return false;
+  return true;
+}
+
+// The first row at or after `cycles`.
+std::size_t row_at(const Series& s, double cycles) {
+  const auto& c = s["cycles"];
+  std::size_t i = 0;
+  while (i + 1 < c.size() && c[i] < cycles) ++i;
+  return i;
+}
+
+}  // namespace
+
+TEST_CASE("cyclic - stress control - coupled: q follows its target - ru rises to liquefaction - p' falls to near zero - the strain grows after" *
+          doctest::test_suite("slow")) {
+  const Run r = run_small("stress", {});
+  INFO(r.err);
+  REQUIRE(r.code == kExitOk);
+  CHECK(r.summary["status"] == "completed");
+  CHECK(r.summary["stop_reason"] == "cycles");
+  CHECK(r.summary["cycles_completed"].get<double>() == doctest::Approx(3.0).epsilon(1e-3));
+  CHECK(all_finite(r.series));
+  // The servo: at the first compression peak q is within 15% of the amplitude of its target.
+  const double amplitude = 2 * 0.2 * 100e3;
+  const std::size_t k = row_at(r.series, 0.25);
+  CHECK(std::fabs(r.series["deviator_Pa"][k] - r.series["deviator_target_Pa"][k]) < 0.15 * amplitude);
+  // Two-way: the extension half reaches at least half the amplitude below zero.
+  double q_min = 0;
+  for (std::size_t i = 0; i < row_at(r.series, 1.0); ++i) q_min = std::min(q_min, r.series["deviator_Pa"][i]);
+  CHECK(q_min < -0.5 * amplitude);
+  // Liquefaction by ru within the 3 cycles at CSR 0.2; p' near zero; ru near 1.
+  REQUIRE(r.summary["cycles_to_liquefaction_ru"].is_number());
+  CHECK(r.summary["cycles_to_liquefaction_ru"].get<double>() < 3.0);
+  CHECK(r.summary["pore_pressure_ratio_max"].get<double>() >= 0.95);
+  CHECK(r.summary["mean_effective_stress_min_Pa"].get<double>() < 0.15 * 100e3);
+  const json& at = r.summary["state_at_liquefaction_ru"];
+  REQUIRE(at.is_object());
+  CHECK(at["contacts"].get<double>() > 0);
+  CHECK(at["ru"].get<double>() > 0.8);
+  // The strain amplitude grows as p' falls: the largest |axial strain| of the last
+  // cycle is more than twice that of the first compression half-cycle (the stiff
+  // skeleton's response before the pore pressure has built up).
+  double first = 0, last = 0;
+  for (std::size_t i = 0; i < r.series["cycles"].size(); ++i) {
+    const double c = r.series["cycles"][i], e = std::fabs(r.series["axial_strain"][i]);
+    if (c < 0.5) first = std::max(first, e);
+    if (c >= 2.0) last = std::max(last, e);
+  }
+  CHECK(last > 2 * first);
+  CHECK(r.summary["per_cycle"].size() >= 2);  // a record per completed cycle
+  // ru of every cell in the series, and the frames at a cycle and at liquefaction.
+  CHECK(!r.series["ru_r5_c2"].empty());
+  bool rose_at_liquefaction = false;
+  for (const auto& f : r.summary["fabric"]) rose_at_liquefaction |= f["rose_png"] == "fabric/rose_liquefaction_ru.png";
+  CHECK(rose_at_liquefaction);
+}
+
+TEST_CASE("cyclic: stop_at_liquefaction ends the test once both criteria are met - saying so" * doctest::test_suite("slow")) {
+  const Run r = run_small("stop", {"shear.cyclic.stop_at_liquefaction=true", "shear.cyclic.strain_liquefaction=0.01",
+                                   "shear.cyclic.cycles=6", "shear.cyclic.frames_at_cycles=[]"});
+  INFO(r.err);
+  REQUIRE(r.code == kExitOk);
+  CHECK(r.summary["stop_reason"] == "liquefaction");
+  const double n_ru = r.summary["cycles_to_liquefaction_ru"].get<double>();
+  const double n_strain = r.summary["cycles_to_liquefaction_strain"].get<double>();
+  CHECK(r.summary["cycles_completed"].get<double>() >= std::max(n_ru, n_strain));
+  CHECK(r.summary["cycles_completed"].get<double>() < 6.0);
+}
+
+TEST_CASE("cyclic - constant volume: the membrane servo holds the area - u = sigma3 - sigma3' rises to liquefaction" * doctest::test_suite("slow")) {
+  const Run r = run_small("cv", {"shear.method=\"constant_volume\"", "fluid=null"});
+  INFO(r.err);
+  REQUIRE(r.code == kExitOk);
+  CHECK(all_finite(r.series));
+  CHECK(r.summary["area_error_max"].get<double>() < 2e-3);
+  CHECK(r.summary["pore_pressure_ratio_max"].get<double>() > 0.5);
+  CHECK(r.series["ru_r0_c0"].empty());  // no cells without a fluid
+}
+
+TEST_CASE("cyclic - strain control: the axial strain follows its sine - extension included - and q changes sign" * doctest::test_suite("slow")) {
+  const Run r = run_small("strain", {"shear.cyclic.control=\"strain\"", "shear.cyclic.strain_amplitude=0.004",
+                                     "shear.cyclic.cycles=2", "shear.cyclic.frames_at_cycles=[]"});
+  INFO(r.err);
+  REQUIRE(r.code == kExitOk);
+  CHECK(all_finite(r.series));
+  const auto& t = r.series["time_s"];
+  const auto& e = r.series["axial_strain"];
+  double worst = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) worst = std::max(worst, std::fabs(e[i] - 0.004 * std::sin(2 * M_PI * 10 * t[i])));
+  CHECK(worst < 2e-4);  // a step's travel of the platen at the largest rate, and the rows' own rounding
+  double q_min = 0, q_max = 0;
+  for (double q : r.series["deviator_Pa"]) {
+    q_min = std::min(q_min, q);
+    q_max = std::max(q_max, q);
+  }
+  CHECK(q_max > 20e3);
+  CHECK(q_min < -5e3);  // the end caps' pull: the platens alone would keep q >= 0
+}
+
+TEST_CASE("cyclic: refused with a drained method - with VTK output - or an amplitude beyond the strain limit") {
+  const std::string base = R"("walls": {}, "membrane": {}, "consolidation": {}, )";
+  auto rejection = [&](const std::string& text) {
+    try {
+      load_scene_text(text, "s.json", {});
+    } catch (const SceneError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  CHECK(rejection("{" + base + R"("shear": {"method": "drained", "cyclic": {}}})").find("at /shear/cyclic: expected an undrained method") != std::string::npos);
+  CHECK(rejection("{" + base + R"("shear": {"method": "constant_volume", "cyclic": {}}, "vtk": {}})").find("at /vtk: expected no VTK output in a cyclic test") != std::string::npos);
+  CHECK(rejection("{" + base + R"("shear": {"method": "constant_volume", "cyclic": {"control": "strain", "strain_amplitude": 0.2}}})")
+            .find("at /shear/cyclic/strain_amplitude: expected an amplitude below axial_strain_limit (0.15)") != std::string::npos);
+  CHECK(rejection("{" + base + R"("shear": {"method": "constant_volume", "cyclic": {"control": "sine"}}})")
+            .find("at /shear/cyclic/control: expected one of \"stress\", \"strain\"") != std::string::npos);
+  CHECK(rejection("{" + base + R"("shear": {"method": "constant_volume", "cyclic": {}}})").empty());
+}
