@@ -61,13 +61,20 @@ const std::vector<Measure>& measures_of(const std::string& kind) {
       {"sin_phi_peak_error", "|sin phi'_peak - reference|, peaks of the curves smoothed over 0.5% strain"},
       {"deviator_curve_error", "max over strain of |q - q_ref| / max |q_ref| (curves smoothed over 0.5%)"},
       {"pore_pressure_curve_error", "max over strain of |u - u_ref| / max |u_ref| (curves smoothed over 0.5%)"}};
-  return kind == "terzaghi" ? terzaghi : kind == "two_disk" ? two_disk : scene;
+  static const std::vector<Measure> none;  // cyclic: a curve of outcomes, not of errors
+  return kind == "terzaghi" ? terzaghi : kind == "two_disk" ? two_disk : kind == "cyclic" ? none : scene;
 }
+
+// A kind that runs porebox scenes (scene, cyclic).
+bool runs_scenes(const std::string& kind) { return kind == "scene" || kind == "cyclic"; }
 
 // Raw numbers of each variant also written to study.csv.
 std::vector<const char*> extras_of(const std::string& kind) {
   if (kind == "terzaghi") return {"fixed_point_bound"};
   if (kind == "two_disk") return {"steps", "duration_s", "restitution", "max_overlap_m"};
+  if (kind == "cyclic")
+    return {"steps", "void_ratio_initial", "cyclic_stress_ratio", "cycles_completed", "cycles_to_liquefaction_ru",
+            "cycles_to_liquefaction_strain", "pore_pressure_ratio_max"};
   return {"steps", "sin_phi_peak"};
 }
 
@@ -76,7 +83,7 @@ bool closed_form(const std::string& kind) { return kind == "terzaghi"; }
 // The parameters of variant (curve c, index i) as one JSON object: base, then the
 // curve's `with`, then its values.
 json variant_parameters(const Study& s, int c, int i) {
-  json p = s.kind == "scene" ? s.base.value("set", json::object()) : s.base;
+  json p = runs_scenes(s.kind) ? s.base.value("set", json::object()) : s.base;
   const StudyCurve& curve = s.curves[std::size_t(c)];
   for (auto it = curve.with.begin(); it != curve.with.end(); ++it) p[it.key()] = it.value();
   for (std::size_t k = 0; k < curve.keys.size(); ++k) p[curve.keys[k]] = curve.values[std::size_t(i)][k];
@@ -142,15 +149,23 @@ double timed(F fn) {
 }
 
 std::string variant_dir(const std::string& out, const std::string& id) { return out + "/variants/" + id; }
-std::string specimen_path(const std::string& out) { return out + "/specimen.bin"; }
+// A scene study's variants share one specimen; a cyclic study's curves have one each
+// (a curve is a specimen: its `with` may prepare another density).
+std::string specimen_path(const Study& s, const std::string& out, int curve) {
+  return s.kind == "cyclic" ? out + "/specimen_c" + std::to_string(curve) + ".bin" : out + "/specimen.bin";
+}
 
-// The specimen every variant of a scene study shears: prepared once from the base
-// scene (its own `set`, none of a curve's), atomically, so concurrent variants that
-// both find it missing write the same bytes.
-int ensure_specimen(const Study& s, const std::string& out, std::ostream& log) {
-  const std::string file = specimen_path(out);
+// The specimen the variants of a curve shear: prepared once from the base scene with
+// its own `set` (and, in a cyclic study, the curve's `with`), atomically, so concurrent
+// variants that both find it missing write the same bytes.
+int ensure_specimen(const Study& s, const std::string& out, int curve, std::ostream& log) {
+  const std::string file = specimen_path(s, out, curve);
   if (fs::exists(file)) return kExitOk;
-  std::vector<std::string> o = scene_overrides(s.base.value("set", json::object()));
+  json set = s.base.value("set", json::object());
+  if (s.kind == "cyclic")
+    for (auto it = s.curves[std::size_t(curve)].with.begin(); it != s.curves[std::size_t(curve)].with.end(); ++it)
+      set[it.key()] = it.value();
+  std::vector<std::string> o = scene_overrides(set);
   for (const char* k : {"shear=null", "fluid=null", "frames=null", "output.plots=false"}) o.push_back(k);
   o.push_back("specimen.file=" + json(file).dump());
   const LoadedScene base = load_scene_file(scene_path(s), o);
@@ -199,14 +214,14 @@ json run_variant(const Study& s, const StudyVariant& v, const std::string& out, 
     r["duration_exact_s"] = collision_duration_exact(c);
     r["restitution_exact"] = collision_restitution_exact(c);
   } else {
-    int code = ensure_specimen(s, out, log);
+    int code = ensure_specimen(s, out, v.curve, log);
     if (code != kExitOk) {
       r["status"] = "failed";
       r["message"] = "preparing the shared specimen failed (exit " + std::to_string(code) + ")";
       return r;
     }
     const std::string dir = variant_dir(out, v.id);
-    const LoadedScene scene = variant_scene(s, p, fs::absolute(specimen_path(out)).string());
+    const LoadedScene scene = variant_scene(s, p, fs::absolute(specimen_path(s, out, v.curve)).string());
     RunOptions ro;
     ro.scene_file = scene_path(s);
     ro.out_dir = dir;
@@ -224,6 +239,15 @@ json run_variant(const Study& s, const StudyVariant& v, const std::string& out, 
     r["dt_s"] = value_or_nan(sum.dt_s);
     r["steps"] = sum.steps.value_or(0);
     r["sin_phi_peak"] = value_or_nan(sum.sin_phi_peak);
+    if (s.kind == "cyclic") {
+      r["void_ratio_initial"] = value_or_nan(sum.void_ratio_initial);
+      r["cyclic_stress_ratio"] = value_or_nan(sum.cyclic_stress_ratio);
+      r["cycles_completed"] = value_or_nan(sum.cycles_completed);
+      r["cycles_to_liquefaction_ru"] = value_or_nan(sum.cycles_to_liquefaction_ru);
+      r["cycles_to_liquefaction_strain"] = value_or_nan(sum.cycles_to_liquefaction_strain);
+      r["pore_pressure_ratio_max"] = value_or_nan(sum.pore_pressure_ratio_max);
+      r["stop_reason"] = sum.stop_reason.value_or("");
+    }
   }
   return r;
 }
@@ -258,7 +282,7 @@ double curve_error(const Curve& v, const Curve& ref) {
 // Errors of every variant from their results (and, for a scene study, their series).
 void compute_errors(const Study& s, const std::string& out, std::vector<json>& results) {
   for (json& r : results) {
-    if (r.value("status", "") != "completed" || closed_form(s.kind)) continue;
+    if (r.value("status", "") != "completed" || closed_form(s.kind) || s.kind == "cyclic") continue;
     const StudyCurve& curve = s.curves[r["curve"].get<std::size_t>()];
     const json* ref = nullptr;
     for (const json& q : results)
@@ -341,6 +365,107 @@ std::string plot_script(const Study& s, const std::vector<json>& results) {
   return g.str();
 }
 
+// Cycles to liquefaction by one criterion (summary key), or, when the variant did not
+// liquefy, the cycles it ran with `censored` set: at least that many.
+double cycles_to(const json& r, const char* key, bool& censored) {
+  const double n = number_or_nan(r, key);
+  censored = !std::isfinite(n);
+  return censored ? number_or_nan(r, "cycles_completed") : n;
+}
+
+// The CSR-N figure of a cyclic study: CSR against cycles to liquefaction (log), a line
+// per curve and criterion; variants that did not liquefy drawn open at the cycles they ran.
+std::string cyclic_plot_script(const Study& s, const std::vector<json>& results) {
+  std::ostringstream g;
+  g << "# porebox study " << s.name << ": cyclic stress ratio against cycles to liquefaction.\n"
+    << "set terminal pngcairo noenhanced size 1000,700 font ',10'\nset output 'study.png'\n"
+    << "set logscale x\nset grid\nset key top right font ',9'\n"
+    << "set xlabel 'cycles to liquefaction N'\nset ylabel 'cyclic stress ratio CSR = q_amplitude / (2 sigma3)'\n"
+    << "set title " << json("porebox study " + s.name + " (open symbols: not liquefied within the cycles run)").dump() << "\n";
+  std::ostringstream plot;
+  int block = 0;
+  const std::pair<const char*, const char*> criteria[] = {{"cycles_to_liquefaction_ru", "ru >= 0.95"},
+                                                          {"cycles_to_liquefaction_strain", "DA strain >= 5%"}};
+  for (std::size_t c = 0; c < s.curves.size(); ++c)
+    for (int k = 0; k < 2; ++k) {
+      std::ostringstream liquefied, not_liquefied;
+      for (const json& r : results) {
+        if (r["curve"].get<std::size_t>() != c || r.value("status", "") != "completed") continue;
+        bool censored = false;
+        const double n = cycles_to(r, criteria[k].first, censored), csr = number_or_nan(r, "cyclic_stress_ratio");
+        if (!(n > 0) || !std::isfinite(csr)) continue;
+        (censored ? not_liquefied : liquefied) << std::setprecision(8) << n << " " << csr << "\n";
+      }
+      const std::string a = "$l" + std::to_string(block), b = "$n" + std::to_string(block++);
+      g << a << " << EOD\n" << liquefied.str() << "EOD\n" << b << " << EOD\n" << not_liquefied.str() << "EOD\n";
+      const std::string title = s.curves[c].label + ", " + criteria[k].second;
+      plot << (plot.tellp() > 0 ? ", \\\n     " : "plot ") << a << " using 1:2 with linespoints lw 2 pt " << (k ? 9 : 7)
+           << " dt " << k + 1 << " lc " << c + 1 << " title " << json(title).dump();
+      if (!not_liquefied.str().empty())
+        plot << ", " << b << " using 1:2 with points pt " << (k ? 8 : 6) << " ps 1.5 lc " << c + 1 << " notitle";
+    }
+  g << plot.str() << "\n";
+  return g.str();
+}
+
+// The study's own checks of a cyclic sweep: cycles to liquefaction fall as CSR rises
+// (every pair of variants of a curve, a censored count standing for "at least"), and
+// the denser curve (lower mean e0) needs at least as many cycles at each CSR both ran.
+json cyclic_checks(const Study& s, const std::vector<json>& results) {
+  json checks = json::array();
+  auto done = [](const json& r) { return r.value("status", "") == "completed"; };
+  for (const char* key : {"cycles_to_liquefaction_ru", "cycles_to_liquefaction_strain"}) {
+    for (std::size_t c = 0; c < s.curves.size(); ++c) {
+      int pairs = 0, violations = 0;
+      for (const json& a : results)
+        for (const json& b : results) {
+          if (a["curve"].get<std::size_t>() != c || b["curve"].get<std::size_t>() != c || !done(a) || !done(b)) continue;
+          if (!(number_or_nan(a, "cyclic_stress_ratio") < number_or_nan(b, "cyclic_stress_ratio"))) continue;
+          bool ca = false, cb = false;
+          const double na = cycles_to(a, key, ca), nb = cycles_to(b, key, cb);
+          if (cb && !ca) {
+            ++pairs, ++violations;  // the higher CSR outlasted a lower one that liquefied
+            continue;
+          }
+          if (cb && ca) continue;  // neither liquefied: no order to check
+          ++pairs;
+          violations += !ca && na < nb;
+        }
+      checks.push_back({{"check", "cycles to liquefaction fall as CSR rises"}, {"criterion", key}, {"curve", s.curves[c].label},
+                        {"pairs", pairs}, {"violations", violations}, {"holds", pairs > 0 && violations == 0}});
+    }
+    if (s.curves.size() < 2) continue;
+    std::vector<double> e0(s.curves.size(), 0.0);
+    std::vector<int> count(s.curves.size(), 0);
+    for (const json& r : results)
+      if (done(r) && std::isfinite(number_or_nan(r, "void_ratio_initial"))) {
+        e0[r["curve"].get<std::size_t>()] += number_or_nan(r, "void_ratio_initial");
+        ++count[r["curve"].get<std::size_t>()];
+      }
+    for (std::size_t c = 0; c < e0.size(); ++c) e0[c] = count[c] ? e0[c] / count[c] : NAN;
+    for (std::size_t d = 0; d < s.curves.size(); ++d)
+      for (std::size_t l = 0; l < s.curves.size(); ++l) {
+        if (!(e0[d] < e0[l])) continue;
+        int pairs = 0, violations = 0;
+        for (const json& a : results)
+          for (const json& b : results) {
+            if (a["curve"].get<std::size_t>() != d || b["curve"].get<std::size_t>() != l || !done(a) || !done(b)) continue;
+            if (std::fabs(number_or_nan(a, "cyclic_stress_ratio") - number_or_nan(b, "cyclic_stress_ratio")) > 1e-12) continue;
+            bool ca = false, cb = false;
+            const double na = cycles_to(a, key, ca), nb = cycles_to(b, key, cb);
+            if (ca && cb) continue;
+            ++pairs;
+            violations += (cb && !ca) || (!ca && !cb && na < nb);
+          }
+        checks.push_back({{"check", "the denser specimen needs more cycles at the same CSR"}, {"criterion", key},
+                          {"denser", s.curves[d].label}, {"looser", s.curves[l].label}, {"e0_denser", e0[d]},
+                          {"e0_looser", e0[l]}, {"pairs", pairs}, {"violations", violations},
+                          {"holds", pairs > 0 && violations == 0}});
+      }
+  }
+  return checks;
+}
+
 int collect(const Study& s, const std::string& out, std::ostream& os, std::ostream& err) {
   const std::vector<StudyVariant> vs = study_variants(s);
   std::vector<json> results;
@@ -387,8 +512,10 @@ int collect(const Study& s, const std::string& out, std::ostream& os, std::ostre
   j["variants"] = results;
   j["missing"] = missing;
   write_file_atomic(out + "/study.csv", csv.str());
+  if (s.kind == "cyclic") j["checks"] = cyclic_checks(s, results);
   write_file_atomic(out + "/study.json", j.dump(2) + "\n");
-  const std::string note = write_and_plot(out, "study.gp", plot_script(s, results));
+  const std::string note =
+      write_and_plot(out, "study.gp", s.kind == "cyclic" ? cyclic_plot_script(s, results) : plot_script(s, results));
   // A table on the terminal.
   os << "porebox study " << s.name << ": " << results.size() - missing << " of " << results.size() << " variants\n";
   for (const json& r : results) {
@@ -401,9 +528,19 @@ int collect(const Study& s, const std::string& out, std::ostream& os, std::ostre
       if (std::isfinite(e)) os << "  " << m.name << " " << std::setprecision(3) << e;
     }
     if (s.kind == "terzaghi") os << "  fixed_point_bound " << std::setprecision(3) << number_or_nan(r, "fixed_point_bound");
+    if (s.kind == "cyclic")
+      for (const char* k : {"cycles_to_liquefaction_ru", "cycles_to_liquefaction_strain"}) {
+        const double n = number_or_nan(r, k);
+        os << "  " << k << " " << (std::isfinite(n) ? format_number(std::round(n * 100) / 100) : std::string("not reached"));
+      }
     if (r.contains("message")) os << "  (" << r["message"].get<std::string>() << ")";
     os << "\n";
   }
+  if (s.kind == "cyclic")
+    for (const json& c : j["checks"])
+      os << "  check: " << c["check"].get<std::string>() << " (" << c["criterion"].get<std::string>() << "): "
+         << (c["holds"].get<bool>() ? "holds" : "does not hold") << ", " << c["violations"].get<int>() << " of "
+         << c["pairs"].get<int>() << " pairs against it\n";
   os << "porebox study: " << out << "/study.csv, study.json" << (note.empty() ? ", study.png" : "") << "\n";
   if (!note.empty()) os << "porebox study: " << note << "\n";
   if (missing) {
@@ -443,13 +580,13 @@ Study load_study(const std::string& file) {
     bad(file, "/name", "a name of letters, digits, _ and - (it names the output directory)", &j["name"]);
   s.description = text_at("description", false);
   s.kind = text_at("kind", true);
-  if (s.kind != "terzaghi" && s.kind != "two_disk" && s.kind != "scene")
-    bad(file, "/kind", "one of \"terzaghi\", \"two_disk\", \"scene\"", &j["kind"]);
+  if (s.kind != "terzaghi" && s.kind != "two_disk" && s.kind != "scene" && s.kind != "cyclic")
+    bad(file, "/kind", "one of \"terzaghi\", \"two_disk\", \"scene\", \"cyclic\"", &j["kind"]);
   if (j.contains("base")) {
     if (!j["base"].is_object()) bad(file, "/base", "an object", &j["base"]);
     s.base = j["base"];
   }
-  if (s.kind == "scene") {
+  if (runs_scenes(s.kind)) {
     for (auto it = s.base.begin(); it != s.base.end(); ++it)
       if (it.key() != "scene" && it.key() != "set") bad(file, "/base/" + it.key(), "scene or set (unknown key)");
     if (!s.base.contains("scene") || !s.base["scene"].is_string())
@@ -578,7 +715,7 @@ int run_study(const StudyOptions& opt, std::ostream& out, std::ostream& err) {
         << "or as a Slurm array (sbatch --array=1-" << vs.size() << "), each task running\n"
         << "  sed -n \"${SLURM_ARRAY_TASK_ID}p\" " << abs_dir << "/jobs.txt | sh\n"
         << "then: porebox study " << opt.file << " --collect " << dir << "\n";
-    if (s.kind == "scene")
+    if (runs_scenes(s.kind))
       out << "(the first variant to start prepares the shared specimen " << dir
           << "/specimen.bin; others starting before it is written prepare the same one)\n";
     return kExitOk;
@@ -589,13 +726,16 @@ int run_study(const StudyOptions& opt, std::ostream& out, std::ostream& err) {
   out << "porebox study " << s.name << ": " << vs.size() << " variants into " << dir << ", " << parallel
       << " at a time\n";
   fs::create_directories(dir + "/logs");
-  if (s.kind == "scene") {
-    out << "porebox study: preparing the shared specimen\n" << std::flush;
-    std::ofstream log(dir + "/logs/prepare.log");
-    const int code = ensure_specimen(s, dir, log);
-    if (code != kExitOk) {
-      err << "porebox study: preparing the specimen failed (exit " << code << "); see " << dir << "/logs/prepare.log\n";
-      return code;
+  if (runs_scenes(s.kind)) {
+    const int specimens = s.kind == "cyclic" ? int(s.curves.size()) : 1;
+    out << "porebox study: preparing " << (specimens > 1 ? "the curves' specimens" : "the shared specimen") << "\n" << std::flush;
+    for (int c = 0; c < specimens; ++c) {
+      std::ofstream log(dir + "/logs/prepare_c" + std::to_string(c) + ".log");
+      const int code = ensure_specimen(s, dir, c, log);
+      if (code != kExitOk) {
+        err << "porebox study: preparing the specimen failed (exit " << code << "); see " << dir << "/logs/prepare_c" << c << ".log\n";
+        return code;
+      }
     }
   }
   std::vector<PoolJob> pool_jobs(vs.size());
@@ -605,7 +745,7 @@ int run_study(const StudyOptions& opt, std::ostream& out, std::ostream& err) {
     p.name = vs[i].id;
     p.label = vs[i].id;
     p.argv = argv_of(vs[i]);
-    if (s.kind == "scene") {
+    if (s.kind == "scene") {  // progress by strain (a cyclic test's strain goes both ways)
       p.series_csv = variant_dir(dir, vs[i].id) + "/series.csv";
       const LoadedScene sc = variant_scene(s, variant_parameters(s, vs[i].curve, vs[i].index), "");
       p.end_strain = sc.scene.shear ? sc.scene.shear->axial_strain_end : 0;

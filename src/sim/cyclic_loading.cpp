@@ -32,6 +32,7 @@ CyclicLoading::CyclicLoading(const Cyclic& c, double sigma3, double H0, double k
   s_.top_force = j.at("top_force").get<double>();
   s_.top_extent = j.at("top_extent").get<double>();
   s_.ru_filtered = j.at("ru_filtered").get<double>();
+  s_.p_filtered = j.at("p_filtered").get<double>();
   s_.last_time = j.at("last_time").get<double>();
   s_.cycle = j.at("cycle").get<int>();
   auto num = [&](const char* k) { return j.at(k).is_null() ? NAN : j.at(k).get<double>(); };
@@ -57,6 +58,7 @@ std::string CyclicLoading::state() const {
             {"top_force", s_.top_force},
             {"top_extent", s_.top_extent},
             {"ru_filtered", s_.ru_filtered},
+            {"p_filtered", s_.p_filtered},
             {"last_time", s_.last_time},
             {"cycle", s_.cycle},
             {"strain_min", number_or_null(s_.strain_min)},
@@ -144,9 +146,12 @@ void CyclicLoading::observe(const Assembly& a, double strain, double u, double p
   // ru filtered over a hundredth of a period (exponential average): the stiff pore
   // water rings at the grains' time scale, and a one-step spike is not liquefaction.
   const double tau = 0.01 / c_.frequency, dt = a.time - s_.last_time;
-  s_.ru_filtered = s_.last_time < 0 ? ru(u) : s_.ru_filtered + std::min(1.0, dt / tau) * (ru(u) - s_.ru_filtered);
+  const double w = s_.last_time < 0 ? 1.0 : std::min(1.0, dt / tau);
+  s_.ru_filtered += w * (ru(u) - s_.ru_filtered);
+  s_.p_filtered += w * (p_eff - s_.p_filtered);
   s_.last_time = a.time;
   const double r = s_.ru_filtered;
+  p_eff = s_.p_filtered;
   s_.strain_min = std::min(s_.strain_min, strain);
   s_.strain_max = std::max(s_.strain_max, strain);
   s_.cycle_ru_max = std::max(s_.cycle_ru_max, r);

@@ -43,7 +43,8 @@ class CyclicLoading {
   double end_cap_pressure() const { return s_.end_pull; }  // Pa
 
   // After a step's forces: cycle count, ru, strain extremes of the cycle, criteria.
-  // u: mean pore pressure (Pa), p_eff: mean effective stress (Pa).
+  // u: mean pore pressure (Pa), p_eff: mean effective stress (Pa); ru and p' enter the
+  // extremes and the criterion averaged over 1% of a period.
   void observe(const Assembly& a, double strain, double u, double p_eff);
   double ru(double u) const { return u / sigma3_eff0_; }
   double ru_filtered() const { return s_.ru_filtered; }  // what the criterion reads
@@ -67,7 +68,8 @@ class CyclicLoading {
     double end_pull = 0;                    // Pa, the end caps' extra pressure (<= 0)
     double top_force = 0;                   // N/m, its vertical resultant on the top end (> 0: up)
     double top_extent = 0;                  // m, the length of the upper end it acts on (0: not yet)
-    double ru_filtered = 0, last_time = -1;  // ru averaged over 1% of a period; the last step's time, s
+    double ru_filtered = 0, p_filtered = 0;  // ru and p' (Pa) averaged over 1% of a period
+    double last_time = -1;                   // s, the last step's time
     int cycle = 0;                          // current cycle, from 0
     double strain_min = INFINITY, strain_max = -INFINITY;  // this cycle's axial strain extremes
     double cycle_ru_max = -INFINITY, cycle_p_min = INFINITY;

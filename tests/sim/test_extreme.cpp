@@ -144,3 +144,28 @@ TEST_CASE("extreme: the paper's fixed-point solve diverges on a 12 x 24 grid and
         std::string::npos);
   fs::remove_all(out);
 }
+
+// A cyclic extreme: completes, nothing non-finite written, the guards quiet.
+void cyclic_completes(const Outcome& r) {
+  INFO(r.err);
+  REQUIRE(r.code == kExitOk);
+  CHECK(r.summary["status"] == "completed");
+  CHECK(r.finite_series);
+  CHECK(r.rows > 10);
+  CHECK(r.summary["pore_pressure_ratio_max"].get<double>() < 1.2);
+}
+
+TEST_CASE("extreme: cyclic CSR 0.6 liquefies at once and stops at its strain limit - not a blow-up" * doctest::test_suite("slow")) {
+  const Outcome r = run_extreme("cyclic_csr_0p6");
+  cyclic_completes(r);
+  CHECK(r.summary["stop_reason"] == "axial_strain_limit");
+  CHECK(std::fabs(r.summary["axial_strain_final"].get<double>()) >= 0.04);
+  CHECK(r.summary["cycles_to_liquefaction_strain"].get<double>() < 2.0);
+}
+TEST_CASE("extreme: cyclic strain control at 5% amplitude - p' through zero and back - completes" * doctest::test_suite("slow")) {
+  const Outcome r = run_extreme("cyclic_strain_5pct");
+  cyclic_completes(r);
+  CHECK(r.summary["stop_reason"] == "cycles");
+  CHECK(r.summary["area_error_max"].get<double>() < 2e-3);
+  CHECK(r.summary["mean_effective_stress_min_Pa"].get<double>() < 0.1 * 100e3);
+}
