@@ -538,7 +538,9 @@ int collect(const Study& s, const std::string& out, std::ostream& os, std::ostre
   }
   if (s.kind == "cyclic")
     for (const json& c : j["checks"])
-      os << "  check: " << c["check"].get<std::string>() << " (" << c["criterion"].get<std::string>() << "): "
+      os << "  check: " << c["check"].get<std::string>() << " ("
+         << (c.contains("curve") ? c["curve"].get<std::string>() : c["denser"].get<std::string>() + " vs " + c["looser"].get<std::string>())
+         << ", " << c["criterion"].get<std::string>() << "): "
          << (c["holds"].get<bool>() ? "holds" : "does not hold") << ", " << c["violations"].get<int>() << " of "
          << c["pairs"].get<int>() << " pairs against it\n";
   os << "porebox study: " << out << "/study.csv, study.json" << (note.empty() ? ", study.png" : "") << "\n";

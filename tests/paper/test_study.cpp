@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "base/subprocess.h"
 #include "paper/report.h"
 #include "scene/scene_fields.h"
 
@@ -171,6 +172,39 @@ TEST_CASE("study scene: variants sheared from one specimen - errors against the 
   for (const char* id : {"c0v0", "c0v1"})
     CHECK(read_json(dir + "/run/variants/" + id + "/summary.json")["void_ratio_initial"] ==
           read_json(dir + "/run/variants/c0v0/summary.json")["void_ratio_initial"]);
+}
+
+TEST_CASE("study cyclic: a specimen per curve - cycles to liquefaction per CSR - the checks - the CSR-N plot" * doctest::test_suite("slow")) {
+  const std::string dir = temp_dir("cyclic");
+  const std::string file = write(dir + "/study.json", std::string(R"({
+    "name": "cyclic_test", "kind": "cyclic",
+    "base": { "scene": ")") + POREBOX_SOURCE_DIR + R"(/scenes/cyclic/small.json",
+              "set": { "shear.cyclic.cycles": 1.5, "shear.cyclic.frames_at_cycles": [], "grains.count": 150, "membrane.beads": 90 } },
+    "curves": [ { "label": "dense", "vary": { "shear.cyclic.csr": [0.15, 0.3] } },
+                { "label": "loose", "with": { "generation.target_void_ratio": 0.235, "generation.target_tolerance": 0.004 },
+                  "vary": { "shear.cyclic.csr": [0.15, 0.3] } } ] })");
+  std::string out;
+  REQUIRE(shell(binary() + " study " + file + " --out " + dir + "/run --quiet", &out) == 0);
+  INFO(out);
+  const json s = read_json(dir + "/run/study.json");
+  // Each curve sheared its own specimen: the loose one's e0 is the higher.
+  CHECK(fs::exists(dir + "/run/specimen_c0.bin"));
+  CHECK(fs::exists(dir + "/run/specimen_c1.bin"));
+  CHECK(variant(s, "c1v0")["void_ratio_initial"].get<double>() > variant(s, "c0v0")["void_ratio_initial"].get<double>() + 0.01);
+  for (const char* id : {"c0v0", "c0v1", "c1v0", "c1v1"}) {
+    const json& v = variant(s, id);
+    CHECK(v["status"] == "completed");
+    CHECK(v["cyclic_stress_ratio"].is_number());
+    CHECK(v["cycles_completed"].get<double>() > 0);
+    CHECK(v.contains("cycles_to_liquefaction_ru"));
+  }
+  // The checks are stated per criterion and curve, with their pair counts.
+  REQUIRE(s["checks"].is_array());
+  CHECK(s["checks"].size() == 6);  // 2 criteria x (2 curves' CSR order + 1 density pair)
+  for (const json& c : s["checks"]) CHECK(c["pairs"].get<int>() >= 0);
+  CHECK(fs::exists(dir + "/run/study.gp"));
+  if (on_path("gnuplot")) CHECK(fs::exists(dir + "/run/study.png"));
+  CHECK(out.find("check: the denser specimen needs more cycles at the same CSR") != std::string::npos);
 }
 
 TEST_CASE("bad study files: exit 2 naming the file, the JSON path and what was expected") {
