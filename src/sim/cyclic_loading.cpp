@@ -31,6 +31,8 @@ CyclicLoading::CyclicLoading(const Cyclic& c, double sigma3, double H0, double k
   s_.end_pull = j.at("end_pull").get<double>();
   s_.top_force = j.at("top_force").get<double>();
   s_.top_extent = j.at("top_extent").get<double>();
+  s_.platen_stress = j.at("platen_stress").get<double>();
+  s_.platen_contacts = j.at("platen_contacts").get<int>();
   s_.ru_filtered = j.at("ru_filtered").get<double>();
   s_.p_filtered = j.at("p_filtered").get<double>();
   s_.last_time = j.at("last_time").get<double>();
@@ -57,6 +59,8 @@ std::string CyclicLoading::state() const {
   json j = {{"end_pull", s_.end_pull},
             {"top_force", s_.top_force},
             {"top_extent", s_.top_extent},
+            {"platen_stress", s_.platen_stress},
+            {"platen_contacts", s_.platen_contacts},
             {"ru_filtered", s_.ru_filtered},
             {"p_filtered", s_.p_filtered},
             {"last_time", s_.last_time},
@@ -97,7 +101,7 @@ void CyclicLoading::drive(Assembly& a, double dt) const {
     const double target = std::max(q, 0.0) + seating_;
     const double width = specimen_area(a) / specimen_height(a);
     const WallServo servo{c_.servo_gain, kn_wall_, c_.max_strain_rate * H0_};
-    v = servo.speed(target - top_stress(a), width, wall_contacts(w, a.top), dt);
+    v = servo.speed(target - s_.platen_stress, width, s_.platen_contacts, dt);
   }
   w.set_wall_velocity(a.top, v * n.x, v * n.y);
   w.set_wall_velocity(a.bottom, 0, 0);
@@ -129,6 +133,9 @@ double CyclicLoading::deviator(const Assembly& a) const {
 }
 
 void CyclicLoading::observe(const Assembly& a, double strain, double u, double p_eff) {
+  // What the platen's servo reads at the next step (kept, so a resumed run reads it too).
+  s_.platen_stress = top_stress(a);
+  s_.platen_contacts = wall_contacts(*a.world, a.top);
   const double n = cycles(a.time);
   const int cycle = int(std::floor(n));
   if (cycle > s_.cycle) {

@@ -33,7 +33,8 @@ class CyclicLoading {
   double cycles(double t) const { return c_.frequency * t; }
   double deviator_target(double t) const;  // Pa (stress control)
 
-  // Phase 0: the top platen's speed for this step, from the last step's loads.
+  // Phase 0: the top platen's speed for this step, from the last step's loads (as
+  // observe() kept them).
   void drive(Assembly& a, double dt) const;
   // Phase 4: the end caps' pull (<= 0 Pa) on the beads between grains and platens,
   // updated from the platen's load (strain control) or the target (stress control).
@@ -68,6 +69,8 @@ class CyclicLoading {
     double end_pull = 0;                    // Pa, the end caps' extra pressure (<= 0)
     double top_force = 0;                   // N/m, its vertical resultant on the top end (> 0: up)
     double top_extent = 0;                  // m, the length of the upper end it acts on (0: not yet)
+    double platen_stress = 0;               // Pa, the top platen's load over W at the last step
+    int platen_contacts = 0;                // its contacts then
     double ru_filtered = 0, p_filtered = 0;  // ru and p' (Pa) averaged over 1% of a period
     double last_time = -1;                   // s, the last step's time
     int cycle = 0;                          // current cycle, from 0

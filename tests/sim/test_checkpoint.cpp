@@ -126,6 +126,28 @@ TEST_CASE("resume after SIGKILL (coupled - with fluid): series - summary and fab
   fs::remove_all(d);
 }
 
+TEST_CASE("resume after SIGKILL (cyclic - coupled): series and summary equal the uninterrupted run's - liquefaction included" * doctest::test_suite("slow")) {
+  const std::string d = temp_dir("killcyclic");
+  const std::vector<std::string> small{"--quiet", "--set", "grains.count=120", "--set", "membrane.beads=80", "--set",
+                                       "shear.cyclic.cycles=1.5", "--set", "shear.cyclic.csr=0.3", "--set", "output.plots=false"};
+  auto args = [&](const std::string& out, std::vector<std::string> extra) {
+    std::vector<std::string> a{"run", std::string(POREBOX_SOURCE_DIR) + "/scenes/cyclic/small.json", "--out", out};
+    a.insert(a.end(), small.begin(), small.end());
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  };
+  REQUIRE(cli(args(d + "/whole", {})) == 0);
+  const int code = run_and_signal(args(d + "/killed", {"--checkpoint-every", "2000"}), d + "/killed/series.csv", 150, SIGKILL, d + "/log");
+  REQUIRE(code == 128 + SIGKILL);
+  REQUIRE(fs::exists(d + "/killed/checkpoint.pbox"));
+  REQUIRE(cli({"resume", d + "/killed", "--quiet"}) == 0);
+  CHECK(slurp(d + "/killed/series.csv") == slurp(d + "/whole/series.csv"));
+  const json whole = comparable_summary(d + "/whole");
+  CHECK(comparable_summary(d + "/killed") == whole);
+  CHECK(whole["per_cycle"].size() >= 1);
+  fs::remove_all(d);
+}
+
 TEST_CASE("resume after SIGKILL with VTK output: every collection and frame equal the uninterrupted run's" * doctest::test_suite("slow")) {
   const std::string d = temp_dir("killvtk");
   const std::string scene = "scenes/verify/undrained_small.json";
