@@ -48,12 +48,17 @@ Outcome run_extreme(const std::string& name) {
   return r;
 }
 
-void completes(const Outcome& r) {
+// Completed, every value written finite, more than a handful of rows.
+void completes_finite(const Outcome& r) {
   INFO(r.err);
   REQUIRE(r.code == kExitOk);
   CHECK(r.summary["status"] == "completed");
   CHECK(r.finite_series);
   CHECK(r.rows > 10);
+}
+
+void completes(const Outcome& r) {
+  completes_finite(r);
   const double s = r.summary["sin_phi_peak"].get<double>();
   CHECK(std::isfinite(s));
   CHECK(s > 0.0);
@@ -147,11 +152,7 @@ TEST_CASE("extreme: the paper's fixed-point solve diverges on a 12 x 24 grid and
 
 // A cyclic extreme: completes, nothing non-finite written, the guards quiet.
 void cyclic_completes(const Outcome& r) {
-  INFO(r.err);
-  REQUIRE(r.code == kExitOk);
-  CHECK(r.summary["status"] == "completed");
-  CHECK(r.finite_series);
-  CHECK(r.rows > 10);
+  completes_finite(r);
   CHECK(r.summary["pore_pressure_ratio_max"].get<double>() < 1.2);
 }
 
