@@ -534,7 +534,8 @@ std::string report_markdown(const json& r) {
   std::ostringstream s;
   const int n = r.value("realisation_count", 1);
   s << "# porebox reproduce: Table 6\n\n"
-    << "Mode: " << r["porebox_reproduce"].get<std::string>() << ". Wall time " << (r["wall_time_s"].is_number() ? fmt(r["wall_time_s"].get<double>(), 0) : std::string("n/a"))
+    << "Mode: " << r["porebox_reproduce"].get<std::string>() << (r.contains("scenes") ? ", scenes `" + r["scenes"].get<std::string>() + "`" : std::string())
+    << ". Wall time " << (r["wall_time_s"].is_number() ? fmt(r["wall_time_s"].get<double>(), 0) : std::string("n/a"))
     << " s. Made by `porebox reproduce`; every number below is read from the runs in this directory.";
   if (n > 1)
     s << " Each figure is the mean over " << n << " realisations (the scenes' seeds and " << n - 1

@@ -314,6 +314,7 @@ int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err)
     report["parallel_jobs"] = parallel;
     report["interrupted"] = !finished;
   }
+  report["scenes"] = opt.scenes_dir;
   write_file_atomic(dir + "/report.json", report.dump(2) + "\n");
   write_file_atomic(dir + "/report.md", report_markdown(report));
   if (!plot_note.empty()) out << "porebox reproduce: " << plot_note << "\n";

@@ -86,6 +86,7 @@ TEST_CASE("porebox reproduce --quick: nine tests - report - plots - roses and fr
   std::ifstream in(out + "/report.json");
   const json r = json::parse(in);
   REQUIRE(r["tests"].size() == 9);
+  CHECK(r["scenes"] == "scenes/paper");  // the paper's system unless --scenes says otherwise
   for (const auto& t : r["tests"]) {
     CHECK(t["status"] == "completed");
     CHECK(t["sin_phi_peak"].get<double>() > 0.2);
