@@ -3,12 +3,12 @@
 // verification scenes and the benchmarks advance an assembly through it; a stage says
 // what moves its platens, what loads its boundary and what it reads, and the step runs
 // the phases in this order:
-//   0. motion          platen speeds from what the last step measured (servos)
+//   0. motion          platen speeds from what the last step measured (servos, cycles)
 //   1. pairs           Box2D's broad phase: pairs whose fattened boxes overlap
 //   2. contact forces  the spring law on this step's positions, every pair
 //   3. fluid forces    cells <- grains, pressure solve, buoyancy, drag, the membrane's
 //                      pore push (only when the stage has a pore fluid)
-//   4. boundary loads  the cell pressure on the membrane, the area servo
+//   4. boundary loads  the cell pressure on the membrane, the area servo, the end caps
 //      observe         the stage reads this step's forces at this step's positions
 //   5. damping         local damping on each body's total force
 //   6. integrate       the disks' rotation; Box2D's step (translation, membrane links)
