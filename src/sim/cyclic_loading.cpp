@@ -16,7 +16,6 @@ namespace {
 double finite_or_nan(double v) { return std::isfinite(v) ? v : NAN; }
 json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
-double top_stress(const Assembly& a) { return wall_load(*a.world, a.top) * specimen_height(a) / specimen_area(a); }
 
 }  // namespace
 
@@ -86,20 +85,24 @@ double CyclicLoading::deviator_target(double t) const {
   return 2.0 * c_.csr * sigma3_eff0_ * std::sin(2.0 * kPi * c_.frequency * t);
 }
 
-void CyclicLoading::drive(Assembly& a, double dt) const {
+void CyclicLoading::drive(Assembly& a, double dt) {
   DemWorld& w = *a.world;
+  // The specimen's height and area for this step's measures: nothing moves before the
+  // step integrates.
+  height_ = specimen_height(a);
+  area_ = specimen_area(a);
   const Vec2 n = w.wall_normal(a.top);  // into the specimen
   double v = 0;                         // along n
   if (c_.control == CyclicControl::strain) {
     // The platen to where the imposed strain is at the end of this step.
-    const double strain_now = (H0_ - specimen_height(a)) / H0_;
+    const double strain_now = (H0_ - height_) / H0_;
     const double target = c_.strain_amplitude * std::sin(2.0 * kPi * c_.frequency * (a.time + dt));
     v = (target - strain_now) * H0_ / dt;
   } else {
     // The platen carries the compression and the seating load: q_target - end pull.
     const double q = deviator_target(a.time + dt);
     const double target = std::max(q, 0.0) + seating_;
-    const double width = specimen_area(a) / specimen_height(a);
+    const double width = area_ / height_;
     const WallServo servo{c_.servo_gain, kn_wall_, c_.max_strain_rate * H0_};
     v = servo.speed(target - s_.platen_stress, width, s_.platen_contacts, dt);
   }
@@ -108,7 +111,7 @@ void CyclicLoading::drive(Assembly& a, double dt) const {
 }
 
 void CyclicLoading::pull_end_caps(Assembly& a, double dt) {
-  const double width = specimen_area(a) / specimen_height(a);
+  const double width = area_ / height_;
   if (c_.control == CyclicControl::stress) {
     // The pull the target asks for over W, on the length of the upper end the caps
     // act on (their 45-degree limits; the last step's, W at first).
@@ -118,7 +121,7 @@ void CyclicLoading::pull_end_caps(Assembly& a, double dt) {
     // Integral control of the platen's seating load: pull harder while the specimen
     // leaves the platen, let go while the platen pushes; never a push, never more than
     // the cell pressure (the beads would leave the grains).
-    s_.end_pull += dt / c_.end_cap_time * (top_stress(a) - seating_);
+    s_.end_pull += dt / c_.end_cap_time * (wall_load(*a.world, a.top) * height_ / area_ - seating_);
     s_.end_pull = std::clamp(s_.end_pull, -sigma3_eff0_, -seating_);
   }
   const DemWorld& w = *a.world;
@@ -129,12 +132,13 @@ void CyclicLoading::pull_end_caps(Assembly& a, double dt) {
 
 double CyclicLoading::deviator(const Assembly& a) const {
   // The caps' force on the top end is upward (> 0) for a pull: it takes from the axial load.
-  return wall_deviator(a) - s_.top_force * specimen_height(a) / specimen_area(a);
+  const double load = 0.5 * (wall_load(*a.world, a.top) + wall_load(*a.world, a.bottom));
+  return load * height_ / area_ - s_.top_force * height_ / area_;
 }
 
 void CyclicLoading::observe(const Assembly& a, double strain, double u, double p_eff) {
   // What the platen's servo reads at the next step (kept, so a resumed run reads it too).
-  s_.platen_stress = top_stress(a);
+  s_.platen_stress = wall_load(*a.world, a.top) * height_ / area_;
   s_.platen_contacts = wall_contacts(*a.world, a.top);
   const double n = cycles(a.time);
   const int cycle = int(std::floor(n));

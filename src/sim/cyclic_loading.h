@@ -35,7 +35,7 @@ class CyclicLoading {
 
   // Phase 0: the top platen's speed for this step, from the last step's loads (as
   // observe() kept them).
-  void drive(Assembly& a, double dt) const;
+  void drive(Assembly& a, double dt);
   // Phase 4: the end caps' pull (<= 0 Pa) on the beads between grains and platens,
   // updated from the platen's load (strain control) or the target (stress control).
   void pull_end_caps(Assembly& a, double dt);
@@ -85,6 +85,7 @@ class CyclicLoading {
   Cyclic c_;
   double sigma3_eff0_, H0_, kn_wall_;
   double seating_;  // Pa, the platen's least load (over W)
+  double height_ = 0, area_ = 0;  // m, m^2: this step's specimen, measured by drive()
   State s_;
 };
 
