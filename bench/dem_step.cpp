@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "sim/fluid_coupling.h"
+#include "sim/membrane_load.h"
 #include "sim/step.h"
 #include "specimen/measure.h"
 #include "sim/run_guard.h"
@@ -37,7 +38,22 @@ namespace {
 struct CaseTime {
   double ns = 0;                    // per particle-step
   double contacts_per_particle = 0;  // touching pairs (walls included) over particles, at the end
-  double load_ns = 0;  // per particle-step in the membrane's load: FluidCoupling::step with fluid, else apply_confining_pressure
+  double load_ns = 0;  // per particle-step in the fluid phase and the membrane's load
+  StepTimes phases;    // ns per particle-step in each phase of the step
+};
+
+// The cell pressure on several rings side by side (the scaling case's copies).
+class RingsLoad : public Part {
+ public:
+  explicit RingsLoad(const std::vector<MembraneRing>& rings) : rings_(rings) {}
+  const char* name() const override { return "rings' load"; }
+  unsigned hooks() const override { return boundary; }
+  void on_boundary(StepContext& ctx) override {
+    for (const MembraneRing& ring : rings_) apply_confining_pressure(*ctx.a.world, ring, 100e3);
+  }
+
+ private:
+  const std::vector<MembraneRing>& rings_;
 };
 
 CaseTime run_case(const Scene& scene, const SpecimenState& spec, double dt, int steps, bool shear, const Fluid* fluid) {
@@ -53,22 +69,22 @@ CaseTime run_case(const Scene& scene, const SpecimenState& spec, double dt, int 
   // steps): at a step above the case's own stable one the grains fly apart and the
   // broad phase's pair search is what gets timed.
   StepTimes times;
-  StepPhases phases;
-  phases.stage = "bench";
-  phases.times = &times;
-  if (fluid) {
-    phases.fluid = &coupling;
-    phases.cell_pressure = 100e3;
-  } else {
-    phases.boundary = [](Assembly& s) { apply_confining_pressure(*s.world, s.ring, 100e3); };
-  }
+  MembraneLoad membrane;
+  Stage stage;
+  stage.name = "bench";
+  stage.parts.push_back(&membrane);
+  stage.times = &times;
+  stage.fluid = fluid ? &coupling : nullptr;
+  stage.sigma3 = stage.cell_pressure = 100e3;
+  StepContext ctx(a);
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
-  for (int s = 0; s < steps; ++s)
-    step(a, phases, (s + 1) % 100 == 0 || s + 1 == steps);  // records as the shear loop: for the guards (and the count at the end)
+  for (int s = 0; s < steps; ++s) step(stage, ctx, s + 1 == steps);  // records as the shear loop (and the count at the end)
   const double secs = std::chrono::duration<double>(Clock::now() - t0).count();
-  return {1e9 * secs / (double(steps) * bodies), double(w.contacts().size()) / bodies,
-          1e9 * times.loads / (double(steps) * bodies)};
+  const double per = 1e9 / (double(steps) * bodies);
+  CaseTime c{per * secs, double(w.contacts().size()) / bodies, per * (times.fluid_forces + times.boundary_loads), times};
+  StepTimes::fields(c.phases, [per](const char*, double& t) { t *= per; });
+  return c;
 }
 
 // The packing as a LAMMPS data file (atom_style hybrid sphere bond: grains and
@@ -87,7 +103,7 @@ void export_lammps(const SpecimenState& spec, const std::vector<std::vector<int>
   DemWorld& w = *a.world;
   w.begin_step();
   for (const auto& beads : rings) {
-    const MembraneRing ring{beads, spec.bead_radius, spec.spacing, spec.link_length, {}};
+    const MembraneRing ring{beads, spec.bead_radius, spec.spacing, spec.link_length};
     apply_confining_pressure(w, ring, 100e3);
   }
   std::vector<int> lammps_id(spec.bodies.size(), 0);
@@ -221,14 +237,14 @@ void scaling(const SpecimenState& spec, const Scene& scene, double dt, int steps
       w.set_damping_relative_to_neighbours(scene.damping.shear_frame == ShearFrame::neighbours);
       particles[size] = 0;
       for (int id = 0; id < w.size(); ++id) particles[size] += w.alive(id) && w.kind(id) != Kind::wall;
-      StepPhases phases;
-      phases.stage = "bench scaling";
-      phases.check_every = 0;
-      phases.boundary = [&](Assembly& s) {
-        for (const MembraneRing& ring : rings) apply_confining_pressure(*s.world, ring, 100e3);
-      };
+      RingsLoad load(rings);
+      Stage stage;
+      stage.name = "bench scaling";
+      stage.parts.push_back(&load);
+      stage.check_every = 0;
+      StepContext ctx(a);
       const auto t0 = std::chrono::steady_clock::now();
-      for (int s = 0; s < steps; ++s) step(a, phases, s + 1 == steps);  // contacts per particle counted after the last
+      for (int s = 0; s < steps; ++s) step(stage, ctx, s + 1 == steps);  // contacts per particle counted after the last
       const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       ns[size].push_back(1e9 * secs / (double(steps) * particles[size]));
       contacts_per_particle[size] = double(w.contacts().size()) / particles[size];
@@ -255,12 +271,15 @@ void write_overlay_state(const SpecimenState& spec, const Scene& scene, double d
   Fluid paper;
   FluidCoupling coupling;
   coupling.fluid = std::make_unique<PoreFluid>(paper, scene.grains.bulk_modulus, median_diameter(a), void_ratio(a));
-  StepPhases phases;
-  phases.stage = "overlay state";
-  phases.check_every = 0;
-  phases.fluid = &coupling;
-  phases.cell_pressure = 100e3;
-  for (int s = 0; s < steps; ++s) step(a, phases, true);
+  MembraneLoad membrane;
+  Stage stage;
+  stage.name = "overlay state";
+  stage.parts.push_back(&membrane);
+  stage.check_every = 0;
+  stage.fluid = &coupling;
+  stage.sigma3 = stage.cell_pressure = 100e3;
+  StepContext ctx(a);
+  for (int s = 0; s < steps; ++s) step(stage, ctx, true);
   const double rb = a.ring.bead_radius;
   double x0 = INFINITY, x1 = -INFINITY;
   for (int b : a.ring.beads) {
@@ -318,17 +337,18 @@ int main(int argc, char** argv) {
     Scene sc = scene;
     if (c.fluid) sc.fluid = *c.fluid; else sc.fluid.reset();
     const double dt_case = c.fluid ? std::min(dt, choose_time_step(sc, argv[2])) : dt;
-    std::vector<double> t, load;
-    double contacts_per_particle = 0;
-    for (int r = 0; r < repeats; ++r) {
-      const CaseTime ct = run_case(scene, spec, dt_case, steps, c.shear, c.fluid);
-      t.push_back(ct.ns);
-      load.push_back(ct.load_ns);
-      contacts_per_particle = ct.contacts_per_particle;
-    }
-    std::sort(t.begin(), t.end());
+    std::vector<CaseTime> runs;
+    for (int r = 0; r < repeats; ++r) runs.push_back(run_case(scene, spec, dt_case, steps, c.shear, c.fluid));
+    std::sort(runs.begin(), runs.end(), [](const CaseTime& x, const CaseTime& y) { return x.ns < y.ns; });
+    std::vector<double> load;
+    for (const CaseTime& r : runs) load.push_back(r.load_ns);
     std::sort(load.begin(), load.end());
     std::printf("case %s ns_per_particle_step min %.1f median %.1f dt %.3g contacts_per_particle %.2f load_ns %.2f\n",
-                c.name, t.front(), t[t.size() / 2], dt_case, contacts_per_particle, load[load.size() / 2]);
+                c.name, runs.front().ns, runs[runs.size() / 2].ns, dt_case, runs.back().contacts_per_particle,
+                load[load.size() / 2]);
+    // The step by phase, ns per particle-step, of the fastest repeat.
+    std::printf("phases %s", c.name);
+    StepTimes::fields(runs.front().phases, [](const char* name, double ns) { std::printf(" %s=%.1f", name, ns); });
+    std::printf("\n");
   }
 }

@@ -169,6 +169,12 @@ class DemWorld {
     double inv_dt0 = 0;                  // 1/s
     std::vector<double> link_impulses;   // 3 per link, N s
     std::vector<double> link_forces;     // 2 per link (on body b), N; empty = none yet
+    template <class V>
+    void fields(V& v) {
+      v("inv_dt0", inv_dt0);
+      v("link_impulses", link_impulses);
+      v("link_forces", link_forces);
+    }
   };
   SolverState solver_state() const;
   void set_solver_state(const SolverState& s);  // after the links exist

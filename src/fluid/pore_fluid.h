@@ -24,6 +24,17 @@ struct FluidState {
   std::vector<double> factored;  // the pressure matrix whose factors the solver keeps (empty: none)
   bool first = true;
   double max_balance = 0;
+  template <class V>
+  void fields(V& v) {
+    v("present", present);
+    v("u", u);
+    v("u_star", u_star);
+    v("n1", n1);
+    v("pore1", pore1);
+    v("factored", factored);
+    v("first", first);
+    v("max_balance", max_balance);
+  }
 };
 
 class PoreFluid {

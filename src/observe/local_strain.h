@@ -17,6 +17,12 @@ namespace porebox {
 
 struct BodyPose {
   double x = 0, y = 0, angle = 0;  // m, m, rad
+  template <class V>
+  void fields(V& v) {
+    v("x", x);
+    v("y", y);
+    v("angle", angle);
+  }
 };
 
 std::vector<BodyPose> poses(const DemWorld& w);  // every body's current pose, by id

@@ -69,11 +69,11 @@ Snapshots::Snapshots(const Scene& scene, std::string dir, std::vector<BodyPose> 
   record_["frames"] = json::array();
 }
 
-Snapshots::Snapshots(const Scene& scene, std::string dir, const SnapshotState& saved)
-    : scene_(scene), dir_(std::move(dir)), reference_(saved.reference), fabric_at_(saved.fabric_left),
-      frame_at_(saved.frames_left), record_(json::parse(saved.record)) {
-  if (!fabric_at_.empty()) std::filesystem::create_directories(dir_ + "/fabric");
-  if (!frame_at_.empty()) std::filesystem::create_directories(dir_ + "/frames");
+void Snapshots::restore(const SnapshotState& saved) {
+  reference_ = saved.reference;
+  fabric_at_ = saved.fabric_left;
+  frame_at_ = saved.frames_left;
+  record_ = json::parse(saved.record);
 }
 
 SnapshotState Snapshots::state() const { return {reference_, fabric_at_, frame_at_, record_.dump()}; }

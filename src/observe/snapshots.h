@@ -20,6 +20,13 @@ struct SnapshotState {
   std::vector<BodyPose> reference;
   std::vector<double> fabric_left, frames_left;  // targets still to take
   std::string record;                            // JSON of those taken
+  template <class V>
+  void fields(V& v) {
+    v("reference", reference);
+    v("fabric_left", fabric_left);
+    v("frames_left", frames_left);
+    v("record", record);
+  }
 };
 
 // Axial strains at which something is taken: `t` up to `end`, sorted, without repeats.
@@ -28,8 +35,8 @@ std::vector<double> strain_targets(std::vector<double> t, double end);
 class Snapshots {
  public:
   Snapshots(const Scene& scene, std::string dir, std::vector<BodyPose> reference);
-  Snapshots(const Scene& scene, std::string dir, const SnapshotState& saved);  // resumed
   SnapshotState state() const;
+  void restore(const SnapshotState& saved);  // a resumed run's
   // At this step's positions and forces; `at`: the axial strain, or the cycles of a
   // cyclic test (shear.cyclic.frames_at_cycles; `strain` is then its axial strain);
   // `last`: the final step of the test.

@@ -194,27 +194,13 @@ VtkOutput::VtkOutput(const Scene& scene, std::string dir)
   std::vector<double> t = params_.at_strains;
   if (params_.interval_strain > 0)
     for (int k = 0; k * params_.interval_strain <= end + 1e-12; ++k) t.push_back(k * params_.interval_strain);
-  strain_at_ = strain_targets(t, end);
+  s_.strain_targets = strain_targets(t, end);
   std::filesystem::create_directories(dir_);
-}
-
-VtkOutput::VtkOutput(const Scene& scene, std::string dir, const std::string& saved)
-    : scene_(scene), params_(*scene.vtk), dir_(std::move(dir) + "/vtk") {
-  const json s = json::parse(saved);
-  strain_at_ = s.at("strain_targets").get<std::vector<double>>();
-  for (const json& f : s.at("frames")) frames_.push_back({f.at(0).get<double>(), f.at(1).get<double>(), f.at(2).get<long long>()});
-  std::filesystem::create_directories(dir_);
-}
-
-std::string VtkOutput::state() const {
-  json frames = json::array();
-  for (const Frame& f : frames_) frames.push_back({f.time, f.strain, f.step});
-  return json{{"strain_targets", strain_at_}, {"frames", frames}}.dump();
 }
 
 bool VtkOutput::strain_due(double strain, bool last) const {
-  return !strain_at_.empty() &&
-         (strain >= strain_at_.front() - 1e-12 || (last && strain_at_.front() >= scene_.shear->axial_strain_end - 1e-9));
+  return !s_.strain_targets.empty() &&
+         (strain >= s_.strain_targets.front() - 1e-12 || (last && s_.strain_targets.front() >= scene_.shear->axial_strain_end - 1e-9));
 }
 
 bool VtkOutput::due(double strain, long long step, bool last) const {
@@ -224,15 +210,15 @@ bool VtkOutput::due(double strain, long long step, bool last) const {
 void VtkOutput::take(const Assembly& a, const PoreFluid* fluid, const std::vector<BodyPose>& reference, double strain,
                      double sigma3, bool last) {
   if (!due(strain, a.steps, last)) return;
-  while (strain_due(strain, last)) strain_at_.erase(strain_at_.begin());  // one frame for every target passed
-  const int k = int(frames_.size());
+  while (strain_due(strain, last)) s_.strain_targets.erase(s_.strain_targets.begin());  // one frame for every target passed
+  const int k = int(s_.frames.size());
   const DemWorld& w = *a.world;
   write_file_atomic(dir_ + "/" + frame_file("bodies", k, "vtu"), bodies_file(a, fluid, reference, a.time, strain, a.steps));
   if (params_.contacts) write_file_atomic(dir_ + "/" + frame_file("contacts", k, "vtp"), contacts_file(w, a.time, strain, a.steps));
   if (params_.pore_grid && fluid)
     write_file_atomic(dir_ + "/" + frame_file("pore_grid", k, "vtr"), pore_grid_file(*fluid, sigma3, a.time, strain, a.steps));
   if (params_.walls) write_file_atomic(dir_ + "/" + frame_file("walls", k, "vtp"), walls_file(w, a.time, strain, a.steps));
-  frames_.push_back({a.time, strain, a.steps});
+  s_.frames.push_back({a.time, strain, a.steps});
   write_collections();
 }
 
@@ -247,7 +233,7 @@ void VtkOutput::write_collections() const {
                            Kind{"pore_grid", "vtr", grid}, Kind{"walls", "vtp", params_.walls}}) {
     if (!kind.on) continue;
     std::vector<PvdEntry> entries;
-    for (std::size_t k = 0; k < frames_.size(); ++k) entries.push_back({frames_[k].time, frame_file(kind.name, int(k), kind.ext)});
+    for (std::size_t k = 0; k < s_.frames.size(); ++k) entries.push_back({s_.frames[k].time, frame_file(kind.name, int(k), kind.ext)});
     write_file_atomic(dir_ + "/" + kind.name + ".pvd", pvd_text(entries));
   }
 }

@@ -13,6 +13,7 @@
 // each file's field data holds TimeValue, axial_strain and step. Every file is written
 // whole (temp file, rename) before the collections list it, so a run that stops (a
 // full disk included) leaves collections of complete files only.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -23,32 +24,47 @@
 
 namespace porebox {
 
+// What a checkpoint keeps: the strain targets left and the frames written.
+struct VtkState {
+  struct Frame {
+    double time = 0, strain = 0;  // s, -
+    std::int64_t step = 0;
+    template <class V>
+    void fields(V& v) {
+      v("time", time);
+      v("strain", strain);
+      v("step", step);
+    }
+  };
+  std::vector<double> strain_targets;  // -, sorted, still to take
+  std::vector<Frame> frames;
+  template <class V>
+  void fields(V& v) {
+    v("strain_targets", strain_targets);
+    v("frames", frames);
+  }
+};
+
 class VtkOutput {
  public:
-  VtkOutput(const Scene& scene, std::string dir);                            // a fresh shear
-  VtkOutput(const Scene& scene, std::string dir, const std::string& saved);  // resumed: state()
-  // What a checkpoint keeps: the strain targets left and the frames written (JSON).
-  std::string state() const;
+  VtkOutput(const Scene& scene, std::string dir);
+  VtkState state() const { return s_; }
+  void restore(const VtkState& saved) { s_ = saved; }  // a resumed run's
   // Whether take() at this step would write (it reads the contact records).
   bool due(double strain, long long step, bool last) const;
   // At this step's positions and forces.
   void take(const Assembly& a, const PoreFluid* fluid, const std::vector<BodyPose>& reference, double strain,
             double sigma3, bool last);
-  int frames() const { return int(frames_.size()); }
+  int frames() const { return int(s_.frames.size()); }
 
  private:
-  struct Frame {
-    double time = 0, strain = 0;
-    long long step = 0;
-  };
   bool strain_due(double strain, bool last) const;
   void write_collections() const;
 
   const Scene& scene_;
   const Vtk& params_;
   std::string dir_;
-  std::vector<double> strain_at_;  // sorted targets still to take
-  std::vector<Frame> frames_;
+  VtkState s_;
 };
 
 }  // namespace porebox

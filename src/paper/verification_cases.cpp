@@ -34,16 +34,17 @@ CollisionResult head_on_collision(const CollisionCase& c) {
   CollisionResult out;
   out.dt = c.dt_fraction * critical_time_step(w.mass(a), c.kn, 0.0);
   s.dt = out.dt;
-  StepPhases free_flight;  // no boundary, no guards: the closed form is the check
-  free_flight.stage = "two disks";
+  Stage free_flight;  // no parts, no guards: the closed form is the check
+  free_flight.name = "two disks";
   free_flight.check_every = 0;
+  StepContext ctx(s);
   // Contact from the step the gap turns negative to the step it turns positive again,
   // each crossing placed by linear interpolation of the gap between the two steps
   // (a count of steps would quantise the duration to dt).
   const double limit = 100 * (collision_duration_exact(c) + 2 * gap / c.speed) / out.dt;
   double g_prev = w.position(b).x - w.position(a).x - 2 * r, t = 0, t_in = NAN;
   for (long long k = 0; k < limit; ++k) {
-    step(s, free_flight, true);
+    step(free_flight, ctx, true);
     ++out.steps;
     t += out.dt;
     const double g = w.position(b).x - w.position(a).x - 2 * r;

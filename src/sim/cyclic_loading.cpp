@@ -4,7 +4,11 @@
 #include <cmath>
 
 #include "base/constants.h"
+#include "base/state_fields.h"
 #include "observe/fabric.h"
+#include "observe/record_json.h"
+#include "sim/fluid_coupling.h"
+#include "sim/snapshot_part.h"
 #include "specimen/measure.h"
 #include "specimen/membrane.h"
 #include "specimen/servo.h"
@@ -14,95 +18,40 @@ namespace porebox {
 namespace {
 
 double finite_or_nan(double v) { return std::isfinite(v) ? v : NAN; }
-json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-
 
 }  // namespace
 
-CyclicLoading::CyclicLoading(const Cyclic& c, double sigma3, double H0, double kn_wall)
-    : c_(c), sigma3_eff0_(sigma3), H0_(H0), kn_wall_(kn_wall), seating_(c.seating * sigma3) {
+CyclicLoading::CyclicLoading(const Cyclic& c, double sigma3, double H0, double kn_wall, SnapshotPart& snapshots)
+    : c_(c), sigma3_eff0_(sigma3), H0_(H0), kn_wall_(kn_wall), seating_(c.seating * sigma3), snapshots_(snapshots) {
   s_.end_pull = -seating_;
 }
 
-CyclicLoading::CyclicLoading(const Cyclic& c, double sigma3, double H0, double kn_wall, const std::string& saved)
-    : CyclicLoading(c, sigma3, H0, kn_wall) {
-  const json j = json::parse(saved);
-  s_.end_pull = j.at("end_pull").get<double>();
-  s_.top_force = j.at("top_force").get<double>();
-  s_.top_extent = j.at("top_extent").get<double>();
-  s_.platen_stress = j.at("platen_stress").get<double>();
-  s_.platen_contacts = j.at("platen_contacts").get<int>();
-  s_.ru_filtered = j.at("ru_filtered").get<double>();
-  s_.p_filtered = j.at("p_filtered").get<double>();
-  s_.last_time = j.at("last_time").get<double>();
-  s_.cycle = j.at("cycle").get<int>();
-  auto num = [&](const char* k) { return j.at(k).is_null() ? NAN : j.at(k).get<double>(); };
-  s_.strain_min = j.at("strain_min").is_null() ? INFINITY : num("strain_min");
-  s_.strain_max = j.at("strain_max").is_null() ? -INFINITY : num("strain_max");
-  s_.cycle_ru_max = j.at("cycle_ru_max").is_null() ? -INFINITY : num("cycle_ru_max");
-  s_.cycle_p_min = j.at("cycle_p_min").is_null() ? INFINITY : num("cycle_p_min");
-  s_.ru_max = j.at("ru_max").is_null() ? -INFINITY : num("ru_max");
-  s_.p_min = j.at("p_min").is_null() ? INFINITY : num("p_min");
-  s_.n_ru = num("n_ru");
-  s_.n_strain = num("n_strain");
-  s_.pending_ru = j.at("pending_ru").get<bool>();
-  s_.pending_strain = j.at("pending_strain").get<bool>();
-  s_.state_ru = j.at("state_ru");
-  s_.state_strain = j.at("state_strain");
-  s_.per_cycle = j.at("per_cycle");
-  s_.stop_reason = j.at("stop_reason").get<std::string>();
-}
+std::string CyclicLoading::state() const { return encode_fields(s_); }
 
-std::string CyclicLoading::state() const {
-  // Infinite extremes (nothing seen yet) are written as null; JSON has no infinity.
-  json j = {{"end_pull", s_.end_pull},
-            {"top_force", s_.top_force},
-            {"top_extent", s_.top_extent},
-            {"platen_stress", s_.platen_stress},
-            {"platen_contacts", s_.platen_contacts},
-            {"ru_filtered", s_.ru_filtered},
-            {"p_filtered", s_.p_filtered},
-            {"last_time", s_.last_time},
-            {"cycle", s_.cycle},
-            {"strain_min", number_or_null(s_.strain_min)},
-            {"strain_max", number_or_null(s_.strain_max)},
-            {"cycle_ru_max", number_or_null(s_.cycle_ru_max)},
-            {"cycle_p_min", number_or_null(s_.cycle_p_min)},
-            {"ru_max", number_or_null(s_.ru_max)},
-            {"p_min", number_or_null(s_.p_min)},
-            {"n_ru", number_or_null(s_.n_ru)},
-            {"n_strain", number_or_null(s_.n_strain)},
-            {"pending_ru", s_.pending_ru},
-            {"pending_strain", s_.pending_strain},
-            {"state_ru", s_.state_ru},
-            {"state_strain", s_.state_strain},
-            {"per_cycle", s_.per_cycle},
-            {"stop_reason", s_.stop_reason}};
-  return j.dump(-1, ' ', false, json::error_handler_t::strict);
+void CyclicLoading::restore(const std::string& bytes, const std::string& file) {
+  decode_fields(bytes, s_, file, "checkpoint (cyclic loading)");
 }
 
 double CyclicLoading::deviator_target(double t) const {
   return 2.0 * c_.csr * sigma3_eff0_ * std::sin(2.0 * kPi * c_.frequency * t);
 }
 
-void CyclicLoading::drive(Assembly& a, double dt) {
+void CyclicLoading::on_motion(StepContext& ctx) {
+  Assembly& a = ctx.a;
   DemWorld& w = *a.world;
-  // The specimen's height and area for this step's measures: nothing moves before the
-  // step integrates.
-  height_ = specimen_height(a);
-  area_ = specimen_area(a);
+  const double dt = a.dt;
   const Vec2 n = w.wall_normal(a.top);  // into the specimen
   double v = 0;                         // along n
   if (c_.control == CyclicControl::strain) {
     // The platen to where the imposed strain is at the end of this step.
-    const double strain_now = (H0_ - height_) / H0_;
+    const double strain_now = (H0_ - ctx.m.height) / H0_;
     const double target = c_.strain_amplitude * std::sin(2.0 * kPi * c_.frequency * (a.time + dt));
     v = (target - strain_now) * H0_ / dt;
   } else {
     // The platen carries the compression and the seating load: q_target - end pull.
     const double q = deviator_target(a.time + dt);
     const double target = std::max(q, 0.0) + seating_;
-    const double width = area_ / height_;
+    const double width = ctx.m.area / ctx.m.height;
     const WallServo servo{c_.servo_gain, kn_wall_, c_.max_strain_rate * H0_};
     v = servo.speed(target - s_.platen_stress, width, s_.platen_contacts, dt);
   }
@@ -110,8 +59,10 @@ void CyclicLoading::drive(Assembly& a, double dt) {
   w.set_wall_velocity(a.bottom, 0, 0);
 }
 
-void CyclicLoading::pull_end_caps(Assembly& a, double dt) {
-  const double width = area_ / height_;
+void CyclicLoading::on_boundary(StepContext& ctx) {
+  Assembly& a = ctx.a;
+  const double dt = a.dt;
+  const double width = ctx.m.area / ctx.m.height;
   if (c_.control == CyclicControl::stress) {
     // The pull the target asks for over W, on the length of the upper end the caps
     // act on (their 45-degree limits; the last step's, W at first).
@@ -121,33 +72,36 @@ void CyclicLoading::pull_end_caps(Assembly& a, double dt) {
     // Integral control of the platen's seating load: pull harder while the specimen
     // leaves the platen, let go while the platen pushes; never a push, never more than
     // the cell pressure (the beads would leave the grains).
-    s_.end_pull += dt / c_.end_cap_time * (wall_load(*a.world, a.top) * height_ / area_ - seating_);
+    s_.end_pull += dt / c_.end_cap_time * (wall_load(*a.world, a.top) * ctx.m.height / ctx.m.area - seating_);
     s_.end_pull = std::clamp(s_.end_pull, -sigma3_eff0_, -seating_);
   }
   const DemWorld& w = *a.world;
   const double y_mid = 0.5 * (w.position(a.top).y + w.position(a.bottom).y);
-  s_.top_force = apply_end_cap_pressure(*a.world, a.ring, s_.end_pull, y_mid);
+  s_.top_force = apply_end_cap_pressure(*a.world, a.ring, ctx.m.boundary, s_.end_pull, y_mid);
   if (s_.end_pull != 0) s_.top_extent = -s_.top_force / s_.end_pull;
 }
 
-double CyclicLoading::deviator(const Assembly& a) const {
+double CyclicLoading::deviator(const StepContext& ctx) const {
   // The caps' force on the top end is upward (> 0) for a pull: it takes from the axial load.
+  const Assembly& a = ctx.a;
   const double load = 0.5 * (wall_load(*a.world, a.top) + wall_load(*a.world, a.bottom));
-  return load * height_ / area_ - s_.top_force * height_ / area_;
+  return load * ctx.m.height / ctx.m.area - s_.top_force * ctx.m.height / ctx.m.area;
 }
 
-void CyclicLoading::observe(const Assembly& a, double strain, double u, double p_eff) {
+void CyclicLoading::on_observe(StepContext& ctx) {
+  const Assembly& a = ctx.a;
+  const double strain = ctx.strain;
+  const double u = mean_pore_pressure(ctx);
+  double p_eff = ctx.sigma3 + 0.5 * deviator(ctx) - u;
+  if (capture_due()) capture(ctx, u, p_eff);  // this step kept its contact records
   // What the platen's servo reads at the next step (kept, so a resumed run reads it too).
-  s_.platen_stress = wall_load(*a.world, a.top) * height_ / area_;
+  s_.platen_stress = wall_load(*a.world, a.top) * ctx.m.height / ctx.m.area;
   s_.platen_contacts = wall_contacts(*a.world, a.top);
   const double n = cycles(a.time);
   const int cycle = int(std::floor(n));
   if (cycle > s_.cycle) {
-    s_.per_cycle.push_back({{"cycle", s_.cycle + 1},
-                            {"double_amplitude_strain", double_amplitude()},
-                            {"ru_max", s_.cycle_ru_max},
-                            {"mean_effective_stress_min_Pa", s_.cycle_p_min},
-                            {"contacts_at_end", double(a.world->contacts().size())}});
+    s_.per_cycle.push_back(
+        {s_.cycle + 1, double_amplitude(), s_.cycle_ru_max, s_.cycle_p_min, double(a.world->contacts().size())});
     s_.cycle = cycle;
     s_.strain_min = INFINITY;
     s_.strain_max = -INFINITY;
@@ -177,40 +131,58 @@ void CyclicLoading::observe(const Assembly& a, double strain, double u, double p
     s_.n_strain = n;
     s_.pending_strain = true;
   }
+  if (const char* why = end_reason(ctx)) {
+    s_.stop_reason = why;
+    ctx.last = ctx.stop = true;
+  }
 }
 
-std::vector<std::string> CyclicLoading::capture(const Assembly& a, double strain, double u, double p_eff) {
+void CyclicLoading::capture(const StepContext& ctx, double u, double p_eff) {
+  const Assembly& a = ctx.a;
   const Fabric f = measure_fabric(*a.world);
-  const json state = {{"cycles", cycles(a.time)},
-                      {"time_s", a.time},
-                      {"axial_strain", strain},
-                      {"ru", ru(u)},
-                      {"mean_effective_stress_Pa", p_eff},
-                      {"deviator_Pa", deviator(a)},
-                      {"contacts", f.contacts},
-                      {"coordination_number", coordination_number(a)},
-                      {"fabric_anisotropy", f.orientation.a},
-                      {"force_anisotropy", f.force.a}};
-  std::vector<std::string> moments;
+  const MomentRecord state{true,
+                           cycles(a.time),
+                           a.time,
+                           ctx.strain,
+                           ru(u),
+                           p_eff,
+                           deviator(ctx),
+                           f.contacts,
+                           coordination_number(a),
+                           f.orientation.a,
+                           f.force.a};
+  const PoreFluid* fluid = ctx.fluid ? ctx.fluid->fluid.get() : nullptr;
   if (s_.pending_ru) {
     s_.state_ru = state;
-    moments.push_back("liquefaction_ru");
+    snapshots_.snapshots().take_named(a, fluid, "liquefaction_ru", cycles(a.time), ctx.strain);
   }
   if (s_.pending_strain) {
     s_.state_strain = state;
-    moments.push_back("liquefaction_strain");
+    snapshots_.snapshots().take_named(a, fluid, "liquefaction_strain", cycles(a.time), ctx.strain);
   }
   s_.pending_ru = s_.pending_strain = false;
-  return moments;
 }
 
-const char* CyclicLoading::end_reason(const Assembly& a, double strain) const {
+const char* CyclicLoading::end_reason(const StepContext& ctx) const {
   if (capture_due()) return nullptr;  // the moment's state first
-  if (cycles(a.time) >= c_.cycles - 1e-12) return "cycles";
-  if (std::fabs(strain) >= c_.axial_strain_limit) return "axial_strain_limit";
+  if (cycles(ctx.a.time) >= c_.cycles - 1e-12) return "cycles";
+  if (std::fabs(ctx.strain) >= c_.axial_strain_limit) return "axial_strain_limit";
   if (c_.stop_at_liquefaction && liquefied()) return "liquefaction";
   return nullptr;
 }
+
+namespace {
+
+// A moment not reached is null in summary.json; `reached` is the record's own flag.
+template <class R>
+json moment_json(const R& m) {
+  if (!m.reached) return json(nullptr);
+  json j = record_json(m);
+  j.erase("reached");
+  return j;
+}
+
+}  // namespace
 
 void CyclicLoading::summarise(Summary& s, double time) const {
   s.cyclic_control = c_.control == CyclicControl::stress ? "stress" : "strain";
@@ -223,9 +195,9 @@ void CyclicLoading::summarise(Summary& s, double time) const {
   s.cycles_to_liquefaction_strain = s_.n_strain;
   s.pore_pressure_ratio_max = finite_or_nan(s_.ru_max);
   s.mean_effective_stress_min_Pa = finite_or_nan(s_.p_min);
-  s.state_at_liquefaction_ru = s_.state_ru;
-  s.state_at_liquefaction_strain = s_.state_strain;
-  s.per_cycle = s_.per_cycle;
+  s.state_at_liquefaction_ru = moment_json(s_.state_ru);
+  s.state_at_liquefaction_strain = moment_json(s_.state_strain);
+  s.per_cycle = records_json(s_.per_cycle);
 }
 
 }  // namespace porebox

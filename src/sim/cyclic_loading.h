@@ -4,7 +4,9 @@
 // measured by: the excess pore-pressure ratio ru = du / sigma3', the double-amplitude
 // axial strain of each cycle, the mean effective stress, and liquefaction by both
 // usual criteria (first ru >= ru_liquefaction, first double amplitude >=
-// strain_liquefaction).
+// strain_liquefaction). A part of the shear stage: its drive in phase 0, the end caps'
+// pull in phase 4 (after the membrane's load), its criteria and its end in observe
+// (before the recorders).
 //
 // The platens push only. Compression goes through the top platen; extension (q < 0)
 // through a pull on the end caps (membrane.h, apply_end_cap_pressure), as a triaxial
@@ -15,77 +17,144 @@
 //                   the end caps' pull while q < 0;
 //   strain control: the axial strain follows strain_amplitude sin(2 pi f t); the end
 //                   caps' pull keeps the seating load while the specimen extends.
+#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "observe/summary.h"
-#include "specimen/assembly.h"
+#include "sim/part.h"
 
 namespace porebox {
 
-class CyclicLoading {
+class SnapshotPart;
+
+class CyclicLoading : public Part {
  public:
-  CyclicLoading(const Cyclic& c, double sigma3, double H0, double kn_wall);
-  // A resumed run: the state a checkpoint kept (state()).
-  CyclicLoading(const Cyclic& c, double sigma3, double H0, double kn_wall, const std::string& saved);
-  std::string state() const;
+  // `snapshots`: where the moments of liquefaction get their rose and frame.
+  CyclicLoading(const Cyclic& c, double sigma3, double H0, double kn_wall, SnapshotPart& snapshots);
+  const char* name() const override { return "cyclic loading"; }
+  unsigned hooks() const override { return motion | boundary | observe; }
+  // A criterion met last step asks for this step's contacts (its moment's state), and
+  // the last step for its own.
+  bool needs_records(const StepContext& ctx) const override { return capture_due() || end_reason(ctx) != nullptr; }
+  // Phase 0: the top platen's speed for this step, from the last step's loads.
+  void on_motion(StepContext& ctx) override;
+  // Phase 4: the end caps' pull (<= 0 Pa) on the beads between grains and platens,
+  // updated from the platen's load (strain control) or the target (stress control).
+  void on_boundary(StepContext& ctx) override;
+  // The captures of a criterion met last step, the cycle count, ru, the cycle's strain
+  // extremes, the criteria (ru and p' averaged over 1% of a period), and the end.
+  void on_observe(StepContext& ctx) override;
+  bool has_state() const override { return true; }
+  std::string state() const override;
+  void restore(const std::string& bytes, const std::string& file) override;
 
   double cycles(double t) const { return c_.frequency * t; }
   double deviator_target(double t) const;  // Pa (stress control)
-
-  // Phase 0: the top platen's speed for this step, from the last step's loads (as
-  // observe() kept them).
-  void drive(Assembly& a, double dt);
-  // Phase 4: the end caps' pull (<= 0 Pa) on the beads between grains and platens,
-  // updated from the platen's load (strain control) or the target (stress control).
-  void pull_end_caps(Assembly& a, double dt);
   // The deviator the specimen carries this step, Pa: platen load and end caps over W.
-  double deviator(const Assembly& a) const;
+  double deviator(const StepContext& ctx) const;
   double end_cap_pressure() const { return s_.end_pull; }  // Pa
-
-  // After a step's forces: cycle count, ru, strain extremes of the cycle, criteria.
-  // u: mean pore pressure (Pa), p_eff: mean effective stress (Pa); ru and p' enter the
-  // extremes and the criterion averaged over 1% of a period.
-  void observe(const Assembly& a, double strain, double u, double p_eff);
   double ru(double u) const { return u / sigma3_eff0_; }
   double ru_filtered() const { return s_.ru_filtered; }  // what the criterion reads
   double double_amplitude() const { return s_.strain_max - s_.strain_min; }  // this cycle so far
-  // A criterion was met this step: the next step keeps its contact records so that
-  // capture() reads this moment's contacts and fabric (one step later).
-  bool capture_due() const { return s_.pending_ru || s_.pending_strain; }
-  // Returns the moments captured: "liquefaction_ru", "liquefaction_strain".
-  std::vector<std::string> capture(const Assembly& a, double strain, double u, double p_eff);
-  // Why the test ends at this step ("cycles", "axial_strain_limit", "liquefaction" when
-  // asked to stop there), or nullptr; stop() records it as stop_reason().
-  const char* end_reason(const Assembly& a, double strain) const;
-  void stop(const char* reason) { s_.stop_reason = reason; }
   const std::string& stop_reason() const { return s_.stop_reason; }
   bool liquefied() const { return s_.n_ru == s_.n_ru && s_.n_strain == s_.n_strain; }  // both met (not NaN)
 
   void summarise(Summary& s, double time) const;
 
  private:
+  // One completed cycle.
+  struct CycleRecord {
+    int cycle = 0;                          // from 1
+    double double_amplitude_strain = 0;     // -
+    double ru_max = 0;                      // -, filtered
+    double mean_effective_stress_min_Pa = 0;  // Pa, filtered
+    double contacts_at_end = 0;             // -
+    template <class V>
+    void fields(V& v) {
+      v("cycle", cycle);
+      v("double_amplitude_strain", double_amplitude_strain);
+      v("ru_max", ru_max);
+      v("mean_effective_stress_min_Pa", mean_effective_stress_min_Pa);
+      v("contacts_at_end", contacts_at_end);
+    }
+  };
+  // The specimen when a criterion was first met (one step later: its contact records).
+  struct MomentRecord {
+    bool reached = false;
+    double cycles = 0, time_s = 0, axial_strain = 0, ru = 0;  // -, s, -, -
+    double mean_effective_stress_Pa = 0, deviator_Pa = 0;     // Pa
+    int contacts = 0;
+    double coordination_number = 0, fabric_anisotropy = 0, force_anisotropy = 0;  // -
+    template <class V>
+    void fields(V& v) {
+      v("reached", reached);
+      v("cycles", cycles);
+      v("time_s", time_s);
+      v("axial_strain", axial_strain);
+      v("ru", ru);
+      v("mean_effective_stress_Pa", mean_effective_stress_Pa);
+      v("deviator_Pa", deviator_Pa);
+      v("contacts", contacts);
+      v("coordination_number", coordination_number);
+      v("fabric_anisotropy", fabric_anisotropy);
+      v("force_anisotropy", force_anisotropy);
+    }
+  };
   struct State {
     double end_pull = 0;                    // Pa, the end caps' extra pressure (<= 0)
     double top_force = 0;                   // N/m, its vertical resultant on the top end (> 0: up)
     double top_extent = 0;                  // m, the length of the upper end it acts on (0: not yet)
     double platen_stress = 0;               // Pa, the top platen's load over W at the last step
     int platen_contacts = 0;                // its contacts then
-    double ru_filtered = 0, p_filtered = 0;  // ru and p' (Pa) averaged over 1% of a period
-    double last_time = -1;                   // s, the last step's time
+    double ru_filtered = 0, p_filtered = 0;  // -, Pa: ru and p' averaged over 1% of a period
+    double last_time = -1;                  // s, the last step's time
     int cycle = 0;                          // current cycle, from 0
-    double strain_min = INFINITY, strain_max = -INFINITY;  // this cycle's axial strain extremes
-    double cycle_ru_max = -INFINITY, cycle_p_min = INFINITY;
-    double ru_max = -INFINITY, p_min = INFINITY;
+    double strain_min = INFINITY, strain_max = -INFINITY;  // -, this cycle's axial strain extremes
+    double cycle_ru_max = -INFINITY, cycle_p_min = INFINITY;  // -, Pa
+    double ru_max = -INFINITY, p_min = INFINITY;              // -, Pa
     double n_ru = NAN, n_strain = NAN;      // cycles at liquefaction by each criterion
-    bool pending_ru = false, pending_strain = false;
-    json state_ru, state_strain, per_cycle = json::array();
+    bool pending_ru = false, pending_strain = false;  // met last step: captured this step
+    MomentRecord state_ru, state_strain;
+    std::vector<CycleRecord> per_cycle;
     std::string stop_reason;
+    template <class V>
+    void fields(V& v) {
+      v("end_pull", end_pull);
+      v("top_force", top_force);
+      v("top_extent", top_extent);
+      v("platen_stress", platen_stress);
+      v("platen_contacts", platen_contacts);
+      v("ru_filtered", ru_filtered);
+      v("p_filtered", p_filtered);
+      v("last_time", last_time);
+      v("cycle", cycle);
+      v("strain_min", strain_min);
+      v("strain_max", strain_max);
+      v("cycle_ru_max", cycle_ru_max);
+      v("cycle_p_min", cycle_p_min);
+      v("ru_max", ru_max);
+      v("p_min", p_min);
+      v("n_ru", n_ru);
+      v("n_strain", n_strain);
+      v("pending_ru", pending_ru);
+      v("pending_strain", pending_strain);
+      v("state_ru", state_ru);
+      v("state_strain", state_strain);
+      v("per_cycle", per_cycle);
+      v("stop_reason", stop_reason);
+    }
   };
+  bool capture_due() const { return s_.pending_ru || s_.pending_strain; }
+  void capture(const StepContext& ctx, double u, double p_eff);
+  // Why the test ends at this step ("cycles", "axial_strain_limit", "liquefaction" when
+  // asked to stop there), or nullptr.
+  const char* end_reason(const StepContext& ctx) const;
+
   Cyclic c_;
   double sigma3_eff0_, H0_, kn_wall_;
   double seating_;  // Pa, the platen's least load (over W)
-  double height_ = 0, area_ = 0;  // m, m^2: this step's specimen, measured by drive()
+  SnapshotPart& snapshots_;
   State s_;
 };
 

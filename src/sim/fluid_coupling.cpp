@@ -12,7 +12,7 @@ double median_diameter(const Assembly& a) {
   return d.empty() ? 0.0 : d[d.size() / 2];
 }
 
-void FluidCoupling::step(Assembly& a, double sigma3) {
+void FluidCoupling::step(Assembly& a, const std::vector<Vec2>& inner) {
   DemWorld& w = *a.world;
   grains.resize(a.grains.size());
   for (std::size_t g = 0; g < a.grains.size(); ++g) {
@@ -34,33 +34,28 @@ void FluidCoupling::step(Assembly& a, double sigma3) {
   const double y0 = w.position(a.bottom).y, y1 = w.position(a.top).y;
   fluid->step(boundary, rb, x0, y0, x1, y1, grains, a.dt);
   for (std::size_t g = 0; g < a.grains.size(); ++g) w.add_force(a.grains[g], fluid->grain_fx()[g], fluid->grain_fy()[g]);
-  // Cell pressure in, pore pressure of the bead's cell out: sigma3 - u on each bead.
-  inner_points(w, a.ring, a.ring.scratch);
-  bead_pressure.resize(nb);
   // With the seepage drag the pressure is taken where it acts, at the boundary (the
   // beads' inner points), extended by the cell's gradient: the fluid's forces on the
   // solid then cancel. With the paper's Ergun drag, the bead's cell value (spec).
+  bead_pore_pressure.resize(nb);
   if (fluid->seepage_drag()) {
-    const std::vector<Vec2>& q = a.ring.scratch;
-    for (std::size_t i = 0; i < nb; ++i) bead_pressure[i] = sigma3 - fluid->pressure_extended_to(q[i].x, q[i].y);
+    for (std::size_t i = 0; i < nb; ++i) bead_pore_pressure[i] = fluid->pressure_extended_to(inner[i].x, inner[i].y);
   } else {
-    for (std::size_t i = 0; i < nb; ++i) bead_pressure[i] = sigma3 - fluid->pressure_at(boundary[i].x, boundary[i].y);
+    for (std::size_t i = 0; i < nb; ++i) bead_pore_pressure[i] = fluid->pressure_at(boundary[i].x, boundary[i].y);
   }
-  apply_membrane_pressures(w, a.ring, bead_pressure);
-  this->sigma3 = sigma3;
 }
 
-FluidCoupling::Forces FluidCoupling::forces_on_solid(const Assembly& a) const {
+FluidCoupling::Forces FluidCoupling::forces_on_solid(const Assembly& a, const std::vector<Vec2>& inner,
+                                                     const std::vector<double>& bead_load, double cell_pressure) const {
   Forces f;
   for (std::size_t g = 0; g < a.grains.size(); ++g) {
     f.grains_x += fluid->grain_fx()[g];
     f.grains_y += fluid->grain_fy()[g];
   }
-  const std::vector<Vec2>& q = a.ring.scratch;  // this step's inner points (step() laid them)
-  const std::size_t nb = bead_pressure.size();
+  const std::size_t nb = bead_load.size();
   for (std::size_t i = 0; i < nb; ++i) {
-    const double u = sigma3 - bead_pressure[i];
-    const Vec2 chord = q[(i + 1) % nb] - q[(i + nb - 1) % nb];
+    const double u = cell_pressure - bead_load[i];
+    const Vec2 chord = inner[(i + 1) % nb] - inner[(i + nb - 1) % nb];
     f.membrane_x += 0.5 * u * chord.y;
     f.membrane_y -= 0.5 * u * chord.x;
   }

@@ -10,6 +10,8 @@
 #include "sim/run_guard.h"
 #include "scene/scene_load.h"
 #include "specimen/servo.h"
+#include "sim/membrane_load.h"
+#include "sim/preparation_parts.h"
 #include "sim/step.h"
 #include "base/constants.h"
 
@@ -22,26 +24,24 @@ constexpr int kRowEvery = 500;         // steps between preparation.csv rows
 constexpr int kSettledChecks = 3;      // consecutive checks that must pass
 constexpr double kGenerationStressTolerance = 0.02;
 
-// One step of a preparation stage (sim/step.h). Contact records only where the stage
-// reads them: the checks every kCheckEvery steps, and `record` (the growth's last step).
-void advance(Assembly& a, const StepPhases& phases, bool record = false) {
-  step(a, phases, record || (a.steps + 1) % kCheckEvery == 0);
-  check_interrupt("preparation", a.steps, a.time);
+// One step of a preparation stage (sim/step.h). Contact records where the stage reads
+// them: the checks every kCheckEvery steps, and what its parts ask for.
+void advance(const Stage& stage, StepContext& ctx) {
+  step(stage, ctx);
+  check_interrupt("preparation", ctx.a.steps, ctx.a.time);
 }
 
-// The preparation's phases: `motion` for the platens, the cell pressure on the
-// membrane once there is one.
-StepPhases preparation_phases(const char* stage, std::function<void(Assembly&)> motion, double membrane_pressure,
-                              GuardLimits limits = {}) {
-  StepPhases p;
-  p.stage = stage;
-  p.motion = std::move(motion);
-  p.check_every = kCheckEvery;
-  p.limits = limits;
-  p.boundary = [membrane_pressure](Assembly& a) {
-    if (!a.ring.empty()) apply_confining_pressure(*a.world, a.ring, membrane_pressure);
-  };
-  return p;
+// A preparation stage: `motion` moves the walls or the radii, the membrane (once there
+// is one) carries the cell pressure.
+Stage preparation_stage(const char* name, Part& motion, MembraneLoad& membrane, double cell_pressure,
+                        GuardLimits limits = {}) {
+  Stage s;
+  s.name = name;
+  s.parts = {&motion, &membrane};
+  s.cell_pressure = cell_pressure;
+  s.check_every = kCheckEvery;
+  s.limits = limits;
+  return s;
 }
 
 void row(const StageIO& io, int stage, const Assembly& a, double sx, double sy, double friction) {
@@ -110,24 +110,6 @@ std::vector<Vec2> place(const std::vector<double>& radii, double shrink, double 
     }
   }
   return pos;
-}
-
-// A wall moves along its normal at the speed its servo asks for the stress it carried
-// last step (its load over `length`) against `target`, Pa.
-void drive_wall(DemWorld& w, int wall, const WallServo& servo, double target, double length, double dt) {
-  const double stress = wall_load(w, wall) / length;
-  const double v = servo.speed(target - stress, length, wall_contacts(w, wall), dt);
-  const Vec2 n = w.wall_normal(wall);
-  w.set_wall_velocity(wall, v * n.x, v * n.y);
-}
-
-// The four walls of the generation box close toward `pressure`.
-void servo_box(Assembly& a, const WallServo& servo, double pressure) {
-  DemWorld& w = *a.world;
-  const double width = w.position(a.right).x - w.position(a.left).x;
-  const double height = w.position(a.top).y - w.position(a.bottom).y;
-  for (int wall : {a.left, a.right, a.bottom, a.top})
-    drive_wall(w, wall, servo, pressure, (wall == a.left || wall == a.right) ? height : width, a.dt);
 }
 
 std::string settle_report(const Assembly& a, double sx, double sy, double target) {
@@ -206,26 +188,19 @@ std::vector<double> generate_box(const Scene& scene, double dt, double generatio
 void grow(const Scene& scene, const std::vector<double>& radii, double generation_friction, const StageIO& io,
           Assembly& a) {
   const Generation& gen = scene.generation;
-  DemWorld& w = *a.world;
   Progress bar(io.progress, "generation: growth");
-  const long long grow_steps = std::max<long long>(1, (long long)std::ceil(gen.growth_time / a.dt));
-  long long k = 0;
-  double f = 0;
-  const StepPhases growth = preparation_phases(
-      "generation",
-      [&](Assembly&) {
-        f = 1.0 / gen.shrink + (1.0 - 1.0 / gen.shrink) * double(k + 1) / double(grow_steps);
-        for (std::size_t g = 0; g < radii.size(); ++g) w.set_radius_keep_mass(a.grains[g], f * radii[g]);
-      },
-      0, GuardLimits{1.0});
-  for (; k < grow_steps; ++k) {
-    advance(a, growth, k + 1 == grow_steps);
+  RadiusGrowth growth(radii, gen.shrink, std::max<long long>(1, (long long)std::ceil(gen.growth_time / a.dt)));
+  MembraneLoad membrane;
+  const Stage stage = preparation_stage("generation", growth, membrane, 0, GuardLimits{1.0});
+  StepContext ctx(a);
+  for (; !growth.done(); growth.advance()) {
+    advance(stage, ctx);
     if (a.steps % kRowEvery == 0) {
       double sx, sy;
       box_stresses(a, sx, sy);
       row(io, 0, a, sx, sy, generation_friction);
     }
-    bar.update(a.steps, double(k + 1) / grow_steps, "radius " + std::to_string(int(100 * f)) + "%");
+    bar.update(a.steps, double(growth.step() + 1) / double(growth.steps()), "radius " + std::to_string(int(100 * growth.fraction())) + "%");
   }
   bar.done("grown to full radii");
   check_stability(a, "generation", {1.0});  // the growth's last steps, at the growth's bound
@@ -242,10 +217,12 @@ double settle_box(const Scene& scene, double generation_friction, const StageIO&
   int settled = 0;
   double sx = 0, sy = 0;
   const double t_end = a.time + gen.max_time;
-  const StepPhases settle =
-      preparation_phases("generation", [&](Assembly& s) { servo_box(s, box_servo, gen.pressure); }, 0);
+  BoxServo servo(box_servo, gen.pressure);
+  MembraneLoad membrane;
+  const Stage settle = preparation_stage("generation", servo, membrane, 0);
+  StepContext ctx(a);
   while (settled < kSettledChecks) {
-    advance(a, settle);
+    advance(settle, ctx);
     if (a.steps % kCheckEvery != 0) continue;
     box_stresses(a, sx, sy);
     const bool ok = std::fabs(sx - gen.pressure) < kGenerationStressTolerance * gen.pressure &&
@@ -299,17 +276,16 @@ void consolidate(const Scene& scene, const StageIO& io, Assembly& a) {
   const double t_cons_end = a.time + con.max_time;
   double s1 = 0;
   // The walls keep touching the membrane: each moves at the speed its last load asks.
-  // The checks read the loads against the width the servo used.
-  double width = 0;
-  auto platens = [&](Assembly& s) {
-    width = specimen_area(s) / specimen_height(s);
-    for (int wall : {s.bottom, s.top}) drive_wall(w, wall, wall_servo, touch, width, s.dt);
-  };
-  const StepPhases phases = preparation_phases("consolidation", platens, sigma3);
+  // The checks read the loads against the width the servo used (the step's measure).
+  PlatenTouch platens(wall_servo, touch);
+  MembraneLoad membrane;
+  const Stage stage = preparation_stage("consolidation", platens, membrane, sigma3);
+  StepContext ctx(a);
   while (settled < kSettledChecks) {
-    advance(a, phases);
+    advance(stage, ctx);
     if (a.steps % kCheckEvery != 0) continue;
     s1 = sigma3 + wall_deviator(a);
+    const double width = ctx.m.width;
     const double top_dev = wall_load(w, a.top) / width, bottom_dev = wall_load(w, a.bottom) / width;
     const bool ok = std::fabs(top_dev) < con.stress_tolerance * sigma3 &&
                     std::fabs(bottom_dev) < con.stress_tolerance * sigma3 && wall_contacts(w, a.top) > 0 &&

@@ -223,9 +223,9 @@ int execute(const LoadedScene& loaded, const RunOptions& opt, const Checkpoint* 
       series.reopen(dir + "/series.csv", series_columns(scene).size(), resume->series_bytes);
       summary.status.reset();
       summary.message.reset();
-      summary.resumed_from_step = resume->loop.steps;
-      out << "porebox: resuming " << scene.name << " at step " << resume->loop.steps << " (axial strain "
-          << (resume->loop.strain.empty() ? 0.0 : resume->loop.strain.back()) << ")\n";
+      summary.resumed_from_step = resume->steps;
+      out << "porebox: resuming " << scene.name << " at step " << resume->steps << " (axial strain "
+          << resume->axial_strain << ")\n";
     } else {
       write_file_atomic(dir + "/scene.json", scene_record(loaded).dump(2) + "\n");
       specimen = prepare_stage(scene, opt, dt, progress, out, summary);

@@ -1,7 +1,9 @@
 #include "sim/step.h"
 
+#include <chrono>
 #include <sstream>
 
+#include "base/interrupt.h"
 #include "fluid/pressure_solver.h"
 
 namespace porebox {
@@ -10,45 +12,95 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+// Adds the time since `t` to `slot` and restarts `t` (no clock read without times).
+class PhaseTimer {
+ public:
+  explicit PhaseTimer(StepTimes* times) : times_(times), t_(times ? Clock::now() : Clock::time_point()) {}
+  void lap(double StepTimes::*slot) {
+    if (!times_) return;
+    const Clock::time_point now = Clock::now();
+    times_->*slot += std::chrono::duration<double>(now - t_).count();
+    t_ = now;
+  }
+
+ private:
+  StepTimes* times_;
+  Clock::time_point t_;
+};
+
+void run_hook(const Stage& s, StepContext& ctx, Part::Hook hook, void (Part::*call)(StepContext&)) {
+  for (Part* p : s.parts)
+    if (p->hooks() & hook) (p->*call)(ctx);
+}
 
 // Phase 3: a pressure solve that diverged is an unstable run, named like a guard trip.
-void fluid_forces(Assembly& a, const StepPhases& p) {
+void fluid_forces(const Stage& s, StepContext& ctx) {
   try {
-    p.fluid->step(a, p.cell_pressure);
+    s.fluid->step(ctx.a, ctx.m.boundary);
   } catch (const SolverDiverged& e) {
     std::ostringstream m;
-    m << "unstable: " << e.what() << " (stage " << p.stage << ", step " << a.steps << ", t = " << a.time << " s)";
+    m << "unstable: " << e.what() << " (stage " << s.name << ", step " << ctx.a.steps << ", t = " << ctx.a.time
+      << " s)";
     throw UnstableRun(m.str());
   }
 }
 
+// The step's first block of the context: what every part reads.
+void begin(const Stage& s, StepContext& ctx) {
+  measure_specimen(ctx.a, ctx.m);
+  ctx.fluid = s.fluid;
+  ctx.sigma3 = s.sigma3;
+  ctx.cell_pressure = s.cell_pressure;
+  ctx.strain = s.clock ? s.clock->strain(ctx.m) : 0.0;
+  ctx.axis = s.clock && s.clock->frequency > 0 ? s.clock->cycles(ctx.a.time) : ctx.strain;
+  ctx.last = ctx.stop = false;
+}
+
+bool needs_records(const Stage& s, const StepContext& ctx, bool record) {
+  if (record || (s.check_every > 0 && (ctx.a.steps + 1) % s.check_every == 0)) return true;
+  for (const Part* p : s.parts)
+    if (p->needs_records(ctx)) return true;
+  return false;
+}
+
 }  // namespace
 
-bool step(Assembly& a, const StepPhases& p, bool record) {
+bool step(const Stage& s, StepContext& ctx, bool record) {
+  Assembly& a = ctx.a;
   DemWorld& w = *a.world;
-  const Clock::time_point t0 = p.times ? Clock::now() : Clock::time_point();
-  if (p.motion) p.motion(a);        // 0. motion
-  w.set_recording(record);
+  PhaseTimer timer(s.times);
+  begin(s, ctx);                                                      //    measure
+  w.set_recording(needs_records(s, ctx, record));
+  timer.lap(&StepTimes::measure);
+  run_hook(s, ctx, Part::motion, &Part::on_motion);                   // 0. motion
+  timer.lap(&StepTimes::motion);
   w.begin_step();
-  w.find_pairs();                   // 1. pairs
-  w.compute_contact_forces(a.dt);   // 2. contact forces
-  const Clock::time_point t1 = p.times ? Clock::now() : Clock::time_point();
-  if (p.fluid) fluid_forces(a, p);  // 3. fluid forces
-  if (p.boundary) p.boundary(a);    // 4. boundary loads
-  if (p.times) {
-    p.times->motion_and_forces += std::chrono::duration<double>(t1 - t0).count();
-    p.times->loads += seconds_since(t1);
-  }
-  if (p.observe && p.observe(a)) return false;
-  const Clock::time_point t2 = p.times ? Clock::now() : Clock::time_point();
-  w.integrate(a.dt);                // 5. damping, 6. integrate
+  w.find_pairs();                                                     // 1. pairs
+  timer.lap(&StepTimes::pairs);
+  w.compute_contact_forces(a.dt);                                     // 2. contact forces
+  timer.lap(&StepTimes::contact_forces);
+  if (s.fluid) fluid_forces(s, ctx);                                  // 3. fluid forces
+  timer.lap(&StepTimes::fluid_forces);
+  run_hook(s, ctx, Part::boundary, &Part::on_boundary);               // 4. boundary loads
+  timer.lap(&StepTimes::boundary_loads);
+  run_hook(s, ctx, Part::observe, &Part::on_observe);                 //    observe
+  timer.lap(&StepTimes::observe);
+  if (ctx.stop) return false;
+  w.integrate(a.dt);                                                  // 5. damping, 6. integrate
   a.time += a.dt;
   ++a.steps;
-  if (p.times) p.times->integrate += seconds_since(t2);
-  if (p.check_every > 0 && a.steps % p.check_every == 0)  // 7. guards
-    check_stability(a, p.stage, p.limits, p.energy);
+  timer.lap(&StepTimes::damping_and_integration);
+  if (s.check_every > 0 && a.steps % s.check_every == 0)              // 7. guards
+    check_stability(a, s.name, s.limits, s.energy);
+  timer.lap(&StepTimes::guards);
   return true;
+}
+
+void run_stage(const Stage& s, StepContext& ctx) {
+  while (step(s, ctx)) {
+    run_hook(s, ctx, Part::between_steps, &Part::on_between_steps);
+    check_interrupt(s.name, ctx.a.steps, ctx.a.time);
+  }
 }
 
 }  // namespace porebox

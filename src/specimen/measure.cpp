@@ -6,7 +6,16 @@
 
 namespace porebox {
 
-namespace {
+void measure_specimen(const Assembly& a, SpecimenMeasures& m) {
+  if (a.ring.empty()) m.boundary.clear();
+  else inner_points(*a.world, a.ring, m.boundary);
+  if (a.top < 0 || a.bottom < 0) {
+    m.height = m.area = m.width = 0;
+    return;
+  }
+  m.height = specimen_height(a);
+  m.area = a.ring.empty() && (a.left < 0 || a.right < 0) ? 0.0 : specimen_area(a);
+  m.width = m.area / m.height;
 }
 
 double solid_area(const Assembly& a) {

@@ -7,9 +7,23 @@
 //   void ratio e = (A - A_solid) / A_solid, A_solid the inner grains' area.
 //   sigma1 = p_cell + mean load of the two walls / W (per unit thickness): the cell
 //     pressure acts on the whole membrane, so the walls carry the deviator.
+#include <vector>
+
 #include "specimen/assembly.h"
 
 namespace porebox {
+
+// What a step measures once, before anything moves (nothing does until it integrates),
+// and hands to every phase and part: the specimen's height, area and width as defined
+// above, and the membrane's inner points (membrane.h), where its loads act.
+struct SpecimenMeasures {
+  double height = 0;             // m (0: no platens)
+  double area = 0;               // m^2 (0: no platens)
+  double width = 0;              // m, area / height
+  std::vector<Vec2> boundary;    // m, the membrane's inner points (empty: no membrane)
+};
+// Into m (its vectors reused).
+void measure_specimen(const Assembly& a, SpecimenMeasures& m);
 
 double solid_area(const Assembly& a);        // m^2
 double specimen_area(const Assembly& a);     // m^2

@@ -131,29 +131,32 @@ void inner_points(const DemWorld& world, const MembraneRing& ring, std::vector<V
   }
 }
 
-void apply_confining_pressure(DemWorld& world, const MembraneRing& ring, double p) {
+void apply_confining_pressure(DemWorld& world, const MembraneRing& ring, const std::vector<Vec2>& q, double p) {
   const int n = int(ring.beads.size());
-  std::vector<Vec2>& q = ring.scratch;
-  inner_points(world, ring, q);
   for (int i = 0; i < n; ++i) {
     const Vec2 chord = q[(i + 1) % n] - q[(i + n - 1) % n];
     world.add_force(ring.beads[i], -0.5 * p * chord.y, 0.5 * p * chord.x);
   }
 }
 
-void apply_membrane_pressures(DemWorld& world, const MembraneRing& ring, const std::vector<double>& p) {
+void apply_confining_pressure(DemWorld& world, const MembraneRing& ring, double p) {
+  std::vector<Vec2> q;
+  inner_points(world, ring, q);
+  apply_confining_pressure(world, ring, q, p);
+}
+
+void apply_membrane_pressures(DemWorld& world, const MembraneRing& ring, const std::vector<Vec2>& q,
+                              const std::vector<double>& p) {
   const int n = int(ring.beads.size());
-  const std::vector<Vec2>& q = ring.scratch;
   for (int i = 0; i < n; ++i) {
     const Vec2 chord = q[(i + 1) % n] - q[(i + n - 1) % n];
     world.add_force(ring.beads[i], -0.5 * p[i] * chord.y, 0.5 * p[i] * chord.x);
   }
 }
 
-double apply_end_cap_pressure(DemWorld& world, const MembraneRing& ring, double dp, double y_mid) {
+double apply_end_cap_pressure(DemWorld& world, const MembraneRing& ring, const std::vector<Vec2>& q, double dp,
+                              double y_mid) {
   const int n = int(ring.beads.size());
-  std::vector<Vec2>& q = ring.scratch;
-  inner_points(world, ring, q);
   double top = 0;
   for (int i = 0; i < n; ++i) {
     const Vec2 chord = q[(i + 1) % n] - q[(i + n - 1) % n];
@@ -167,7 +170,7 @@ double apply_end_cap_pressure(DemWorld& world, const MembraneRing& ring, double 
 
 double boundary_area(const DemWorld& world, const MembraneRing& ring) {
   const int n = int(ring.beads.size());
-  std::vector<Vec2>& q = ring.scratch;
+  std::vector<Vec2> q;
   inner_points(world, ring, q);
   double twice_area = 0;
   for (int i = 0; i < n; ++i) twice_area += q[i].x * q[(i + 1) % n].y - q[i].y * q[(i + 1) % n].x;

@@ -15,7 +15,6 @@ struct MembraneRing {
   double spacing = 0;              // m, centre spacing the ring was built with
   double link_length = 0;          // m, centre spacing at which a link goes taut
   bool empty() const { return beads.empty(); }
-  mutable std::vector<Vec2> scratch;  // inner points, reused every step
 };
 
 // Beads of the ring around the rectangle [x0, x1] x [y0, y1] (the space of the
@@ -31,7 +30,8 @@ double membrane_bead_radius(const Membrane& params, double width, double height)
 
 // The specimen's boundary: the polygon through the beads' inner points
 // q_i = x_i - r n_i, n_i the ring's outward unit normal at bead i (normal to
-// x_{i+1} - x_{i-1}): the line the beads' inner edges trace.
+// x_{i+1} - x_{i-1}): the line the beads' inner edges trace. The functions below that
+// take `q` want this step's inner points (a step measures them once: measure.h).
 void inner_points(const DemWorld& world, const MembraneRing& ring, std::vector<Vec2>& q);
 
 // Follower forces of a cell pressure p acting from outside on the specimen's
@@ -44,18 +44,22 @@ void inner_points(const DemWorld& world, const MembraneRing& ring, std::vector<V
 // the grains and a wall are pressed onto the grains too, as a triaxial cell's
 // pressure acts on the top cap: the walls then carry only the deviator,
 // sigma1 = p + (wall load) / W.
+void apply_confining_pressure(DemWorld& world, const MembraneRing& ring, const std::vector<Vec2>& q, double p);
+// The same, measuring the inner points itself (a test or a benchmark outside a step).
 void apply_confining_pressure(DemWorld& world, const MembraneRing& ring, double p);
 // The same with a pressure per bead (the cell pressure less the pore pressure next
-// to it), Pa; the inner points are those `inner_points` gave this step (ring.scratch).
-void apply_membrane_pressures(DemWorld& world, const MembraneRing& ring, const std::vector<double>& p);
+// to it), Pa.
+void apply_membrane_pressures(DemWorld& world, const MembraneRing& ring, const std::vector<Vec2>& q,
+                              const std::vector<double>& p);
 
 // An extra pressure dp (Pa; negative: a pull) on the beads between the grains and the
 // platens only, the ends of the ring (those whose boundary runs within 45 degrees of
 // horizontal), as a triaxial piston pulling on the top cap lowers the axial stress
 // below the cell pressure: a cyclic test's extension, which the platens cannot pull
-// themselves. Recomputes the inner points. Returns the extra force's vertical
-// resultant on the upper end, N per metre (negative: downward, into the specimen).
-double apply_end_cap_pressure(DemWorld& world, const MembraneRing& ring, double dp, double y_mid);
+// themselves. Returns the extra force's vertical resultant on the upper end, N per
+// metre (negative: downward, into the specimen).
+double apply_end_cap_pressure(DemWorld& world, const MembraneRing& ring, const std::vector<Vec2>& q, double dp,
+                              double y_mid);
 
 // The specimen's area: the polygon through the bead centres less the beads' inner
 // halves, A = A_centres - N pi r^2 / 2, m^2 (spec's suggestion). The one definition

@@ -6,6 +6,8 @@
 
 #include "fluid/coupling_forces.h"
 #include "sim/fluid_coupling.h"
+#include "sim/membrane_load.h"
+#include "sim/step.h"
 #include "specimen/measure.h"
 #include "support/small_specimen.h"
 #include "base/constants.h"
@@ -137,16 +139,15 @@ void load_isotropically(const Fluid* fluid, double ds, double& strain, double& u
   FluidCoupling coupling;
   const double A0 = specimen_area(a), p0 = small_specimen().sigma3;
   if (fluid) coupling.fluid = std::make_unique<PoreFluid>(*fluid, 35e9, median_diameter(a), void_ratio(a));
-  for (int step = 0; step < 40000; ++step) {
-    a.world->begin_step();
-    a.world->find_pairs();
-    a.world->compute_contact_forces(dt);
-    if (fluid)
-      coupling.step(a, p0 + ds);
-    else
-      apply_confining_pressure(*a.world, a.ring, p0 + ds);
-    a.world->integrate(dt);
-  }
+  MembraneLoad membrane;
+  Stage stage;
+  stage.name = "isotropic loading";
+  stage.parts.push_back(&membrane);
+  stage.fluid = fluid ? &coupling : nullptr;
+  stage.sigma3 = stage.cell_pressure = p0 + ds;
+  stage.check_every = 0;
+  StepContext ctx(a);
+  for (int k = 0; k < 40000; ++k) step(stage, ctx);
   strain = (A0 - specimen_area(a)) / A0;
   u = fluid ? coupling.fluid->mean_pressure() : 0.0;
 }
@@ -180,13 +181,17 @@ TEST_CASE("mass balance in a closed specimen under shear: |net flux| / pore volu
   Fluid fluid;
   coupling.fluid = std::make_unique<PoreFluid>(fluid, 35e9, median_diameter(a), void_ratio(a));
   a.world->set_wall_velocity(a.top, 0, -0.02);
+  MembraneLoad membrane;
+  Stage stage;
+  stage.name = "shear";
+  stage.parts.push_back(&membrane);
+  stage.fluid = &coupling;
+  stage.sigma3 = stage.cell_pressure = 100e3;
+  stage.check_every = 0;
+  StepContext ctx(a);
   double worst = 0;
-  for (int step = 0; step < 3000; ++step) {
-    a.world->begin_step();
-    a.world->find_pairs();
-    a.world->compute_contact_forces(dt);
-    coupling.step(a, 100e3);
-    a.world->integrate(dt);
+  for (int k = 0; k < 3000; ++k) {
+    step(stage, ctx);
     worst = std::max(worst, coupling.fluid->balance_error());
   }
   CHECK(worst < 1e-9);

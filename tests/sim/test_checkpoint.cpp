@@ -9,11 +9,14 @@
 #include <fcntl.h>
 
 #include <chrono>
+#include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <thread>
 
+#include "base/state_fields.h"
 #include "sim/checkpoint.h"
 #include "app/cli.h"
 #include "scene/scene_fields.h"
@@ -200,12 +203,14 @@ TEST_CASE("resume refuses a changed scene, a missing or damaged checkpoint, with
   std::ofstream(d + "/r/checkpoint.pbox", std::ios::binary) << ck.substr(0, ck.size() / 2);
   CHECK(cli({"resume", d + "/r"}, &err) == kExitBadInput);
   CHECK(err.find(d + "/r/checkpoint.pbox: truncated checkpoint") != std::string::npos);
-  // Another format version.
-  std::string v2 = ck;
-  v2[8] = 7;
-  std::ofstream(d + "/r/checkpoint.pbox", std::ios::binary) << v2;
+  // The format before this one (the version is the u32 after the 8-byte magic).
+  std::string older = ck;
+  older[8] = char(kCheckpointFormatVersion - 1);
+  std::ofstream(d + "/r/checkpoint.pbox", std::ios::binary) << older;
   CHECK(cli({"resume", d + "/r"}, &err) == kExitBadInput);
-  CHECK(err.find("checkpoint format version 7; this porebox reads version 4 (run the scene again)") != std::string::npos);
+  CHECK(err.find("checkpoint format version " + std::to_string(kCheckpointFormatVersion - 1) +
+                 "; this porebox reads version " + std::to_string(kCheckpointFormatVersion) +
+                 " (run the scene again)") != std::string::npos);
   // A specimen file is not a checkpoint.
   fs::copy_file(d + "/r/specimen.bin", d + "/r/checkpoint.pbox", fs::copy_options::overwrite_existing);
   CHECK(cli({"resume", d + "/r"}, &err) == kExitBadInput);
@@ -222,4 +227,54 @@ TEST_CASE("resume refuses a changed scene, a missing or damaged checkpoint, with
   CHECK(cli({"resume", d + "/r"}, &err) == kExitBadInput);
   CHECK(err.find("checkpoint.pbox does not exist") != std::string::npos);
   fs::remove_all(d);
+}
+
+namespace {
+
+struct TwoFields {
+  double a = 1;
+  std::vector<double> b{2, 3};
+  template <class V>
+  void fields(V& v) {
+    v("a", a);
+    v("b", b);
+  }
+};
+struct OtherSecond {
+  double a = 0;
+  std::vector<double> c;
+  template <class V>
+  void fields(V& v) {
+    v("a", a);
+    v("c", c);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("state written by its field list reads back exactly, and another layout is named, not misread") {
+  TwoFields in;
+  in.a = std::nextafter(0.1, 1.0);
+  in.b = {INFINITY, -0.0, 1e-300};
+  TwoFields out;
+  out.a = 0;
+  out.b.clear();
+  decode_fields(encode_fields(in), out, "x.pbox", "checkpoint");
+  CHECK(std::memcmp(&out.a, &in.a, sizeof(double)) == 0);
+  REQUIRE(out.b.size() == 3);
+  CHECK(std::isinf(out.b[0]));
+  CHECK(std::signbit(out.b[1]));
+  CHECK(out.b[2] == 1e-300);
+  OtherSecond other;
+  try {
+    decode_fields(encode_fields(in), other, "x.pbox", "checkpoint");
+    FAIL("another layout was read");
+  } catch (const StateFileError& e) {
+    CHECK(std::string(e.what()).find("x.pbox: corrupted checkpoint (field 'b' where 'c' belongs") == 0);
+  }
+  Checkpoint c;
+  c.parts.push_back({"series", "abc"});
+  CHECK(c.part("series", "x.pbox") == "abc");
+  CHECK_THROWS_WITH_AS(c.part("cyclic loading", "x.pbox"),
+                       doctest::Contains("keeps no state of the part 'cyclic loading'"), StateFileError);
 }

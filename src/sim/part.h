@@ -1,0 +1,60 @@
+#pragma once
+// A part of a stage, as LAMMPS's fixes and computes or YADE's engines: one thing that
+// acts in a step or reads it (a servo, the cyclic drive, a recorder, the checkpoints).
+// A part says which phases of the step (sim/step.h) it hooks; a stage is the list of
+// its parts, each hook run in list order, so a part that sets what another reads comes
+// before it. Before each step the step asks every part whether it needs that step's
+// contact records. What parts hand each other travels in the StepContext, in the open.
+#include <string>
+
+#include "specimen/measure.h"
+
+namespace porebox {
+
+struct FluidCoupling;
+
+// What a step hands its parts. The step fills the first block at its start; the parts
+// fill the rest as they run.
+struct StepContext {
+  explicit StepContext(Assembly& assembly) : a(assembly) {}
+  Assembly& a;
+  SpecimenMeasures m;            // measured at the step's start (nothing moves until it integrates)
+  FluidCoupling* fluid = nullptr;  // the pore fluid's phase (null: none)
+  double sigma3 = 0;             // Pa, the stage's confining stress
+  double strain = 0;             // -, axial strain from the shear's initial height (0 before shear)
+  double axis = 0;               // -, what outputs are due at: the axial strain, or a cyclic test's cycles
+  double cell_pressure = 0;      // Pa, the cell pressure on the membrane this step (a servo may set it)
+  bool last = false;             // this is the stage's last step (set in observe by its end condition)
+  bool stop = false;             // a part ends the stage here, before damping (nothing integrated)
+};
+
+class Part {
+ public:
+  enum Hook : unsigned {
+    motion = 1u << 0,         // phase 0: platen speeds, grain radii
+    boundary = 1u << 1,       // phase 4: loads on the membrane and the end caps
+    observe = 1u << 2,        // after phase 4: reads this step's forces at its positions
+    between_steps = 1u << 3,  // after the step, the state whole: progress, checkpoints
+  };
+  virtual ~Part() = default;
+  virtual const char* name() const = 0;
+  virtual unsigned hooks() const = 0;
+  // Before the step (the first block of the context filled): whether this part reads
+  // this step's contact records (writing them costs a pass over memory).
+  virtual bool needs_records(const StepContext&) const { return false; }
+  virtual void on_motion(StepContext&) {}
+  virtual void on_boundary(StepContext&) {}
+  virtual void on_observe(StepContext&) {}
+  virtual void on_between_steps(StepContext&) {}
+  // The state a checkpoint keeps of this part (base/state_fields.h: its field list
+  // encoded), and the same put back into a part built afresh when a run resumes.
+  virtual bool has_state() const { return false; }
+  virtual std::string state() const { return {}; }
+  virtual void restore(const std::string& /*bytes*/, const std::string& /*file*/) {}
+};
+
+// The mean pore pressure this step, Pa: the fluid's, or under constant volume
+// sigma3 - sigma3', the cell pressure the servo took off.
+double mean_pore_pressure(const StepContext& ctx);
+
+}  // namespace porebox

@@ -1,0 +1,20 @@
+#include "sim/snapshot_part.h"
+
+#include "base/state_fields.h"
+#include "sim/fluid_coupling.h"
+
+namespace porebox {
+
+void SnapshotPart::on_observe(StepContext& ctx) {
+  snapshots_.take(ctx.a, ctx.fluid ? ctx.fluid->fluid.get() : nullptr, ctx.axis, ctx.last, ctx.strain);
+}
+
+std::string SnapshotPart::state() const { return encode_fields(snapshots_.state()); }
+
+void SnapshotPart::restore(const std::string& bytes, const std::string& file) {
+  SnapshotState s;
+  decode_fields(bytes, s, file, "checkpoint (snapshots)");
+  snapshots_.restore(s);
+}
+
+}  // namespace porebox

@@ -1,0 +1,22 @@
+#include "sim/vtk_part.h"
+
+#include "base/state_fields.h"
+#include "sim/fluid_coupling.h"
+#include "sim/snapshot_part.h"
+
+namespace porebox {
+
+void VtkPart::on_observe(StepContext& ctx) {
+  vtk_.take(ctx.a, ctx.fluid ? ctx.fluid->fluid.get() : nullptr, snapshots_.snapshots().reference(), ctx.strain,
+            ctx.sigma3, ctx.last);
+}
+
+std::string VtkPart::state() const { return encode_fields(vtk_.state()); }
+
+void VtkPart::restore(const std::string& bytes, const std::string& file) {
+  VtkState s;
+  decode_fields(bytes, s, file, "checkpoint (vtk)");
+  vtk_.restore(s);
+}
+
+}  // namespace porebox

@@ -1,0 +1,30 @@
+#pragma once
+// ParaView output of a shear (observe/vtk_output.h), observe: at its triggers and the
+// last step.
+#include "observe/vtk_output.h"
+#include "sim/part.h"
+
+namespace porebox {
+
+class SnapshotPart;
+
+class VtkPart : public Part {
+ public:
+  // `snapshots`: the reference positions the displacements are measured from.
+  VtkPart(const Scene& scene, const std::string& dir, const SnapshotPart& snapshots)
+      : vtk_(scene, dir), snapshots_(snapshots) {}
+  const char* name() const override { return "vtk"; }
+  unsigned hooks() const override { return observe; }
+  bool needs_records(const StepContext& ctx) const override { return vtk_.due(ctx.strain, ctx.a.steps, ctx.last); }
+  void on_observe(StepContext& ctx) override;
+  bool has_state() const override { return true; }
+  std::string state() const override;
+  void restore(const std::string& bytes, const std::string& file) override;
+  int frames() const { return vtk_.frames(); }
+
+ private:
+  VtkOutput vtk_;
+  const SnapshotPart& snapshots_;
+};
+
+}  // namespace porebox
