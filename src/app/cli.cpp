@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <iomanip>
+#include <optional>
 #include <ostream>
 
 #include "specimen/assembly.h"
@@ -19,79 +20,6 @@
 namespace porebox {
 
 namespace {
-
-// Every verb once: its synopsis and what it does. The general usage, `porebox help VERB`
-// and `porebox VERB --help` are written from this table.
-struct Verb {
-  const char* name;
-  const char* synopsis;  // after "porebox "
-  const char* help;      // lines, each indented by the writer
-};
-
-const Verb kVerbs[] = {
-    {"run", "run SCENE [--out DIR] [--quiet] [--force] [--checkpoint-every N] [--set path=value]...",
-     "run a scene; writes DIR/scene.json, DIR/series.csv, DIR/summary.json\n"
-     "(DIR defaults to runs/<scene name>); while shearing, a checkpoint every\n"
-     "N steps and on SIGINT/SIGTERM (DIR/checkpoint.pbox)\n"
-     "--set path=value overrides a scene value (consolidation.sigma3=200e3, or the\n"
-     "JSON pointer form /grains/contact/kn=2e8); --force writes into a non-empty DIR;\n"
-     "--quiet: no progress line"},
-    {"resume", "resume DIR [--quiet] [--checkpoint-every N]",
-     "continue a stopped run from DIR/checkpoint.pbox; the outputs equal\n"
-     "those of the run had it not stopped"},
-    {"check", "check SCENE [--set path=value]...",
-     "validate a scene and print it fully resolved; the time step chosen and the\n"
-     "stable step of each mechanism go to stderr"},
-    {"reproduce", "reproduce [--out DIR] [--jobs N] [--seeds N] [--quick] [--scenes DIR] [--quiet] [--force] [--report-only]",
-     "Table 6: prepares the specimens once, runs the nine tests of --scenes DIR\n"
-     "(default scenes/paper: the paper's system; scenes/consistent: ours)\n"
-     "N at a time (default: the cores), writes comparison plots and\n"
-     "DIR/report.md + report.json (DIR defaults to runs/reproduce[_quick]);\n"
-     "--quick: 300-grain specimens sheared to 4% (a smoke test);\n"
-     "--report-only: rebuild plots and report from the runs in DIR;\n"
-     "--seeds N: N realisations (seeds s .. s + N - 1, the others in DIR/seed<k>/),\n"
-     "the report and plots of their means, each observation decided on them\n"
-     "against their standard errors"},
-    {"study", "study STUDY [--out DIR] [--jobs N] [--quiet] [--force] [--emit-jobs | --collect DIR | --variant ID]",
-     "run a study's variants N at a time and write DIR/study.csv, study.json and\n"
-     "study.png: each variant's error (against the closed form, or its curve's\n"
-     "reference run) against its wall time (DIR defaults to runs/study_<name>);\n"
-     "--emit-jobs: write DIR/jobs.txt, one self-contained command per variant (GNU\n"
-     "parallel, a Slurm array), then --collect DIR builds the outputs from them;\n"
-     "--variant ID: run one variant (what jobs.txt holds)"},
-    {"keys", "keys", "list every scene key with its type, default, unit and meaning (Markdown)"},
-    {"help", "help [VERB]", "this text, or one verb's (also: porebox VERB --help)"},
-    {"version", "--version", "porebox, Box2D and its precision"},
-};
-
-const char* kExitCodes =
-    "exit codes: 0 done, 1 failed, 2 bad input, 3 run stopped as unstable,\n"
-    "            130/143 stopped by SIGINT/SIGTERM (resumable when it says so)\n";
-
-std::string indented(const char* text) {
-  std::string out = "        ";
-  for (const char* c = text; *c; ++c) {
-    out += *c;
-    if (*c == '\n') out += "        ";
-  }
-  return out + "\n";
-}
-
-std::string usage() {
-  std::string u = "usage: porebox <command> [options]\n\ncommands:\n";
-  for (const Verb& v : kVerbs) u += std::string("  ") + v.synopsis + "\n" + indented(v.help);
-  return u + "\n" + kExitCodes;
-}
-
-const Verb* find_verb(const std::string& name) {
-  for (const Verb& v : kVerbs)
-    if (name == v.name || (std::string(v.name) == "version" && name == "--version")) return &v;
-  return nullptr;
-}
-
-std::string verb_usage(const Verb& v) {
-  return std::string("usage: porebox ") + v.synopsis + "\n\n" + indented(v.help) + "\n" + kExitCodes;
-}
 
 struct Args {
   std::string command, scene, out, scenes, collect, variant;
@@ -154,33 +82,242 @@ std::string parse(const std::vector<std::string>& a, Args& r) {
   return "";
 }
 
+
+int version_verb(const Args&, std::ostream& out, std::ostream&) {
+  out << "porebox " << kVersion << "\nBox2D " << engine_version() << " (" << engine_build()
+      << ", sizeof(b2Vec2::x) = " << engine_real_bytes() << ")\n";
+  return kExitOk;
+}
+
+int keys_verb(const Args&, std::ostream& out, std::ostream&) {
+  out << "| key | type | default | unit | allowed | meaning |\n|---|---|---|---|---|---|\n";
+  for (const auto& k : scene_keys())
+    out << "| `" << k.path << "` | " << k.type << " | " << k.default_value << " | " << k.unit << " | " << k.allowed
+        << " | " << k.help << " |\n";
+  return kExitOk;
+}
+
+int reproduce_verb(const Args& a, std::ostream& out, std::ostream& err) {
+  if (!a.scene.empty() || !a.sets.empty()) {
+    err << "porebox reproduce: takes no scene and no --set (it runs scenes/paper; see --scenes)\n";
+    return kExitBadInput;
+  }
+  ReproduceOptions o;
+  o.quick = a.quick;
+  o.report_only = a.report_only;
+  o.out_dir = a.out.empty() ? (a.quick ? "runs/reproduce_quick" : "runs/reproduce") : a.out;
+  if (!a.scenes.empty()) o.scenes_dir = a.scenes;
+  o.jobs = a.jobs;
+  o.seeds = a.seeds;
+  o.force = a.force;
+  o.progress = !a.quiet && isatty(STDERR_FILENO);
+  return reproduce(o, out, err);
+}
+
+int study_verb(const Args& a, std::ostream& out, std::ostream& err) {
+  if (a.scene.empty()) {
+    err << "porebox study: which study? (porebox study STUDY.json; examples in scenes/studies)\n";
+    return kExitBadInput;
+  }
+  if (!a.sets.empty()) {
+    err << "porebox study: takes no --set (a study's settings are in its file: base and each curve's with)\n";
+    return kExitBadInput;
+  }
+  if (int(a.emit_jobs) + int(!a.collect.empty()) + int(!a.variant.empty()) > 1) {
+    err << "porebox study: --emit-jobs, --collect and --variant go one at a time\n";
+    return kExitBadInput;
+  }
+  StudyOptions o;
+  o.file = a.scene;
+  o.out_dir = a.out;
+  o.collect_dir = a.collect;
+  o.variant = a.variant;
+  o.emit_jobs = a.emit_jobs;
+  o.force = a.force;
+  o.jobs = a.jobs;
+  o.progress = !a.quiet && isatty(STDERR_FILENO);
+  return run_study(o, out, err);
+}
+
+int resume_verb(const Args& a, std::ostream& out, std::ostream& err) {
+  if (a.scene.empty()) {
+    err << "porebox resume: which run? (porebox resume DIR, DIR as given to run --out)\n";
+    return kExitBadInput;
+  }
+  if (!a.sets.empty() || a.force || !a.out.empty()) {
+    err << "porebox resume: takes no --set, --out or --force (the run continues as it was)\n";
+    return kExitBadInput;
+  }
+  RunOptions opt;
+  opt.progress = !a.quiet && isatty(STDERR_FILENO);
+  opt.checkpoint_every = a.checkpoint_every;
+  return resume_run(a.scene, opt, out, err);
+}
+
+// The scene of `run` and `check`, loaded and checked against the machine; nullopt
+// after the message.
+std::optional<LoadedScene> load_checked(const Args& a, std::ostream& err) {
+  if (a.scene.empty()) {
+    err << "porebox " << a.command << ": which scene? (porebox " << a.command << " SCENE.json)\n";
+    return std::nullopt;
+  }
+  try {
+    LoadedScene loaded = load_scene_file(a.scene, a.sets);
+    check_resources(loaded.scene, a.scene, available_memory());  // refused up front, with the estimate
+    return loaded;
+  } catch (const SceneError& e) {
+    err << "porebox: " << e.what() << "\n";
+    return std::nullopt;
+  }
+}
+
+int check_verb(const Args& a, std::ostream& out, std::ostream& err) {
+  const std::optional<LoadedScene> loaded = load_checked(a, err);
+  if (!loaded) return kExitBadInput;
+  const Scene& scene = loaded->scene;
+  try {
+    const double dt = choose_time_step(scene, a.scene);  // a scene dt above the stable one is bad input too
+    const StableTimeSteps st = stable_time_steps(scene);
+    err << "porebox: time step " << dt << " s, limited by "
+        << (scene.time.dt > 0 ? "the scene (time.dt)" : st.limited_by(scene.time.safety))
+        << "; stable steps: contact springs " << st.contact << " s (x safety " << scene.time.safety << ")";
+    if (std::isfinite(st.fluid)) err << ", membrane beads on the fluid " << st.fluid << " s";
+    if (std::isfinite(st.grains_fluid)) err << ", grains on the fluid " << st.grains_fluid << " s";
+    if (std::isfinite(st.fixed_point)) err << ", fixed-point convergence " << st.fixed_point << " s";
+    err << "\n";
+  } catch (const SceneError& e) {
+    err << "porebox: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  out << loaded->resolved.dump(2) << "\n";
+  return kExitOk;
+}
+
+int run_verb(const Args& a, std::ostream& out, std::ostream& err) {
+  const std::optional<LoadedScene> loaded = load_checked(a, err);
+  if (!loaded) return kExitBadInput;
+  RunOptions opt;
+  opt.scene_file = a.scene;
+  opt.out_dir = a.out.empty() ? "runs/" + loaded->scene.name : a.out;
+  opt.force = a.force;
+  opt.checkpoint_every = a.checkpoint_every;
+  opt.progress = !a.quiet && isatty(STDERR_FILENO);
+  return run_scene(*loaded, opt, out, err);
+}
+
+int help_verb(const Args& a, std::ostream& out, std::ostream& err);
+
+// Every verb once: its synopsis and what it does. The general usage, `porebox help VERB`
+// and `porebox VERB --help` are written from this table.
+struct Verb {
+  const char* name;
+  const char* synopsis;  // after "porebox "
+  const char* help;      // lines, each indented by the writer
+  int (*handle)(const Args&, std::ostream& out, std::ostream& err);
+};
+
+const Verb kVerbs[] = {
+    {"run", "run SCENE [--out DIR] [--quiet] [--force] [--checkpoint-every N] [--set path=value]...",
+     "run a scene; writes DIR/scene.json, DIR/series.csv, DIR/summary.json\n"
+     "(DIR defaults to runs/<scene name>); while shearing, a checkpoint every\n"
+     "N steps and on SIGINT/SIGTERM (DIR/checkpoint.pbox)\n"
+     "--set path=value overrides a scene value (consolidation.sigma3=200e3, or the\n"
+     "JSON pointer form /grains/contact/kn=2e8); --force writes into a non-empty DIR;\n"
+     "--quiet: no progress line",
+     run_verb},
+    {"resume", "resume DIR [--quiet] [--checkpoint-every N]",
+     "continue a stopped run from DIR/checkpoint.pbox; the outputs equal\n"
+     "those of the run had it not stopped",
+     resume_verb},
+    {"check", "check SCENE [--set path=value]...",
+     "validate a scene and print it fully resolved; the time step chosen and the\n"
+     "stable step of each mechanism go to stderr",
+     check_verb},
+    {"reproduce", "reproduce [--out DIR] [--jobs N] [--seeds N] [--quick] [--scenes DIR] [--quiet] [--force] [--report-only]",
+     "Table 6: prepares the specimens once, runs the nine tests of --scenes DIR\n"
+     "(default scenes/paper: the paper's system; scenes/consistent: ours)\n"
+     "N at a time (default: the cores), writes comparison plots and\n"
+     "DIR/report.md + report.json (DIR defaults to runs/reproduce[_quick]);\n"
+     "--quick: 300-grain specimens sheared to 4% (a smoke test);\n"
+     "--report-only: rebuild plots and report from the runs in DIR;\n"
+     "--seeds N: N realisations (seeds s .. s + N - 1, the others in DIR/seed<k>/),\n"
+     "the report and plots of their means, each observation decided on them\n"
+     "against their standard errors",
+     reproduce_verb},
+    {"study", "study STUDY [--out DIR] [--jobs N] [--quiet] [--force] [--emit-jobs | --collect DIR | --variant ID]",
+     "run a study's variants N at a time and write DIR/study.csv, study.json and\n"
+     "study.png: each variant's error (against the closed form, or its curve's\n"
+     "reference run) against its wall time (DIR defaults to runs/study_<name>);\n"
+     "--emit-jobs: write DIR/jobs.txt, one self-contained command per variant (GNU\n"
+     "parallel, a Slurm array), then --collect DIR builds the outputs from them;\n"
+     "--variant ID: run one variant (what jobs.txt holds)",
+     study_verb},
+    {"keys", "keys", "list every scene key with its type, default, unit and meaning (Markdown)", keys_verb},
+    {"help", "help [VERB]", "this text, or one verb's (also: porebox VERB --help)", help_verb},
+    {"version", "--version", "porebox, Box2D and its precision", version_verb},
+};
+
+const char* kExitCodes =
+    "exit codes: 0 done, 1 failed, 2 bad input, 3 run stopped as unstable,\n"
+    "            130/143 stopped by SIGINT/SIGTERM (resumable when it says so)\n";
+
+std::string indented(const char* text) {
+  std::string out = "        ";
+  for (const char* c = text; *c; ++c) {
+    out += *c;
+    if (*c == '\n') out += "        ";
+  }
+  return out + "\n";
+}
+
+std::string usage() {
+  std::string u = "usage: porebox <command> [options]\n\ncommands:\n";
+  for (const Verb& v : kVerbs) u += std::string("  ") + v.synopsis + "\n" + indented(v.help);
+  return u + "\n" + kExitCodes;
+}
+
+const Verb* find_verb(const std::string& name) {
+  for (const Verb& v : kVerbs)
+    if (name == v.name || (std::string(v.name) == "version" && name == "--version")) return &v;
+  return nullptr;
+}
+
+std::string verb_usage(const Verb& v) {
+  return std::string("usage: porebox ") + v.synopsis + "\n\n" + indented(v.help) + "\n" + kExitCodes;
+}
+
+
+int help_verb(const Args& a, std::ostream& out, std::ostream& err) {
+  if (a.scene.empty()) {
+    out << usage();
+    return kExitOk;
+  }
+  const Verb* v = find_verb(a.scene);
+  if (!v) {
+    err << "porebox help: no command '" << a.scene << "'\n" << usage();
+    return kExitBadInput;
+  }
+  out << verb_usage(*v);
+  return kExitOk;
+}
+
 }  // namespace
 
 int cli_main(const std::vector<std::string>& argv, std::ostream& out, std::ostream& err) {
-  if (!argv.empty() && (argv[0] == "--version" || argv[0] == "version")) {
-    out << "porebox " << kVersion << "\nBox2D " << engine_version() << " (" << engine_build()
-        << ", sizeof(b2Vec2::x) = " << engine_real_bytes() << ")\n";
-    return kExitOk;
-  }
-  if (argv.empty() || argv[0] == "--help" || argv[0] == "-h" || (argv[0] == "help" && argv.size() == 1)) {
+  if (argv.empty() || argv[0] == "--help" || argv[0] == "-h") {
     (argv.empty() ? err : out) << usage();
     return argv.empty() ? kExitBadInput : kExitOk;
   }
-  if (argv[0] == "help") {  // porebox help VERB (help --help: help's own)
-    const Verb* v = find_verb(argv[1] == "--help" || argv[1] == "-h" ? "help" : argv[1]);
-    if (!v) {
-      err << "porebox help: no command '" << argv[1] << "'\n" << usage();
-      return kExitBadInput;
-    }
-    out << verb_usage(*v);
-    return kExitOk;
+  const Verb* v = find_verb(argv[0]);
+  if (!v) {
+    err << "porebox: unknown command '" << argv[0] << "'\n" << usage();
+    return kExitBadInput;
   }
-  if (const Verb* v = find_verb(argv[0]))  // porebox VERB --help (anywhere among its arguments)
-    for (std::size_t i = 1; i < argv.size(); ++i)
-      if (argv[i] == "--help" || argv[i] == "-h") {
-        out << verb_usage(*v);
-        return kExitOk;
-      }
+  for (std::size_t i = 1; i < argv.size(); ++i)  // porebox VERB --help (anywhere among its arguments)
+    if (argv[i] == "--help" || argv[i] == "-h") {
+      out << verb_usage(*v);
+      return kExitOk;
+    }
   Args a;
   try {
     const std::string bad = parse(argv, a);
@@ -192,113 +329,7 @@ int cli_main(const std::vector<std::string>& argv, std::ostream& out, std::ostre
     err << "porebox: " << bad << "\n";
     return kExitBadInput;
   }
-  if (a.command == "keys") {
-    out << "| key | type | default | unit | allowed | meaning |\n|---|---|---|---|---|---|\n";
-    for (const auto& k : scene_keys())
-      out << "| `" << k.path << "` | " << k.type << " | " << k.default_value << " | " << k.unit << " | "
-          << k.allowed << " | " << k.help << " |\n";
-    return kExitOk;
-  }
-  if (a.command == "reproduce") {
-    if (!a.scene.empty() || !a.sets.empty()) {
-      err << "porebox reproduce: takes no scene and no --set (it runs scenes/paper; see --scenes)\n";
-      return kExitBadInput;
-    }
-    ReproduceOptions o;
-    o.quick = a.quick;
-    o.report_only = a.report_only;
-    o.out_dir = a.out.empty() ? (a.quick ? "runs/reproduce_quick" : "runs/reproduce") : a.out;
-    if (!a.scenes.empty()) o.scenes_dir = a.scenes;
-    o.jobs = a.jobs;
-    o.seeds = a.seeds;
-    o.force = a.force;
-    o.progress = !a.quiet && isatty(STDERR_FILENO);
-    return reproduce(o, out, err);
-  }
-  if (a.command == "study") {
-    if (a.scene.empty()) {
-      err << "porebox study: which study? (porebox study STUDY.json; examples in scenes/studies)\n";
-      return kExitBadInput;
-    }
-    if (!a.sets.empty()) {
-      err << "porebox study: takes no --set (a study's settings are in its file: base and each curve's with)\n";
-      return kExitBadInput;
-    }
-    if (int(a.emit_jobs) + int(!a.collect.empty()) + int(!a.variant.empty()) > 1) {
-      err << "porebox study: --emit-jobs, --collect and --variant go one at a time\n";
-      return kExitBadInput;
-    }
-    StudyOptions o;
-    o.file = a.scene;
-    o.out_dir = a.out;
-    o.collect_dir = a.collect;
-    o.variant = a.variant;
-    o.emit_jobs = a.emit_jobs;
-    o.force = a.force;
-    o.jobs = a.jobs;
-    o.progress = !a.quiet && isatty(STDERR_FILENO);
-    return run_study(o, out, err);
-  }
-  if (a.command == "resume") {
-    if (a.scene.empty()) {
-      err << "porebox resume: which run? (porebox resume DIR, DIR as given to run --out)\n";
-      return kExitBadInput;
-    }
-    if (!a.sets.empty() || a.force || !a.out.empty()) {
-      err << "porebox resume: takes no --set, --out or --force (the run continues as it was)\n";
-      return kExitBadInput;
-    }
-    RunOptions opt;
-    opt.progress = !a.quiet && isatty(STDERR_FILENO);
-    opt.checkpoint_every = a.checkpoint_every;
-    return resume_run(a.scene, opt, out, err);
-  }
-  if (a.command != "run" && a.command != "check") {
-    err << "porebox: unknown command '" << a.command << "'\n" << usage();
-    return kExitBadInput;
-  }
-  if (a.scene.empty()) {
-    err << "porebox " << a.command << ": which scene? (porebox " << a.command << " SCENE.json)\n";
-    return kExitBadInput;
-  }
-  LoadedScene loaded;
-  try {
-    loaded = load_scene_file(a.scene, a.sets);
-  } catch (const SceneError& e) {
-    err << "porebox: " << e.what() << "\n";
-    return kExitBadInput;
-  }
-  try {
-    check_resources(loaded.scene, a.scene, available_memory());  // refused up front, with the estimate
-  } catch (const SceneError& e) {
-    err << "porebox: " << e.what() << "\n";
-    return kExitBadInput;
-  }
-  if (a.command == "check") {
-    try {
-      const double dt = choose_time_step(loaded.scene, a.scene);  // a scene dt above the stable one is bad input too
-      const StableTimeSteps st = stable_time_steps(loaded.scene);
-      err << "porebox: time step " << dt << " s, limited by "
-          << (loaded.scene.time.dt > 0 ? "the scene (time.dt)" : st.limited_by(loaded.scene.time.safety))
-          << "; stable steps: contact springs " << st.contact << " s (x safety " << loaded.scene.time.safety << ")";
-      if (std::isfinite(st.fluid)) err << ", membrane beads on the fluid " << st.fluid << " s";
-      if (std::isfinite(st.grains_fluid)) err << ", grains on the fluid " << st.grains_fluid << " s";
-      if (std::isfinite(st.fixed_point)) err << ", fixed-point convergence " << st.fixed_point << " s";
-      err << "\n";
-    } catch (const SceneError& e) {
-      err << "porebox: " << e.what() << "\n";
-      return kExitBadInput;
-    }
-    out << loaded.resolved.dump(2) << "\n";
-    return kExitOk;
-  }
-  RunOptions opt;
-  opt.scene_file = a.scene;
-  opt.out_dir = a.out.empty() ? "runs/" + loaded.scene.name : a.out;
-  opt.force = a.force;
-  opt.checkpoint_every = a.checkpoint_every;
-  opt.progress = !a.quiet && isatty(STDERR_FILENO);
-  return run_scene(loaded, opt, out, err);
+  return v->handle(a, out, err);
 }
 
 }  // namespace porebox
