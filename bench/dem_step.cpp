@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/time_step.h"
 #include "sim/fluid_coupling.h"
 #include "sim/membrane_load.h"
 #include "sim/step.h"

@@ -1,3 +1,4 @@
+#include "sim/time_step.h"
 #include "app/cli.h"
 
 #include <unistd.h>
@@ -180,11 +181,8 @@ int check_verb(const Args& a, std::ostream& out, std::ostream& err) {
     const StableTimeSteps st = stable_time_steps(scene);
     err << "porebox: time step " << dt << " s, limited by "
         << (scene.time.dt > 0 ? "the scene (time.dt)" : st.limited_by(scene.time.safety))
-        << "; stable steps: contact springs " << st.contact << " s (x safety " << scene.time.safety << ")";
-    if (std::isfinite(st.fluid)) err << ", membrane beads on the fluid " << st.fluid << " s";
-    if (std::isfinite(st.grains_fluid)) err << ", grains on the fluid " << st.grains_fluid << " s";
-    if (std::isfinite(st.fixed_point)) err << ", fixed-point convergence " << st.fixed_point << " s";
-    err << "\n";
+        << " (time.safety " << scene.time.safety << " on the contact springs' step); stable steps: " << st.each()
+        << "\n";
   } catch (const SceneError& e) {
     err << "porebox: " << e.what() << "\n";
     return kExitBadInput;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "fluid/mixture_modulus.h"
+
 namespace porebox {
 
 PoreFluid::PoreFluid(const Fluid& params, double grain_bulk_modulus, double d50, double e_initial)
@@ -73,7 +75,7 @@ void PoreFluid::step(const std::vector<Point>& bead_centres, double bead_radius,
     const double n2 = alone ? n2_[c] : std::clamp(g_pore2_[g] / g_vol_[g], 1e-3, 1.0 - 1e-3);
     const double n1 = alone ? n1_[c] : g_n1v_[g] / g_vol_[g];
     const double n_av = 0.5 * (n1 + n2);
-    const double B = 1.0 / (n_av / params_.water_bulk_modulus + (1.0 - n_av) / bp_);  // eqs (4), (5)
+    const double B = mixture_modulus(n_av, params_.water_bulk_modulus, bp_);  // eqs (4), (5)
     // Volumetric strain of the cell (contraction > 0). Eq (3) reads it off the
     // porosities; on cells that grains cross, that does not conserve the specimen's
     // pore volume (a grain moving from a loose cell into a dense one "compresses"

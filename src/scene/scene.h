@@ -323,12 +323,6 @@ struct Fluid {
   bool drag = true;                      // eq (20)
   DragLaw drag_law = DragLaw::ergun;     // eq (20), the paper's; or seepage, -n grad u
 
-  // k_initial at the model's loading rate, m/s: with a laboratory rate the drainage number
-  // L^2 gamma_w rate / (k M) is kept by scaling k as the rate is sped up.
-  double permeability_at(double strain_rate) const {
-    return laboratory_strain_rate > 0 ? permeability * strain_rate / laboratory_strain_rate : permeability;
-  }
-
   template <class V>
   void fields(V& v) {
     v.integer("cells_x", cells_x, between(1, 4096), "grid columns (3 in the paper)");
@@ -500,14 +494,19 @@ struct Scene {
 
 // k_initial the scene's pore fluid runs with, m/s: fluid.permeability, scaled by the
 // loading's speed-up over the laboratory's when the scene names the laboratory's rate
-// (monotonic: fluid.laboratory_strain_rate; cyclic: shear.cyclic.laboratory_frequency).
+// (monotonic: fluid.laboratory_strain_rate; cyclic: shear.cyclic.laboratory_frequency),
+// so the drainage number L^2 gamma_w rate / (k M) is the laboratory's.
 inline double permeability_used(const Scene& s) {
   if (!s.fluid) return 0;
-  if (s.shear && s.shear->cyclic)
-    return s.shear->cyclic->laboratory_frequency > 0
-               ? s.fluid->permeability * s.shear->cyclic->frequency / s.shear->cyclic->laboratory_frequency
-               : s.fluid->permeability;
-  return s.fluid->permeability_at(s.shear ? s.shear->strain_rate : 0.0);
+  double rate = 0, laboratory = 0;  // the model's and the laboratory's, in one unit
+  if (s.shear && s.shear->cyclic) {
+    rate = s.shear->cyclic->frequency;
+    laboratory = s.shear->cyclic->laboratory_frequency;
+  } else if (s.shear) {
+    rate = s.shear->strain_rate;
+    laboratory = s.fluid->laboratory_strain_rate;
+  }
+  return laboratory > 0 ? s.fluid->permeability * rate / laboratory : s.fluid->permeability;
 }
 
 }  // namespace porebox

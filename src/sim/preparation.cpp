@@ -13,6 +13,7 @@
 #include "sim/membrane_load.h"
 #include "sim/preparation_parts.h"
 #include "sim/step.h"
+#include "sim/time_step.h"
 #include "base/constants.h"
 
 namespace porebox {
@@ -139,14 +140,6 @@ std::string preparation_key(const Scene& scene) {
     if (full.contains(k)) key[k] = full[k];
   key["damping"].erase("shear_frame");  // acts in shear only
   return key.dump();
-}
-
-double generation_time_step(const Scene& scene, double dt) {
-  if (scene.time.dt > 0) return dt;  // a fixed step is the scene's choice throughout
-  Scene box = scene;
-  box.membrane.reset();
-  box.fluid.reset();
-  return std::max(dt, scene.time.safety * stable_time_steps(box).contact);
 }
 
 namespace {

@@ -25,11 +25,6 @@ struct StageIO {
 
 std::vector<std::string> preparation_columns();
 
-// The step the generation could take, s: it has grains and walls only, so without a
-// fixed scene dt, time.safety x their own critical step (2.2x the step with the
-// membrane's beads at the paper's sizes). Reported (summary dt_generation_possible_s),
-// not used: see prepare_specimen.
-double generation_time_step(const Scene& scene, double dt);
 // One preparation at a given generation friction, all of it at dt.
 SpecimenState prepare_specimen(const Scene& scene, double dt, double generation_friction, const StageIO& io);
 // The preparation the scene asks for (tuned when it has a target void ratio).

@@ -1,3 +1,4 @@
+#include "sim/time_step.h"
 #include "sim/run.h"
 
 #include <sys/resource.h>

@@ -55,30 +55,6 @@ struct SpecimenState {
 // Contact laws of every pair of kinds from the scene; grains get `grain_friction`.
 void configure_laws(DemWorld& world, const Scene& scene, double grain_friction);
 
-// The time step: scene.time.dt, or safety x the critical step of the lightest disk
-// on the stiffest spring. Throws SceneError if a given dt exceeds the critical one.
-double choose_time_step(const Scene& scene, const std::string& file);
-
-// The stable time step of each mechanism the scene has, s, and the smallest. The
-// contact springs' is the
-// critical step itself (the scene's safety factor applies to it); the others already
-// carry their own factors.
-struct StableTimeSteps {
-  double contact = 0;           // 2 sqrt(m_min / kn_max), 2 sqrt(m_min / (3 ks_max))
-  double fluid = INFINITY;      // a membrane bead on the pore fluid of its cell
-  double grains_fluid = INFINITY;  // a grain on the pressure increment of the cells it straddles
-  double fixed_point = INFINITY;   // the paper's fixed-point iteration converging (bound < 1)
-  double fluid_limit() const { return std::min({fluid, grains_fluid, fixed_point}); }
-  double limit() const { return std::min(contact, fluid_limit()); }
-  const char* limited_by(double safety = 1.0) const {
-    const double c = safety * contact;
-    if (c <= fluid_limit()) return "contact springs";
-    if (fluid <= grains_fluid && fluid <= fixed_point) return "fluid coupling (membrane beads)";
-    return grains_fluid <= fixed_point ? "fluid coupling (grains)" : "fixed-point convergence";
-  }
-};
-StableTimeSteps stable_time_steps(const Scene& scene);
-
 SpecimenState capture(const Assembly& a);
 Assembly build(const SpecimenState& s, const Scene& scene, double grain_friction, double dt);
 

@@ -189,15 +189,22 @@ TEST_CASE("fluid.laboratory_strain_rate: k scaled with the loading's speed-up ke
   // A column consolidating while the model shears to 1% axial strain: at any loading
   // rate the scaled k gives the pressure of the laboratory test at that strain, i.e.
   // Terzaghi's series at Tv = k_lab B t_lab / (gamma_w H^2), t_lab = 1% / rate_lab.
-  Fluid f;
+  Scene scene;
+  scene.fluid = Fluid{};
+  scene.shear = Shear{};
+  Fluid& f = *scene.fluid;
   f.permeability = 1e-8;
   f.laboratory_strain_rate = 1.0 / 6000.0;  // 1%/min
+  auto k_at = [&](double rate) {
+    scene.shear->strain_rate = rate;
+    return permeability_used(scene);
+  };
   const double H = 0.2, B = 1e8, strain = 0.01;
   const double Tv = f.permeability * B / 9810.0 * (strain / f.laboratory_strain_rate) / (H * H);
   std::vector<std::vector<double>> profiles;
   for (double rate : {0.5, 0.05}) {
     Column c = column(48, H);
-    c.cells.conductivity.assign(48, f.permeability_at(rate));
+    c.cells.conductivity.assign(48, k_at(rate));
     const int steps = 400;
     const double dt = strain / rate / steps;
     std::vector<double> u(48, 1.0), next;
@@ -208,12 +215,17 @@ TEST_CASE("fluid.laboratory_strain_rate: k scaled with the loading's speed-up ke
     }
     double err = 0;
     for (int row = 0; row < 48; ++row) err = std::max(err, std::fabs(u[row] - terzaghi_pressure(H - (row + 0.5) * H / 48, H, Tv)));
-    INFO("rate " << rate << "/s: k " << f.permeability_at(rate) << " m/s, Tv " << Tv << ", max error " << err);
+    INFO("rate " << rate << "/s: k " << k_at(rate) << " m/s, Tv " << Tv << ", max error " << err);
     CHECK(err < 2e-3);
     profiles.push_back(u);
   }
   for (int row = 0; row < 48; ++row) CHECK(profiles[0][row] == doctest::Approx(profiles[1][row]).epsilon(1e-9));
-  CHECK(f.permeability_at(0.5) == doctest::Approx(3000 * f.permeability));
+  CHECK(k_at(0.5) == doctest::Approx(3000 * f.permeability));
   f.laboratory_strain_rate = 0;  // off: k as given
-  CHECK(f.permeability_at(0.5) == f.permeability);
+  CHECK(k_at(0.5) == f.permeability);
+  // A cyclic test scales by its frequency over the laboratory's.
+  scene.shear->cyclic = Cyclic{};
+  scene.shear->cyclic->frequency = 10;
+  scene.shear->cyclic->laboratory_frequency = 0.1;
+  CHECK(permeability_used(scene) == doctest::Approx(100 * f.permeability));
 }

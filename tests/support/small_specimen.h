@@ -1,6 +1,7 @@
 #pragma once
 // A small prepared specimen (150 grains, 80 beads, 100 kPa) shared by the tests
 // that need a real packing; prepared once per test run (about a second).
+#include "sim/time_step.h"
 #include "sim/preparation.h"
 #include "scene/scene_load.h"
 
