@@ -13,6 +13,8 @@
 #include "engine/dem_world.h"
 #include "paper/reproduce.h"
 #include "app/resources.h"
+#include "observe/series_row.h"
+#include "observe/summary.h"
 #include "sim/run.h"
 #include "scene/scene_load.h"
 #include "paper/study.h"
@@ -95,6 +97,15 @@ int keys_verb(const Args&, std::ostream& out, std::ostream&) {
   for (const auto& k : scene_keys())
     out << "| `" << k.path << "` | " << k.type << " | " << k.default_value << " | " << k.unit << " | " << k.allowed
         << " | " << k.help << " |\n";
+  return kExitOk;
+}
+
+int outputs_verb(const Args&, std::ostream& out, std::ostream&) {
+  out << "### summary.json\n\n| key | type | unit | meaning |\n|---|---|---|---|\n";
+  for (const OutputKey& k : summary_keys())
+    out << "| `" << k.name << "` | " << k.type << " | " << k.unit << " | " << k.meaning << " |\n";
+  out << "\n### series.csv\n\n| column | unit | meaning |\n|---|---|---|\n";
+  for (const OutputKey& k : series_keys()) out << "| `" << k.name << "` | " << k.unit << " | " << k.meaning << " |\n";
   return kExitOk;
 }
 
@@ -251,6 +262,8 @@ const Verb kVerbs[] = {
      "--variant ID: run one variant (what jobs.txt holds)",
      study_verb},
     {"keys", "keys", "list every scene key with its type, default, unit and meaning (Markdown)", keys_verb},
+    {"outputs", "outputs", "list every summary.json key and series.csv column with its unit and meaning (Markdown)",
+     outputs_verb},
     {"help", "help [VERB]", "this text, or one verb's (also: porebox VERB --help)", help_verb},
     {"version", "--version", "porebox, Box2D and its precision", version_verb},
 };

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "observe/summary.h"
 #include "scene/scene.h"
 
 namespace porebox {
@@ -43,74 +44,77 @@ struct SeriesRow {
   double end_cap_pressure = 0;        // Pa, the end caps' pull (<= 0)
   double sigma3_eff0 = 0;             // Pa, for the cells' ru
 
-  // f(column name, value) for every column, in order.
+  // f(column name, value, unit, meaning) for every column, in order: the header, the
+  // rows and docs/outputs.md from one list.
   template <class F>
   void fields(F&& f) const {
-    f("step", step);
-    f("time_s", time_s);
-    f("axial_strain", axial_strain);
-    f("sigma1_Pa", sigma1);
-    f("sigma3_Pa", sigma3);
-    f("deviator_Pa", deviator);
-    f("pore_pressure_Pa", pore_pressure);
-    f("sigma1_eff_Pa", sigma1_eff);
-    f("sigma3_eff_Pa", sigma3_eff);
-    f("sin_phi", sin_phi);
-    f("void_ratio", void_ratio);
-    f("volumetric_strain", volumetric_strain);
-    f("void_ratio_interior", void_ratio_interior);
-    f("contacts", contacts);
-    f("coordination_number", coordination_number);
-    f("unbalanced_force_ratio", unbalanced_force_ratio);
-    f("width_m", width);
-    f("height_m", height);
-    f("top_wall_load_N", top_wall_load);
-    f("bottom_wall_load_N", bottom_wall_load);
-    f("fabric_anisotropy", fabric_anisotropy);
-    f("fabric_direction_deg", fabric_direction);
-    f("force_anisotropy", force_anisotropy);
-    f("force_direction_deg", force_direction);
-    f("sigma_xx_grains_Pa", sigma_xx_grains);
-    f("sigma_yy_grains_Pa", sigma_yy_grains);
-    f("sin_phi_contacts", sin_phi_contacts);
+    f("step", step, "-", "steps of shear taken");
+    f("time_s", time_s, "s", "simulated time of shear");
+    f("axial_strain", axial_strain, "-", "(H0 - H) / H0, compression positive");
+    f("sigma1_Pa", sigma1, "Pa", "axial total stress: the cell pressure plus the platens' mean load over the width (cyclic: less the end caps' pull)");
+    f("sigma3_Pa", sigma3, "Pa", "lateral total stress, the cell pressure sigma3");
+    f("deviator_Pa", deviator, "Pa", "q = sigma1 - sigma3");
+    f("pore_pressure_Pa", pore_pressure, "Pa", "u: the cells' volume-weighted mean pore pressure; constant volume sigma3 - sigma3'; drained 0");
+    f("sigma1_eff_Pa", sigma1_eff, "Pa", "sigma1' = sigma1 - u");
+    f("sigma3_eff_Pa", sigma3_eff, "Pa", "sigma3' = sigma3 - u");
+    f("sin_phi", sin_phi, "-", "(sigma1' - sigma3') / (sigma1' + sigma3') from the boundary");
+    f("void_ratio", void_ratio, "-", "(A - A_solid) / A_solid of the whole specimen");
+    f("volumetric_strain", volumetric_strain, "-", "(A0 - A) / A0, contraction positive");
+    f("void_ratio_interior", void_ratio_interior, "-", "void ratio of the rectangle three mean diameters inside the boundary");
+    f("contacts", contacts, "-", "touching pairs");
+    f("coordination_number", coordination_number, "-", "contacts per grain with two or more (rattlers out)");
+    f("unbalanced_force_ratio", unbalanced_force_ratio, "-", "mean unbalanced force over mean contact force");
+    f("width_m", width, "m", "A / H, the specimen's mean width");
+    f("height_m", height, "m", "H, the platens' gap less the bead layers");
+    f("top_wall_load_N", top_wall_load, "N/m", "the top platen's compressive load");
+    f("bottom_wall_load_N", bottom_wall_load, "N/m", "the bottom platen's compressive load");
+    f("fabric_anisotropy", fabric_anisotropy, "-", "a of the contact normals' fabric tensor");
+    f("fabric_direction_deg", fabric_direction, "deg", "its major direction (90: vertical)");
+    f("force_anisotropy", force_anisotropy, "-", "a of the normal-force tensor");
+    f("force_direction_deg", force_direction, "deg", "its major direction");
+    f("sigma_xx_grains_Pa", sigma_xx_grains, "Pa", "the grains' Love-Weber contact stress, horizontal, over the area inside the beads");
+    f("sigma_yy_grains_Pa", sigma_yy_grains, "Pa", "the same, vertical");
+    f("sin_phi_contacts", sin_phi_contacts, "-", "(syy - sxx) / (syy + sxx) of the grains' contact stress: the skeleton's own");
     if (fluid) fluid_fields(f);
     if (cyclic) cyclic_fields(f);
   }
   template <class F>
   void fluid_fields(F&& f) const {
-    f("fluid_balance_rel_error", fluid_balance_error);
-    f("fluid_force_grains_x_N", fluid_force_grains_x);
-    f("fluid_force_grains_y_N", fluid_force_grains_y);
-    f("fluid_force_membrane_x_N", fluid_force_membrane_x);
-    f("fluid_force_membrane_y_N", fluid_force_membrane_y);
-    f("fluid_force_net_x_N", fluid_force_grains_x + fluid_force_membrane_x);
-    f("fluid_force_net_y_N", fluid_force_grains_y + fluid_force_membrane_y);
-    f("platens_lateral_force_N", platens_lateral_force);
+    f("fluid_balance_rel_error", fluid_balance_error, "-", "with a fluid: the pore fluid's mass balance error this step, relative");
+    f("fluid_force_grains_x_N", fluid_force_grains_x, "N/m", "with a fluid: buoyancy and drag summed over the grains, x");
+    f("fluid_force_grains_y_N", fluid_force_grains_y, "N/m", "the same, y");
+    f("fluid_force_membrane_x_N", fluid_force_membrane_x, "N/m", "with a fluid: the pore pressure's push on the membrane, x");
+    f("fluid_force_membrane_y_N", fluid_force_membrane_y, "N/m", "the same, y");
+    f("fluid_force_net_x_N", fluid_force_grains_x + fluid_force_membrane_x, "N/m", "with a fluid: grains plus membrane, x");
+    f("fluid_force_net_y_N", fluid_force_grains_y + fluid_force_membrane_y, "N/m", "the same, y");
+    f("platens_lateral_force_N", platens_lateral_force, "N/m", "with a fluid: the platens' sideways load");
     for (int j = 0; j < cells_y; ++j)
       for (int i = 0; i < cells_x; ++i) {
         const std::size_t c = std::size_t(j) * std::size_t(cells_x) + std::size_t(i);
-        f("u_r" + std::to_string(j) + "_c" + std::to_string(i) + "_Pa", c < cell_pressure.size() ? cell_pressure[c] : 0.0);
+        f("u_r" + std::to_string(j) + "_c" + std::to_string(i) + "_Pa", c < cell_pressure.size() ? cell_pressure[c] : 0.0,
+          "Pa", "with a fluid: the pore pressure of the cell in row j (0 at the bottom), column i");
       }
   }
   template <class F>
   void cyclic_fields(F&& f) const {
-    f("cycles", cycles);
-    f("deviator_target_Pa", deviator_target);
-    f("mean_effective_stress_Pa", mean_effective_stress);
-    f("ru", ru);
-    f("ru_filtered", ru_filtered);
-    f("double_amplitude_strain", double_amplitude_strain);
-    f("end_cap_pressure_Pa", end_cap_pressure);
+    f("cycles", cycles, "-", "cyclic: f t");
+    f("deviator_target_Pa", deviator_target, "Pa", "cyclic, stress control: 2 CSR sigma3' sin(2 pi f t) (0 under strain control)");
+    f("mean_effective_stress_Pa", mean_effective_stress, "Pa", "cyclic: p' = (sigma1' + sigma3') / 2");
+    f("ru", ru, "-", "cyclic: u / sigma3'");
+    f("ru_filtered", ru_filtered, "-", "cyclic: ru averaged over 1% of a period (what the criterion reads)");
+    f("double_amplitude_strain", double_amplitude_strain, "-", "cyclic: max - min axial strain in this cycle so far");
+    f("end_cap_pressure_Pa", end_cap_pressure, "Pa", "cyclic: the end caps' pull (<= 0)");
     for (int j = 0; j < cells_y; ++j)
       for (int i = 0; i < cells_x; ++i) {
         const std::size_t c = std::size_t(j) * std::size_t(cells_x) + std::size_t(i);
         f("ru_r" + std::to_string(j) + "_c" + std::to_string(i),
-          c < cell_pressure.size() && sigma3_eff0 > 0 ? cell_pressure[c] / sigma3_eff0 : 0.0);
+          c < cell_pressure.size() && sigma3_eff0 > 0 ? cell_pressure[c] / sigma3_eff0 : 0.0, "-",
+          "cyclic with a fluid: the cell's u / sigma3'");
       }
   }
   std::vector<double> values() const {
     std::vector<double> v;
-    fields([&](const std::string&, double x) { v.push_back(x); });
+    fields([&](const std::string&, double x, const char*, const char*) { v.push_back(x); });
     return v;
   }
 };
@@ -118,5 +122,8 @@ struct SeriesRow {
 // The rows a scene's shear writes, without values: for the header.
 SeriesRow series_layout(const Scene& scene);
 std::vector<std::string> series_columns(const Scene& scene);
+// Every column a series can have (fluid and cyclic ones included; a cell's columns as
+// u_r{j}_c{i}_Pa and ru_r{j}_c{i}), for docs/outputs.md.
+std::vector<OutputKey> series_keys();
 
 }  // namespace porebox

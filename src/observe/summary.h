@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "scene/scene_fields.h"
 
@@ -68,89 +69,97 @@ struct Summary {
   Opt<double> shear_wall_time_s, ns_per_particle_step;
   Opt<std::int64_t> steps;
 
-  // v(key, field) for every field, in order; Self is Summary or const Summary.
+  // v(key, field, unit, meaning) for every field, in order; Self is Summary or const
+  // Summary. The same list writes summary.json, reads it back and documents it.
   template <class Self, class V>
   static void fields(Self& s, V& v) {
-    v("status", s.status);
-    v("message", s.message);
-    v("test", s.test);
-    v("particles", s.particles);
-    v("wall_time_s", s.wall_time_s);
-    v("peak_memory_MB", s.peak_memory_MB);
-    v("resumed_from_step", s.resumed_from_step);
-    v("checkpoint_step", s.checkpoint_step);
-    v("dt_s", s.dt_s);
-    v("dt_critical_contact_s", s.dt_critical_contact_s);
-    v("dt_stable_fluid_s", s.dt_stable_fluid_s);
-    v("dt_stable_grains_fluid_s", s.dt_stable_grains_fluid_s);
-    v("dt_stable_fixed_point_s", s.dt_stable_fixed_point_s);
-    v("dt_limited_by", s.dt_limited_by);
-    v("dt_preparation_s", s.dt_preparation_s);
-    v("dt_generation_s", s.dt_generation_s);
-    v("specimen_source", s.specimen_source);
-    v("specimen_prepared_with_other_settings", s.specimen_prepared_with_other_settings);
-    v("void_ratio_tuning", s.void_ratio_tuning);
-    v("void_ratio_prepared", s.void_ratio_prepared);
-    v("void_ratio_generation", s.void_ratio_generation);
-    v("generation_friction", s.generation_friction);
-    v("void_ratio_target", s.void_ratio_target);
-    v("void_ratio_target_reached", s.void_ratio_target_reached);
-    v("method", s.method);
-    v("void_ratio_initial", s.void_ratio_initial);
-    v("void_ratio_interior_initial", s.void_ratio_interior_initial);
-    v("sigma3_Pa", s.sigma3_Pa);
-    v("friction", s.friction);
-    v("sin_phi_peak", s.sin_phi_peak);
-    v("sin_phi_peak_window", s.sin_phi_peak_window);
-    v("sin_phi_peak_raw", s.sin_phi_peak_raw);
-    v("axial_strain_at_peak", s.axial_strain_at_peak);
-    v("sin_phi_at_1p6pct", s.sin_phi_at_1p6pct);
-    v("sin_phi_at_10pct", s.sin_phi_at_10pct);
-    v("sin_phi_final", s.sin_phi_final);
-    v("sin_phi_contacts_peak", s.sin_phi_contacts_peak);
-    v("sin_phi_contacts_at_1p6pct", s.sin_phi_contacts_at_1p6pct);
-    v("sin_phi_contacts_at_10pct", s.sin_phi_contacts_at_10pct);
-    v("sin_phi_mean_5_10pct", s.sin_phi_mean_5_10pct);
-    v("sin_phi_contacts_mean_5_10pct", s.sin_phi_contacts_mean_5_10pct);
-    v("deviator_peak_Pa", s.deviator_peak_Pa);
-    v("void_ratio_min", s.void_ratio_min);
-    v("void_ratio_final", s.void_ratio_final);
-    v("axial_strain_final", s.axial_strain_final);
-    v("loading_velocity_m_per_s", s.loading_velocity_m_per_s);
-    v("pore_pressure_max_Pa", s.pore_pressure_max_Pa);
-    v("pore_pressure_min_Pa", s.pore_pressure_min_Pa);
-    v("axial_strain_at_zero_pore_pressure", s.axial_strain_at_zero_pore_pressure);
-    v("fluid_balance_max_rel_error", s.fluid_balance_max_rel_error);
-    v("fluid_cells", s.fluid_cells);
-    v("permeability_m_per_s", s.permeability_m_per_s);
-    v("area_error_max", s.area_error_max);
-    v("shear_localisation_index", s.shear_localisation_index);
-    v("bulge_ratio", s.bulge_ratio);
-    v("lateral_drift_max_m", s.lateral_drift_max_m);
-    v("contacts_final", s.contacts_final);
-    v("fabric", s.fabric);
-    v("frames", s.frames);
-    v("vtk_frames", s.vtk_frames);
-    v("cyclic_control", s.cyclic_control);
-    v("stop_reason", s.stop_reason);
-    v("cyclic_stress_ratio", s.cyclic_stress_ratio);
-    v("cyclic_strain_amplitude", s.cyclic_strain_amplitude);
-    v("frequency_Hz", s.frequency_Hz);
-    v("cycles_completed", s.cycles_completed);
-    v("cycles_to_liquefaction_ru", s.cycles_to_liquefaction_ru);
-    v("cycles_to_liquefaction_strain", s.cycles_to_liquefaction_strain);
-    v("pore_pressure_ratio_max", s.pore_pressure_ratio_max);
-    v("mean_effective_stress_min_Pa", s.mean_effective_stress_min_Pa);
-    v("state_at_liquefaction_ru", s.state_at_liquefaction_ru);
-    v("state_at_liquefaction_strain", s.state_at_liquefaction_strain);
-    v("per_cycle", s.per_cycle);
-    v("shear_wall_time_s", s.shear_wall_time_s);
-    v("ns_per_particle_step", s.ns_per_particle_step);
-    v("steps", s.steps);
+    v("status", s.status, "-", "how the run ended: completed, unstable, interrupted or failed");
+    v("message", s.message, "-", "why it stopped, when it did not complete");
+    v("test", s.test, "-", "the scene's name");
+    v("particles", s.particles, "-", "inner grains");
+    v("wall_time_s", s.wall_time_s, "s", "wall time of the whole run, resumed parts included");
+    v("peak_memory_MB", s.peak_memory_MB, "MB", "peak resident memory of the last process");
+    v("resumed_from_step", s.resumed_from_step, "-", "the shear step a resumed run continued from");
+    v("checkpoint_step", s.checkpoint_step, "-", "the step a signal's checkpoint was taken at");
+    v("dt_s", s.dt_s, "s", "the time step of the shear");
+    v("dt_critical_contact_s", s.dt_critical_contact_s, "s", "the contact springs' critical step on the lightest disk");
+    v("dt_stable_fluid_s", s.dt_stable_fluid_s, "s", "a membrane bead's stable step on the pore fluid (with a fluid)");
+    v("dt_stable_grains_fluid_s", s.dt_stable_grains_fluid_s, "s", "a grain's stable step on the pore fluid (with a fluid)");
+    v("dt_stable_fixed_point_s", s.dt_stable_fixed_point_s, "s", "the step below which the paper's fixed-point iteration converges");
+    v("dt_limited_by", s.dt_limited_by, "-", "which bound set the time step");
+    v("dt_preparation_s", s.dt_preparation_s, "s", "the preparation's step, when it differs from the shear's");
+    v("dt_generation_s", s.dt_generation_s, "s", "the generation's step (grains and box walls only)");
+    v("specimen_source", s.specimen_source, "-", "where the specimen came from: prepared in this run, or a specimen file");
+    v("specimen_prepared_with_other_settings", s.specimen_prepared_with_other_settings, "-", "true when a specimen file made with other preparation settings was used");
+    v("void_ratio_tuning", s.void_ratio_tuning, "-", "the generation friction's trials toward generation.target_void_ratio");
+    v("void_ratio_prepared", s.void_ratio_prepared, "-", "void ratio of the prepared (consolidated) specimen");
+    v("void_ratio_generation", s.void_ratio_generation, "-", "void ratio of the settled generation box");
+    v("generation_friction", s.generation_friction, "-", "the grains' friction during generation");
+    v("void_ratio_target", s.void_ratio_target, "-", "generation.target_void_ratio");
+    v("void_ratio_target_reached", s.void_ratio_target_reached, "-", "whether the prepared void ratio is within generation.target_tolerance of it");
+    v("method", s.method, "-", "the shear: drained, constant_volume or undrained_coupled");
+    v("void_ratio_initial", s.void_ratio_initial, "-", "void ratio when shear began");
+    v("void_ratio_interior_initial", s.void_ratio_interior_initial, "-", "void ratio of the interior region at the first series row");
+    v("sigma3_Pa", s.sigma3_Pa, "Pa", "the confining stress sigma3' the specimen was consolidated at");
+    v("friction", s.friction, "-", "the grains' friction in shear");
+    v("sin_phi_peak", s.sin_phi_peak, "-", "peak of sin phi' smoothed over sin_phi_peak_window axial strain");
+    v("sin_phi_peak_window", s.sin_phi_peak_window, "-", "the smoothing window of the peak, axial strain");
+    v("sin_phi_peak_raw", s.sin_phi_peak_raw, "-", "the unsmoothed maximum of sin phi'");
+    v("axial_strain_at_peak", s.axial_strain_at_peak, "-", "axial strain at the smoothed peak");
+    v("sin_phi_at_1p6pct", s.sin_phi_at_1p6pct, "-", "sin phi' at 1.6% axial strain");
+    v("sin_phi_at_10pct", s.sin_phi_at_10pct, "-", "sin phi' at 10% axial strain (null: stopped short)");
+    v("sin_phi_final", s.sin_phi_final, "-", "sin phi' at the last row");
+    v("sin_phi_contacts_peak", s.sin_phi_contacts_peak, "-", "smoothed peak of the grains' contact-stress ratio sin_phi_contacts");
+    v("sin_phi_contacts_at_1p6pct", s.sin_phi_contacts_at_1p6pct, "-", "sin_phi_contacts at 1.6% axial strain");
+    v("sin_phi_contacts_at_10pct", s.sin_phi_contacts_at_10pct, "-", "sin_phi_contacts at 10% (null: stopped short)");
+    v("sin_phi_mean_5_10pct", s.sin_phi_mean_5_10pct, "-", "mean sin phi' over 5-10% axial strain (null: stopped short)");
+    v("sin_phi_contacts_mean_5_10pct", s.sin_phi_contacts_mean_5_10pct, "-", "mean sin_phi_contacts over 5-10% (null: stopped short)");
+    v("deviator_peak_Pa", s.deviator_peak_Pa, "Pa", "largest deviator q = sigma1 - sigma3 at a row");
+    v("void_ratio_min", s.void_ratio_min, "-", "smallest void ratio at a row");
+    v("void_ratio_final", s.void_ratio_final, "-", "void ratio at the last row");
+    v("axial_strain_final", s.axial_strain_final, "-", "axial strain at the last step");
+    v("loading_velocity_m_per_s", s.loading_velocity_m_per_s, "m/s", "the top platen's speed (0: a cyclic drive moves it)");
+    v("pore_pressure_max_Pa", s.pore_pressure_max_Pa, "Pa", "largest mean pore pressure at a row (fluid or constant volume)");
+    v("pore_pressure_min_Pa", s.pore_pressure_min_Pa, "Pa", "smallest mean pore pressure at a row");
+    v("axial_strain_at_zero_pore_pressure", s.axial_strain_at_zero_pore_pressure, "-", "where the mean pore pressure first fell through zero (null: never)");
+    v("fluid_balance_max_rel_error", s.fluid_balance_max_rel_error, "-", "largest relative error of the pore fluid's mass balance over a step");
+    v("fluid_cells", s.fluid_cells, "-", "cells of the pore grid");
+    v("permeability_m_per_s", s.permeability_m_per_s, "m/s", "k_initial used: fluid.permeability scaled by the loading's speed-up over the laboratory's");
+    v("area_error_max", s.area_error_max, "-", "constant volume: largest |A - A0| / A0 at a row");
+    v("shear_localisation_index", s.shear_localisation_index, "-", "mean local shear strain of the most strained tenth of the grains over the mean");
+    v("bulge_ratio", s.bulge_ratio, "-", "membrane width at mid-height over the width near the ends");
+    v("lateral_drift_max_m", s.lateral_drift_max_m, "m", "largest sideways offset of the grains' centroid from the bottom platen at a row");
+    v("contacts_final", s.contacts_final, "-", "touching pairs at the end");
+    v("fabric", s.fabric, "-", "per fabric strain (or cycle): contacts, anisotropies, directions and the files");
+    v("frames", s.frames, "-", "the frames written, with their strain and file");
+    v("vtk_frames", s.vtk_frames, "-", "VTK frames written");
+    v("cyclic_control", s.cyclic_control, "-", "cyclic: stress or strain");
+    v("stop_reason", s.stop_reason, "-", "cyclic: why it ended: cycles, liquefaction or axial_strain_limit");
+    v("cyclic_stress_ratio", s.cyclic_stress_ratio, "-", "cyclic, stress control: CSR = q_amplitude / (2 sigma3')");
+    v("cyclic_strain_amplitude", s.cyclic_strain_amplitude, "-", "cyclic, strain control: the axial strain's amplitude");
+    v("frequency_Hz", s.frequency_Hz, "Hz", "cyclic: the loading's frequency");
+    v("cycles_completed", s.cycles_completed, "-", "cyclic: f t at the end");
+    v("cycles_to_liquefaction_ru", s.cycles_to_liquefaction_ru, "-", "cyclic: cycles at the first ru_filtered >= ru_liquefaction (null: not reached)");
+    v("cycles_to_liquefaction_strain", s.cycles_to_liquefaction_strain, "-", "cyclic: cycles at the first double amplitude >= strain_liquefaction (null: not reached)");
+    v("pore_pressure_ratio_max", s.pore_pressure_ratio_max, "-", "cyclic: largest ru_filtered");
+    v("mean_effective_stress_min_Pa", s.mean_effective_stress_min_Pa, "Pa", "cyclic: smallest p' (averaged over 1% of a period)");
+    v("state_at_liquefaction_ru", s.state_at_liquefaction_ru, "-", "cyclic: cycles, time, strain, ru, p', q, contacts, coordination, anisotropies one step after the ru criterion (null: not reached)");
+    v("state_at_liquefaction_strain", s.state_at_liquefaction_strain, "-", "cyclic: the same at the strain criterion");
+    v("per_cycle", s.per_cycle, "-", "cyclic: per completed cycle its double-amplitude strain, ru max, p' min, contacts at its end");
+    v("shear_wall_time_s", s.shear_wall_time_s, "s", "wall time of the shear, resumed parts included");
+    v("ns_per_particle_step", s.ns_per_particle_step, "ns", "shear wall time per body and step");
+    v("steps", s.steps, "-", "steps of shear taken");
   }
 };
 
 json summary_json(const Summary& s);
+
+// One documented output: a summary key or a series column.
+struct OutputKey {
+  std::string name, type, unit, meaning;
+};
+// Every summary key in the order written, for docs/outputs.md.
+std::vector<OutputKey> summary_keys();
 // Keys it does not know are left aside; a value of the wrong type leaves its field unset.
 Summary read_summary(const json& j);
 

@@ -9,6 +9,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <regex>
+#include <set>
 #include <sstream>
 
 #include "specimen/servo.h"
@@ -60,7 +62,39 @@ Run run_scene(const std::string& scene, const std::string& tag, std::vector<std:
   return r;
 }
 
+// The names docs/outputs.md documents: its table rows' first cells, `name`.
+std::set<std::string> documented_outputs() {
+  std::ifstream in(std::string(POREBOX_SOURCE_DIR) + "/docs/outputs.md");
+  std::set<std::string> names;
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("| `", 0) == 0) names.insert(line.substr(3, line.find('`', 3) - 3));
+  return names;
+}
+
+// A cell's column as the document names it: u_r3_c1_Pa -> u_r{j}_c{i}_Pa.
+std::string column_pattern(const std::string& c) {
+  return std::regex_replace(c, std::regex("_r[0-9]+_c[0-9]+"), "_r{j}_c{i}");
+}
+
 }  // namespace
+
+TEST_CASE("docs/outputs.md names every summary key and series column of real runs: drained, coupled, cyclic") {
+  const std::set<std::string> doc = documented_outputs();
+  REQUIRE(doc.size() > 100);
+  for (const auto& [scene, extra] : std::vector<std::pair<std::string, std::vector<std::string>>>{
+           {"scenes/default.json", {"--set", "shear.axial_strain_end=0.002"}},
+           {"scenes/verify/undrained_small.json", {"--set", "shear.axial_strain_end=0.002"}},
+           {"scenes/cyclic/small.json", {"--set", "shear.cyclic.cycles=0.2"}}}) {
+    const Run r = run_scene(scene, "documented", extra);
+    REQUIRE(r.code == 0);
+    INFO(scene);
+    CHECK(r.summary.size() > 40);
+    for (const auto& [key, value] : r.summary.items()) CHECK_MESSAGE(doc.count(key), "summary key " << key);
+    CHECK(r.columns.size() > 25);
+    for (const std::string& c : r.columns) CHECK_MESSAGE(doc.count(column_pattern(c)), "series column " << c);
+  }
+}
 
 TEST_CASE("the default scene runs a drained biaxial test to its end" * doctest::test_suite("slow")) {
   const Run r = run_scene("scenes/default.json", "default");

@@ -15,11 +15,11 @@ namespace {
 struct Fill {
   double next = 1;
   std::set<std::string> keys;
-  void operator()(const char* key, std::optional<double>& v) { v = next++ + 0.25; keys.insert(key); }
-  void operator()(const char* key, std::optional<std::int64_t>& v) { v = std::int64_t(next++); keys.insert(key); }
-  void operator()(const char* key, std::optional<bool>& v) { v = true; keys.insert(key); }
-  void operator()(const char* key, std::optional<std::string>& v) { v = std::string("text ") + key; keys.insert(key); }
-  void operator()(const char* key, std::optional<json>& v) { v = json::array({json{{"key", key}}}); keys.insert(key); }
+  void operator()(const char* key, std::optional<double>& v, const char*, const char*) { v = next++ + 0.25; keys.insert(key); }
+  void operator()(const char* key, std::optional<std::int64_t>& v, const char*, const char*) { v = std::int64_t(next++); keys.insert(key); }
+  void operator()(const char* key, std::optional<bool>& v, const char*, const char*) { v = true; keys.insert(key); }
+  void operator()(const char* key, std::optional<std::string>& v, const char*, const char*) { v = std::string("text ") + key; keys.insert(key); }
+  void operator()(const char* key, std::optional<json>& v, const char*, const char*) { v = json::array({json{{"key", key}}}); keys.insert(key); }
 };
 
 }  // namespace
