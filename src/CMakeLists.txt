@@ -3,7 +3,7 @@
 # src/<room>, so `#include "engine/dem_world.h"` compiles only in a room that links the
 # engine. Box2D is linked privately by the engine alone. Arrows run one way:
 #   base <- scene <- engine, fluid <- specimen <- observe <- sim <- paper <- app
-# (tests/architecture checks the sources say the same: tools/check_rooms.sh).
+# (a test checks the sources say the same: tools/check_rooms).
 
 function(porebox_room name)
   cmake_parse_arguments(ROOM "" "" "USES;PRIVATE_USES" ${ARGN})

@@ -1,5 +1,5 @@
 #pragma once
-// Forces of the pore fluid on the grains (spec, eqs 1, 2, 18-20), per cell of the
+// Forces of the pore fluid on the grains (the paper's eqs 1, 2, 18-20), per cell of the
 // pore grid, shared among the grains by their solid area in the cell.
 #include <vector>
 

@@ -1,5 +1,5 @@
 #pragma once
-// A frame of the specimen as a PNG (issue: frames): grains coloured by a field,
+// A frame of the specimen as a PNG (the scene's frames): grains coloured by a field,
 // membrane beads in grey, walls, the contact force network (line width
 // proportional to the normal force), the pore grid as a translucent heat map,
 // displacement arrows since shear began, colour bars and a caption.

@@ -1,7 +1,7 @@
 #pragma once
 // The report of `porebox reproduce`: one row per test of Table 6 from its
-// summary.json and series.csv, and the paper's qualitative observations (spec, last
-// section), each decided by a stated numeric criterion computed from the runs.
+// summary.json and series.csv, and the paper's qualitative observations (docs/results.md
+// lists them), each decided by a stated numeric criterion computed from the runs.
 #include <map>
 #include <string>
 #include <vector>

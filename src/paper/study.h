@@ -16,7 +16,7 @@
 //
 // Beyond one machine: --emit-jobs writes one self-contained shell command per variant
 // (OUT/jobs.txt, for GNU parallel or a Slurm array), --collect builds the same outputs
-// from what they wrote. The study file format is in the README ("Studies").
+// from what they wrote. The study file format is in docs/studies.md.
 #include <iosfwd>
 #include <string>
 #include <vector>

@@ -291,7 +291,7 @@ struct SpecimenCache {
   }
 };
 
-// The pore-pressure overlay of the coupled method (spec: "Pore-pressure overlay").
+// The pore-pressure overlay of the coupled method (docs/model.md).
 enum class SolverMethod { direct, cg, fixed_point };
 inline constexpr Named<SolverMethod> kSolverMethods[] = {
     {SolverMethod::direct, "direct"}, {SolverMethod::cg, "cg"}, {SolverMethod::fixed_point, "fixed_point"}};

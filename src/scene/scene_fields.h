@@ -7,7 +7,7 @@
 //   - read a JSON object strictly (JsonReader: wrong type, out of range, unknown key
 //     -> SceneError naming file, JSON path, what was expected and what was found),
 //   - write the resolved scene back out (JsonWriter: every key, defaults included),
-//   - document every key (DocWriter: `porebox keys`, the README's scene reference).
+//   - document every key (DocWriter: `porebox keys`, docs/scene-keys.md).
 // So the JSON maps onto the structs one to one and the three can never drift apart.
 #include <cmath>
 #include <cstdint>

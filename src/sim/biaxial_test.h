@@ -1,5 +1,5 @@
 #pragma once
-// The biaxial shear stage (spec, Procedure 4): the top wall moves down at
+// The biaxial shear stage (the paper's procedure, step 4): the top wall moves down at
 // strain_rate x H0, the bottom wall stays, the membrane holds the cell (total
 // lateral) stress at sigma3; stops at axial_strain_end. Writes series.csv rows and fills the
 // test's results into the summary.

@@ -36,7 +36,7 @@ void FluidCoupling::step(Assembly& a, const std::vector<Vec2>& inner) {
   for (std::size_t g = 0; g < a.grains.size(); ++g) w.add_force(a.grains[g], fluid->grain_fx()[g], fluid->grain_fy()[g]);
   // With the seepage drag the pressure is taken where it acts, at the boundary (the
   // beads' inner points), extended by the cell's gradient: the fluid's forces on the
-  // solid then cancel. With the paper's Ergun drag, the bead's cell value (spec).
+  // solid then cancel. With the paper's Ergun drag, the bead's cell value (the paper's).
   bead_pore_pressure.resize(nb);
   if (fluid->seepage_drag()) {
     for (std::size_t i = 0; i < nb; ++i) bead_pore_pressure[i] = fluid->pressure_extended_to(inner[i].x, inner[i].y);

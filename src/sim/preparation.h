@@ -1,5 +1,5 @@
 #pragma once
-// Specimen preparation (spec, Procedure 1-3):
+// Specimen preparation (the paper's procedure, steps 1-3):
 //   generate    radii / shrink at random non-overlapping places in a loose box,
 //               grow to full size, close the box walls (servo) to generation.pressure
 //               with the generation friction until settled;
@@ -8,8 +8,8 @@
 //   consolidate membrane pressure and wall servo at sigma3 (drained) until
 //               equilibrium: |sigma1 - sigma3| / sigma3 < stress_tolerance and mean
 //               unbalanced / mean contact force < consolidation.unbalanced.
-// With generation.target_void_ratio the generation friction is tuned (bisection on
-// [0, 1]) toward the void ratio after consolidation.
+// With generation.target_void_ratio the generation friction is tuned toward the void
+// ratio after consolidation: a bracketing search on [0, 1] by regula falsi (prepare).
 #include <iosfwd>
 #include <string>
 

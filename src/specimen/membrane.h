@@ -1,7 +1,7 @@
 #pragma once
 // The membrane: a closed ring of boundary beads around the assembly, neighbours
-// linked by tension-only distance joints, loaded by follower forces (spec:
-// "Lateral boundary"). It lies between the assembly and the walls too.
+// linked by tension-only distance joints, loaded by follower forces (the paper's
+// lateral boundary, docs/model.md). It lies between the assembly and the walls too.
 #include <vector>
 
 #include "engine/dem_world.h"
@@ -62,7 +62,7 @@ double apply_end_cap_pressure(DemWorld& world, const MembraneRing& ring, const s
                               double y_mid);
 
 // The specimen's area: the polygon through the bead centres less the beads' inner
-// halves, A = A_centres - N pi r^2 / 2, m^2 (spec's suggestion). The one definition
+// halves, A = A_centres - N pi r^2 / 2, m^2 (as the model suggests). The one definition
 // of the specimen's area, used for void ratio, width, volumetric strain and, cell by
 // cell, by the pore grid. It counts the water between the beads, which belongs to
 // the specimen, and stays well defined when the beads zig-zag into the grains' dips.

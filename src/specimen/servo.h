@@ -19,7 +19,7 @@ struct WallServo {
   }
 };
 
-// Constant-volume servo (spec, test 8): the membrane pressure p is adjusted so the
+// Constant-volume servo (the paper's test 8): the membrane pressure p is adjusted so the
 // specimen area stays at A0. A proportional-integral controller in velocity form: per
 // step, with the area strain e = (A - A0) / A0,
 //   p <- max(0, p + (dt / tau) K e + K (e - e_prev)),
