@@ -8,6 +8,7 @@
 #include "sim/fluid_coupling.h"
 #include "sim/membrane_load.h"
 #include "sim/step.h"
+#include "sim/time_step.h"
 #include "specimen/measure.h"
 #include "support/small_specimen.h"
 #include "base/constants.h"
@@ -173,29 +174,61 @@ TEST_CASE("Skempton-type undrained loading: du = d(sigma3) B / (B + K_skel) with
   CHECK(undrained_strain < drained_strain);
 }
 
-TEST_CASE("mass balance in a closed specimen under shear: |net flux| / pore volume < 1e-9") {
-  const Scene& scene = small_scene();
-  const double dt = small_dt();
+namespace {
+
+// Reads, in observe (the step's positions, after its fluid phase), the cells' pore
+// volumes and the specimen's pore volume from the membrane's and the grains' geometry.
+class PoreVolumes : public Part {
+ public:
+  const char* name() const override { return "pore volumes"; }
+  unsigned hooks() const override { return observe; }
+  void on_observe(StepContext& ctx) override {
+    double cells = 0;
+    for (double v : ctx.fluid->fluid->state().pore1) cells += v;  // this step's n V per cell
+    this->cells.push_back(cells);
+    geometry.push_back(specimen_area(ctx.a) - solid_area(ctx.a));  // shoelace on the beads, less disks
+  }
+  std::vector<double> cells, geometry;  // m^2 per step
+};
+
+}  // namespace
+
+TEST_CASE("pore volume balance over a coupled shear: the cells' pore volumes add up to the specimen's, to round-off") {
+  // The grid's exact disk-cell areas against an independent measure: the polygon through
+  // the bead centres less the beads' inner halves less the grains' disks. Both hold the
+  // same areas, so they agree to the rounding of sums of ~1e3 terms (1e-12 of the pore
+  // volume), step by step and in what changes over the shear.
+  Scene scene = small_scene();
+  Fluid fluid;
+  fluid.permeability = 1e-2;  // drains: the pore volume changes as the specimen is sheared
+  scene.fluid = fluid;
+  const double dt = choose_time_step(scene, "small.json");  // the bound of cells that drain within a step
   Assembly a = build(small_specimen(), scene, 0.5, dt);
   FluidCoupling coupling;
-  Fluid fluid;
   coupling.fluid = std::make_unique<PoreFluid>(fluid, 35e9, median_diameter(a), void_ratio(a));
-  a.world->set_wall_velocity(a.top, 0, -0.02);
+  a.world->set_wall_velocity(a.top, 0, -0.05);
   MembraneLoad membrane;
+  PoreVolumes volumes;
   Stage stage;
   stage.name = "shear";
   stage.parts.push_back(&membrane);
+  stage.parts.push_back(&volumes);
   stage.fluid = &coupling;
   stage.sigma3 = stage.cell_pressure = 100e3;
-  stage.check_every = 0;
   StepContext ctx(a);
+  for (int k = 0; k < 3000; ++k) step(stage, ctx);
+  const std::size_t n = volumes.cells.size();
+  REQUIRE(n == 3000);
+  const double pore = volumes.geometry.front();
   double worst = 0;
-  for (int k = 0; k < 3000; ++k) {
-    step(stage, ctx);
-    worst = std::max(worst, coupling.fluid->balance_error());
-  }
-  CHECK(worst < 1e-9);
-  CHECK(std::fabs(coupling.fluid->mean_pressure()) > 0);  // the shear did load the fluid
+  for (std::size_t k = 0; k < n; ++k) worst = std::max(worst, std::fabs(volumes.cells[k] - volumes.geometry[k]) / pore);
+  const double change_cells = volumes.cells.back() - volumes.cells.front();
+  const double change_geometry = volumes.geometry.back() - volumes.geometry.front();
+  MESSAGE("pore volume " << pore << " m^2, changed by " << change_geometry << " m^2; worst step mismatch " << worst);
+  const double round_off = 1e-12 * pore;
+  CHECK(worst * pore < round_off);
+  CHECK(std::fabs(change_geometry) > 1e3 * round_off);  // the shear changed it far beyond the tolerance
+  CHECK(std::fabs(change_cells - change_geometry) < round_off);
 }
 
 TEST_CASE("membrane pressure extended to the boundary by the cell gradient is exact for a linear field") {

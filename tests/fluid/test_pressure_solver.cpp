@@ -59,27 +59,27 @@ TEST_CASE("Terzaghi 1D consolidation: profile and degree of consolidation within
   }
 }
 
-TEST_CASE("Terzaghi: the error for each grid size and time step (printed), falling with refinement") {
-  // Max profile error / u0 and error in U at Tv = 0.2, alpha = 0.6, for the grid
-  // sizes of the paper's 6 rows up to 96, and 200 or 2000 steps to Tv = 0.2.
-  double previous = 1.0;
-  for (int ny : {6, 12, 24, 48, 96}) {
-    double p200, d200, p2000, d2000;
-    terzaghi_errors(ny, 0.6, 200, 0.2, p200, d200);
-    terzaghi_errors(ny, 0.6, 2000, 0.2, p2000, d2000);
-    MESSAGE("Terzaghi rows " << ny << ": profile error " << p200 << " (200 steps), " << p2000
-                             << " (2000 steps); error in U " << d200 << ", " << d2000);
-    CHECK(p2000 <= previous);
-    previous = p2000;
-  }
-}
-
-TEST_CASE("Terzaghi: the error falls as the grid is refined") {
-  double coarse, fine, d1, d2;
-  terzaghi_errors(6, 0.6, 2000, 0.2, coarse, d1);
-  terzaghi_errors(48, 0.6, 2000, 0.2, fine, d2);
-  INFO("6 rows: " << coarse << ", 48 rows: " << fine);
-  CHECK(fine < coarse / 4);
+TEST_CASE("Terzaghi: the observed orders of convergence are the scheme's, 2 in space and 1 in time at alpha 0.6") {
+  // Cell-centred finite volumes are second order in the cell size; the theta scheme is
+  // first order in the step for alpha != 1/2 (its leading error is (alpha - 1/2) dt).
+  // Each order is read off two halvings in the asymptotic range, the other error made
+  // negligible (many steps for the grid's order, a fine grid for the step's), and must
+  // lie within 0.25 of the theory's: the pre-asymptotic terms left at these sizes.
+  auto order = [](double coarse, double fine) { return std::log2(coarse / fine); };
+  double e[3], d;
+  const int rows[3] = {6, 12, 24};
+  for (int k = 0; k < 3; ++k) terzaghi_errors(rows[k], 0.5, 20000, 0.2, e[k], d);
+  MESSAGE("grid: profile errors " << e[0] << ", " << e[1] << ", " << e[2] << "; orders " << order(e[0], e[1]) << ", "
+                                  << order(e[1], e[2]));
+  CHECK(order(e[0], e[1]) == doctest::Approx(2.0).epsilon(0.125));
+  CHECK(order(e[1], e[2]) == doctest::Approx(2.0).epsilon(0.125));
+  const int steps[3] = {25, 50, 100};
+  double u[3];
+  for (int k = 0; k < 3; ++k) terzaghi_errors(384, 0.6, steps[k], 0.2, e[k], u[k]);
+  MESSAGE("step: errors in U " << u[0] << ", " << u[1] << ", " << u[2] << "; orders " << order(u[0], u[1]) << ", "
+                               << order(u[1], u[2]));
+  CHECK(order(u[0], u[1]) == doctest::Approx(1.0).epsilon(0.25));
+  CHECK(order(u[1], u[2]) == doctest::Approx(1.0).epsilon(0.25));
 }
 
 TEST_CASE("closed cells: the fluid taken in sums to zero (mass balance) for both solvers") {
