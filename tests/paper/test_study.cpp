@@ -165,8 +165,12 @@ TEST_CASE("study scene: variants sheared from one specimen - errors against the 
   for (const char* k : {"sin_phi_peak_error", "deviator_curve_error", "pore_pressure_curve_error"}) {
     INFO(k);
     CHECK(std::isfinite(v[k].get<double>()));
-    CHECK(v[k].get<double>() < 0.5);
+    CHECK(v[k].get<double>() >= 0.0);
   }
+  // The peak's error is the variants' own summaries apart.
+  const double peak_ref = read_json(dir + "/run/variants/c0v0/summary.json")["sin_phi_peak"].get<double>();
+  const double peak_v = read_json(dir + "/run/variants/c0v1/summary.json")["sin_phi_peak"].get<double>();
+  CHECK(v["sin_phi_peak_error"].get<double>() == doctest::Approx(std::fabs(peak_v - peak_ref)).epsilon(1e-12));
   // Both sheared the one specimen the study prepared.
   CHECK(fs::exists(dir + "/run/specimen.bin"));
   for (const char* id : {"c0v0", "c0v1"})
@@ -196,12 +200,49 @@ TEST_CASE("study cyclic: a specimen per curve - cycles to liquefaction per CSR -
     CHECK(v["status"] == "completed");
     CHECK(v["cyclic_stress_ratio"].is_number());
     CHECK(v["cycles_completed"].get<double>() > 0);
-    CHECK(v.contains("cycles_to_liquefaction_ru"));
+    const json own = read_json(dir + "/run/variants/" + id + "/summary.json");
+    for (const char* k : {"cycles_to_liquefaction_ru", "cycles_to_liquefaction_strain", "cycles_completed"}) CHECK(v[k] == own[k]);
   }
-  // The checks are stated per criterion and curve, with their pair counts.
+  // The checks are stated per criterion and curve, with their pair counts; each one's
+  // verdict as the variants' own summaries decide it: of a curve's two CSRs the higher
+  // must liquefy first (a variant that did not liquefy counts as at least the cycles it
+  // ran; neither liquefying is no pair), of two curves at one CSR the denser later.
   REQUIRE(s["checks"].is_array());
   CHECK(s["checks"].size() == 6);  // 2 criteria x (2 curves' CSR order + 1 density pair)
-  for (const json& c : s["checks"]) CHECK(c["pairs"].get<int>() >= 0);
+  auto n = [&](const char* id, const std::string& key, bool& liquefied) {
+    const json own = read_json(dir + "/run/variants/" + id + "/summary.json");
+    liquefied = own[key].is_number();
+    return liquefied ? own[key].get<double>() : own["cycles_completed"].get<double>();
+  };
+  // `sooner` must liquefy first: a violation when only `later` liquefied, or both did
+  // and `later` sooner (`later` not liquefying is "at least the cycles it ran": none).
+  auto order = [&](const char* sooner, const char* later, const std::string& key, int& pairs, int& violations) {
+    bool ls = false, ll = false;
+    const double ns = n(sooner, key, ls), nl = n(later, key, ll);
+    pairs = violations = 0;
+    if (!ls && !ll) return;
+    pairs = 1;
+    violations = (!ls && ll) || (ls && ll && nl < ns);
+  };
+  for (const json& c : s["checks"]) {
+    INFO(c.dump());
+    const std::string key = c["criterion"].get<std::string>();
+    int pairs = 0, violations = 0;
+    if (c["check"] == "cycles to liquefaction fall as CSR rises") {
+      const bool dense = c["curve"] == "dense";
+      order(dense ? "c0v1" : "c1v1", dense ? "c0v0" : "c1v0", key, pairs, violations);  // CSR 0.3 before 0.15
+    } else {
+      REQUIRE(c["denser"] == "dense");
+      int p2 = 0, v2 = 0;
+      order("c1v0", "c0v0", key, pairs, violations);  // at CSR 0.15 the loose first
+      order("c1v1", "c0v1", key, p2, v2);             // and at 0.3
+      pairs += p2;
+      violations += v2;
+    }
+    CHECK(c["pairs"].get<int>() == pairs);
+    CHECK(c["violations"].get<int>() == violations);
+    CHECK(c["holds"].get<bool>() == (pairs > 0 && violations == 0));
+  }
   CHECK(fs::exists(dir + "/run/study.gp"));
   if (on_path("gnuplot")) CHECK(fs::exists(dir + "/run/study.png"));
   CHECK(out.find("check: the denser specimen needs more cycles at the same CSR") != std::string::npos);

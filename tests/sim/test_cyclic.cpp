@@ -23,7 +23,9 @@ struct Run {
   int code = -1;
   std::string err;
   json summary;
+  json scene;  // the resolved scene the run wrote (what it ran with)
   Series series;
+  const json& cyclic() const { return scene["shear"]["cyclic"]; }
 };
 
 Run run_small(const std::string& tag, const std::vector<std::string>& sets) {
@@ -37,6 +39,8 @@ Run run_small(const std::string& tag, const std::vector<std::string>& sets) {
   r.err = e.str();
   std::ifstream s(out + "/summary.json");
   if (s) r.summary = json::parse(s);
+  std::ifstream scene(out + "/scene.json");
+  if (scene) r.scene = json::parse(scene);
   r.series = read_series(out + "/series.csv");
   fs::remove_all(out);
   return r;
@@ -69,18 +73,31 @@ TEST_CASE("cyclic - stress control - coupled: q follows its target - ru rises to
   CHECK(r.summary["cycles_completed"].get<double>() == doctest::Approx(3.0).epsilon(1e-3));
   CHECK(all_finite(r.series));
   // The servo: at the first compression peak q is within 15% of the amplitude of its target.
-  const double amplitude = 2 * 0.2 * 100e3;
+  const double sigma3 = r.scene["consolidation"]["sigma3"].get<double>();
+  const double amplitude = 2 * r.cyclic()["csr"].get<double>() * sigma3;
   const std::size_t k = row_at(r.series, 0.25);
   CHECK(std::fabs(r.series["deviator_Pa"][k] - r.series["deviator_target_Pa"][k]) < 0.15 * amplitude);
   // Two-way: the extension half reaches at least half the amplitude below zero.
   double q_min = 0;
   for (std::size_t i = 0; i < row_at(r.series, 1.0); ++i) q_min = std::min(q_min, r.series["deviator_Pa"][i]);
   CHECK(q_min < -0.5 * amplitude);
-  // Liquefaction by ru within the 3 cycles at CSR 0.2; p' near zero; ru near 1.
+  // Liquefaction by ru where the series says: the first row whose ru_filtered reaches
+  // ru_liquefaction lies within one row of the summary's cycles (the criterion reads
+  // every step, the rows come every 1 / rows_per_cycle). This scene reaches it (CSR 0.2
+  // on its loose specimen): p' then near zero.
+  const double threshold = r.cyclic()["ru_liquefaction"].get<double>();
+  const double row_spacing = 1.0 / r.cyclic()["rows_per_cycle"].get<double>();
+  std::size_t met = 0;
+  while (met < r.series["ru_filtered"].size() && r.series["ru_filtered"][met] < threshold) ++met;
+  REQUIRE(met < r.series["ru_filtered"].size());
   REQUIRE(r.summary["cycles_to_liquefaction_ru"].is_number());
-  CHECK(r.summary["cycles_to_liquefaction_ru"].get<double>() < 3.0);
-  CHECK(r.summary["pore_pressure_ratio_max"].get<double>() >= 0.95);
-  CHECK(r.summary["mean_effective_stress_min_Pa"].get<double>() < 0.15 * 100e3);
+  const double n_ru = r.summary["cycles_to_liquefaction_ru"].get<double>();
+  CHECK(n_ru <= r.series["cycles"][met] + 1e-9);
+  CHECK(n_ru > r.series["cycles"][met] - row_spacing - 1e-9);
+  CHECK(r.summary["pore_pressure_ratio_max"].get<double>() >= threshold);
+  // At ru = threshold, p' = (1 - ru) sigma3 + q / 2, and q passes zero twice a cycle;
+  // 0.1 sigma3 more for the 1% filter's lag.
+  CHECK(r.summary["mean_effective_stress_min_Pa"].get<double>() < (1 - threshold + 0.1) * sigma3);
   const json& at = r.summary["state_at_liquefaction_ru"];
   REQUIRE(at.is_object());
   CHECK(at["contacts"].get<double>() > 0);
@@ -133,8 +150,9 @@ TEST_CASE("cyclic - strain control: the axial strain follows its sine - extensio
   CHECK(all_finite(r.series));
   const auto& t = r.series["time_s"];
   const auto& e = r.series["axial_strain"];
+  const double amplitude = r.cyclic()["strain_amplitude"].get<double>(), f = r.cyclic()["frequency"].get<double>();
   double worst = 0;
-  for (std::size_t i = 0; i < t.size(); ++i) worst = std::max(worst, std::fabs(e[i] - 0.004 * std::sin(2 * M_PI * 10 * t[i])));
+  for (std::size_t i = 0; i < t.size(); ++i) worst = std::max(worst, std::fabs(e[i] - amplitude * std::sin(2 * M_PI * f * t[i])));
   CHECK(worst < 2e-4);  // a step's travel of the platen at the largest rate, and the rows' own rounding
   double q_min = 0, q_max = 0;
   for (double q : r.series["deviator_Pa"]) {

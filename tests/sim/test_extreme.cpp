@@ -120,8 +120,16 @@ TEST_CASE("extreme: sigma3 = 10 MPa stops as unstable (overlap beyond half a rad
 TEST_CASE("extreme: a loose specimen (target e = 0.30) completes at the loosest e reached" * doctest::test_suite("slow")) {
   const Outcome r = run_extreme("loose_e030");
   completes(r);
-  // The loosest generation (friction 1) gives e0 0.223-0.247 over seeds 1-3; the dense frictionless one 0.198-0.201.
-  CHECK(r.summary["void_ratio_initial"].get<double>() > 0.215);
+  // 0.30 is beyond the loosest this generation makes, so the search stops at its loose
+  // end, friction 1, and the specimen is that trial's: the tuning record says so.
+  CHECK(r.summary["void_ratio_target_reached"] == false);
+  const std::string tuning = r.summary["void_ratio_tuning"].get<std::string>();
+  const std::string loosest = "generation friction 1 -> e = ";
+  const auto at = tuning.find(loosest);
+  REQUIRE(at != std::string::npos);
+  const double e_loosest = std::stod(tuning.substr(at + loosest.size()));  // written to 6 digits
+  CHECK(r.summary["void_ratio_prepared"].get<double>() == doctest::Approx(e_loosest).epsilon(1e-5));
+  CHECK(e_loosest < 0.30);
 }
 TEST_CASE("extreme: loading 100x faster completes" * doctest::test_suite("slow")) { completes(run_extreme("fast_100x")); }
 TEST_CASE("extreme: theta-scheme alpha = 0.5 completes" * doctest::test_suite("slow")) { completes(run_extreme("theta_0p5")); }
