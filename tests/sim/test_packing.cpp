@@ -5,7 +5,9 @@
 #include <cmath>
 
 #include "specimen/measure.h"
+#include "sim/membrane_load.h"
 #include "sim/preparation.h"
+#include "sim/step.h"
 #include "scene/scene_load.h"
 #include "support/small_specimen.h"
 #include "specimen/specimen_file.h"
@@ -77,14 +79,15 @@ TEST_CASE("the shear stage starts from the specimen bit for bit, prepared now or
   const SpecimenState& spec = small_specimen();
   Assembly a = build(spec, scene, 0.5, 1e-6);
   Assembly b = build(decode_specimen(encode_specimen(spec), "x"), scene, 0.5, 1e-6);
-  for (int step = 0; step < 50; ++step) {
-    for (Assembly* x : {&a, &b}) {
-      x->world->begin_step();
-      x->world->find_pairs();
-      x->world->compute_contact_forces(1e-6);
-      apply_confining_pressure(*x->world, x->ring, 100e3);
-      x->world->integrate(1e-6);
-    }
+  MembraneLoad membrane;
+  Stage stage;
+  stage.name = "test";
+  stage.parts.push_back(&membrane);
+  stage.sigma3 = stage.cell_pressure = 100e3;
+  StepContext ca(a), cb(b);
+  for (int k = 0; k < 50; ++k) {
+    step(stage, ca);
+    step(stage, cb);
   }
   bool same = true;
   for (int id = 0; id < a.world->size(); ++id)

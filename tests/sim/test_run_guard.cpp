@@ -6,6 +6,7 @@
 
 #include "engine/dem_world.h"
 #include "sim/run_guard.h"
+#include "sim/step.h"
 
 using namespace porebox;
 
@@ -82,21 +83,19 @@ TEST_CASE("overlap guard: an overlap deeper than the bound between two checks is
   const int p = w.add_disk(Kind::grain, -0.5 * r, 0, r, 2500);
   const int q = w.add_disk(Kind::grain, 0.5 * r, 0, r, 2500);  // overlap r: beyond the bound 0.5
   w.refresh_pairs();
-  const double dt = 1e-7;
-  auto step = [&]() {
-    w.begin_step();
-    w.find_pairs();
-    w.compute_contact_forces(dt);
-    w.integrate(dt);
-    ++a.steps;
-  };
-  step();
+  a.dt = 1e-7;
+  Stage stage;  // no parts; the guards checked by hand below
+  stage.name = "test";
+  stage.check_every = 0;
+  StepContext ctx(a);
+  auto one_step = [&]() { step(stage, ctx, true); };  // the test reads the contact records
+  one_step();
   // Apart again before the guard looks: 99 steps without contact.
   w.set_position(p, -2 * r, 0, 0);
   w.set_position(q, 2 * r, 0, 0);
   w.set_velocity(p, 0, 0, 0);
   w.set_velocity(q, 0, 0, 0);
-  for (int s = 0; s < 99; ++s) step();
+  for (int s = 0; s < 99; ++s) one_step();
   CHECK(w.contacts().empty());
   std::string message;
   try {
@@ -108,6 +107,6 @@ TEST_CASE("overlap guard: an overlap deeper than the bound between two checks is
         std::string::npos);
   CHECK(message.find("100 steps before this check") != std::string::npos);
   // The check resets the running maximum: the next interval is judged on its own.
-  for (int s = 0; s < 100; ++s) step();
+  for (int s = 0; s < 100; ++s) one_step();
   CHECK_NOTHROW(check_stability(a, "test", {}));
 }
