@@ -119,6 +119,18 @@ struct SeriesRow {
   }
 };
 
+// The column a field is written under, from the field list:
+// series_column(&SeriesRow::deviator) is "deviator_Pa".
+inline std::string series_column(double SeriesRow::*field) {
+  SeriesRow r;
+  r.fluid = r.cyclic = true;
+  std::string name;
+  r.fields([&](const std::string& n, const double& v, const char*, const char*) {
+    if (&v == &(r.*field)) name = n;
+  });
+  return name;
+}
+
 // The rows a scene's shear writes, without values: for the header.
 SeriesRow series_layout(const Scene& scene);
 std::vector<std::string> series_columns(const Scene& scene);

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "scene/scene_fields.h"
@@ -162,6 +163,20 @@ struct OutputKey {
 std::vector<OutputKey> summary_keys();
 // Keys it does not know are left aside; a value of the wrong type leaves its field unset.
 Summary read_summary(const json& j);
+
+// The key a field is written under, from the field list:
+// summary_key(&Summary::cycles_to_liquefaction_ru) is "cycles_to_liquefaction_ru".
+template <class T>
+const char* summary_key(std::optional<T> Summary::*field) {
+  static const Summary s;
+  const char* key = "";
+  auto find = [&](const char* k, const auto& f, const char*, const char*) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(f)>, std::optional<T>>)
+      if (&f == &(s.*field)) key = k;
+  };
+  Summary::fields(s, find);
+  return key;
+}
 
 // A number of the summary, NaN when unset (or null).
 inline double value_or_nan(const std::optional<double>& v) { return v ? *v : NAN; }

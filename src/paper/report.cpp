@@ -584,7 +584,7 @@ std::string report_markdown(const json& r) {
          "fails but not all hold. The measured values are those of the means.";
   else
     s << ". These verdicts are one realisation's: those near their bounds change with the seed, and the coupled "
-         "tests' q peak moves by up to about 20% with rounding alone (docs/results.md); `porebox reproduce --seeds 5` "
+         "tests' q peak moves by up to about 20% with rounding alone (README, Results); `porebox reproduce --seeds 5` "
          "decides each on the means of five realisations.";
   s << "\n\n| observation | criterion | measured | verdict |\n|---|---|---|---|\n";
   for (const auto& o : r["observations"])

@@ -8,11 +8,8 @@
 // study.csv, study.json and study.png (error against run time, log-log, one line per
 // curve, points labelled with their values).
 //
-// Kinds:
-//   terzaghi   1D consolidation on the pore grid vs the series solution (verification_cases.h)
-//   two_disk   head-on collision of two disks, vs the curve's reference run
-//   scene      a porebox scene (base.scene, base.set) sheared from one shared specimen,
-//              vs the reference run: sin phi' peak and the deviator and pore-pressure curves
+// The kinds (terzaghi, two_disk, scene, cyclic), each in a file of its own, say what a
+// variant runs, measures, draws and checks: paper/study_kind.h.
 //
 // Beyond one machine: --emit-jobs writes one self-contained shell command per variant
 // (OUT/jobs.txt, for GNU parallel or a Slurm array), --collect builds the same outputs
@@ -33,8 +30,16 @@ struct StudyCurve {
   int reference = 0;                      // index of the reference variant (kinds without a closed form)
 };
 
+// What a study's variants are (paper/study_kind.h: one file per kind).
+enum class StudyKindName { terzaghi, two_disk, scene, cyclic };
+inline constexpr Named<StudyKindName> kStudyKindNames[] = {{StudyKindName::terzaghi, "terzaghi"},
+                                                          {StudyKindName::two_disk, "two_disk"},
+                                                          {StudyKindName::scene, "scene"},
+                                                          {StudyKindName::cyclic, "cyclic"}};
+
 struct Study {
-  std::string file, name, description, kind;
+  std::string file, name, description;
+  StudyKindName kind = StudyKindName::terzaghi;
   json base = json::object();
   std::vector<StudyCurve> curves;
 };

@@ -1,0 +1,199 @@
+// A cyclic scene swept over CSR (and density, a curve each): each curve shears a
+// specimen of its own, prepared with the curve's `with`; each variant's cycles to
+// liquefaction by both criteria; the CSR-N figure; and the sweep's own checks.
+#include <cmath>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+
+#include "base/exit_code.h"
+#include "base/number_text.h"
+#include "paper/study_kind.h"
+#include "paper/study_variants.h"
+
+namespace porebox {
+
+namespace {
+
+// The two criteria: the summary's field and what it counts.
+struct Criterion {
+  std::optional<double> Summary::*cycles;
+  const char* key() const { return summary_key(cycles); }
+};
+const Criterion kCriteria[] = {{&Summary::cycles_to_liquefaction_ru}, {&Summary::cycles_to_liquefaction_strain}};
+
+// Cycles to liquefaction by one criterion, or, when the variant did not liquefy, the
+// cycles it ran with `censored` set: at least that many.
+double cycles_to(const json& r, const Criterion& c, bool& censored) {
+  const double n = number_or_nan(r, c.key());
+  censored = !std::isfinite(n);
+  return censored ? number_or_nan(r, summary_key(&Summary::cycles_completed)) : n;
+}
+
+double csr(const json& r) { return number_or_nan(r, summary_key(&Summary::cyclic_stress_ratio)); }
+bool done(const json& r) { return r.value("status", "") == "completed"; }
+
+// What the criteria are in curve c's scene: "ru >= 0.95", "DA strain >= 5%".
+std::string criterion_text(const Study& s, int c, int k) {
+  const LoadedScene scene = variant_scene(s, variant_parameters(s, c, 0, true), "");
+  const Cyclic& cyc = *scene.scene.shear->cyclic;
+  std::ostringstream t;
+  if (k == 0) t << "ru >= " << cyc.ru_liquefaction;
+  else t << "DA strain >= " << 100 * cyc.strain_liquefaction << "%";
+  return t.str();
+}
+
+// Of every pair of a curve's variants, the higher CSR liquefies first (a censored count
+// stands for "at least").
+json csr_order_check(const Study& s, const std::vector<json>& results, const Criterion& key, std::size_t c) {
+  int pairs = 0, violations = 0;
+  for (const json& a : results)
+    for (const json& b : results) {
+      if (a["curve"].get<std::size_t>() != c || b["curve"].get<std::size_t>() != c || !done(a) || !done(b)) continue;
+      if (!(csr(a) < csr(b))) continue;
+      bool ca = false, cb = false;
+      const double na = cycles_to(a, key, ca), nb = cycles_to(b, key, cb);
+      if (cb && !ca) {
+        ++pairs, ++violations;  // the higher CSR outlasted a lower one that liquefied
+        continue;
+      }
+      if (cb && ca) continue;  // neither liquefied: no order to check
+      ++pairs;
+      violations += !ca && na < nb;
+    }
+  return {{"check", "cycles to liquefaction fall as CSR rises"}, {"criterion", key.key()}, {"curve", s.curves[c].label},
+          {"pairs", pairs}, {"violations", violations}, {"holds", pairs > 0 && violations == 0}};
+}
+
+// The denser curve (lower mean e0) needs at least as many cycles at each CSR both ran.
+json density_check(const Study& s, const std::vector<json>& results, const Criterion& key, std::size_t d, std::size_t l,
+                   const std::vector<double>& e0) {
+  int pairs = 0, violations = 0;
+  for (const json& a : results)
+    for (const json& b : results) {
+      if (a["curve"].get<std::size_t>() != d || b["curve"].get<std::size_t>() != l || !done(a) || !done(b)) continue;
+      if (std::fabs(csr(a) - csr(b)) > 1e-12) continue;
+      bool ca = false, cb = false;
+      const double na = cycles_to(a, key, ca), nb = cycles_to(b, key, cb);
+      if (ca && cb) continue;
+      ++pairs;
+      violations += (cb && !ca) || (!ca && !cb && na < nb);
+    }
+  return {{"check", "the denser specimen needs more cycles at the same CSR"}, {"criterion", key.key()},
+          {"denser", s.curves[d].label}, {"looser", s.curves[l].label}, {"e0_denser", e0[d]},
+          {"e0_looser", e0[l]}, {"pairs", pairs}, {"violations", violations},
+          {"holds", pairs > 0 && violations == 0}};
+}
+
+class CyclicStudy : public StudyKind {
+ public:
+  const std::vector<Measure>& measures() const override {
+    static const std::vector<Measure> none;  // a curve of outcomes, not of errors
+    return none;
+  }
+  std::vector<std::string> extras() const override {
+    return {summary_key(&Summary::steps),
+            summary_key(&Summary::void_ratio_initial),
+            summary_key(&Summary::cyclic_stress_ratio),
+            summary_key(&Summary::cycles_completed),
+            kCriteria[0].key(),
+            kCriteria[1].key(),
+            summary_key(&Summary::pore_pressure_ratio_max)};
+  }
+  bool runs_scenes() const override { return true; }
+  bool specimen_per_curve() const override { return true; }
+  void check(const Study& s, const json& p, const std::string& path) const override { scene_study().check(s, p, path); }
+  void run(const Study& s, const StudyVariant& v, const json& p, const std::string& out, std::ostream& log,
+           json& r) const override {
+    const int code = ensure_specimen(s, out, v.curve, true, log);
+    if (code != kExitOk) {
+      r["status"] = "failed";
+      r["message"] = "preparing the shared specimen failed (exit " + std::to_string(code) + ")";
+      return;
+    }
+    const Summary sum = run_scene_variant(s, v, p, out, specimen_file(out, v.curve, true), log, r);
+    for (std::optional<double> Summary::*f :
+         {&Summary::void_ratio_initial, &Summary::cyclic_stress_ratio, &Summary::cycles_completed,
+          kCriteria[0].cycles, kCriteria[1].cycles, &Summary::pore_pressure_ratio_max})
+      r[summary_key(f)] = value_or_nan(sum.*f);
+    r[summary_key(&Summary::stop_reason)] = sum.stop_reason.value_or("");
+  }
+  std::string plot(const Study& s, const std::vector<json>& results) const override;
+  json checks(const Study& s, const std::vector<json>& results) const override;
+  void print_checks(const json& checks, std::ostream& os) const override {
+    for (const json& c : checks)
+      os << "  check: " << c["check"].get<std::string>() << " ("
+         << (c.contains("curve") ? c["curve"].get<std::string>() : c["denser"].get<std::string>() + " vs " + c["looser"].get<std::string>())
+         << ", " << c["criterion"].get<std::string>() << "): " << (c["holds"].get<bool>() ? "holds" : "does not hold")
+         << ", " << c["violations"].get<int>() << " of " << c["pairs"].get<int>() << " pairs against it\n";
+  }
+  void describe(const json& r, std::ostream& os) const override {
+    for (const Criterion& k : kCriteria) {
+      const double n = number_or_nan(r, k.key());
+      os << "  " << k.key() << " " << (std::isfinite(n) ? format_number(std::round(n * 100) / 100) : std::string("not reached"));
+    }
+  }
+};
+
+// The CSR-N figure: CSR against cycles to liquefaction (log), a line per curve and
+// criterion; variants that did not liquefy drawn open at the cycles they ran.
+std::string CyclicStudy::plot(const Study& s, const std::vector<json>& results) const {
+  std::ostringstream g;
+  g << "# porebox study " << s.name << ": cyclic stress ratio against cycles to liquefaction.\n"
+    << "set terminal pngcairo noenhanced size 1000,700 font ',10'\nset output 'study.png'\n"
+    << "set logscale x\nset grid\nset key top right font ',9'\n"
+    << "set xlabel 'cycles to liquefaction N'\nset ylabel 'cyclic stress ratio CSR = q_amplitude / (2 sigma3)'\n"
+    << "set title " << json("porebox study " + s.name + " (open symbols: not liquefied within the cycles run)").dump() << "\n";
+  std::ostringstream plot;
+  int block = 0;
+  for (std::size_t c = 0; c < s.curves.size(); ++c)
+    for (int k = 0; k < 2; ++k) {
+      std::ostringstream liquefied, not_liquefied;
+      for (const json& r : results) {
+        if (r["curve"].get<std::size_t>() != c || !done(r)) continue;
+        bool censored = false;
+        const double n = cycles_to(r, kCriteria[k], censored), x = csr(r);
+        if (!(n > 0) || !std::isfinite(x)) continue;
+        (censored ? not_liquefied : liquefied) << std::setprecision(8) << n << " " << x << "\n";
+      }
+      const std::string a = "$l" + std::to_string(block), b = "$n" + std::to_string(block++);
+      g << a << " << EOD\n" << liquefied.str() << "EOD\n" << b << " << EOD\n" << not_liquefied.str() << "EOD\n";
+      const std::string title = s.curves[c].label + ", " + criterion_text(s, int(c), k);
+      plot << (plot.tellp() > 0 ? ", \\\n     " : "plot ") << a << " using 1:2 with linespoints lw 2 pt " << (k ? 9 : 7)
+           << " dt " << k + 1 << " lc " << c + 1 << " title " << json(title).dump();
+      if (!not_liquefied.str().empty())
+        plot << ", " << b << " using 1:2 with points pt " << (k ? 8 : 6) << " ps 1.5 lc " << c + 1 << " notitle";
+    }
+  g << plot.str() << "\n";
+  return g.str();
+}
+
+json CyclicStudy::checks(const Study& s, const std::vector<json>& results) const {
+  json checks = json::array();
+  const char* e0_key = summary_key(&Summary::void_ratio_initial);
+  for (const Criterion& key : kCriteria) {
+    for (std::size_t c = 0; c < s.curves.size(); ++c) checks.push_back(csr_order_check(s, results, key, c));
+    if (s.curves.size() < 2) continue;
+    std::vector<double> e0(s.curves.size(), 0.0);
+    std::vector<int> count(s.curves.size(), 0);
+    for (const json& r : results)
+      if (done(r) && std::isfinite(number_or_nan(r, e0_key))) {
+        e0[r["curve"].get<std::size_t>()] += number_or_nan(r, e0_key);
+        ++count[r["curve"].get<std::size_t>()];
+      }
+    for (std::size_t c = 0; c < e0.size(); ++c) e0[c] = count[c] ? e0[c] / count[c] : NAN;
+    for (std::size_t d = 0; d < s.curves.size(); ++d)
+      for (std::size_t l = 0; l < s.curves.size(); ++l)
+        if (e0[d] < e0[l]) checks.push_back(density_check(s, results, key, d, l, e0));
+  }
+  return checks;
+}
+
+}  // namespace
+
+const StudyKind& cyclic_study() {
+  static const CyclicStudy k;
+  return k;
+}
+
+}  // namespace porebox

@@ -1,0 +1,103 @@
+#include "paper/study_variants.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <ostream>
+
+#include "base/exit_code.h"
+#include "sim/run.h"
+
+namespace porebox {
+
+namespace fs = std::filesystem;
+
+void study_error(const std::string& file, const std::string& path, const std::string& expected, const json* found) {
+  throw SceneError(file, path, expected, found ? describe_json(*found) : "");
+}
+
+json variant_parameters(const Study& s, int c, int i, bool scene_settings) {
+  json p = scene_settings ? s.base.value("set", json::object()) : s.base;
+  const StudyCurve& curve = s.curves[std::size_t(c)];
+  for (auto it = curve.with.begin(); it != curve.with.end(); ++it) p[it.key()] = it.value();
+  for (std::size_t k = 0; k < curve.keys.size(); ++k) p[curve.keys[k]] = curve.values[std::size_t(i)][k];
+  return p;
+}
+
+std::string variant_dir(const std::string& out, const std::string& id) { return out + "/variants/" + id; }
+
+std::string study_scene_path(const Study& s) { return s.base.at("scene").get<std::string>(); }
+
+std::vector<std::string> scene_overrides(const json& p) {
+  std::vector<std::string> o;
+  for (auto it = p.begin(); it != p.end(); ++it) o.push_back(it.key() + "=" + it.value().dump());
+  return o;
+}
+
+LoadedScene variant_scene(const Study& s, const json& p, const std::string& specimen) {
+  std::vector<std::string> o = scene_overrides(p);
+  if (!specimen.empty()) {
+    o.push_back("specimen.file=" + json(specimen).dump());
+    o.push_back("specimen.same_preparation=false");
+  }
+  o.push_back("frames=null");
+  o.push_back("output.plots=false");
+  o.push_back("output.fabric_strains=[]");
+  return load_scene_file(study_scene_path(s), o);
+}
+
+std::string specimen_file(const std::string& out, int curve, bool per_curve) {
+  return per_curve ? out + "/specimen_c" + std::to_string(curve) + ".bin" : out + "/specimen.bin";
+}
+
+int ensure_specimen(const Study& s, const std::string& out, int curve, bool per_curve, std::ostream& log) {
+  const std::string file = specimen_file(out, curve, per_curve);
+  if (fs::exists(file)) return kExitOk;
+  json set = s.base.value("set", json::object());
+  if (per_curve)
+    for (auto it = s.curves[std::size_t(curve)].with.begin(); it != s.curves[std::size_t(curve)].with.end(); ++it)
+      set[it.key()] = it.value();
+  std::vector<std::string> o = scene_overrides(set);
+  for (const char* k : {"shear=null", "fluid=null", "frames=null", "output.plots=false"}) o.push_back(k);
+  o.push_back("specimen.file=" + json(file).dump());
+  const LoadedScene base = load_scene_file(study_scene_path(s), o);
+  RunOptions ro;
+  ro.scene_file = study_scene_path(s);
+  ro.out_dir = out + "/prepare_" + std::to_string(::getpid());
+  ro.force = true;
+  const int code = run_scene(base, ro, log, log);
+  std::error_code ec;
+  fs::remove_all(ro.out_dir, ec);
+  return code;
+}
+
+Summary run_scene_variant(const Study& s, const StudyVariant& v, const json& p, const std::string& out,
+                          const std::string& specimen, std::ostream& log, json& r) {
+  const std::string dir = variant_dir(out, v.id);
+  const LoadedScene scene = variant_scene(s, p, fs::absolute(specimen).string());
+  RunOptions ro;
+  ro.scene_file = study_scene_path(s);
+  ro.out_dir = dir;
+  ro.force = true;
+  const int code = run_scene(scene, ro, log, log);
+  std::ifstream in(dir + "/summary.json");
+  Summary sum;
+  try {
+    if (in) sum = read_summary(json::parse(in));
+  } catch (const std::exception&) {
+  }
+  r["status"] = code == kExitOk ? "completed" : code == kExitUnstable ? "unstable" : "failed";
+  if (code != kExitOk) r["message"] = sum.message.value_or("exit " + std::to_string(code));
+  r["wall_time_s"] = value_or_nan(sum.shear_wall_time_s);
+  r["dt_s"] = value_or_nan(sum.dt_s);
+  r[summary_key(&Summary::steps)] = sum.steps.value_or(0);
+  r[summary_key(&Summary::sin_phi_peak)] = value_or_nan(sum.sin_phi_peak);
+  return sum;
+}
+
+double number_or_nan(const json& r, const char* key) {
+  return r.contains(key) && r[key].is_number() ? r[key].get<double>() : NAN;
+}
+
+}  // namespace porebox

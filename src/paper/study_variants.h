@@ -1,0 +1,67 @@
+#pragma once
+// What every kind of study does with a variant: its parameters (base, the curve's
+// `with`, its values), its directory, its scene and the specimen it shears, its result's
+// numbers, and its timing.
+#include <chrono>
+#include <cmath>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "observe/summary.h"
+#include "paper/study.h"
+#include "scene/scene_load.h"
+
+namespace porebox {
+
+[[noreturn]] void study_error(const std::string& file, const std::string& path, const std::string& expected,
+                              const json* found = nullptr);
+
+// The parameters of variant (curve c, index i) as one JSON object: base (or base.set,
+// for the kinds that run scenes), then the curve's `with`, then its values.
+json variant_parameters(const Study& s, int c, int i, bool scene_settings);
+
+// A case struct (TerzaghiCase, CollisionCase) read strictly from the parameters.
+template <class Case>
+Case read_case(const Study& s, const json& p, const std::string& path) {
+  Case c;
+  JsonReader r(p, path, s.file);
+  c.fields(r);
+  r.finish();
+  return c;
+}
+
+std::string variant_dir(const std::string& out, const std::string& id);
+std::string study_scene_path(const Study& s);
+std::vector<std::string> scene_overrides(const json& p);
+// The variant's scene: the base scene with its settings, shearing `specimen` ("" none).
+LoadedScene variant_scene(const Study& s, const json& p, const std::string& specimen);
+// A scene kind's variant run from its specimen: status, wall time, dt, steps and the
+// summary it wrote (the kind takes its numbers from it).
+Summary run_scene_variant(const Study& s, const StudyVariant& v, const json& p, const std::string& out,
+                          const std::string& specimen, std::ostream& log, json& r);
+// The specimen file of a curve; prepared once, atomically (concurrent variants that find
+// it missing write the same bytes), from the base scene with its `set` and, when
+// `with_curve`, the curve's `with`.
+std::string specimen_file(const std::string& out, int curve, bool per_curve);
+int ensure_specimen(const Study& s, const std::string& out, int curve, bool per_curve, std::ostream& log);
+
+double number_or_nan(const json& r, const char* key);
+inline double number_or_nan(const json& r, const std::string& key) { return number_or_nan(r, key.c_str()); }
+
+// Wall time of fn: the fastest of as many repetitions as fit in 0.1 s (at least one),
+// so that millisecond runs are timed above the clock's and the machine's noise.
+template <class F>
+double timed(F fn) {
+  double best = INFINITY, total = 0;
+  do {
+    const auto t0 = std::chrono::steady_clock::now();
+    fn();
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    best = std::min(best, t);
+    total += t;
+  } while (total < 0.1);
+  return best;
+}
+
+}  // namespace porebox
