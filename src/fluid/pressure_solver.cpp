@@ -127,92 +127,107 @@ void PressureSolver::factorise(const double* values) {
   factored_values_.assign(values, values + nnz);
 }
 
+double PressureSolver::inflow(const FlowCells& c, const std::vector<double>& p) {
+  // Net inflow of each cell for a pressure field p (the right side of eq 7), and the
+  // inflow through drained sides.
+  std::fill(flux_.begin(), flux_.end(), 0.0);
+  double boundary = 0;
+  for_each_face(
+      c,
+      [&](int i, int j, double t) {
+        const double q = t * (p[j] - p[i]);
+        flux_[i] += q;
+        flux_[j] -= q;
+      },
+      [&](int i, double t) {
+        const double q = -t * p[i];
+        flux_[i] += q;
+        boundary += q;
+      });
+  return boundary;
+}
+
+int PressureSolver::solve_cg(const FlowCells& c, const std::vector<double>& u, double dt, double alpha,
+                             std::vector<double>& u_star) {
+  const int n = c.nx * c.ny;
+  const std::vector<double>& flux = flux_;
+  assemble_values(c, dt, alpha);
+  inflow(c, u);
+  rhs_.resize(n);
+  for (int i = 0; i < n; ++i) rhs_[i] = c.volume[i] / (c.modulus[i] * dt) * u[i] + (1.0 - alpha) * flux[i];
+  cg_.setTolerance(1e-10);
+  cg_.compute(matrix_);
+  Eigen::VectorXd guess(n);
+  for (int i = 0; i < n; ++i) guess[i] = u[i];
+  x_ = cg_.solveWithGuess(rhs_, guess);
+  if (cg_.info() != Eigen::Success)
+    throw SolverDiverged("pore pressure: conjugate gradients did not converge in " + std::to_string(cg_.iterations()) +
+                         " iterations (error " + std::to_string(cg_.error()) + ")");
+  for (int i = 0; i < n; ++i) u_star[i] = x_[i];
+  return int(cg_.iterations());
+}
+
+void PressureSolver::solve_direct(const FlowCells& c, const std::vector<double>& u, double dt, double alpha,
+                                  std::vector<double>& u_star) {
+  const int n = c.nx * c.ny;
+  const std::vector<double>& flux = flux_;
+  assemble_values(c, dt, alpha);
+  const double* v = matrix_.valuePtr();
+  const std::size_t nnz = std::size_t(matrix_.nonZeros());
+  if (!pending_factors_.empty()) {
+    if (pending_factors_.size() == nnz) factorise(pending_factors_.data());
+    pending_factors_.clear();
+  }
+  inflow(c, u);
+  rhs_.resize(n);
+  for (int i = 0; i < n; ++i) rhs_[i] = c.volume[i] / (c.modulus[i] * dt) * u[i] + (1.0 - alpha) * flux[i];
+  ++direct_solves_;
+  bool solved = false;
+  if (factored_values_.size() == nnz) {
+    x_ = ldlt_.solve(rhs_);
+    // The same matrix (a fluid at rest, a consolidation): the factors are its own.
+    solved = std::equal(v, v + nnz, factored_values_.begin());
+    // Else refine on the kept factors while that converges fast.
+    const double b_max = rhs_.lpNorm<Eigen::Infinity>();
+    for (int pass = 0; !solved; ++pass) {
+      r_ = rhs_;
+      r_.noalias() -= matrix_ * x_;
+      if (r_.lpNorm<Eigen::Infinity>() <= kRefineTolerance * b_max) {
+        solved = true;
+      } else if (pass == kMaxRefinements) {
+        break;
+      } else {
+        dx_ = ldlt_.solve(r_);
+        x_ += dx_;
+      }
+    }
+  }
+  if (!solved) {
+    factorise(v);
+    x_ = ldlt_.solve(rhs_);
+  }
+  for (int i = 0; i < n; ++i) u_star[i] = x_[i];
+}
+
 FlowResult PressureSolver::solve(const FlowCells& c, const std::vector<double>& u, double dt, double alpha,
                                  SolverMethod method, int iterations, std::vector<double>& u_star) {
   const int n = c.nx * c.ny;
   FlowResult result;
   u_star.assign(u.begin(), u.end());
-  // Net inflow of each cell for a pressure field p (the right side of eq 7).
-  std::vector<double>& flux = flux_;
-  flux.resize(n);
-  double boundary = 0;  // inflow through drained sides for p
-  auto inflow = [&](const std::vector<double>& p) {
-    std::fill(flux.begin(), flux.end(), 0.0);
-    boundary = 0;
-    for_each_face(
-        c,
-        [&](int i, int j, double t) {
-          const double q = t * (p[j] - p[i]);
-          flux[i] += q;
-          flux[j] -= q;
-        },
-        [&](int i, double t) {
-          const double q = -t * p[i];
-          flux[i] += q;
-          boundary += q;
-        });
-  };
+  flux_.resize(n);
   std::vector<double>& ubar = ubar_;
   ubar.resize(n);
   if (method == SolverMethod::cg) {
-    assemble_values(c, dt, alpha);
-    inflow(u);
-    rhs_.resize(n);
-    for (int i = 0; i < n; ++i) rhs_[i] = c.volume[i] / (c.modulus[i] * dt) * u[i] + (1.0 - alpha) * flux[i];
-    cg_.setTolerance(1e-10);
-    cg_.compute(matrix_);
-    Eigen::VectorXd guess(n);
-    for (int i = 0; i < n; ++i) guess[i] = u[i];
-    x_ = cg_.solveWithGuess(rhs_, guess);
-    if (cg_.info() != Eigen::Success)
-      throw SolverDiverged("pore pressure: conjugate gradients did not converge in " + std::to_string(cg_.iterations()) +
-                           " iterations (error " + std::to_string(cg_.error()) + ")");
-    for (int i = 0; i < n; ++i) u_star[i] = x_[i];
-    result.iterations = int(cg_.iterations());
+    result.iterations = solve_cg(c, u, dt, alpha, u_star);
   } else if (method == SolverMethod::direct) {
-    assemble_values(c, dt, alpha);
-    const double* v = matrix_.valuePtr();
-    const std::size_t nnz = std::size_t(matrix_.nonZeros());
-    if (!pending_factors_.empty()) {
-      if (pending_factors_.size() == nnz) factorise(pending_factors_.data());
-      pending_factors_.clear();
-    }
-    inflow(u);
-    rhs_.resize(n);
-    for (int i = 0; i < n; ++i) rhs_[i] = c.volume[i] / (c.modulus[i] * dt) * u[i] + (1.0 - alpha) * flux[i];
-    ++direct_solves_;
-    bool solved = false;
-    if (factored_values_.size() == nnz) {
-      x_ = ldlt_.solve(rhs_);
-      // The same matrix (a fluid at rest, a consolidation): the factors are its own.
-      solved = std::equal(v, v + nnz, factored_values_.begin());
-      // Else refine on the kept factors while that converges fast.
-      const double b_max = rhs_.lpNorm<Eigen::Infinity>();
-      for (int pass = 0; !solved; ++pass) {
-        r_ = rhs_;
-        r_.noalias() -= matrix_ * x_;
-        if (r_.lpNorm<Eigen::Infinity>() <= kRefineTolerance * b_max) {
-          solved = true;
-        } else if (pass == kMaxRefinements) {
-          break;
-        } else {
-          dx_ = ldlt_.solve(r_);
-          x_ += dx_;
-        }
-      }
-    }
-    if (!solved) {
-      factorise(v);
-      x_ = ldlt_.solve(rhs_);
-    }
-    for (int i = 0; i < n; ++i) u_star[i] = x_[i];
+    solve_direct(c, u, dt, alpha, u_star);
     result.iterations = 1;
   } else {
     // Paper: iterate (7)-(14) `iterations` times from u* = u.
     for (int m = 0; m < iterations; ++m) {
       for (int i = 0; i < n; ++i) ubar[i] = (1.0 - alpha) * u[i] + alpha * u_star[i];
-      inflow(ubar);
-      for (int i = 0; i < n; ++i) u_star[i] = u[i] + c.modulus[i] * dt / c.volume[i] * flux[i];
+      inflow(c, ubar);
+      for (int i = 0; i < n; ++i) u_star[i] = u[i] + c.modulus[i] * dt / c.volume[i] * flux_[i];
     }
     result.iterations = iterations;
   }
@@ -220,8 +235,7 @@ FlowResult PressureSolver::solve(const FlowCells& c, const std::vector<double>& 
     ubar[i] = (1.0 - alpha) * u[i] + alpha * u_star[i];
     result.storage += c.volume[i] * (u_star[i] - u[i]) / c.modulus[i];
   }
-  inflow(ubar);
-  result.boundary_inflow = dt * boundary;
+  result.boundary_inflow = dt * inflow(c, ubar);
   return result;
 }
 

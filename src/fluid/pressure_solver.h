@@ -75,6 +75,10 @@ class PressureSolver {
   long long direct_solves() const { return direct_solves_; }
 
  private:
+  double inflow(const FlowCells& c, const std::vector<double>& p);  // into flux_; returns the drained sides'
+  int solve_cg(const FlowCells& c, const std::vector<double>& u, double dt, double alpha, std::vector<double>& u_star);
+  void solve_direct(const FlowCells& c, const std::vector<double>& u, double dt, double alpha,
+                    std::vector<double>& u_star);
   void build_pattern(const FlowCells& c);
   void assemble_values(const FlowCells& c, double dt, double alpha);
   void factorise(const double* values);

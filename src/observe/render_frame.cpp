@@ -52,36 +52,44 @@ void colour_bar(Image& img, double x, double y, double h, const ColourScale& s) 
 
 }  // namespace
 
-Image render_frame(const FrameInput& in, const Frames& p) {
+namespace {
+
+// Where the world lies on the image: the ring's extent across, the walls' gap up.
+struct View {
+  static constexpr int margin = 24, bar_w = 210, caption_h = 90;
+  double x0 = INFINITY, x1 = -INFINITY, y1 = 0, pad = 0, scale = 0;  // m, m, m, m, px per m
+  int draw_h = 0;                                                   // px
+  double px(double x) const { return margin + (x - x0) * scale; }
+  double py(double y) const { return margin + (y1 + pad - y) * scale; }
+};
+
+View view_of(const Assembly& a, int width) {
+  const DemWorld& w = *a.world;
+  View v;
+  for (int id : a.ring.beads) {
+    v.x0 = std::min(v.x0, w.position(id).x - w.radius(id));
+    v.x1 = std::max(v.x1, w.position(id).x + w.radius(id));
+  }
+  for (int id : a.grains) {
+    v.x0 = std::min(v.x0, w.position(id).x - w.radius(id));
+    v.x1 = std::max(v.x1, w.position(id).x + w.radius(id));
+  }
+  const double y0 = w.position(a.bottom).y;
+  v.y1 = w.position(a.top).y;
+  v.pad = 0.06 * (v.x1 - v.x0);
+  v.x0 -= v.pad;
+  v.x1 += v.pad;
+  v.scale = (width - 2 * View::margin - View::bar_w) / (v.x1 - v.x0);
+  v.draw_h = int(std::ceil((v.y1 - y0 + 2 * v.pad) * v.scale));
+  return v;
+}
+
+// The field each grain is coloured by (NaN: plain), and its colour scale.
+std::vector<double> grain_field(const FrameInput& in, const Frames& p, ColourScale& cs) {
   const Assembly& a = *in.assembly;
   const DemWorld& w = *a.world;
   const std::vector<BodyPose>& ref = *in.reference;
-  // World box: the ring's extent across, the walls' gap up.
-  double x0 = INFINITY, x1 = -INFINITY;
-  for (int id : a.ring.beads) {
-    x0 = std::min(x0, w.position(id).x - w.radius(id));
-    x1 = std::max(x1, w.position(id).x + w.radius(id));
-  }
-  for (int id : a.grains) {
-    x0 = std::min(x0, w.position(id).x - w.radius(id));
-    x1 = std::max(x1, w.position(id).x + w.radius(id));
-  }
-  const double y0 = w.position(a.bottom).y, y1 = w.position(a.top).y;
-  const double pad = 0.06 * (x1 - x0);
-  x0 -= pad;
-  x1 += pad;
-  const int margin = 24, bar_w = 210, caption_h = 90;
-  const double scale = (p.width - 2 * margin - bar_w) / (x1 - x0);  // px per m
-  const int draw_h = int(std::ceil((y1 - y0 + 2 * pad) * scale));
-  Image img(p.width, draw_h + 2 * margin + caption_h);
-  const double top_px = margin;
-  auto px = [&](double x) { return margin + (x - x0) * scale; };
-  auto py = [&](double y) { return top_px + (y1 + pad - y) * scale; };
-
-  // The field of each grain.
-  const int n = w.size();
-  std::vector<double> value(n, NAN);
-  ColourScale cs;
+  std::vector<double> value(w.size(), NAN);
   if (p.field == FrameField::displacement) {
     for (int id : a.grains)
       value[id] = 1e3 * std::hypot(w.position(id).x - ref[id].x, w.position(id).y - ref[id].y);
@@ -101,69 +109,79 @@ Image render_frame(const FrameInput& in, const Frames& p) {
     value = local_shear_strain(w, ref);
     cs = {"local shear strain", 0.0, std::max(quantile(value, 0.98), 1e-9), false};
   }
-  const bool coloured = p.field != FrameField::none;
+  return value;
+}
 
-  // Walls.
+// Walls, grains (coloured when `cs` applies), then beads.
+void draw_bodies(Image& img, const View& v, const Assembly& a, const std::vector<double>& value, bool coloured,
+                 const ColourScale& cs) {
+  const DemWorld& w = *a.world;
   for (int wall : {a.bottom, a.top}) {
     const double y = w.position(wall).y;
-    img.line(px(x0), py(y), px(x1), py(y), 4.0, kWall);
+    img.line(v.px(v.x0), v.py(y), v.px(v.x1), v.py(y), 4.0, kWall);
   }
-  // Grains, then beads.
   for (int id : a.grains) {
     const Vec2 c = w.position(id);
-    const double r = w.radius(id) * scale;
-    img.disk(px(c.x), py(c.y), r, coloured && std::isfinite(value[id]) ? cs.of(value[id]) : kPlain);
-    img.ring(px(c.x), py(c.y), r, std::max(0.6, 0.08 * r), {0.25, 0.25, 0.25}, 0.6);
+    const double r = w.radius(id) * v.scale;
+    img.disk(v.px(c.x), v.py(c.y), r, coloured && std::isfinite(value[id]) ? cs.of(value[id]) : kPlain);
+    img.ring(v.px(c.x), v.py(c.y), r, std::max(0.6, 0.08 * r), {0.25, 0.25, 0.25}, 0.6);
   }
   for (int id : a.ring.beads) {
     const Vec2 c = w.position(id);
-    img.disk(px(c.x), py(c.y), w.radius(id) * scale, kBead);
+    img.disk(v.px(c.x), v.py(c.y), w.radius(id) * v.scale, kBead);
   }
-  // The pore grid over them, translucent.
-  ColourScale us;
-  const bool grid = p.pressure_grid && in.fluid;
-  if (grid) {
-    const PoreGrid& g = in.fluid->grid();
-    double m = 1e-9;
-    for (double u : in.fluid->pressure()) m = std::max(m, std::fabs(u) / 1e3);
-    us = {"cell pressure (kPa)", -m, m, true};
-    for (int j = 0; j < g.ny(); ++j)
-      for (int i = 0; i < g.nx(); ++i) {
-        const double cx0 = g.x0() + i * g.dx(), cy0 = g.y0() + j * g.dy();
-        const double u = in.fluid->pressure()[std::size_t(j * g.nx() + i)] / 1e3;
-        img.rect(px(cx0), py(cy0 + g.dy()), px(cx0 + g.dx()), py(cy0), us.of(u), 0.35);
-        img.line(px(cx0), py(cy0), px(cx0 + g.dx()), py(cy0), 1.0, {0.3, 0.3, 0.3}, 0.5);
-        img.line(px(cx0), py(cy0), px(cx0), py(cy0 + g.dy()), 1.0, {0.3, 0.3, 0.3}, 0.5);
-      }
-  }
-  // Contact forces: from centre to centre (to the contact point on a wall).
-  if (p.force_network) {
-    double fmax = 0, rmean = 0;
-    for (const ContactRecord& c : w.contacts()) fmax = std::max(fmax, c.fn);
-    for (int id : a.grains) rmean += w.radius(id);
-    rmean /= std::max<std::size_t>(1, a.grains.size());
-    const double wmax = 0.7 * rmean * scale;
-    for (const ContactRecord& c : w.contacts()) {
-      if (!(c.fn > 0) || fmax <= 0) continue;
-      const double width = wmax * c.fn / fmax;
-      if (width < 0.2) continue;
-      const Vec2 pb = w.position(c.b);
-      const Vec2 pa = w.kind(c.a) == Kind::wall ? Vec2(c.cx, c.cy) : w.position(c.a);
-      img.line(px(pa.x), py(pa.y), px(pb.x), py(pb.y), width, kForce, 0.85);
+}
+
+// The pore grid over the bodies, translucent; returns its colour scale.
+ColourScale draw_pore_grid(Image& img, const View& v, const PoreFluid& fluid) {
+  const PoreGrid& g = fluid.grid();
+  double m = 1e-9;
+  for (double u : fluid.pressure()) m = std::max(m, std::fabs(u) / 1e3);
+  const ColourScale us{"cell pressure (kPa)", -m, m, true};
+  for (int j = 0; j < g.ny(); ++j)
+    for (int i = 0; i < g.nx(); ++i) {
+      const double cx0 = g.x0() + i * g.dx(), cy0 = g.y0() + j * g.dy();
+      const double u = fluid.pressure()[std::size_t(j * g.nx() + i)] / 1e3;
+      img.rect(v.px(cx0), v.py(cy0 + g.dy()), v.px(cx0 + g.dx()), v.py(cy0), us.of(u), 0.35);
+      img.line(v.px(cx0), v.py(cy0), v.px(cx0 + g.dx()), v.py(cy0), 1.0, {0.3, 0.3, 0.3}, 0.5);
+      img.line(v.px(cx0), v.py(cy0), v.px(cx0), v.py(cy0 + g.dy()), 1.0, {0.3, 0.3, 0.3}, 0.5);
     }
+  return us;
+}
+
+// Contact forces: from centre to centre (to the contact point on a wall), width ~ force.
+void draw_forces(Image& img, const View& v, const Assembly& a) {
+  const DemWorld& w = *a.world;
+  double fmax = 0, rmean = 0;
+  for (const ContactRecord& c : w.contacts()) fmax = std::max(fmax, c.fn);
+  for (int id : a.grains) rmean += w.radius(id);
+  rmean /= std::max<std::size_t>(1, a.grains.size());
+  const double wmax = 0.7 * rmean * v.scale;
+  for (const ContactRecord& c : w.contacts()) {
+    if (!(c.fn > 0) || fmax <= 0) continue;
+    const double width = wmax * c.fn / fmax;
+    if (width < 0.2) continue;
+    const Vec2 pb = w.position(c.b);
+    const Vec2 pa = w.kind(c.a) == Kind::wall ? Vec2(c.cx, c.cy) : w.position(c.a);
+    img.line(v.px(pa.x), v.py(pa.y), v.px(pb.x), v.py(pb.y), width, kForce, 0.85);
   }
-  if (p.displacement_vectors)
-    for (int id : a.grains) {
-      const Vec2 c = w.position(id);
-      const double dx = (c.x - ref[id].x) * p.vector_scale, dy = (c.y - ref[id].y) * p.vector_scale;
-      // Ending at the grain's current centre (so arrows stay over the specimen).
-      img.arrow(px(c.x - dx), py(c.y - dy), px(c.x), py(c.y), 1.2, kArrow);
-    }
-  // Colour bars and caption.
-  const double bar_x = p.width - bar_w + 20, bar_h = 0.38 * draw_h;
-  if (coloured) colour_bar(img, bar_x, margin + 40, bar_h, cs);
-  if (grid) colour_bar(img, bar_x, margin + 40 + bar_h + 70, bar_h, us);
-  img.text(margin, draw_h + 2 * margin, in.caption, std::min(2.0, (p.width - 2.0 * margin) / std::max(1.0, Image::text_width(in.caption, 1.0))), kText);
+}
+
+void draw_displacements(Image& img, const View& v, const Assembly& a, const std::vector<BodyPose>& ref, double scale) {
+  const DemWorld& w = *a.world;
+  for (int id : a.grains) {
+    const Vec2 c = w.position(id);
+    const double dx = (c.x - ref[id].x) * scale, dy = (c.y - ref[id].y) * scale;
+    // Ending at the grain's current centre (so arrows stay over the specimen).
+    img.arrow(v.px(c.x - dx), v.py(c.y - dy), v.px(c.x), v.py(c.y), 1.2, kArrow);
+  }
+}
+
+// The caption and the legend's lines under the drawing.
+void draw_caption(Image& img, const View& v, const FrameInput& in, const Frames& p, bool coloured, const ColourScale& cs) {
+  const int margin = View::margin;
+  img.text(margin, v.draw_h + 2 * margin, in.caption,
+           std::min(2.0, (p.width - 2.0 * margin) / std::max(1.0, Image::text_width(in.caption, 1.0))), kText);
   std::vector<std::string> legend{std::string("grains: ") + (coloured ? cs.title : "plain") +
                                   (p.field == FrameField::shear_strain ? " (tan: fewer than two spanning neighbours)" : "") +
                                   ";  membrane beads grey"};
@@ -174,7 +192,29 @@ Image render_frame(const FrameInput& in, const Frames& p) {
               fixed(p.vector_scale, 1);
   if (!second.empty()) legend.push_back(second);
   for (std::size_t i = 0; i < legend.size(); ++i)
-    img.text(margin, draw_h + 2 * margin + 26 + 18 * double(i), legend[i], 1.4, {0.25, 0.25, 0.25});
+    img.text(margin, v.draw_h + 2 * margin + 26 + 18 * double(i), legend[i], 1.4, {0.25, 0.25, 0.25});
+}
+
+}  // namespace
+
+Image render_frame(const FrameInput& in, const Frames& p) {
+  const Assembly& a = *in.assembly;
+  const View v = view_of(a, p.width);
+  Image img(p.width, v.draw_h + 2 * View::margin + View::caption_h);
+  ColourScale cs;
+  const std::vector<double> value = grain_field(in, p, cs);
+  const bool coloured = p.field != FrameField::none;
+  draw_bodies(img, v, a, value, coloured, cs);
+  const bool grid = p.pressure_grid && in.fluid;
+  ColourScale us;
+  if (grid) us = draw_pore_grid(img, v, *in.fluid);
+  if (p.force_network) draw_forces(img, v, a);
+  if (p.displacement_vectors) draw_displacements(img, v, a, *in.reference, p.vector_scale);
+  // Colour bars and caption.
+  const double bar_x = p.width - View::bar_w + 20, bar_h = 0.38 * v.draw_h;
+  if (coloured) colour_bar(img, bar_x, View::margin + 40, bar_h, cs);
+  if (grid) colour_bar(img, bar_x, View::margin + 40 + bar_h + 70, bar_h, us);
+  draw_caption(img, v, in, p, coloured, cs);
   return img;
 }
 

@@ -436,20 +436,11 @@ json report_json(const std::vector<TestResult>& tests, double wall_time_s, bool 
   return report_json(std::vector<std::vector<TestResult>>{tests}, wall_time_s, quick);
 }
 
-json report_json(const std::vector<std::vector<TestResult>>& realisations, double wall_time_s, bool quick) {
-  json r = json::object();
-  const std::size_t n = realisations.size();
-  r["porebox_reproduce"] = quick ? "quick (reduced specimens, shorter shear: a smoke test, not the paper's scale)"
-                                 : "full scale (Table 6)";
-  r["wall_time_s"] = std::isfinite(wall_time_s) ? json(wall_time_s) : json(nullptr);
-  r["smoothing_window_axial_strain"] = kWindow;
-  r["realisation_count"] = n;
-  r["significance_standard_errors"] = kSignificance;
+namespace {
 
-  // Each test: the mean of its completed realisations (the run itself for one).
-  std::vector<std::size_t> all(n);
-  for (std::size_t k = 0; k < n; ++k) all[k] = k;
-  const std::vector<TestResult> means = n == 1 ? realisations.front() : means_over(realisations, all);
+// The report's row of each test: the means' figures (the run's, for one realisation),
+// each key's mean and sd over the completed realisations, and the paper's values.
+json test_rows(const std::vector<std::vector<TestResult>>& realisations, const std::vector<TestResult>& means) {
   json rows = json::array();
   for (int number = 1; number <= 9; ++number) {
     std::vector<json> summaries;
@@ -471,11 +462,15 @@ json report_json(const std::vector<std::vector<TestResult>>& realisations, doubl
     row["paper"] = paper_values(number);
     rows.push_back(row);
   }
-  r["tests"] = rows;
+  return rows;
+}
 
-  // Observations on the means; with several realisations each margin is weighed against
-  // its jackknife standard error (the same observation on the means without one
-  // realisation at a time).
+// The observations on the means; with several realisations each margin is weighed
+// against its jackknife standard error (the same observation on the means without one
+// realisation at a time). Fills r's observations and their counts.
+void decide_observations(const std::vector<std::vector<TestResult>>& realisations,
+                         const std::vector<TestResult>& means, json& r) {
+  const std::size_t n = realisations.size();
   const TestResult* by[10] = {};
   index_tests(means, by);
   std::vector<Observation> obs = observe_all(by);
@@ -527,6 +522,26 @@ json report_json(const std::vector<std::vector<TestResult>>& realisations, doubl
   r["observations_reproduced"] = reproduced;
   r["observations_within_noise"] = within_noise;
   r["observations_evaluated"] = evaluated;
+}
+
+}  // namespace
+
+json report_json(const std::vector<std::vector<TestResult>>& realisations, double wall_time_s, bool quick) {
+  json r = json::object();
+  const std::size_t n = realisations.size();
+  r["porebox_reproduce"] = quick ? "quick (reduced specimens, shorter shear: a smoke test, not the paper's scale)"
+                                 : "full scale (Table 6)";
+  r["wall_time_s"] = std::isfinite(wall_time_s) ? json(wall_time_s) : json(nullptr);
+  r["smoothing_window_axial_strain"] = kWindow;
+  r["realisation_count"] = n;
+  r["significance_standard_errors"] = kSignificance;
+
+  // Each test: the mean of its completed realisations (the run itself for one).
+  std::vector<std::size_t> all(n);
+  for (std::size_t k = 0; k < n; ++k) all[k] = k;
+  const std::vector<TestResult> means = n == 1 ? realisations.front() : means_over(realisations, all);
+  r["tests"] = test_rows(realisations, means);
+  decide_observations(realisations, means, r);
   return r;
 }
 

@@ -213,6 +213,68 @@ void plot_comparisons(const std::vector<const Job*>& rjobs, const std::string& r
 
 }  // namespace
 
+namespace {
+
+// Comparisons and the report of each realisation (the others' in DIR/seed<k>/), and
+// the report the run stands by: the first realisation's, or the means' over several.
+json write_reports(const std::vector<Job>& jobs, const ReproduceOptions& opt, double wall, int parallel, bool finished,
+                   std::string& plot_note, int& failed) {
+  const std::string& dir = opt.out_dir;
+  std::vector<json> reports;
+  std::vector<std::vector<TestResult>> realisations;
+  for (int k = 0; k < opt.seeds; ++k) {
+    std::vector<const Job*> rjobs;
+    for (const Job& j : jobs)
+      if (j.realisation == k) rjobs.push_back(&j);
+    const std::string rdir = rjobs.front()->dir;
+    const std::vector<TestResult> results = results_of(rjobs, rdir);
+    plot_comparisons(rjobs, rdir, false, plot_note);
+    json report = report_json(results, wall, opt.quick);
+    report["parallel_jobs"] = parallel;
+    report["interrupted"] = !finished;
+    report["seed_offset"] = k;
+    for (const TestResult& t : results) failed += t.status != "completed";
+    if (k > 0) {
+      write_file_atomic(rdir + "/report.json", report.dump(2) + "\n");
+      write_file_atomic(rdir + "/report.md", report_markdown(report));
+    }
+    reports.push_back(report);
+    realisations.push_back(results);
+  }
+  json report = reports.front();
+  if (opt.seeds > 1) {
+    // Decided on the means: mean curves with their spread for the plots, the report on them.
+    std::vector<const Job*> first;
+    for (const Job& j : jobs)
+      if (j.realisation == 0) first.push_back(&j);
+    fs::create_directories(dir + "/mean");
+    for (std::size_t i = 0; i < first.size(); ++i) {
+      std::vector<const TestResult*> runs;
+      for (const auto& set : realisations)
+        if (set[i].status == "completed") runs.push_back(&set[i]);
+      if (!runs.empty()) write_series_csv(dir + "/mean/" + first[i]->name + ".csv", mean_series_with_sd(runs));
+    }
+    plot_comparisons(first, dir, true, plot_note);
+    report = report_json(realisations, wall, opt.quick);
+    report["parallel_jobs"] = parallel;
+    report["interrupted"] = !finished;
+  }
+  return report;
+}
+
+// The run's wall time, s; rebuilding a report, the runs' own from the report rebuilt.
+double wall_time(const ReproduceOptions& opt, std::chrono::steady_clock::time_point t0) {
+  if (!opt.report_only) return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::ifstream old(opt.out_dir + "/report.json");
+  try {
+    return old ? json::parse(old).value("wall_time_s", NAN) : NAN;
+  } catch (const std::exception&) {
+    return NAN;
+  }
+}
+
+}  // namespace
+
 int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err) {
   const auto t0 = std::chrono::steady_clock::now();
   // 1. The nine scenes, each test's runs, the realisations.
@@ -264,56 +326,10 @@ int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err)
   if (finished && !opt.report_only) finished = run_pool(runs, parallel, pool, out, err);
 
   // 4. Comparisons and the report, per realisation.
-  double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (opt.report_only) {  // the wall time is the runs', from the report being rebuilt
-    std::ifstream old(dir + "/report.json");
-    try {
-      wall = old ? json::parse(old).value("wall_time_s", NAN) : NAN;
-    } catch (const std::exception&) {
-      wall = NAN;
-    }
-  }
+  const double wall = wall_time(opt, t0);
   std::string plot_note;
-  std::vector<json> reports;
-  std::vector<std::vector<TestResult>> realisations;
   int failed = 0;
-  for (int k = 0; k < opt.seeds; ++k) {
-    std::vector<const Job*> rjobs;
-    for (const Job& j : jobs)
-      if (j.realisation == k) rjobs.push_back(&j);
-    const std::string rdir = rjobs.front()->dir;
-    const std::vector<TestResult> results = results_of(rjobs, rdir);
-    plot_comparisons(rjobs, rdir, false, plot_note);
-    json report = report_json(results, wall, opt.quick);
-    report["parallel_jobs"] = parallel;
-    report["interrupted"] = !finished;
-    report["seed_offset"] = k;
-    for (const TestResult& t : results) failed += t.status != "completed";
-    if (k > 0) {
-      write_file_atomic(rdir + "/report.json", report.dump(2) + "\n");
-      write_file_atomic(rdir + "/report.md", report_markdown(report));
-    }
-    reports.push_back(report);
-    realisations.push_back(results);
-  }
-  json report = reports.front();
-  if (opt.seeds > 1) {
-    // Decided on the means: mean curves with their spread for the plots, the report on them.
-    std::vector<const Job*> first;
-    for (const Job& j : jobs)
-      if (j.realisation == 0) first.push_back(&j);
-    fs::create_directories(dir + "/mean");
-    for (std::size_t i = 0; i < first.size(); ++i) {
-      std::vector<const TestResult*> runs;
-      for (const auto& set : realisations)
-        if (set[i].status == "completed") runs.push_back(&set[i]);
-      if (!runs.empty()) write_series_csv(dir + "/mean/" + first[i]->name + ".csv", mean_series_with_sd(runs));
-    }
-    plot_comparisons(first, dir, true, plot_note);
-    report = report_json(realisations, wall, opt.quick);
-    report["parallel_jobs"] = parallel;
-    report["interrupted"] = !finished;
-  }
+  json report = write_reports(jobs, opt, wall, parallel, finished, plot_note, failed);
   report["scenes"] = opt.scenes_dir;
   write_file_atomic(dir + "/report.json", report.dump(2) + "\n");
   write_file_atomic(dir + "/report.md", report_markdown(report));

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <ostream>
 #include <sstream>
@@ -229,6 +230,48 @@ int collect(const Study& s, const std::string& out, std::ostream& os, std::ostre
 
 }  // namespace
 
+namespace {
+
+// One curve of a study file, checked: label, vary (zipped lists), with, reference.
+StudyCurve read_curve(const std::string& file, const json& cj, const std::string& path) {
+  if (!cj.is_object()) study_error(file, path, "an object {label, vary, with, reference}", &cj);
+  StudyCurve curve;
+  for (auto it = cj.begin(); it != cj.end(); ++it)
+    if (it.key() != "label" && it.key() != "vary" && it.key() != "with" && it.key() != "reference")
+      study_error(file, path + "/" + it.key(), "one of label, vary, with, reference (unknown key)");
+  if (!cj.contains("label") || !cj["label"].is_string())
+    study_error(file, path + "/label", "a string", cj.contains("label") ? &cj["label"] : nullptr);
+  curve.label = cj["label"];
+  if (!cj.contains("vary") || !cj["vary"].is_object() || cj["vary"].empty())
+    study_error(file, path + "/vary", "an object of setting -> list of values (lists of one length, zipped)",
+        cj.contains("vary") ? &cj["vary"] : nullptr);
+  std::size_t n = 0;
+  for (auto it = cj["vary"].begin(); it != cj["vary"].end(); ++it) {
+    if (!it.value().is_array() || it.value().empty())
+      study_error(file, path + "/vary/" + it.key(), "a non-empty list of values", &it.value());
+    if (n && it.value().size() != n)
+      study_error(file, path + "/vary/" + it.key(), "a list of " + std::to_string(n) + " values (as the others)", &it.value());
+    n = it.value().size();
+    curve.keys.push_back(it.key());
+  }
+  curve.values.assign(n, {});
+  for (std::size_t i = 0; i < n; ++i)
+    for (const std::string& k : curve.keys) curve.values[i].push_back(cj["vary"][k][i]);
+  if (cj.contains("with")) {
+    if (!cj["with"].is_object()) study_error(file, path + "/with", "an object of settings", &cj["with"]);
+    curve.with = cj["with"];
+  }
+  if (cj.contains("reference")) {
+    const json& r = cj["reference"];
+    if (!r.is_number_integer() || r.get<long long>() < 0 || r.get<long long>() >= (long long)n)
+      study_error(file, path + "/reference", "the index of the reference value, 0 to " + std::to_string(n - 1), &r);
+    curve.reference = r.get<int>();
+  }
+  return curve;
+}
+
+}  // namespace
+
 Study load_study(const std::string& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) study_error(file, "", "a readable study file");
@@ -277,44 +320,8 @@ Study load_study(const std::string& file) {
   }
   if (!j.contains("curves") || !j["curves"].is_array() || j["curves"].empty())
     study_error(file, "/curves", "a non-empty array of curves", j.contains("curves") ? &j["curves"] : nullptr);
-  for (std::size_t c = 0; c < j["curves"].size(); ++c) {
-    const json& cj = j["curves"][c];
-    const std::string path = "/curves/" + std::to_string(c);
-    if (!cj.is_object()) study_error(file, path, "an object {label, vary, with, reference}", &cj);
-    StudyCurve curve;
-    for (auto it = cj.begin(); it != cj.end(); ++it)
-      if (it.key() != "label" && it.key() != "vary" && it.key() != "with" && it.key() != "reference")
-        study_error(file, path + "/" + it.key(), "one of label, vary, with, reference (unknown key)");
-    if (!cj.contains("label") || !cj["label"].is_string())
-      study_error(file, path + "/label", "a string", cj.contains("label") ? &cj["label"] : nullptr);
-    curve.label = cj["label"];
-    if (!cj.contains("vary") || !cj["vary"].is_object() || cj["vary"].empty())
-      study_error(file, path + "/vary", "an object of setting -> list of values (lists of one length, zipped)",
-          cj.contains("vary") ? &cj["vary"] : nullptr);
-    std::size_t n = 0;
-    for (auto it = cj["vary"].begin(); it != cj["vary"].end(); ++it) {
-      if (!it.value().is_array() || it.value().empty())
-        study_error(file, path + "/vary/" + it.key(), "a non-empty list of values", &it.value());
-      if (n && it.value().size() != n)
-        study_error(file, path + "/vary/" + it.key(), "a list of " + std::to_string(n) + " values (as the others)", &it.value());
-      n = it.value().size();
-      curve.keys.push_back(it.key());
-    }
-    curve.values.assign(n, {});
-    for (std::size_t i = 0; i < n; ++i)
-      for (const std::string& k : curve.keys) curve.values[i].push_back(cj["vary"][k][i]);
-    if (cj.contains("with")) {
-      if (!cj["with"].is_object()) study_error(file, path + "/with", "an object of settings", &cj["with"]);
-      curve.with = cj["with"];
-    }
-    if (cj.contains("reference")) {
-      const json& r = cj["reference"];
-      if (!r.is_number_integer() || r.get<long long>() < 0 || r.get<long long>() >= (long long)n)
-        study_error(file, path + "/reference", "the index of the reference value, 0 to " + std::to_string(n - 1), &r);
-      curve.reference = r.get<int>();
-    }
-    s.curves.push_back(curve);
-  }
+  for (std::size_t c = 0; c < j["curves"].size(); ++c)
+    s.curves.push_back(read_curve(file, j["curves"][c], "/curves/" + std::to_string(c)));
   for (const StudyVariant& v : study_variants(s)) check_variant(s, v.curve, v.index);
   return s;
 }
@@ -336,6 +343,56 @@ std::vector<StudyVariant> study_variants(const Study& s) {
   return out;
 }
 
+namespace {
+
+// One variant, as an emitted command runs it: its result.json in its directory.
+int run_one_variant(const StudyOptions& opt, const Study& s, const std::vector<StudyVariant>& vs, const std::string& dir,
+                    std::ostream& out, std::ostream& err) {
+  const auto it = std::find_if(vs.begin(), vs.end(), [&](const StudyVariant& v) { return v.id == opt.variant; });
+  if (it == vs.end()) {
+    err << "porebox study: " << opt.file << " has no variant " << opt.variant << " (c0v0 to c"
+        << s.curves.size() - 1 << "v" << s.curves.back().values.size() - 1 << ")\n";
+    return kExitBadInput;
+  }
+  fs::create_directories(variant_dir(dir, it->id));
+  std::ofstream log(variant_dir(dir, it->id) + "/log.txt");
+  json r;
+  try {
+    r = run_variant(s, *it, dir, log);
+  } catch (const SceneError& e) {
+    err << "porebox study: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  write_file_atomic(variant_dir(dir, it->id) + "/result.json", r.dump(2) + "\n");
+  out << "porebox study: " << s.name << " " << it->id << " (" << it->label << "): " << r["status"].get<std::string>()
+      << "\n";
+  return r["status"] == "completed" || r["status"] == "diverged" || r["status"] == "unstable" ? kExitOk : kExitFailed;
+}
+
+// --emit-jobs: one self-contained command per variant in DIR/jobs.txt, and how to run them.
+int emit_jobs(const StudyOptions& opt, const Study& s, const std::vector<StudyVariant>& vs, const std::string& dir,
+              const std::string& cwd, const std::string& abs_dir,
+              const std::function<std::vector<std::string>(const StudyVariant&)>& argv_of, std::ostream& out) {
+  std::ostringstream jobs;
+  for (const StudyVariant& v : vs) {
+    jobs << "cd " << quoted(cwd) << " &&";
+    for (const std::string& a : argv_of(v)) jobs << " " << quoted(a);
+    jobs << "\n";
+  }
+  write_file_atomic(dir + "/jobs.txt", jobs.str());
+  out << "porebox study: " << vs.size() << " commands in " << dir << "/jobs.txt, one per variant. Run them with\n"
+      << "  parallel --jobs " << std::max(1u, std::thread::hardware_concurrency()) << " < " << dir << "/jobs.txt\n"
+      << "or as a Slurm array (sbatch --array=1-" << vs.size() << "), each task running\n"
+      << "  sed -n \"${SLURM_ARRAY_TASK_ID}p\" " << abs_dir << "/jobs.txt | sh\n"
+      << "then: porebox study " << opt.file << " --collect " << dir << "\n";
+  if (study_kind(s.kind).runs_scenes())
+    out << "(the first variant to start prepares the shared specimen " << dir
+        << "/specimen.bin; others starting before it is written prepare the same one)\n";
+  return kExitOk;
+}
+
+}  // namespace
+
 int run_study(const StudyOptions& opt, std::ostream& out, std::ostream& err) {
   Study s;
   try {
@@ -348,27 +405,7 @@ int run_study(const StudyOptions& opt, std::ostream& out, std::ostream& err) {
   if (!opt.collect_dir.empty()) return collect(s, opt.collect_dir, out, err);
   const std::string dir = opt.out_dir.empty() ? "runs/study_" + s.name : opt.out_dir;
 
-  if (!opt.variant.empty()) {  // one variant, as an emitted command runs it
-    const auto it = std::find_if(vs.begin(), vs.end(), [&](const StudyVariant& v) { return v.id == opt.variant; });
-    if (it == vs.end()) {
-      err << "porebox study: " << opt.file << " has no variant " << opt.variant << " (c0v0 to c"
-          << s.curves.size() - 1 << "v" << s.curves.back().values.size() - 1 << ")\n";
-      return kExitBadInput;
-    }
-    fs::create_directories(variant_dir(dir, it->id));
-    std::ofstream log(variant_dir(dir, it->id) + "/log.txt");
-    json r;
-    try {
-      r = run_variant(s, *it, dir, log);
-    } catch (const SceneError& e) {
-      err << "porebox study: " << e.what() << "\n";
-      return kExitBadInput;
-    }
-    write_file_atomic(variant_dir(dir, it->id) + "/result.json", r.dump(2) + "\n");
-    out << "porebox study: " << s.name << " " << it->id << " (" << it->label << "): " << r["status"].get<std::string>()
-        << "\n";
-    return r["status"] == "completed" || r["status"] == "diverged" || r["status"] == "unstable" ? kExitOk : kExitFailed;
-  }
+  if (!opt.variant.empty()) return run_one_variant(opt, s, vs, dir, out, err);
 
   const std::string bad_dir = prepare_output_dir(dir, opt.force);
   if (!bad_dir.empty()) {
@@ -383,24 +420,7 @@ int run_study(const StudyOptions& opt, std::ostream& out, std::ostream& err) {
     return std::vector<std::string>{self, "study", abs_file, "--variant", v.id, "--out", abs_dir, "--quiet"};
   };
 
-  if (opt.emit_jobs) {
-    std::ostringstream jobs;
-    for (const StudyVariant& v : vs) {
-      jobs << "cd " << quoted(cwd) << " &&";
-      for (const std::string& a : argv_of(v)) jobs << " " << quoted(a);
-      jobs << "\n";
-    }
-    write_file_atomic(dir + "/jobs.txt", jobs.str());
-    out << "porebox study: " << vs.size() << " commands in " << dir << "/jobs.txt, one per variant. Run them with\n"
-        << "  parallel --jobs " << std::max(1u, std::thread::hardware_concurrency()) << " < " << dir << "/jobs.txt\n"
-        << "or as a Slurm array (sbatch --array=1-" << vs.size() << "), each task running\n"
-        << "  sed -n \"${SLURM_ARRAY_TASK_ID}p\" " << abs_dir << "/jobs.txt | sh\n"
-        << "then: porebox study " << opt.file << " --collect " << dir << "\n";
-    if (study_kind(s.kind).runs_scenes())
-      out << "(the first variant to start prepares the shared specimen " << dir
-          << "/specimen.bin; others starting before it is written prepare the same one)\n";
-    return kExitOk;
-  }
+  if (opt.emit_jobs) return emit_jobs(opt, s, vs, dir, cwd, abs_dir, argv_of, out);
 
   install_interrupt_handlers();
   const int parallel = opt.jobs > 0 ? opt.jobs : std::max(1u, std::thread::hardware_concurrency());

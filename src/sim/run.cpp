@@ -175,6 +175,41 @@ std::string headline(const Scene& scene, const Summary& s, const std::string& di
   return h.str();
 }
 
+// The run's stages: the specimen (prepared, from its file, or the checkpoint's), then the
+// shear, continued from `resume` when given. `shearing` is set once the shear began.
+void run_stages(const LoadedScene& loaded, const RunOptions& opt, const Checkpoint* resume, double dt, double before,
+                std::chrono::steady_clock::time_point t0, std::ostream* progress, std::ostream& out, Summary& summary,
+                bool& shearing) {
+  const Scene& scene = loaded.scene;
+  const std::string& dir = opt.out_dir;
+  SeriesWriter series;
+  SpecimenState specimen;
+  if (resume) {
+    specimen = resume->bodies;
+    series.reopen(dir + "/series.csv", series_columns(scene).size(), resume->series_bytes);
+    summary.status.reset();
+    summary.message.reset();
+    summary.resumed_from_step = resume->steps;
+    out << "porebox: resuming " << scene.name << " at step " << resume->steps << " (axial strain "
+        << resume->axial_strain << ")\n";
+  } else {
+    write_file_atomic(dir + "/scene.json", scene_record(loaded).dump(2) + "\n");
+    specimen = prepare_stage(scene, opt, dt, progress, out, summary);
+    if (scene.shear) series.open(dir + "/series.csv", series_columns(scene));
+  }
+  if (scene.shear) {
+    ShearOptions so;
+    so.checkpoint_path = dir + "/checkpoint.pbox";
+    so.checkpoint_every = opt.checkpoint_every;
+    so.resume = resume;
+    so.written_by = written_by();
+    so.wall_time_before = before;
+    so.run_start = t0;
+    shearing = true;
+    run_biaxial_test(scene, specimen, dt, dir, series, progress, summary, so);
+  }
+}
+
 // A fresh run (resume == nullptr) or the rest of one from its checkpoint.
 int execute(const LoadedScene& loaded, const RunOptions& opt, const Checkpoint* resume, std::ostream& out,
             std::ostream& err) {
@@ -217,32 +252,7 @@ int execute(const LoadedScene& loaded, const RunOptions& opt, const Checkpoint* 
   };
   bool shearing = false;
   try {
-    SeriesWriter series;
-    SpecimenState specimen;
-    if (resume) {
-      specimen = resume->bodies;
-      series.reopen(dir + "/series.csv", series_columns(scene).size(), resume->series_bytes);
-      summary.status.reset();
-      summary.message.reset();
-      summary.resumed_from_step = resume->steps;
-      out << "porebox: resuming " << scene.name << " at step " << resume->steps << " (axial strain "
-          << resume->axial_strain << ")\n";
-    } else {
-      write_file_atomic(dir + "/scene.json", scene_record(loaded).dump(2) + "\n");
-      specimen = prepare_stage(scene, opt, dt, progress, out, summary);
-      if (scene.shear) series.open(dir + "/series.csv", series_columns(scene));
-    }
-    if (scene.shear) {
-      ShearOptions so;
-      so.checkpoint_path = checkpoint_path;
-      so.checkpoint_every = opt.checkpoint_every;
-      so.resume = resume;
-      so.written_by = written_by();
-      so.wall_time_before = before;
-      so.run_start = t0;
-      shearing = true;
-      run_biaxial_test(scene, specimen, dt, dir, series, progress, summary, so);
-    }
+    run_stages(loaded, opt, resume, dt, before, t0, progress, out, summary, shearing);
     finish("completed", "");
     std::error_code ec;
     std::filesystem::remove(checkpoint_path, ec);  // done: nothing to resume
