@@ -7,6 +7,7 @@
 // (a checkpoint of another layout) instead of reading one value as another. Nested
 // records (a struct with fields()) and vectors of them go through the same list.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -24,6 +25,17 @@ class StateWriter {
   void operator()(const char* key, bool& v) { name(key), w_.put<std::uint8_t>(v ? 1 : 0); }
   void operator()(const char* key, std::string& v) { name(key), w_.str(v); }
   void operator()(const char* key, std::vector<double>& v) { name(key), w_.doubles(v); }
+  void operator()(const char* key, std::vector<std::string>& v) {
+    name(key);
+    w_.put<std::uint64_t>(v.size());
+    for (const std::string& x : v) w_.str(x);
+  }
+  template <class T>
+  void operator()(const char* key, std::optional<T>& v) {
+    bool set = v.has_value();
+    (*this)(key, set);
+    if (set) (*this)(key, *v);
+  }
   template <class R>
   void operator()(const char* key, std::vector<R>& v) {
     name(key);
@@ -50,6 +62,21 @@ class StateReader {
   void operator()(const char* key, bool& v) { name(key), v = r_.get<std::uint8_t>() != 0; }
   void operator()(const char* key, std::string& v) { name(key), v = r_.str(); }
   void operator()(const char* key, std::vector<double>& v) { name(key), v = r_.doubles(); }
+  void operator()(const char* key, std::vector<std::string>& v) {
+    name(key);
+    v.assign(r_.count(8), std::string());
+    for (std::string& x : v) x = r_.str();
+  }
+  template <class T>
+  void operator()(const char* key, std::optional<T>& v) {
+    bool set = false;
+    (*this)(key, set);
+    v.reset();
+    if (!set) return;
+    T x{};
+    (*this)(key, x);
+    v = x;
+  }
   template <class R>
   void operator()(const char* key, std::vector<R>& v) {
     name(key);

@@ -65,18 +65,17 @@ Snapshots::Snapshots(const Scene& scene, std::string dir, std::vector<BodyPose> 
   }
   if (!fabric_at_.empty()) std::filesystem::create_directories(dir_ + "/fabric");
   if (!frame_at_.empty()) std::filesystem::create_directories(dir_ + "/frames");
-  record_["fabric"] = json::array();
-  record_["frames"] = json::array();
 }
 
 void Snapshots::restore(const SnapshotState& saved) {
   reference_ = saved.reference;
   fabric_at_ = saved.fabric_left;
   frame_at_ = saved.frames_left;
-  record_ = json::parse(saved.record);
+  fabric_ = saved.fabric;
+  frames_ = saved.frames;
 }
 
-SnapshotState Snapshots::state() const { return {reference_, fabric_at_, frame_at_, record_.dump()}; }
+SnapshotState Snapshots::state() const { return {reference_, fabric_at_, frame_at_, fabric_, frames_}; }
 
 double Snapshots::axis_end() const {
   return scene_.shear->cyclic ? scene_.shear->cyclic->cycles : scene_.shear->axial_strain_end;
@@ -86,22 +85,24 @@ bool Snapshots::due(const std::vector<double>& t, double at, bool last) const {
   return !t.empty() && (at >= t.front() - 1e-12 || (last && t.front() >= axis_end() - 1e-9));
 }
 
-void Snapshots::rose(const Assembly& a, const std::string& label, const char* target_key, double target, double strain) {
+void Snapshots::rose(const Assembly& a, const std::string& label, bool cycles, double target, double strain) {
   std::filesystem::create_directories(dir_ + "/fabric");
   const Fabric f = measure_fabric(*a.world);
   const std::string name = "fabric/fabric_" + label;
   write_file_atomic(dir_ + "/" + name + ".csv", fabric_csv(f));
   const std::string rose = "fabric/rose_" + label + ".png";
   render_rose(f, caption(scene_, a, strain)).save_png(dir_ + "/" + rose);
-  record_["fabric"].push_back({{target_key, target},
-                               {"axial_strain", strain},
-                               {"contacts", f.contacts},
-                               {"orientation_anisotropy", f.orientation.a},
-                               {"orientation_direction_deg", f.orientation.direction_deg},
-                               {"force_anisotropy", f.force.a},
-                               {"force_direction_deg", f.force.direction_deg},
-                               {"csv", name + ".csv"},
-                               {"rose_png", rose}});
+  FabricRecord r;
+  (cycles ? r.target_cycles : r.target_strain) = target;
+  r.axial_strain = strain;
+  r.contacts = f.contacts;
+  r.orientation_anisotropy = f.orientation.a;
+  r.orientation_direction_deg = f.orientation.direction_deg;
+  r.force_anisotropy = f.force.a;
+  r.force_direction_deg = f.force.direction_deg;
+  r.csv = name + ".csv";
+  r.rose_png = rose;
+  fabric_.push_back(r);
 }
 
 void Snapshots::frame(const Assembly& a, const PoreFluid* fluid, const std::string& label, double strain) {
@@ -109,7 +110,7 @@ void Snapshots::frame(const Assembly& a, const PoreFluid* fluid, const std::stri
   FrameInput in{&a, &reference_, fluid, caption(scene_, a, strain)};
   const std::string name = "frames/frame_" + label + ".png";
   render_frame(in, *scene_.frames).save_png(dir_ + "/" + name);
-  record_["frames"].push_back(name);
+  frames_.push_back(name);
 }
 
 void Snapshots::take(const Assembly& a, const PoreFluid* fluid, double at, bool last, double strain) {
@@ -119,7 +120,7 @@ void Snapshots::take(const Assembly& a, const PoreFluid* fluid, double at, bool 
   while (due(fabric_at_, at, last)) {
     const double target = fabric_at_.front();
     fabric_at_.erase(fabric_at_.begin());
-    rose(a, label(target), cyclic ? "target_cycles" : "target_strain", target, strain);
+    rose(a, label(target), cyclic, target, strain);
   }
   while (due(frame_at_, at, last)) {
     const double target = frame_at_.front();
@@ -129,7 +130,7 @@ void Snapshots::take(const Assembly& a, const PoreFluid* fluid, double at, bool 
 }
 
 void Snapshots::take_named(const Assembly& a, const PoreFluid* fluid, const std::string& label, double at, double strain) {
-  rose(a, label, scene_.shear->cyclic ? "target_cycles" : "target_strain", at, strain);
+  rose(a, label, bool(scene_.shear->cyclic), at, strain);
   if (scene_.frames) frame(a, fluid, label, strain);
 }
 

@@ -10,6 +10,7 @@
 
 #include "specimen/assembly.h"
 #include "observe/local_strain.h"
+#include "observe/shear_records.h"
 #include "fluid/pore_fluid.h"
 #include "scene/scene_fields.h"
 
@@ -19,13 +20,15 @@ namespace porebox {
 struct SnapshotState {
   std::vector<BodyPose> reference;
   std::vector<double> fabric_left, frames_left;  // targets still to take
-  std::string record;                            // JSON of those taken
+  std::vector<FabricRecord> fabric;              // the roses taken
+  std::vector<std::string> frames;               // the frames' files
   template <class V>
   void fields(V& v) {
     v("reference", reference);
     v("fabric_left", fabric_left);
     v("frames_left", frames_left);
-    v("record", record);
+    v("fabric", fabric);
+    v("frames", frames);
   }
 };
 
@@ -46,7 +49,8 @@ class Snapshots {
   // Whether take() at this point would write anything (it reads the contact records).
   bool due(double at, bool last) const { return due(fabric_at_, at, last) || due(frame_at_, at, last); }
   // Written into summary.json: the fabric at each target and the files made.
-  json record() const { return record_; }
+  const std::vector<FabricRecord>& fabric() const { return fabric_; }
+  const std::vector<std::string>& frames() const { return frames_; }
   const std::vector<BodyPose>& reference() const { return reference_; }
 
  private:
@@ -58,9 +62,11 @@ class Snapshots {
   // step: it may stop a hair short).
   bool due(const std::vector<double>& t, double at, bool last) const;
   double axis_end() const;  // the end of the test on its axis
-  void rose(const Assembly& a, const std::string& label, const char* target_key, double target, double strain);
+  // `cycles`: the target is a cyclic test's cycles, not an axial strain.
+  void rose(const Assembly& a, const std::string& label, bool cycles, double target, double strain);
   void frame(const Assembly& a, const PoreFluid* fluid, const std::string& label, double strain);
-  json record_ = json::object();
+  std::vector<FabricRecord> fabric_;  // taken
+  std::vector<std::string> frames_;
 };
 
 // "06.10pct": an axial strain as it appears in file names; "cycle0003.00": cycles.

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <vector>
 
+#include "observe/record_json.h"
+
 namespace porebox {
 
 namespace {
@@ -11,7 +13,7 @@ struct Writer {
   json& out;
   template <class T>
   void operator()(const char* key, const std::optional<T>& v, const char*, const char*) {
-    if (v) out[key] = *v;  // nlohmann writes a NaN as null
+    if (v) out[key] = value_json(*v);  // nlohmann writes a NaN as null
   }
 };
 
@@ -32,8 +34,13 @@ struct Reader {
   void operator()(const char* key, std::optional<std::string>& v, const char*, const char*) {
     if (in.contains(key) && in[key].is_string()) v = in[key].get<std::string>();
   }
-  void operator()(const char* key, std::optional<json>& v, const char*, const char*) {
-    if (in.contains(key)) v = in[key];
+  // Records and lists of them: what of them fits (observe/record_json.h).
+  template <class T>
+  void operator()(const char* key, std::optional<T>& v, const char*, const char*) {
+    if (!in.contains(key)) return;
+    T x{};
+    read_value(in[key], x);
+    v = x;
   }
 };
 
@@ -43,7 +50,10 @@ struct Doc {
   static const char* type(const std::optional<std::int64_t>*) { return "integer"; }
   static const char* type(const std::optional<bool>*) { return "boolean"; }
   static const char* type(const std::optional<std::string>*) { return "text"; }
-  static const char* type(const std::optional<json>*) { return "JSON"; }
+  static const char* type(const std::optional<std::vector<std::string>>*) { return "list of text"; }
+  static const char* type(const std::optional<MomentRecord>*) { return "object or null"; }
+  template <class R>
+  static const char* type(const std::optional<std::vector<R>>*) { return "list of objects"; }
   template <class T>
   void operator()(const char* key, const std::optional<T>& v, const char* unit, const char* meaning) {
     out.push_back({key, type(&v), unit, meaning});

@@ -10,6 +10,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "observe/shear_records.h"
 #include "scene/scene_fields.h"
 
 namespace porebox {
@@ -58,15 +59,16 @@ struct Summary {
   Opt<double> area_error_max;  // constant volume: largest relative area change
   Opt<double> shear_localisation_index, bulge_ratio, lateral_drift_max_m;
   Opt<std::int64_t> contacts_final;
-  Opt<json> fabric, frames;    // the snapshots' records (observe/snapshots.h)
+  Opt<std::vector<FabricRecord>> fabric;  // the snapshots' roses (observe/snapshots.h)
+  Opt<std::vector<std::string>> frames;   // the frames' files
   Opt<std::int64_t> vtk_frames;  // VTK frames written (observe/vtk_output.h)
   // Cyclic loading (sim/cyclic_loading.h); cycles to liquefaction NaN (null): not reached.
   Opt<std::string> cyclic_control, stop_reason;
   Opt<double> cyclic_stress_ratio, cyclic_strain_amplitude, frequency_Hz, cycles_completed;
   Opt<double> cycles_to_liquefaction_ru, cycles_to_liquefaction_strain, pore_pressure_ratio_max;
   Opt<double> mean_effective_stress_min_Pa;
-  Opt<json> state_at_liquefaction_ru, state_at_liquefaction_strain;  // contacts, fabric, stresses then
-  Opt<json> per_cycle;  // per completed cycle: double-amplitude strain, ru max, p' min, contacts at its end
+  Opt<MomentRecord> state_at_liquefaction_ru, state_at_liquefaction_strain;  // contacts, fabric, stresses then
+  Opt<std::vector<CycleRecord>> per_cycle;  // per completed cycle
   Opt<double> shear_wall_time_s, ns_per_particle_step;
   Opt<std::int64_t> steps;
 
@@ -132,7 +134,7 @@ struct Summary {
     v("lateral_drift_max_m", s.lateral_drift_max_m, "m", "largest sideways offset of the grains' centroid from the bottom platen at a row");
     v("contacts_final", s.contacts_final, "-", "touching pairs at the end");
     v("fabric", s.fabric, "-", "per fabric strain (or cycle): contacts, anisotropies, directions and the files");
-    v("frames", s.frames, "-", "the frames written, with their strain and file");
+    v("frames", s.frames, "-", "the frames written: their files");
     v("vtk_frames", s.vtk_frames, "-", "VTK frames written");
     v("cyclic_control", s.cyclic_control, "-", "cyclic: stress or strain");
     v("stop_reason", s.stop_reason, "-", "cyclic: why it ended: cycles, liquefaction or axial_strain_limit");

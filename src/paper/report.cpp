@@ -46,12 +46,14 @@ double sin_phi_late(const TestResult* t) {
   return std::isfinite(v) ? v : num(t, &Summary::sin_phi_final);
 }
 
-// The fabric record at a target strain from summary.json, or null.
+// The fabric record at a target strain from summary.json, or null. Read as JSON, not
+// as the run's FabricRecord: over several realisations it is their mean, whose counts
+// are fractions.
 json fabric_at(const TestResult* t, double target) {
-  const std::optional<json> fabric = t ? read_summary(t->summary).fabric : std::nullopt;
-  if (!fabric || !fabric->is_array()) return nullptr;
-  for (const auto& f : *fabric)
-    if (std::fabs(f["target_strain"].get<double>() - target) < 1e-9) return f;
+  const char* key = summary_key(&Summary::fabric);
+  if (!t || !t->summary.is_object() || !t->summary.contains(key) || !t->summary[key].is_array()) return nullptr;
+  for (const auto& f : t->summary[key])
+    if (f.contains("target_strain") && std::fabs(f["target_strain"].get<double>() - target) < 1e-9) return f;
   return nullptr;
 }
 
@@ -299,7 +301,8 @@ void constant_volume_against_coupled(const ByTest& by, [[maybe_unused]] double e
 // Observation 12: the fabric of test 1.
 void fabric_evolution(const ByTest& by, [[maybe_unused]] double end, std::vector<Observation>& obs) {
   const json f0 = fabric_at(by[1], 0.0), f1 = fabric_at(by[1], 0.01);
-  const std::optional<json> fabric = by[1] ? read_summary(by[1]->summary).fabric : std::nullopt;
+  const char* key = summary_key(&Summary::fabric);
+  const json* fabric = by[1] && by[1]->summary.is_object() && by[1]->summary.contains(key) ? &by[1]->summary[key] : nullptr;
   const json fend = fabric && fabric->is_array() && !fabric->empty() ? fabric->back() : json(nullptr);
   const bool ok = !f0.is_null() && !f1.is_null() && !fend.is_null();
   double a0 = NAN, a1 = NAN, af0 = NAN, af1 = NAN, dir1 = NAN, c0 = NAN, cend = NAN;

@@ -103,9 +103,8 @@ void summarise(const Scene& scene, const StepContext& ctx, const ShearStart& sta
   summary.shear_localisation_index = localisation_index(local_shear_strain(w, snapshots.reference()));
   summary.bulge_ratio = bulge_ratio(a);
   summary.contacts_final = std::int64_t(w.contacts().size());
-  const json snaps = snapshots.record();
-  summary.fabric = snaps["fabric"];
-  summary.frames = snaps["frames"];
+  summary.fabric = snapshots.fabric();
+  summary.frames = snapshots.frames();
   if (parts.vtk) summary.vtk_frames = parts.vtk->frames();
   const double shear_seconds = parts.checkpoints->shear_wall_time();
   int bodies = 0;

@@ -6,7 +6,6 @@
 #include "base/constants.h"
 #include "base/state_fields.h"
 #include "observe/fabric.h"
-#include "observe/record_json.h"
 #include "sim/fluid_coupling.h"
 #include "sim/snapshot_part.h"
 #include "specimen/measure.h"
@@ -171,19 +170,6 @@ const char* CyclicLoading::end_reason(const StepContext& ctx) const {
   return nullptr;
 }
 
-namespace {
-
-// A moment not reached is null in summary.json; `reached` is the record's own flag.
-template <class R>
-json moment_json(const R& m) {
-  if (!m.reached) return json(nullptr);
-  json j = record_json(m);
-  j.erase("reached");
-  return j;
-}
-
-}  // namespace
-
 void CyclicLoading::summarise(Summary& s, double time) const {
   s.cyclic_control = c_.control == CyclicControl::stress ? "stress" : "strain";
   s.stop_reason = s_.stop_reason;
@@ -195,9 +181,9 @@ void CyclicLoading::summarise(Summary& s, double time) const {
   s.cycles_to_liquefaction_strain = s_.n_strain;
   s.pore_pressure_ratio_max = finite_or_nan(s_.ru_max);
   s.mean_effective_stress_min_Pa = finite_or_nan(s_.p_min);
-  s.state_at_liquefaction_ru = moment_json(s_.state_ru);
-  s.state_at_liquefaction_strain = moment_json(s_.state_strain);
-  s.per_cycle = records_json(s_.per_cycle);
+  s.state_at_liquefaction_ru = s_.state_ru;
+  s.state_at_liquefaction_strain = s_.state_strain;
+  s.per_cycle = s_.per_cycle;
 }
 
 }  // namespace porebox

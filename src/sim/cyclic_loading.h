@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "observe/shear_records.h"
 #include "observe/summary.h"
 #include "sim/part.h"
 
@@ -63,44 +64,6 @@ class CyclicLoading : public Part {
   void summarise(Summary& s, double time) const;
 
  private:
-  // One completed cycle.
-  struct CycleRecord {
-    int cycle = 0;                          // from 1
-    double double_amplitude_strain = 0;     // -
-    double ru_max = 0;                      // -, filtered
-    double mean_effective_stress_min_Pa = 0;  // Pa, filtered
-    double contacts_at_end = 0;             // -
-    template <class V>
-    void fields(V& v) {
-      v("cycle", cycle);
-      v("double_amplitude_strain", double_amplitude_strain);
-      v("ru_max", ru_max);
-      v("mean_effective_stress_min_Pa", mean_effective_stress_min_Pa);
-      v("contacts_at_end", contacts_at_end);
-    }
-  };
-  // The specimen when a criterion was first met (one step later: its contact records).
-  struct MomentRecord {
-    bool reached = false;
-    double cycles = 0, time_s = 0, axial_strain = 0, ru = 0;  // -, s, -, -
-    double mean_effective_stress_Pa = 0, deviator_Pa = 0;     // Pa
-    int contacts = 0;
-    double coordination_number = 0, fabric_anisotropy = 0, force_anisotropy = 0;  // -
-    template <class V>
-    void fields(V& v) {
-      v("reached", reached);
-      v("cycles", cycles);
-      v("time_s", time_s);
-      v("axial_strain", axial_strain);
-      v("ru", ru);
-      v("mean_effective_stress_Pa", mean_effective_stress_Pa);
-      v("deviator_Pa", deviator_Pa);
-      v("contacts", contacts);
-      v("coordination_number", coordination_number);
-      v("fabric_anisotropy", fabric_anisotropy);
-      v("force_anisotropy", force_anisotropy);
-    }
-  };
   struct State {
     double end_pull = 0;                    // Pa, the end caps' extra pressure (<= 0)
     double top_force = 0;                   // N/m, its vertical resultant on the top end (> 0: up)

@@ -164,7 +164,7 @@ std::string headline(const Scene& scene, const Summary& s, const std::string& di
   std::vector<std::string> files;
   namespace fs = std::filesystem;
   if (fs::exists(dir + "/curves.png")) files.push_back(dir + "/curves.png");
-  if (s.frames && s.frames->is_array() && !s.frames->empty())
+  if (s.frames && !s.frames->empty())
     files.push_back(dir + "/frames/ (" + std::to_string(s.frames->size()) + " frames)");
   if (fs::exists(dir + "/vtk/bodies.pvd")) files.push_back(dir + "/vtk/bodies.pvd (ParaView)");
   if (!files.empty()) {

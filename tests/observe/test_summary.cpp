@@ -5,11 +5,22 @@
 #include <set>
 #include <string>
 
+#include "observe/record_json.h"
 #include "observe/summary.h"
 
 using namespace porebox;
 
 namespace {
+
+// A record's fields each set to a value of its own (numbers count up from `next`).
+struct FillRecord {
+  double& next;
+  void operator()(const char*, double& v) { v = next++ + 0.5; }
+  void operator()(const char*, int& v) { v = int(next++); }
+  void operator()(const char*, bool& v) { v = true; }
+  void operator()(const char* key, std::string& v) { v = std::string("text ") + key; }
+  void operator()(const char*, std::optional<double>& v) { v = next++ + 0.75; }
+};
 
 // Every field set to a value of its own: numbers count up, so no two fields share one.
 struct Fill {
@@ -19,7 +30,26 @@ struct Fill {
   void operator()(const char* key, std::optional<std::int64_t>& v, const char*, const char*) { v = std::int64_t(next++); keys.insert(key); }
   void operator()(const char* key, std::optional<bool>& v, const char*, const char*) { v = true; keys.insert(key); }
   void operator()(const char* key, std::optional<std::string>& v, const char*, const char*) { v = std::string("text ") + key; keys.insert(key); }
-  void operator()(const char* key, std::optional<json>& v, const char*, const char*) { v = json::array({json{{"key", key}}}); keys.insert(key); }
+  void operator()(const char* key, std::optional<std::vector<std::string>>& v, const char*, const char*) {
+    v = std::vector<std::string>{std::string("file ") + key};
+    keys.insert(key);
+  }
+  template <class R>
+  void operator()(const char* key, std::optional<R>& v, const char*, const char*) {
+    R r{};
+    FillRecord f{next};
+    r.fields(f);
+    v = r;
+    keys.insert(key);
+  }
+  template <class R>
+  void operator()(const char* key, std::optional<std::vector<R>>& v, const char*, const char*) {
+    R r{};
+    FillRecord f{next};
+    r.fields(f);
+    v = std::vector<R>{r, r};
+    keys.insert(key);
+  }
 };
 
 }  // namespace
@@ -33,7 +63,10 @@ TEST_CASE("summary: every field has its own key and reads back to the same JSON"
   CHECK(summary_json(read_summary(j)) == j);
   CHECK(read_summary(j).deviator_peak_Pa == s.deviator_peak_Pa);
   CHECK(read_summary(j).steps == s.steps);
-  CHECK(read_summary(j).fabric == s.fabric);
+  REQUIRE(read_summary(j).fabric.has_value());
+  CHECK(record_json((*read_summary(j).fabric)[1]) == record_json((*s.fabric)[1]));
+  CHECK(read_summary(j).state_at_liquefaction_ru->reached);
+  CHECK(read_summary(j).per_cycle->size() == 2);
 }
 
 TEST_CASE("summary: unset fields are not written, NaN is written as null and read back as NaN") {
