@@ -118,7 +118,7 @@ TestResult mean_result(const std::vector<const TestResult*>& runs) {
   m.status = runs.front()->status;
   std::vector<json> summaries;
   for (const TestResult* r : runs) summaries.push_back(r->summary);
-  m.summary = mean_json(summaries);
+  m.set_summary(mean_json(summaries));
   if (runs.front()->series.empty()) return m;
   const std::vector<double> grid = common_strains(runs);
   if (grid.size() < 2) return m;

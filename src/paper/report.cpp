@@ -30,13 +30,13 @@ Curve curve(const TestResult* t, const std::string& column, double scale = 1.0) 
   return c;
 }
 
-// A number of a test's summary.json, read through its typed record; NaN when the
-// test is missing or the run did not report it.
+// A number of a test's summary.json from its typed record; NaN when the test is
+// missing or the run did not report it.
 double num(const TestResult* t, std::optional<double> Summary::*field) {
-  return t ? value_or_nan(read_summary(t->summary).*field) : NAN;
+  return t ? value_or_nan(t->record.*field) : NAN;
 }
 double num(const TestResult* t, std::optional<std::int64_t> Summary::*field) {
-  const auto v = t ? read_summary(t->summary).*field : std::nullopt;
+  const auto v = t ? t->record.*field : std::nullopt;
   return v ? double(*v) : NAN;
 }
 
@@ -115,7 +115,7 @@ json test_row(const TestResult& t) {
   put("void_ratio_final", num(p, &Summary::void_ratio_final));
   put("axial_strain_final", num(p, &Summary::axial_strain_final));
   put("wall_time_s", num(p, &Summary::wall_time_s));
-  if (const std::optional<std::string> message = read_summary(t.summary).message) row["message"] = *message;
+  if (t.record.message) row["message"] = *t.record.message;
   return row;
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "observe/summary.h"
 #include "scene/scene_fields.h"
 
 namespace porebox {
@@ -22,8 +23,13 @@ struct TestResult {
   int number = 0;        // 1..9 (Table 6)
   std::string name;      // scene name, also its directory under the report
   std::string status;    // completed / failed / unstable / interrupted / missing
-  json summary;          // its summary.json (null when missing)
+  json summary;          // its summary.json as written (null when missing): what means average
+  Summary record;        // the same, typed: what the report reads
   Series series;
+  void set_summary(json j) {
+    summary = std::move(j);
+    record = read_summary(summary);
+  }
 };
 
 // Rows and observations as JSON (report.json) and the same as Markdown (report.md).

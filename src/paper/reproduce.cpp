@@ -164,7 +164,7 @@ std::vector<TestResult> results_of(const std::vector<const Job*>& rjobs, const s
     std::ifstream in(sum);
     if (in) {
       try {
-        t.summary = json::parse(in);
+        t.set_summary(json::parse(in));
         t.status = read_summary(t.summary).status.value_or("unknown");
       } catch (const std::exception&) {
         t.status = "unreadable summary.json";

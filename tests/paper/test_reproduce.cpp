@@ -25,7 +25,7 @@ TestResult drained(double dip, double rise, double drop) {
   t.number = 9;
   t.name = "test9_drained";
   t.status = "completed";
-  t.summary = {{"status", "completed"}, {"axial_strain_final", 0.10}};
+  t.set_summary({{"status", "completed"}, {"axial_strain_final", 0.10}});
   for (int i = 0; i <= 1000; ++i) {
     const double s = 1e-4 * i;
     const double e = 0.2 - dip * std::min(s, 0.02) / 0.02 + (s > 0.02 ? (dip + rise) * (s - 0.02) / 0.08 : 0.0);
