@@ -6,10 +6,17 @@
 
 #include "base/number_text.h"
 #include "base/output_files.h"
+#include "observe/series_row.h"
 
 namespace porebox {
 
 namespace {
+
+// The series' axis: the axial strain's column.
+const std::string& strain_column() {
+  static const std::string c = series_column(&SeriesRow::axial_strain);
+  return c;
+}
 
 // y of (x, y) at each of `at` (rising), by linear interpolation in one merge pass.
 std::vector<double> resample(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& at) {
@@ -31,11 +38,11 @@ std::vector<double> resample(const std::vector<double>& x, const std::vector<dou
 std::vector<double> common_strains(const std::vector<const TestResult*>& runs) {
   double end = INFINITY;
   for (const TestResult* r : runs) {
-    const auto& x = r->series["axial_strain"];
+    const auto& x = r->series[strain_column()];
     end = std::min(end, x.empty() ? -INFINITY : x.back());
   }
   std::vector<double> grid;
-  for (double s : runs.front()->series["axial_strain"])
+  for (double s : runs.front()->series[strain_column()])
     if (s <= end) grid.push_back(s);
   return grid;
 }
@@ -44,10 +51,10 @@ std::vector<double> common_strains(const std::vector<const TestResult*>& runs) {
 template <class F>
 void for_each_column(const std::vector<const TestResult*>& runs, const std::vector<double>& grid, F f) {
   for (const auto& [name, first] : runs.front()->series.col) {
-    if (name == "axial_strain") continue;
+    if (name == strain_column()) continue;
     std::vector<std::vector<double>> columns;
     for (const TestResult* r : runs) {
-      const auto& x = r->series["axial_strain"];
+      const auto& x = r->series[strain_column()];
       const auto& y = r->series[name];
       if (y.size() == x.size() && x.size() >= 2) columns.push_back(resample(x, y, grid));
     }
@@ -122,7 +129,7 @@ TestResult mean_result(const std::vector<const TestResult*>& runs) {
   if (runs.front()->series.empty()) return m;
   const std::vector<double> grid = common_strains(runs);
   if (grid.size() < 2) return m;
-  m.series.col["axial_strain"] = grid;
+  m.series.col[strain_column()] = grid;
   for_each_column(runs, grid, [&](const std::string& name, const std::vector<std::vector<double>>& columns) {
     std::vector<double> mean(grid.size(), 0.0);
     for (const auto& c : columns)
@@ -135,7 +142,7 @@ TestResult mean_result(const std::vector<const TestResult*>& runs) {
 Series mean_series_with_sd(const std::vector<const TestResult*>& runs) {
   Series s = mean_result(runs).series;
   if (s.empty()) return s;
-  const std::vector<double> grid = s["axial_strain"];
+  const std::vector<double> grid = s[strain_column()];
   for_each_column(runs, grid, [&](const std::string& name, const std::vector<std::vector<double>>& columns) {
     std::vector<double> sd(grid.size(), 0.0), v(columns.size());
     for (std::size_t k = 0; k < grid.size(); ++k) {
@@ -148,13 +155,13 @@ Series mean_series_with_sd(const std::vector<const TestResult*>& runs) {
 }
 
 void write_series_csv(const std::string& path, const Series& s) {
-  std::vector<std::string> names = {"axial_strain"};
+  std::vector<std::string> names = {strain_column()};
   for (const auto& [name, v] : s.col)
-    if (name != "axial_strain") names.push_back(name);
+    if (name != strain_column()) names.push_back(name);
   std::ostringstream out;
   for (std::size_t i = 0; i < names.size(); ++i) out << (i ? "," : "") << names[i];
   out << "\n";
-  const std::size_t rows = s["axial_strain"].size();
+  const std::size_t rows = s[strain_column()].size();
   for (std::size_t k = 0; k < rows; ++k) {
     for (std::size_t i = 0; i < names.size(); ++i) out << (i ? "," : "") << format_number(s[names[i]][k]);
     out << "\n";

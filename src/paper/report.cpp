@@ -1,6 +1,7 @@
 #include "paper/report.h"
 
 #include "base/curve.h"
+#include "observe/series_row.h"
 #include "observe/summary.h"
 #include "paper/realisations.h"
 
@@ -23,9 +24,10 @@ double deg(double sin_phi) { return std::asin(std::clamp(sin_phi, -1.0, 1.0)) * 
 
 // The series' column, smoothed over kWindow of axial strain and scaled; empty when the
 // test, the column or a second row is missing.
-Curve curve(const TestResult* t, const std::string& column, double scale = 1.0) {
-  if (!t || t->series.empty() || !t->series.col.count(column) || t->series["axial_strain"].size() < 2) return {};
-  Curve c = Curve{t->series["axial_strain"], t->series[column]}.smoothed(kWindow);
+Curve curve(const TestResult* t, double SeriesRow::*field, double scale = 1.0) {
+  const std::string column = series_column(field), strain = series_column(&SeriesRow::axial_strain);
+  if (!t || t->series.empty() || !t->series.col.count(column) || t->series[strain].size() < 2) return {};
+  Curve c = Curve{t->series[strain], t->series[column]}.smoothed(kWindow);
   for (double& v : c.y) v *= scale;
   return c;
 }
@@ -121,7 +123,7 @@ json test_row(const TestResult& t) {
 
 // Observation 1: the drained dense specimen contracts, dilates, peaks and softens.
 void drained_contraction_then_dilation(const ByTest& by, [[maybe_unused]] double end, std::vector<Observation>& obs) {
-  const Curve e = curve(by[9], "void_ratio"), q = curve(by[9], "deviator_Pa", 1e-3);
+  const Curve e = curve(by[9], &SeriesRow::void_ratio), q = curve(by[9], &SeriesRow::deviator, 1e-3);
   const double e0 = !e.empty() ? e.y.front() : NAN, emin = e.min(), ef = !e.empty() ? e.y.back() : NAN;
   const double qp = q.max(), qf = !q.empty() ? q.y.back() : NAN, sp = q.argmax();
   obs.push_back(decide(
@@ -137,7 +139,7 @@ void drained_contraction_then_dilation(const ByTest& by, [[maybe_unused]] double
 
 // Observation 2: the undrained void ratio stays constant.
 void undrained_void_ratio_constant(const ByTest& by, [[maybe_unused]] double end, std::vector<Observation>& obs) {
-  const Curve e1 = curve(by[1], "void_ratio"), e9 = curve(by[9], "void_ratio");
+  const Curve e1 = curve(by[1], &SeriesRow::void_ratio), e9 = curve(by[9], &SeriesRow::void_ratio);
   double r1 = NAN, r9 = NAN;
   if (!e1.empty() && !e9.empty()) {
     r1 = std::max(e1.max() - e1.y.front(), e1.y.front() - e1.min());
@@ -150,7 +152,7 @@ void undrained_void_ratio_constant(const ByTest& by, [[maybe_unused]] double end
 
 // Observation 3: the undrained pore pressure is positive, then negative.
 void undrained_pore_pressure_sign(const ByTest& by, [[maybe_unused]] double end, std::vector<Observation>& obs) {
-  const Curve u = curve(by[1], "pore_pressure_Pa", 1e-3);
+  const Curve u = curve(by[1], &SeriesRow::pore_pressure, 1e-3);
   const double umax = u.max(), at = u.argmax(), uf = !u.empty() ? u.y.back() : NAN;
   obs.push_back(decide("Undrained (test 1): pore pressure positive at small strain, then negative.",
                        "smoothed u has a positive maximum before 3% strain and is negative at the end",
@@ -160,7 +162,7 @@ void undrained_pore_pressure_sign(const ByTest& by, [[maybe_unused]] double end,
 
 // Observation 4: drained stronger below about 2% strain, undrained above.
 void drained_stronger_at_small_strain(const ByTest& by, double end, std::vector<Observation>& obs) {
-  const Curve q1 = curve(by[1], "deviator_Pa", 1e-3), q9 = curve(by[9], "deviator_Pa", 1e-3);
+  const Curve q1 = curve(by[1], &SeriesRow::deviator, 1e-3), q9 = curve(by[9], &SeriesRow::deviator, 1e-3);
   double cross = NAN;
   if (!q1.empty() && !q9.empty())
     for (double s = 0.001; s <= end; s += 0.0005)
@@ -221,9 +223,9 @@ void effect_of_void_ratio(const ByTest& by, [[maybe_unused]] double end, std::ve
 // Observation 7: larger sigma3 (tests 1, 4, 5).
 void effect_of_sigma3(const ByTest& by, double end, std::vector<Observation>& obs) {
   const double q1 = num(by[1], &Summary::deviator_peak_Pa), q4 = num(by[4], &Summary::deviator_peak_Pa), q5 = num(by[5], &Summary::deviator_peak_Pa);
-  const double m1 = curve(by[1], "pore_pressure_Pa", 1e-3).mean(0, end),
-               m4 = curve(by[4], "pore_pressure_Pa", 1e-3).mean(0, end),
-               m5 = curve(by[5], "pore_pressure_Pa", 1e-3).mean(0, end);
+  const double m1 = curve(by[1], &SeriesRow::pore_pressure, 1e-3).mean(0, end),
+               m4 = curve(by[4], &SeriesRow::pore_pressure, 1e-3).mean(0, end),
+               m5 = curve(by[5], &SeriesRow::pore_pressure, 1e-3).mean(0, end);
   const double p1 = deg(num(by[1], &Summary::sin_phi_peak)), p4 = deg(num(by[4], &Summary::sin_phi_peak)), p5 = deg(num(by[5], &Summary::sin_phi_peak));
   const double spread = std::max({p1, p4, p5}) - std::min({p1, p4, p5});
   obs.push_back(decide(
@@ -269,7 +271,7 @@ void friction_and_pore_pressure(const ByTest& by, [[maybe_unused]] double end, s
 
 // Observations 10 and 11: constant volume against coupled (curves; shear band against bulging).
 void constant_volume_against_coupled(const ByTest& by, [[maybe_unused]] double end, std::vector<Observation>& obs) {
-  const Curve q1 = curve(by[1], "deviator_Pa", 1e-3), q8 = curve(by[8], "deviator_Pa", 1e-3);
+  const Curve q1 = curve(by[1], &SeriesRow::deviator, 1e-3), q8 = curve(by[8], &SeriesRow::deviator, 1e-3);
   double d_all = NAN, d_early = NAN, d_68 = NAN;
   if (!q1.empty() && !q8.empty()) {
     auto mean_diff = [&](double a, double b) {
