@@ -6,7 +6,6 @@
 #include <ostream>
 #include <sstream>
 
-#include "base/exit_code.h"
 #include "base/number_text.h"
 #include "paper/study_kind.h"
 #include "paper/study_variants.h"
@@ -105,13 +104,9 @@ class CyclicStudy : public StudyKind {
   void check(const Study& s, const json& p, const std::string& path) const override { scene_study().check(s, p, path); }
   void run(const Study& s, const StudyVariant& v, const json& p, const std::string& out, std::ostream& log,
            json& r) const override {
-    const int code = ensure_specimen(s, out, v.curve, true, log);
-    if (code != kExitOk) {
-      r["status"] = "failed";
-      r["message"] = "preparing the shared specimen failed (exit " + std::to_string(code) + ")";
-      return;
-    }
-    const Summary sum = run_scene_variant(s, v, p, out, specimen_file(out, v.curve, true), log, r);
+    const std::optional<Summary> ran = run_scene_variant(s, v, p, out, true, log, r);
+    if (!ran) return;
+    const Summary& sum = *ran;
     for (std::optional<double> Summary::*f :
          {&Summary::void_ratio_initial, &Summary::cyclic_stress_ratio, &Summary::cycles_completed,
           kCriteria[0].cycles, kCriteria[1].cycles, &Summary::pore_pressure_ratio_max})

@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "base/curve.h"
-#include "base/exit_code.h"
 #include "observe/series_row.h"
 #include "paper/report.h"
 #include "paper/study_kind.h"
@@ -68,13 +67,7 @@ class SceneStudy : public StudyKind {
   }
   void run(const Study& s, const StudyVariant& v, const json& p, const std::string& out, std::ostream& log,
            json& r) const override {
-    const int code = ensure_specimen(s, out, v.curve, false, log);
-    if (code != kExitOk) {
-      r["status"] = "failed";
-      r["message"] = "preparing the shared specimen failed (exit " + std::to_string(code) + ")";
-      return;
-    }
-    run_scene_variant(s, v, p, out, specimen_file(out, v.curve, false), log, r);
+    run_scene_variant(s, v, p, out, false, log, r);
   }
   void errors(const std::string& out, const json& ref, json& r) const override {
     const char* peak = summary_key(&Summary::sin_phi_peak);

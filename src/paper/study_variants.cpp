@@ -72,10 +72,16 @@ int ensure_specimen(const Study& s, const std::string& out, int curve, bool per_
   return code;
 }
 
-Summary run_scene_variant(const Study& s, const StudyVariant& v, const json& p, const std::string& out,
-                          const std::string& specimen, std::ostream& log, json& r) {
+std::optional<Summary> run_scene_variant(const Study& s, const StudyVariant& v, const json& p, const std::string& out,
+                                         bool per_curve, std::ostream& log, json& r) {
+  const int prepared = ensure_specimen(s, out, v.curve, per_curve, log);
+  if (prepared != kExitOk) {
+    r["status"] = "failed";
+    r["message"] = "preparing the shared specimen failed (exit " + std::to_string(prepared) + ")";
+    return std::nullopt;
+  }
   const std::string dir = variant_dir(out, v.id);
-  const LoadedScene scene = variant_scene(s, p, fs::absolute(specimen).string());
+  const LoadedScene scene = variant_scene(s, p, fs::absolute(specimen_file(out, v.curve, per_curve)).string());
   RunOptions ro;
   ro.scene_file = study_scene_path(s);
   ro.out_dir = dir;

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,10 +37,11 @@ std::string study_scene_path(const Study& s);
 std::vector<std::string> scene_overrides(const json& p);
 // The variant's scene: the base scene with its settings, shearing `specimen` ("" none).
 LoadedScene variant_scene(const Study& s, const json& p, const std::string& specimen);
-// A scene kind's variant run from its specimen: status, wall time, dt, steps and the
-// summary it wrote (the kind takes its numbers from it).
-Summary run_scene_variant(const Study& s, const StudyVariant& v, const json& p, const std::string& out,
-                          const std::string& specimen, std::ostream& log, json& r);
+// A scene kind's variant run from its curve's specimen (prepared first if missing; one
+// per curve or one shared): status, wall time, dt, steps into r, and the summary it
+// wrote (the kind takes its numbers from it); none when the specimen failed.
+std::optional<Summary> run_scene_variant(const Study& s, const StudyVariant& v, const json& p, const std::string& out,
+                                         bool per_curve, std::ostream& log, json& r);
 // The specimen file of a curve; prepared once, atomically (concurrent variants that find
 // it missing write the same bytes), from the base scene with its `set` and, when
 // `with_curve`, the curve's `with`.
