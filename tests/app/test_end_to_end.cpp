@@ -9,7 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <regex>
+#include <cctype>
 #include <set>
 #include <sstream>
 
@@ -72,9 +72,22 @@ std::set<std::string> documented_outputs() {
   return names;
 }
 
-// A cell's column as the document names it: u_r3_c1_Pa -> u_r{j}_c{i}_Pa.
+// A cell's column as the document names it: u_r3_c1_Pa -> u_r{j}_c{i}_Pa. (No
+// std::regex: GCC 12 warns inside it under the sanitizer build's -O1.)
 std::string column_pattern(const std::string& c) {
-  return std::regex_replace(c, std::regex("_r[0-9]+_c[0-9]+"), "_r{j}_c{i}");
+  auto digits_from = [&](std::size_t i) {
+    std::size_t k = i;
+    while (k < c.size() && std::isdigit(static_cast<unsigned char>(c[k]))) ++k;
+    return k > i ? k : std::string::npos;
+  };
+  for (std::size_t at = c.find("_r"); at != std::string::npos; at = c.find("_r", at + 1)) {
+    const std::size_t row_end = digits_from(at + 2);
+    if (row_end == std::string::npos || c.compare(row_end, 2, "_c") != 0) continue;
+    const std::size_t col_end = digits_from(row_end + 2);
+    if (col_end == std::string::npos) continue;
+    return c.substr(0, at) + "_r{j}_c{i}" + c.substr(col_end);
+  }
+  return c;
 }
 
 }  // namespace
