@@ -62,10 +62,13 @@ class StateReader {
   void operator()(const char* key, bool& v) { name(key), v = r_.get<std::uint8_t>() != 0; }
   void operator()(const char* key, std::string& v) { name(key), v = r_.str(); }
   void operator()(const char* key, std::vector<double>& v) { name(key), v = r_.doubles(); }
+  // Lists are read element by element (each at least its 8-byte length or name), so a
+  // damaged count fails where the data ends instead of allocating for it.
   void operator()(const char* key, std::vector<std::string>& v) {
     name(key);
-    v.assign(r_.count(8), std::string());
-    for (std::string& x : v) x = r_.str();
+    const std::size_t n = r_.count(8);
+    v.clear();
+    for (std::size_t i = 0; i < n; ++i) v.push_back(r_.str());
   }
   template <class T>
   void operator()(const char* key, std::optional<T>& v) {
@@ -80,8 +83,13 @@ class StateReader {
   template <class R>
   void operator()(const char* key, std::vector<R>& v) {
     name(key);
-    v.assign(r_.count(1), R{});
-    for (R& r : v) r.fields(*this);
+    const std::size_t n = r_.count(8);
+    v.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      R r{};
+      r.fields(*this);
+      v.push_back(std::move(r));
+    }
   }
   template <class R, class = std::enable_if_t<std::is_class_v<R>>>
   void operator()(const char* key, R& r) {
