@@ -188,29 +188,41 @@ std::string walls_file(const DemWorld& w, double time, double strain, long long 
 
 }  // namespace
 
+// A monotonic test's targets are axial strains, a cyclic test's cycles.
 VtkOutput::VtkOutput(const Scene& scene, std::string dir)
     : scene_(scene), params_(*scene.vtk), dir_(std::move(dir) + "/vtk") {
-  const double end = scene.shear->axial_strain_end;
-  std::vector<double> t = params_.at_strains;
-  if (params_.interval_strain > 0)
-    for (int k = 0; k * params_.interval_strain <= end + 1e-12; ++k) t.push_back(k * params_.interval_strain);
-  s_.strain_targets = strain_targets(t, end);
+  const double end = axis_end();
+  const bool cyclic = bool(scene.shear->cyclic);
+  std::vector<double> t = cyclic ? params_.at_cycles : params_.at_strains;
+  const double every = cyclic ? params_.every_cycles : params_.interval_strain;
+  if (every > 0)
+    for (int k = 0; k * every <= end + 1e-12; ++k) t.push_back(k * every);
+  s_.targets = strain_targets(t, end);
   std::filesystem::create_directories(dir_);
 }
 
-bool VtkOutput::strain_due(double strain, bool last) const {
-  return !s_.strain_targets.empty() &&
-         (strain >= s_.strain_targets.front() - 1e-12 || (last && s_.strain_targets.front() >= scene_.shear->axial_strain_end - 1e-9));
+double VtkOutput::axis_end() const {
+  return scene_.shear->cyclic ? scene_.shear->cyclic->cycles : scene_.shear->axial_strain_end;
 }
 
-bool VtkOutput::due(double strain, long long step, bool last) const {
-  return strain_due(strain, last) || (params_.every_steps > 0 && step % params_.every_steps == 0);
+bool VtkOutput::target_due(double at, bool last) const {
+  return !s_.targets.empty() &&
+         (at >= s_.targets.front() - 1e-12 || (last && s_.targets.front() >= axis_end() - 1e-9));
 }
 
-void VtkOutput::take(const Assembly& a, const PoreFluid* fluid, const std::vector<BodyPose>& reference, double strain,
-                     double sigma3, bool last) {
-  if (!due(strain, a.steps, last)) return;
-  while (strain_due(strain, last)) s_.strain_targets.erase(s_.strain_targets.begin());  // one frame for every target passed
+bool VtkOutput::due(double at, long long step, bool last) const {
+  return target_due(at, last) || (params_.every_steps > 0 && step % params_.every_steps == 0);
+}
+
+void VtkOutput::take(const Assembly& a, const PoreFluid* fluid, const std::vector<BodyPose>& reference, double at,
+                     double strain, double sigma3, bool last) {
+  if (!due(at, a.steps, last)) return;
+  while (target_due(at, last)) s_.targets.erase(s_.targets.begin());  // one frame for every target passed
+  take_now(a, fluid, reference, strain, sigma3);
+}
+
+void VtkOutput::take_now(const Assembly& a, const PoreFluid* fluid, const std::vector<BodyPose>& reference,
+                         double strain, double sigma3) {
   const int k = int(s_.frames.size());
   const DemWorld& w = *a.world;
   write_file_atomic(dir_ + "/" + frame_file("bodies", k, "vtu"), bodies_file(a, fluid, reference, a.time, strain, a.steps));

@@ -24,7 +24,7 @@
 
 namespace porebox {
 
-// What a checkpoint keeps: the strain targets left and the frames written.
+// What a checkpoint keeps: the targets left and the frames written.
 struct VtkState {
   struct Frame {
     double time = 0, strain = 0;  // s, -
@@ -36,11 +36,11 @@ struct VtkState {
       v("step", step);
     }
   };
-  std::vector<double> strain_targets;  // -, sorted, still to take
+  std::vector<double> targets;  // -, sorted, still to take: axial strains, or a cyclic test's cycles
   std::vector<Frame> frames;
   template <class V>
   void fields(V& v) {
-    v("strain_targets", strain_targets);
+    v("targets", targets);
     v("frames", frames);
   }
 };
@@ -50,15 +50,20 @@ class VtkOutput {
   VtkOutput(const Scene& scene, std::string dir);
   VtkState state() const { return s_; }
   void restore(const VtkState& saved) { s_ = saved; }  // a resumed run's
-  // Whether take() at this step would write (it reads the contact records).
-  bool due(double strain, long long step, bool last) const;
-  // At this step's positions and forces.
-  void take(const Assembly& a, const PoreFluid* fluid, const std::vector<BodyPose>& reference, double strain,
-            double sigma3, bool last);
+  // Whether take() at this step would write (it reads the contact records). `at`: the
+  // axial strain, or a cyclic test's cycles.
+  bool due(double at, long long step, bool last) const;
+  // At this step's positions and forces, when due.
+  void take(const Assembly& a, const PoreFluid* fluid, const std::vector<BodyPose>& reference, double at,
+            double strain, double sigma3, bool last);
+  // A frame now, due or not (a cyclic test's moments of liquefaction).
+  void take_now(const Assembly& a, const PoreFluid* fluid, const std::vector<BodyPose>& reference, double strain,
+                double sigma3);
   int frames() const { return int(s_.frames.size()); }
 
  private:
-  bool strain_due(double strain, bool last) const;
+  bool target_due(double at, bool last) const;
+  double axis_end() const;  // the end of the test on its axis
   void write_collections() const;
 
   const Scene& scene_;

@@ -420,6 +420,9 @@ struct Vtk {
   int every_steps = 0;                // -, a frame every this many steps; 0 = none
   double interval_strain = 0.001;     // -, a frame every this much axial strain; 0 = none
   std::vector<double> at_strains{};   // -, axial strains that get a frame
+  double every_cycles = 0;            // -, a cyclic test: a frame every this many cycles; 0 = none
+  std::vector<double> at_cycles{};    // -, a cyclic test: cycles that get a frame
+  bool at_liquefaction = true;        // a cyclic test: a frame when each liquefaction criterion is met
   bool contacts = true;               // the contacts as lines (contacts_*.vtp)
   bool pore_grid = true;              // the pore grid's cells (pore_grid_*.vtr), with a fluid
   bool walls = true;                  // the platens as lines (walls_*.vtp)
@@ -430,6 +433,10 @@ struct Vtk {
     v.number("interval_strain", interval_strain, "-", between(0, 0.5),
              "axial strain between frames (the first at 0); 0 = not by strain");
     v.numbers("at_strains", at_strains, "-", between(0, 0.5), 0, 1000, "axial strains that get a frame too");
+    v.number("every_cycles", every_cycles, "-", between(0, 1e6),
+             "a cyclic test: cycles between frames (the first at 0); 0 = not by cycles");
+    v.numbers("at_cycles", at_cycles, "-", between(0, 1e6), 0, 1000, "a cyclic test: cycles that get a frame too");
+    v.flag("at_liquefaction", at_liquefaction, "a cyclic test: a frame when each liquefaction criterion is first met");
     v.flag("contacts", contacts, "write the contacts as lines with their forces");
     v.flag("pore_grid", pore_grid, "write the pore grid's cells with u, porosity, permeability (needs fluid)");
     v.flag("walls", walls, "write the platens as lines");

@@ -139,7 +139,11 @@ void check_scene(const Scene& s, const std::string& file) {
   if (s.frames && s.frames->field == FrameField::pore_pressure && !s.fluid)
     fail("/frames/field", "a field the scene has (pore_pressure needs a fluid component)", "\"pore_pressure\"");
   if (s.vtk && !s.shear) fail("/vtk", "shear declared too (VTK frames are written while shearing)", "no shear");
-  if (s.vtk && s.vtk->every_steps == 0 && s.vtk->interval_strain == 0 && s.vtk->at_strains.empty())
+  const bool cyclic = s.shear && s.shear->cyclic;
+  if (s.vtk && !cyclic && (s.vtk->every_cycles > 0 || !s.vtk->at_cycles.empty()))
+    fail("/vtk", "triggers by axial strain or steps in a monotonic test (every_cycles and at_cycles are a cyclic test's)",
+         "every_cycles or at_cycles set");
+  if (s.vtk && !cyclic && s.vtk->every_steps == 0 && s.vtk->interval_strain == 0 && s.vtk->at_strains.empty())
     fail("/vtk", "when to write: every_steps > 0, interval_strain > 0 or at_strains",
          "every_steps 0, interval_strain 0, no at_strains");
   if (s.shear && s.shear->cyclic) {
@@ -150,7 +154,11 @@ void check_scene(const Scene& s, const std::string& file) {
     if (s.fluid && s.fluid->laboratory_strain_rate > 0)
       fail("/fluid/laboratory_strain_rate", "0 in a cyclic test (its laboratory rate is shear.cyclic.laboratory_frequency)",
            format_number(s.fluid->laboratory_strain_rate));
-    if (s.vtk) fail("/vtk", "no VTK output in a cyclic test (its triggers are axial strains; use frames)", "a vtk component");
+    if (s.vtk && (s.vtk->interval_strain != Vtk{}.interval_strain || !s.vtk->at_strains.empty()))
+      fail("/vtk", "frames of a cyclic test by cycles (every_cycles, at_cycles, at_liquefaction; leave interval_strain and "
+           "at_strains unset: the axial strain goes both ways)", "interval_strain or at_strains set");
+    if (s.vtk && s.vtk->every_steps == 0 && s.vtk->every_cycles == 0 && s.vtk->at_cycles.empty() && !s.vtk->at_liquefaction)
+      fail("/vtk", "when to write: every_steps > 0, every_cycles > 0, at_cycles or at_liquefaction", "none of them");
     if (s.frames && (s.frames->interval_strain > 0 || !(s.frames->at_strains.empty() || s.frames->at_strains == Frames{}.at_strains)))
       fail("/frames", "frames of a cyclic test at shear.cyclic.frames_at_cycles (leave at_strains and interval_strain unset)",
            "at_strains or interval_strain set");

@@ -8,6 +8,7 @@
 #include "observe/fabric.h"
 #include "sim/fluid_coupling.h"
 #include "sim/snapshot_part.h"
+#include "sim/vtk_part.h"
 #include "specimen/measure.h"
 #include "specimen/membrane.h"
 #include "specimen/servo.h"
@@ -20,8 +21,10 @@ double finite_or_nan(double v) { return std::isfinite(v) ? v : NAN; }
 
 }  // namespace
 
-CyclicLoading::CyclicLoading(const Cyclic& c, double sigma3, double H0, double kn_wall, SnapshotPart& snapshots)
-    : c_(c), sigma3_eff0_(sigma3), H0_(H0), kn_wall_(kn_wall), seating_(c.seating * sigma3), snapshots_(snapshots) {
+CyclicLoading::CyclicLoading(const Cyclic& c, double sigma3, double H0, double kn_wall, SnapshotPart& snapshots,
+                             VtkPart* vtk)
+    : c_(c), sigma3_eff0_(sigma3), H0_(H0), kn_wall_(kn_wall), seating_(c.seating * sigma3), snapshots_(snapshots),
+      vtk_(vtk) {
   s_.end_pull = -seating_;
 }
 
@@ -159,6 +162,7 @@ void CyclicLoading::capture(const StepContext& ctx, double u, double p_eff) {
     s_.state_strain = state;
     snapshots_.snapshots().take_named(a, fluid, "liquefaction_strain", cycles(a.time), ctx.strain);
   }
+  if (vtk_) vtk_->take_now(ctx);  // one frame for the moment, whichever criteria it met
   s_.pending_ru = s_.pending_strain = false;
 }
 

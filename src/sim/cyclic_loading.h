@@ -28,11 +28,13 @@
 namespace porebox {
 
 class SnapshotPart;
+class VtkPart;
 
 class CyclicLoading : public Part {
  public:
-  // `snapshots`: where the moments of liquefaction get their rose and frame.
-  CyclicLoading(const Cyclic& c, double sigma3, double H0, double kn_wall, SnapshotPart& snapshots);
+  // `snapshots`: where the moments of liquefaction get their rose and frame; `vtk`: their
+  // VTK frame (null: none).
+  CyclicLoading(const Cyclic& c, double sigma3, double H0, double kn_wall, SnapshotPart& snapshots, VtkPart* vtk);
   const char* name() const override { return "cyclic loading"; }
   unsigned hooks() const override { return motion | boundary | observe; }
   // A criterion met last step asks for this step's contacts (its moment's state), and
@@ -118,6 +120,7 @@ class CyclicLoading : public Part {
   double sigma3_eff0_, H0_, kn_wall_;
   double seating_;  // Pa, the platen's least load (over W)
   SnapshotPart& snapshots_;
+  VtkPart* vtk_;
   State s_;
 };
 

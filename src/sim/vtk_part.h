@@ -1,6 +1,6 @@
 #pragma once
-// ParaView output of a shear (observe/vtk_output.h), observe: at its triggers and the
-// last step.
+// ParaView output of a shear (observe/vtk_output.h), observe: at its triggers (axial
+// strains, or a cyclic test's cycles), and the last step.
 #include "observe/vtk_output.h"
 #include "sim/part.h"
 
@@ -15,12 +15,14 @@ class VtkPart : public Part {
       : vtk_(scene, dir), snapshots_(snapshots) {}
   const char* name() const override { return "vtk"; }
   unsigned hooks() const override { return observe; }
-  bool needs_records(const StepContext& ctx) const override { return vtk_.due(ctx.strain, ctx.a.steps, ctx.last); }
+  bool needs_records(const StepContext& ctx) const override { return vtk_.due(ctx.axis, ctx.a.steps, ctx.last); }
   void on_observe(StepContext& ctx) override;
   bool has_state() const override { return true; }
   std::string state() const override;
   void restore(const std::string& bytes, const std::string& file) override;
   int frames() const { return vtk_.frames(); }
+  // A frame now (a cyclic test's moment of liquefaction, on that step's contact records).
+  void take_now(const StepContext& ctx);
 
  private:
   VtkOutput vtk_;

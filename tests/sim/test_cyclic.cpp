@@ -163,6 +163,19 @@ TEST_CASE("cyclic - strain control: the axial strain follows its sine - extensio
   CHECK(q_min < -5e3);  // the end caps' pull: the platens alone would keep q >= 0
 }
 
+TEST_CASE("cyclic - VTK frames: every_cycles from 0 to the end, one more at each moment of liquefaction" * doctest::test_suite("slow")) {
+  const Run r = run_small("vtk", {"shear.cyclic.frames_at_cycles=[]", R"(vtk={"every_cycles": 1, "contacts": false})"});
+  INFO(r.err);
+  REQUIRE(r.code == kExitOk);
+  // Targets 0, 1, 2, 3 (the last step), and a frame per moment a criterion was met (this
+  // scene liquefies by ru within its 3 cycles: the stress-control test above).
+  int moments = 0;
+  for (const char* k : {"state_at_liquefaction_ru", "state_at_liquefaction_strain"}) moments += r.summary[k].is_object();
+  REQUIRE(moments >= 1);
+  const bool one_moment = moments == 2 && r.summary["state_at_liquefaction_ru"]["time_s"] == r.summary["state_at_liquefaction_strain"]["time_s"];
+  CHECK(r.summary["vtk_frames"].get<int>() == 4 + moments - int(one_moment));
+}
+
 TEST_CASE("cyclic: refused with a drained method - with VTK output - or an amplitude beyond the strain limit") {
   const std::string base = R"("walls": {}, "membrane": {}, "consolidation": {}, )";
   auto rejection = [&](const std::string& text) {
@@ -174,7 +187,13 @@ TEST_CASE("cyclic: refused with a drained method - with VTK output - or an ampli
     return std::string();
   };
   CHECK(rejection("{" + base + R"("shear": {"method": "drained", "cyclic": {}}})").find("at /shear/cyclic: expected an undrained method") != std::string::npos);
-  CHECK(rejection("{" + base + R"("shear": {"method": "constant_volume", "cyclic": {}}, "vtk": {}})").find("at /vtk: expected no VTK output in a cyclic test") != std::string::npos);
+  CHECK(rejection("{" + base + R"("shear": {"method": "constant_volume", "cyclic": {}}, "vtk": {"interval_strain": 0.01}})")
+            .find("at /vtk: expected frames of a cyclic test by cycles") != std::string::npos);
+  CHECK(rejection("{" + base + R"("shear": {"method": "constant_volume", "cyclic": {}}, "vtk": {"at_liquefaction": false}})")
+            .find("at /vtk: expected when to write: every_steps > 0, every_cycles > 0, at_cycles or at_liquefaction") != std::string::npos);
+  CHECK(rejection("{" + base + R"("shear": {"method": "constant_volume"}, "vtk": {"every_cycles": 0.5}})")
+            .find("at /vtk: expected triggers by axial strain or steps in a monotonic test") != std::string::npos);
+  CHECK(rejection("{" + base + R"("shear": {"method": "constant_volume", "cyclic": {}}, "vtk": {"every_cycles": 0.5}})").empty());
   CHECK(rejection("{" + base + R"("shear": {"method": "constant_volume", "cyclic": {"control": "strain", "strain_amplitude": 0.2}}})")
             .find("at /shear/cyclic/strain_amplitude: expected an amplitude below axial_strain_limit (0.15)") != std::string::npos);
   CHECK(rejection("{" + base + R"("shear": {"method": "constant_volume", "cyclic": {"control": "sine"}}})")
