@@ -163,7 +163,7 @@ TEST_CASE("cyclic - strain control: the axial strain follows its sine - extensio
   CHECK(q_min < -5e3);  // the end caps' pull: the platens alone would keep q >= 0
 }
 
-TEST_CASE("cyclic - VTK frames: every_cycles from 0 to the end, one more at each moment of liquefaction" * doctest::test_suite("slow")) {
+TEST_CASE("cyclic - VTK frames: every_cycles from 0 to the end - one more at each moment of liquefaction" * doctest::test_suite("slow")) {
   const Run r = run_small("vtk", {"shear.cyclic.frames_at_cycles=[]", R"(vtk={"every_cycles": 1, "contacts": false})"});
   INFO(r.err);
   REQUIRE(r.code == kExitOk);
