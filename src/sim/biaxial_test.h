@@ -1,8 +1,10 @@
 #pragma once
-// The biaxial shear stage (the paper's procedure, step 4): the top wall moves down at
-// strain_rate x H0, the bottom wall stays, the membrane holds the cell (total
-// lateral) stress at sigma3; stops at axial_strain_end. Writes series.csv rows and fills the
-// test's results into the summary.
+// The biaxial shear stage (the paper's procedure, step 4): monotonic, the top wall moves
+// down at strain_rate x H0 to axial_strain_end; cyclic, the cyclic loading drives it
+// (sim/cyclic_loading.h). The bottom wall stays, the membrane holds the cell (total
+// lateral) stress at sigma3, or the constant-volume servo's. A composition of parts
+// (sim/part.h; the list in biaxial_test.cpp). Writes series.csv rows and fills the test's
+// results into the summary.
 #include <chrono>
 #include <iosfwd>
 
