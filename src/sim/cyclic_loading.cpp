@@ -153,7 +153,7 @@ void CyclicLoading::capture(const StepContext& ctx, double u, double p_eff) {
                            coordination_number(a),
                            f.orientation.a,
                            f.force.a};
-  const PoreFluid* fluid = ctx.fluid ? ctx.fluid->fluid.get() : nullptr;
+  const PoreFluid* fluid = pore_fluid(ctx);
   if (s_.pending_ru) {
     s_.state_ru = state;
     snapshots_.snapshots().take_named(a, fluid, "liquefaction_ru", cycles(a.time), ctx.strain);

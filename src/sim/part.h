@@ -53,6 +53,10 @@ class Part {
   virtual void restore(const std::string& /*bytes*/, const std::string& /*file*/) {}
 };
 
+class PoreFluid;
+// The step's pore fluid, or null without one.
+const PoreFluid* pore_fluid(const StepContext& ctx);
+
 // The mean pore pressure this step, Pa: the fluid's, or under constant volume
 // sigma3 - sigma3', the cell pressure the servo took off.
 double mean_pore_pressure(const StepContext& ctx);

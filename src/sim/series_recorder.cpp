@@ -40,7 +40,7 @@ void SeriesRecorder::on_observe(StepContext& ctx) {
 SeriesRow SeriesRecorder::row(const StepContext& ctx) const {
   const Assembly& a = ctx.a;
   const DemWorld& w = *a.world;
-  const PoreFluid* fluid = ctx.fluid ? ctx.fluid->fluid.get() : nullptr;
+  const PoreFluid* fluid = pore_fluid(ctx);
   const double A = ctx.m.area, H = ctx.m.height;
   const double s3 = ctx.sigma3, s1 = s3 + (cyclic_ ? cyclic_->deviator(ctx) : wall_deviator(a));
   const double u = mean_pore_pressure(ctx);

@@ -6,7 +6,7 @@
 namespace porebox {
 
 void SnapshotPart::on_observe(StepContext& ctx) {
-  snapshots_.take(ctx.a, ctx.fluid ? ctx.fluid->fluid.get() : nullptr, ctx.axis, ctx.last, ctx.strain);
+  snapshots_.take(ctx.a, pore_fluid(ctx), ctx.axis, ctx.last, ctx.strain);
 }
 
 std::string SnapshotPart::state() const { return encode_fields(snapshots_.state()); }

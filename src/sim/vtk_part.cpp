@@ -7,12 +7,12 @@
 namespace porebox {
 
 void VtkPart::on_observe(StepContext& ctx) {
-  vtk_.take(ctx.a, ctx.fluid ? ctx.fluid->fluid.get() : nullptr, snapshots_.snapshots().reference(), ctx.axis,
+  vtk_.take(ctx.a, pore_fluid(ctx), snapshots_.snapshots().reference(), ctx.axis,
             ctx.strain, ctx.sigma3, ctx.last);
 }
 
 void VtkPart::take_now(const StepContext& ctx) {
-  vtk_.take_now(ctx.a, ctx.fluid ? ctx.fluid->fluid.get() : nullptr, snapshots_.snapshots().reference(), ctx.strain,
+  vtk_.take_now(ctx.a, pore_fluid(ctx), snapshots_.snapshots().reference(), ctx.strain,
                 ctx.sigma3);
 }
 
