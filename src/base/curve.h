@@ -44,6 +44,20 @@ struct Curve {
   double min() const { return empty() ? NAN : *std::min_element(y.begin(), y.end()); }
   double argmax() const { return empty() ? NAN : x[std::size_t(std::max_element(y.begin(), y.end()) - y.begin())]; }
   double argmin() const { return empty() ? NAN : x[std::size_t(std::min_element(y.begin(), y.end()) - y.begin())]; }
+  // Least-squares slope dy/dx of the rows with x in [a, b]; NaN with fewer than 3.
+  double slope(double a, double b) const {
+    double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      if (x[i] < a || x[i] > b) continue;
+      n += 1;
+      sx += x[i];
+      sy += y[i];
+      sxx += x[i] * x[i];
+      sxy += x[i] * y[i];
+    }
+    const double d = n * sxx - sx * sx;
+    return n >= 3 && d > 0 ? (n * sxy - sx * sy) / d : NAN;
+  }
   // Mean over [a, b] of x (trapezoid on the interpolated curve); NaN if they do not meet.
   double mean(double a, double b) const {
     double sum = 0, len = 0;

@@ -60,7 +60,7 @@ struct SeriesRow {
     f("sin_phi", sin_phi, "-", "(sigma1' - sigma3') / (sigma1' + sigma3') from the boundary");
     f("void_ratio", void_ratio, "-", "(A - A_solid) / A_solid of the whole specimen");
     f("volumetric_strain", volumetric_strain, "-", "(A0 - A) / A0, contraction positive");
-    f("void_ratio_interior", void_ratio_interior, "-", "void ratio of the rectangle three mean diameters inside the boundary");
+    f("void_ratio_interior", void_ratio_interior, "-", "void ratio of the region three mean diameters inside the membrane's inner polygon and the platens (observe/interior_void_ratio.h)");
     f("contacts", contacts, "-", "touching pairs");
     f("coordination_number", coordination_number, "-", "contacts per grain with two or more (rattlers out)");
     f("unbalanced_force_ratio", unbalanced_force_ratio, "-", "mean unbalanced force over mean contact force");

@@ -51,6 +51,7 @@ struct Doc {
   static const char* type(const std::optional<bool>*) { return "boolean"; }
   static const char* type(const std::optional<std::string>*) { return "text"; }
   static const char* type(const std::optional<std::vector<std::string>>*) { return "list of text"; }
+  static const char* type(const std::optional<std::vector<double>>*) { return "list of numbers"; }
   static const char* type(const std::optional<MomentRecord>*) { return "object or null"; }
   template <class R>
   static const char* type(const std::optional<std::vector<R>>*) { return "list of objects"; }

@@ -49,6 +49,18 @@ struct Summary {
   // over 5-10% axial strain (NaN: the test stopped short of 10%).
   Opt<double> sin_phi_contacts_peak, sin_phi_contacts_at_1p6pct, sin_phi_contacts_at_10pct;
   Opt<double> sin_phi_mean_5_10pct, sin_phi_contacts_mean_5_10pct;
+  // Rows where p' < sin_phi_min_mean_stress_Pa are left out of the sin phi' results.
+  Opt<double> sin_phi_min_mean_stress_Pa;
+  Opt<std::int64_t> sin_phi_rows_below;
+  // The critical state (observe/critical_state.h): means over its window.
+  Opt<bool> critical_state_reached;
+  Opt<std::vector<double>> critical_state_window;  // [from, to] axial strain
+  Opt<double> sin_phi_critical, sin_phi_contacts_critical, mean_effective_stress_critical_Pa, deviator_critical_Pa;
+  Opt<double> void_ratio_critical, void_ratio_interior_critical;
+  Opt<double> void_ratio_band_final, void_ratio_outside_band_final, band_area_fraction_final;  // observe/shear_band.h
+  // Undrained (observe/undrained_response.h) and dilatancy (observe/dilatancy.h).
+  Opt<double> brittleness_index, phase_transformation_strain, deviator_min_after_peak_Pa;
+  Opt<double> dilatancy_rate_max, dilatancy_angle_max_deg, axial_strain_at_dilatancy_max;
   Opt<double> deviator_peak_Pa, void_ratio_min, void_ratio_final, axial_strain_final;
   Opt<double> loading_velocity_m_per_s;
   Opt<double> pore_pressure_max_Pa, pore_pressure_min_Pa;
@@ -117,6 +129,25 @@ struct Summary {
     v("sin_phi_contacts_at_10pct", s.sin_phi_contacts_at_10pct, "-", "sin_phi_contacts at 10% (null: stopped short)");
     v("sin_phi_mean_5_10pct", s.sin_phi_mean_5_10pct, "-", "mean sin phi' over 5-10% axial strain (null: stopped short)");
     v("sin_phi_contacts_mean_5_10pct", s.sin_phi_contacts_mean_5_10pct, "-", "mean sin_phi_contacts over 5-10% (null: stopped short)");
+    v("sin_phi_min_mean_stress_Pa", s.sin_phi_min_mean_stress_Pa, "Pa", "monotonic: the sin phi' results read only rows where p' = (sigma1' + sigma3') / 2 is at least this (shear.sin_phi_min_mean_stress x sigma3'); sin_phi_contacts only where the grains' mean stress is");
+    v("sin_phi_rows_below", s.sin_phi_rows_below, "-", "monotonic: rows left out of the sin phi' results for p' below it");
+    v("critical_state_reached", s.critical_state_reached, "-", "monotonic: whether the test's last window of shear.critical_state.window is steady (q, p', e by shear.critical_state)");
+    v("critical_state_window", s.critical_state_window, "-", "monotonic: [from, to] axial strain of the steady run of windows reaching the end; not reached: the last window");
+    v("sin_phi_critical", s.sin_phi_critical, "-", "mean sin phi' over critical_state_window (M = 2 sin phi' in plane strain)");
+    v("sin_phi_contacts_critical", s.sin_phi_contacts_critical, "-", "mean sin_phi_contacts over critical_state_window");
+    v("mean_effective_stress_critical_Pa", s.mean_effective_stress_critical_Pa, "Pa", "mean p' = (sigma1' + sigma3') / 2 over critical_state_window");
+    v("deviator_critical_Pa", s.deviator_critical_Pa, "Pa", "mean q over critical_state_window");
+    v("void_ratio_critical", s.void_ratio_critical, "-", "mean specimen void ratio over critical_state_window");
+    v("void_ratio_interior_critical", s.void_ratio_interior_critical, "-", "mean void_ratio_interior over critical_state_window");
+    v("void_ratio_band_final", s.void_ratio_band_final, "-", "monotonic: void ratio in the shear band at the end (the interior's more strained cells, observe/shear_band.h)");
+    v("void_ratio_outside_band_final", s.void_ratio_outside_band_final, "-", "monotonic: void ratio of the interior outside the band at the end");
+    v("band_area_fraction_final", s.band_area_fraction_final, "-", "monotonic: the band's share of the interior's area at the end");
+    v("brittleness_index", s.brittleness_index, "-", "undrained monotonic: I_B = (q_peak - q_min after it) / q_peak, q smoothed over sin_phi_peak_window");
+    v("phase_transformation_strain", s.phase_transformation_strain, "-", "undrained monotonic: axial strain where p' stops falling (its minimum, when it then rises by 5% of sigma3'; null: it never turns)");
+    v("deviator_min_after_peak_Pa", s.deviator_min_after_peak_Pa, "Pa", "undrained monotonic: least smoothed q after its peak");
+    v("dilatancy_rate_max", s.dilatancy_rate_max, "-", "monotonic: largest -d(eps_v)/d(eps_1), fitted over 1% axial strain");
+    v("dilatancy_angle_max_deg", s.dilatancy_angle_max_deg, "deg", "monotonic: psi at it, sin psi = d / (2 + d) in plane strain");
+    v("axial_strain_at_dilatancy_max", s.axial_strain_at_dilatancy_max, "-", "monotonic: where the dilatancy rate is largest");
     v("deviator_peak_Pa", s.deviator_peak_Pa, "Pa", "largest deviator q = sigma1 - sigma3 at a row");
     v("void_ratio_min", s.void_ratio_min, "-", "smallest void ratio at a row");
     v("void_ratio_final", s.void_ratio_final, "-", "void ratio at the last row");
@@ -145,7 +176,7 @@ struct Summary {
     v("cycles_to_liquefaction_ru", s.cycles_to_liquefaction_ru, "-", "cyclic: cycles at the first ru_filtered >= ru_liquefaction (null: not reached)");
     v("cycles_to_liquefaction_strain", s.cycles_to_liquefaction_strain, "-", "cyclic: cycles at the first double amplitude >= strain_liquefaction (null: not reached)");
     v("pore_pressure_ratio_max", s.pore_pressure_ratio_max, "-", "cyclic: largest ru_filtered");
-    v("mean_effective_stress_min_Pa", s.mean_effective_stress_min_Pa, "Pa", "cyclic: smallest p' (averaged over 1% of a period)");
+    v("mean_effective_stress_min_Pa", s.mean_effective_stress_min_Pa, "Pa", "smallest p': cyclic, averaged over 1% of a period; undrained monotonic, smoothed over sin_phi_peak_window");
     v("state_at_liquefaction_ru", s.state_at_liquefaction_ru, "-", "cyclic: cycles, time, strain, ru, p', q, contacts, coordination, anisotropies one step after the ru criterion (null: not reached)");
     v("state_at_liquefaction_strain", s.state_at_liquefaction_strain, "-", "cyclic: the same at the strain criterion");
     v("per_cycle", s.per_cycle, "-", "cyclic: per completed cycle its double-amplitude strain, ru max, p' min, contacts at its end");

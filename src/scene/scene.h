@@ -251,6 +251,26 @@ struct Cyclic {
   }
 };
 
+// How a monotonic shear's critical state is found in its rows (observe/critical_state.h):
+// windows of `window` axial strain over which q and p' (over the window's mean p') and e
+// change per unit axial strain by less than the rates below, least-squares slopes. The
+// defaults allow a change over the window of a tenth of p' and 0.01 in e: the size of
+// the fluctuations a 1228-grain specimen shows at large strain (docs/critical-state.md).
+struct CriticalStateCriterion {
+  double window = 0.10;              // -, axial strain
+  double max_stress_rate = 1.0;      // -, |dq/deps1| / p' and |dp'/deps1| / p'
+  double max_void_ratio_rate = 0.1;  // -, |de/deps1|
+
+  template <class V>
+  void fields(V& v) {
+    v.number("window", window, "-", above_up_to(0, 0.5), "axial strain window over which the rates are fitted");
+    v.number("max_stress_rate", max_stress_rate, "-", positive(),
+             "largest |dq/deps1| and |dp'/deps1| at critical state, over the window's mean p' (or over "
+             "sin_phi_min_mean_stress x sigma3' when p' is below it: the stresses' noise floor)");
+    v.number("max_void_ratio_rate", max_void_ratio_rate, "-", positive(), "largest |de/deps1| at critical state");
+  }
+};
+
 struct Shear {
   ShearMethod method = ShearMethod::drained;
   double axial_strain_end = 0.10;  // -, stop at this axial strain
@@ -258,6 +278,8 @@ struct Shear {
   double servo_stiffness = 5e7;    // Pa, constant_volume: skeleton modulus estimate
   double servo_time = 1e-3;        // s, constant_volume: servo time constant
   std::optional<Cyclic> cyclic;    // cyclic loading instead of monotonic compression
+  CriticalStateCriterion critical_state;
+  double sin_phi_min_mean_stress = 0.1;  // -, x sigma3': sin phi' read only where p' is above
 
   template <class V>
   void fields(V& v) {
@@ -269,6 +291,10 @@ struct Shear {
     v.number("servo_time", servo_time, "s", positive(), "constant_volume: time constant of the area servo");
     v.number("axial_strain_end", axial_strain_end, "-", above_up_to(0, 0.5), "axial strain at which shearing stops");
     v.number("strain_rate", strain_rate, "1/s", positive(), "axial strain rate (top wall velocity / height)");
+    v.object("critical_state", critical_state, "how the critical state is found in a monotonic shear's rows");
+    v.number("sin_phi_min_mean_stress", sin_phi_min_mean_stress, "-", between(0, 1),
+             "monotonic: sin phi' (its peak, values at strains, plateaus) read only at rows where p' = "
+             "(sigma1' + sigma3') / 2 is at least this fraction of sigma3'; below it the ratio is noise");
     v.component("cyclic", cyclic,
                 "cyclic undrained loading to liquefaction instead of compression to axial_strain_end "
                 "(undrained_coupled or constant_volume)");

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "observe/local_strain.h"
+#include "observe/shear_band.h"
 #include "sim/axial_strain_end.h"
 #include "sim/checkpointer.h"
 #include "sim/constant_volume_servo.h"
@@ -91,7 +92,7 @@ void summarise(const Scene& scene, const StepContext& ctx, const ShearStart& sta
   summary.sigma3_Pa = ctx.sigma3;
   summary.friction = scene.grains.contact.friction;
   if (parts.cyclic) parts.cyclic->summarise(summary, a.time);
-  parts.series->summarise(summary, ctx.strain);
+  parts.series->summarise(summary, ctx.strain, ctx.sigma3);
   summary.axial_strain_final = ctx.strain;
   summary.loading_velocity_m_per_s = start.v;
   if (coupling.fluid) {
@@ -102,7 +103,20 @@ void summarise(const Scene& scene, const StepContext& ctx, const ShearStart& sta
   // How the specimen failed: a shear band concentrates the local shear strain, bulging
   // widens the middle.
   const Snapshots& snapshots = parts.snapshots->snapshots();
-  summary.shear_localisation_index = localisation_index(local_shear_strain(w, snapshots.reference()));
+  const std::vector<double> gamma = local_shear_strain(w, snapshots.reference());
+  summary.shear_localisation_index = localisation_index(gamma);
+  if (!parts.cyclic) {
+    SpecimenMeasures m;
+    measure_specimen(a, m);
+    const double d = 0.5 * (scene.grains.diameter_min + scene.grains.diameter_max);
+    std::vector<Vec2> centres;
+    for (int id = 0; id < w.size(); ++id) centres.push_back(w.position(id));
+    const ShearBandVoidRatios band =
+        shear_band_void_ratios(interior_region(a, m.boundary, d), grain_disks(a), centres, gamma, d);
+    summary.void_ratio_band_final = band.band;
+    summary.void_ratio_outside_band_final = band.outside;
+    summary.band_area_fraction_final = band.band_area_fraction;
+  }
   summary.bulge_ratio = bulge_ratio(a);
   summary.contacts_final = std::int64_t(w.contacts().size());
   summary.fabric = snapshots.fabric();

@@ -3,7 +3,8 @@
 // strain (a cyclic test: every 1 / rows_per_cycle of a cycle), every
 // output.series_every_steps steps and at the last step, at this step's positions and
 // forces; and what the summary keeps of the rows: the curves' peaks, plateaus and
-// extremes, the pore pressure's extremes, the drift and the area error.
+// extremes, the critical state, the pore pressure's extremes, the drift and the area
+// error.
 #include <cstdint>
 #include <vector>
 
@@ -32,8 +33,10 @@ class SeriesRecorder : public Part {
   std::string state() const override;
   void restore(const std::string& bytes, const std::string& file) override;
 
-  // The curves' results: peaks, values at 1.6% and 10%, plateaus, extremes.
-  void summarise(Summary& s, double strain_final) const;
+  // The curves' results: peaks, values at 1.6% and 10%, plateaus, extremes; monotonic,
+  // the critical state, the undrained response and the dilatancy. sigma3: the
+  // consolidation's sigma3', Pa.
+  void summarise(Summary& s, double strain_final, double sigma3) const;
   double void_ratio_interior_initial() const { return s_.e_interior0; }
 
  private:
@@ -47,6 +50,7 @@ class SeriesRecorder : public Part {
     double drift_max = 0;          // m, largest |grains' centroid x - bottom wall x| at a row
     double e_interior0 = NAN;      // -, the interior region's void ratio at the first row
     std::vector<double> strain, sin_phi, sin_phi_contacts, deviator, e;  // the curves so far
+    std::vector<double> p, p_contacts, e_interior;  // Pa: p', the grains' mean stress; -
     template <class V>
     void fields(V& v) {
       v("next_row", next_row);
@@ -63,9 +67,14 @@ class SeriesRecorder : public Part {
       v("sin_phi_contacts", sin_phi_contacts);
       v("deviator", deviator);
       v("e", e);
+      v("p", p);
+      v("p_contacts", p_contacts);
+      v("e_interior", e_interior);
     }
   };
   bool due(const StepContext& ctx) const;
+  void summarise_sin_phi(Summary& s, double strain_final, double sigma3) const;
+  void summarise_state(Summary& s, double sigma3) const;
   SeriesRow row(const StepContext& ctx) const;
   void keep(const StepContext& ctx, const SeriesRow& r);
 

@@ -34,6 +34,10 @@ struct Fill {
     v = std::vector<std::string>{std::string("file ") + key};
     keys.insert(key);
   }
+  void operator()(const char* key, std::optional<std::vector<double>>& v, const char*, const char*) {
+    v = std::vector<double>{next++ + 0.125, next++ + 0.125};
+    keys.insert(key);
+  }
   template <class R>
   void operator()(const char* key, std::optional<R>& v, const char*, const char*) {
     R r{};
