@@ -54,7 +54,8 @@ json run_variant(const Study& s, const StudyVariant& v, const std::string& out, 
   r["curve"] = v.curve;
   r["index"] = v.index;
   r["label"] = v.label;
-  const json p = variant_parameters(s, v.curve, v.index, kind.runs_scenes());
+  const json p = variant_parameters(s, v, kind.runs_scenes());
+  if (v.seed > 0) r["seed"] = v.seed;
   r["parameters"] = p;
   r["status"] = "completed";
   kind.run(s, v, p, out, log, r);
@@ -70,7 +71,8 @@ void compute_errors(const Study& s, const std::string& out, std::vector<json>& r
     const StudyCurve& curve = s.curves[r["curve"].get<std::size_t>()];
     const json* ref = nullptr;
     for (const json& q : results)
-      if (q["curve"] == r["curve"] && q["index"].get<int>() == curve.reference) ref = &q;
+      if (q["curve"] == r["curve"] && q["index"].get<int>() == curve.reference && q.value("seed", 0) == r.value("seed", 0))
+        ref = &q;
     const bool is_reference = curve.reference == r["index"].get<int>();
     r["reference"] = is_reference;
     if (!ref || ref->value("status", "") != "completed") {
@@ -163,6 +165,7 @@ int collect(const Study& s, const std::string& out, std::ostream& os, std::ostre
     }
     if (!r.is_object()) {
       r = json{{"id", v.id}, {"curve", v.curve}, {"index", v.index}, {"label", v.label}, {"status", "missing"}};
+      if (v.seed > 0) r["seed"] = v.seed;
       ++missing;
     }
     results.push_back(r);
@@ -270,6 +273,27 @@ StudyCurve read_curve(const std::string& file, const json& cj, const std::string
   return curve;
 }
 
+// `seeds`: a count N (seeds 1 to N) or a list of distinct positive seeds.
+std::vector<std::int64_t> read_seeds(const Study& s, const json& j) {
+  const char* expected = "a number of realisations N (seeds 1 to N) or a list of distinct seeds, each 1 to 1e15";
+  if (!study_kind(s.kind).runs_scenes())
+    study_error(s.file, "/seeds", "no seeds: a " + std::string(enum_name(s.kind, kStudyKindNames)) + " study runs no scene", &j);
+  std::vector<std::int64_t> seeds;
+  if (j.is_number_integer() && j.get<long long>() >= 1 && j.get<long long>() <= 1000) {
+    for (std::int64_t k = 1; k <= j.get<std::int64_t>(); ++k) seeds.push_back(k);
+    return seeds;
+  }
+  if (!j.is_array() || j.empty()) study_error(s.file, "/seeds", expected, &j);
+  for (std::size_t k = 0; k < j.size(); ++k) {
+    const json& x = j[k];
+    if (!x.is_number_integer() || x.get<long long>() < 1 || x.get<long long>() > 1000000000000000LL ||
+        std::find(seeds.begin(), seeds.end(), x.get<std::int64_t>()) != seeds.end())
+      study_error(s.file, "/seeds/" + std::to_string(k), expected, &x);
+    seeds.push_back(x.get<std::int64_t>());
+  }
+  return seeds;
+}
+
 }  // namespace
 
 Study load_study(const std::string& file) {
@@ -283,8 +307,8 @@ Study load_study(const std::string& file) {
   s.file = file;
   for (auto it = j.begin(); it != j.end(); ++it)
     if (it.key() != "name" && it.key() != "description" && it.key() != "kind" && it.key() != "base" &&
-        it.key() != "curves")
-      study_error(file, "/" + it.key(), "one of the keys name, description, kind, base, curves (unknown key)");
+        it.key() != "curves" && it.key() != "seeds")
+      study_error(file, "/" + it.key(), "one of the keys name, description, kind, base, curves, seeds (unknown key)");
   auto text_at = [&](const char* key, bool required) {
     if (!j.contains(key)) {
       if (required) study_error(file, std::string("/") + key, "a string (required)");
@@ -318,6 +342,7 @@ Study load_study(const std::string& file) {
     if (s.base.contains("set") && !s.base["set"].is_object())
       study_error(file, "/base/set", "an object of scene settings (\"shear.strain_rate\": 0.5)", &s.base["set"]);
   }
+  if (j.contains("seeds")) s.seeds = read_seeds(s, j["seeds"]);
   if (!j.contains("curves") || !j["curves"].is_array() || j["curves"].empty())
     study_error(file, "/curves", "a non-empty array of curves", j.contains("curves") ? &j["curves"] : nullptr);
   for (std::size_t c = 0; c < j["curves"].size(); ++c)
@@ -328,18 +353,22 @@ Study load_study(const std::string& file) {
 
 std::vector<StudyVariant> study_variants(const Study& s) {
   std::vector<StudyVariant> out;
-  for (std::size_t c = 0; c < s.curves.size(); ++c)
-    for (std::size_t i = 0; i < s.curves[c].values.size(); ++i) {
-      StudyVariant v;
-      v.curve = int(c);
-      v.index = int(i);
-      v.id = "c" + std::to_string(c) + "v" + std::to_string(i);
-      for (std::size_t k = 0; k < s.curves[c].keys.size(); ++k) {
-        const json& val = s.curves[c].values[i][k];
-        v.label += (k ? " " : "") + s.curves[c].keys[k] + "=" + (val.is_string() ? val.get<std::string>() : val.dump());
+  const std::vector<std::int64_t> seeds = s.seeds.empty() ? std::vector<std::int64_t>{0} : s.seeds;
+  for (std::int64_t seed : seeds)
+    for (std::size_t c = 0; c < s.curves.size(); ++c)
+      for (std::size_t i = 0; i < s.curves[c].values.size(); ++i) {
+        StudyVariant v;
+        v.curve = int(c);
+        v.index = int(i);
+        v.seed = seed;
+        v.id = "c" + std::to_string(c) + "v" + std::to_string(i) + (seed > 0 ? "s" + std::to_string(seed) : "");
+        for (std::size_t k = 0; k < s.curves[c].keys.size(); ++k) {
+          const json& val = s.curves[c].values[i][k];
+          v.label += (k ? " " : "") + s.curves[c].keys[k] + "=" + (val.is_string() ? val.get<std::string>() : val.dump());
+        }
+        if (seed > 0) v.label += " seed=" + std::to_string(seed);
+        out.push_back(v);
       }
-      out.push_back(v);
-    }
   return out;
 }
 
@@ -429,13 +458,20 @@ int run_study(const StudyOptions& opt, std::ostream& out, std::ostream& err) {
   fs::create_directories(dir + "/logs");
   const StudyKind& kind = study_kind(s.kind);
   if (kind.shares_specimen() || kind.specimen_per_curve()) {
-    const int specimens = kind.specimen_per_curve() ? int(s.curves.size()) : 1;
-    out << "porebox study: preparing " << (specimens > 1 ? "the curves' specimens" : "the shared specimen") << "\n" << std::flush;
-    for (int c = 0; c < specimens; ++c) {
-      std::ofstream log(dir + "/logs/prepare_c" + std::to_string(c) + ".log");
-      const int code = ensure_specimen(s, dir, c, kind.specimen_per_curve(), log);
+    // One specimen per distinct file the variants shear (per curve or shared, per seed).
+    std::vector<std::string> files;
+    std::vector<const StudyVariant*> firsts;
+    for (const StudyVariant& v : vs) {
+      const std::string f = specimen_file(dir, v, kind.specimen_per_curve());
+      if (std::find(files.begin(), files.end(), f) == files.end()) files.push_back(f), firsts.push_back(&v);
+    }
+    out << "porebox study: preparing " << (files.size() > 1 ? "the curves' specimens" : "the shared specimen") << "\n" << std::flush;
+    for (const StudyVariant* v : firsts) {
+      const std::string log_file = dir + "/logs/prepare_" + fs::path(specimen_file(dir, *v, kind.specimen_per_curve())).stem().string() + ".log";
+      std::ofstream log(log_file);
+      const int code = ensure_specimen(s, dir, *v, kind.specimen_per_curve(), log);
       if (code != kExitOk) {
-        err << "porebox study: preparing the specimen failed (exit " << code << "); see " << dir << "/logs/prepare_c" << c << ".log\n";
+        err << "porebox study: preparing the specimen failed (exit " << code << "); see " << log_file << "\n";
         return code;
       }
     }
@@ -449,7 +485,7 @@ int run_study(const StudyOptions& opt, std::ostream& out, std::ostream& err) {
     p.argv = argv_of(vs[i]);
     if (kind.progress_by_strain()) {  // a cyclic test's strain goes both ways
       p.series_csv = variant_dir(dir, vs[i].id) + "/series.csv";
-      const LoadedScene sc = variant_scene(s, variant_parameters(s, vs[i].curve, vs[i].index, true), "");
+      const LoadedScene sc = variant_scene(s, variant_parameters(s, vs[i], true), "");
       p.end_strain = sc.scene.shear ? sc.scene.shear->axial_strain_end : 0;
     }
     pool.push_back(&p);

@@ -14,6 +14,7 @@
 // Beyond one machine: --emit-jobs writes one self-contained shell command per variant
 // (OUT/jobs.txt, for GNU parallel or a Slurm array), --collect builds the same outputs
 // from what they wrote. The study file format is in docs/studies.md.
+#include <cstdint>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -42,12 +43,16 @@ struct Study {
   StudyKindName kind = StudyKindName::terzaghi;
   json base = json::object();
   std::vector<StudyCurve> curves;
+  // The realisations each variant runs at (the scene's `seed`, its specimen's packing);
+  // empty: once, at the scene's own seed. Kinds that run scenes only.
+  std::vector<std::int64_t> seeds;
 };
 
 struct StudyVariant {
-  std::string id;     // "c<curve>v<index>"
+  std::string id;     // "c<curve>v<index>", with seeds "c<curve>v<index>s<seed>"
   int curve = 0, index = 0;
-  std::string label;  // "cells_x=12 cells_y=24"
+  std::int64_t seed = 0;  // 0: the scene's own
+  std::string label;  // "cells_x=12 cells_y=24", with seeds " seed=2" after
 };
 
 // Reads and checks a study (every variant's parameters included). Throws SceneError.

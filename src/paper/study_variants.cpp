@@ -25,6 +25,12 @@ json variant_parameters(const Study& s, int c, int i, bool scene_settings) {
   return p;
 }
 
+json variant_parameters(const Study& s, const StudyVariant& v, bool scene_settings) {
+  json p = variant_parameters(s, v.curve, v.index, scene_settings);
+  if (v.seed > 0 && scene_settings) p["seed"] = v.seed;
+  return p;
+}
+
 std::string variant_dir(const std::string& out, const std::string& id) { return out + "/variants/" + id; }
 
 std::string study_scene_path(const Study& s) { return s.base.at("scene").get<std::string>(); }
@@ -47,17 +53,19 @@ LoadedScene variant_scene(const Study& s, const json& p, const std::string& spec
   return load_scene_file(study_scene_path(s), o);
 }
 
-std::string specimen_file(const std::string& out, int curve, bool per_curve) {
-  return per_curve ? out + "/specimen_c" + std::to_string(curve) + ".bin" : out + "/specimen.bin";
+std::string specimen_file(const std::string& out, const StudyVariant& v, bool per_curve) {
+  const std::string seed = v.seed > 0 ? "_s" + std::to_string(v.seed) : "";
+  return per_curve ? out + "/specimen_c" + std::to_string(v.curve) + seed + ".bin" : out + "/specimen" + seed + ".bin";
 }
 
-int ensure_specimen(const Study& s, const std::string& out, int curve, bool per_curve, std::ostream& log) {
-  const std::string file = specimen_file(out, curve, per_curve);
+int ensure_specimen(const Study& s, const std::string& out, const StudyVariant& v, bool per_curve, std::ostream& log) {
+  const std::string file = specimen_file(out, v, per_curve);
   if (fs::exists(file)) return kExitOk;
   json set = s.base.value("set", json::object());
   if (per_curve)
-    for (auto it = s.curves[std::size_t(curve)].with.begin(); it != s.curves[std::size_t(curve)].with.end(); ++it)
+    for (auto it = s.curves[std::size_t(v.curve)].with.begin(); it != s.curves[std::size_t(v.curve)].with.end(); ++it)
       set[it.key()] = it.value();
+  if (v.seed > 0) set["seed"] = v.seed;
   std::vector<std::string> o = scene_overrides(set);
   for (const char* k : {"shear=null", "fluid=null", "frames=null", "output.plots=false"}) o.push_back(k);
   o.push_back("specimen.file=" + json(file).dump());
@@ -74,14 +82,21 @@ int ensure_specimen(const Study& s, const std::string& out, int curve, bool per_
 
 std::optional<Summary> run_scene_variant(const Study& s, const StudyVariant& v, const json& p, const std::string& out,
                                          bool per_curve, std::ostream& log, json& r) {
-  const int prepared = ensure_specimen(s, out, v.curve, per_curve, log);
+  const int prepared = ensure_specimen(s, out, v, per_curve, log);
   if (prepared != kExitOk) {
     r["status"] = "failed";
     r["message"] = "preparing the shared specimen failed (exit " + std::to_string(prepared) + ")";
     return std::nullopt;
   }
+  const LoadedScene scene = variant_scene(s, p, fs::absolute(specimen_file(out, v, per_curve)).string());
+  Summary sum = run_variant_scene(scene, s, v, out, log, r);
+  r[summary_key(&Summary::sin_phi_peak)] = value_or_nan(sum.sin_phi_peak);
+  return sum;
+}
+
+Summary run_variant_scene(const LoadedScene& scene, const Study& s, const StudyVariant& v, const std::string& out,
+                          std::ostream& log, json& r) {
   const std::string dir = variant_dir(out, v.id);
-  const LoadedScene scene = variant_scene(s, p, fs::absolute(specimen_file(out, v.curve, per_curve)).string());
   RunOptions ro;
   ro.scene_file = study_scene_path(s);
   ro.out_dir = dir;
@@ -98,7 +113,6 @@ std::optional<Summary> run_scene_variant(const Study& s, const StudyVariant& v, 
   r["wall_time_s"] = value_or_nan(sum.shear_wall_time_s);
   r["dt_s"] = value_or_nan(sum.dt_s);
   r[summary_key(&Summary::steps)] = sum.steps.value_or(0);
-  r[summary_key(&Summary::sin_phi_peak)] = value_or_nan(sum.sin_phi_peak);
   return sum;
 }
 

@@ -21,6 +21,8 @@ namespace porebox {
 // The parameters of variant (curve c, index i) as one JSON object: base (or base.set,
 // for the kinds that run scenes), then the curve's `with`, then its values.
 json variant_parameters(const Study& s, int c, int i, bool scene_settings);
+// The same for a variant: with a seed of the study's `seeds`, its `seed` set too.
+json variant_parameters(const Study& s, const StudyVariant& v, bool scene_settings);
 
 // A case struct (TerzaghiCase, CollisionCase) read strictly from the parameters.
 template <class Case>
@@ -42,11 +44,15 @@ LoadedScene variant_scene(const Study& s, const json& p, const std::string& spec
 // wrote (the kind takes its numbers from it); none when the specimen failed.
 std::optional<Summary> run_scene_variant(const Study& s, const StudyVariant& v, const json& p, const std::string& out,
                                          bool per_curve, std::ostream& log, json& r);
-// The specimen file of a curve; prepared once, atomically (concurrent variants that find
-// it missing write the same bytes), from the base scene with its `set` and, when
-// `with_curve`, the curve's `with`.
-std::string specimen_file(const std::string& out, int curve, bool per_curve);
-int ensure_specimen(const Study& s, const std::string& out, int curve, bool per_curve, std::ostream& log);
+// The specimen file of a variant's curve (and seed); prepared once, atomically
+// (concurrent variants that find it missing write the same bytes), from the base scene
+// with its `set`, the seed and, when `per_curve`, the curve's `with`.
+std::string specimen_file(const std::string& out, const StudyVariant& v, bool per_curve);
+int ensure_specimen(const Study& s, const std::string& out, const StudyVariant& v, bool per_curve, std::ostream& log);
+// A variant's run of its scene into its directory: status, wall time, dt, steps into r;
+// the summary it wrote.
+Summary run_variant_scene(const LoadedScene& scene, const Study& s, const StudyVariant& v, const std::string& out,
+                          std::ostream& log, json& r);
 
 double number_or_nan(const json& r, const char* key);
 inline double number_or_nan(const json& r, const std::string& key) { return number_or_nan(r, key.c_str()); }

@@ -11,6 +11,7 @@
 
 #include "base/subprocess.h"
 #include "paper/report.h"
+#include "paper/study_variants.h"
 #include "scene/scene_fields.h"
 
 using namespace porebox;
@@ -248,6 +249,32 @@ TEST_CASE("study cyclic: a specimen per curve - cycles to liquefaction per CSR -
   CHECK(out.find("check: the denser specimen needs more cycles at the same CSR") != std::string::npos);
 }
 
+TEST_CASE("study seeds: every variant at every seed - its id, label, parameters and specimen file say which") {
+  const std::string dir = temp_dir("seeds");
+  const Study s = load_study(write(dir + "/s.json", std::string(R"({
+    "name": "seeds", "kind": "cyclic", "seeds": [4, 7],
+    "base": { "scene": ")") + POREBOX_SOURCE_DIR + R"(/scenes/cyclic/small.json" },
+    "curves": [ { "label": "a", "vary": { "shear.cyclic.csr": [0.2, 0.3] } } ] })"));
+  const std::vector<StudyVariant> vs = study_variants(s);
+  REQUIRE(vs.size() == 4);
+  CHECK(vs[0].id == "c0v0s4");
+  CHECK(vs[3].id == "c0v1s7");
+  CHECK(vs[3].label == "shear.cyclic.csr=0.3 seed=7");
+  CHECK(variant_parameters(s, vs[3], true)["seed"] == 7);
+  CHECK(variant_parameters(s, vs[3], true)["shear.cyclic.csr"] == 0.3);
+  CHECK(specimen_file("o", vs[0], true) == "o/specimen_c0_s4.bin");
+  CHECK(specimen_file("o", vs[1], true) == specimen_file("o", vs[0], true));  // one specimen per curve and seed
+  CHECK(specimen_file("o", vs[2], true) != specimen_file("o", vs[0], true));
+  // Without seeds: each variant once, at the scene's own seed.
+  const Study once = load_study(write(dir + "/o.json", std::string(R"({
+    "name": "once", "kind": "cyclic",
+    "base": { "scene": ")") + POREBOX_SOURCE_DIR + R"(/scenes/cyclic/small.json" },
+    "curves": [ { "label": "a", "vary": { "shear.cyclic.csr": [0.2] } } ] })"));
+  REQUIRE(study_variants(once).size() == 1);
+  CHECK(study_variants(once)[0].id == "c0v0");
+  CHECK_FALSE(variant_parameters(once, study_variants(once)[0], true).contains("seed"));
+}
+
 TEST_CASE("bad study files: exit 2 naming the file, the JSON path and what was expected") {
   const std::string dir = temp_dir("bad");
   struct Case {
@@ -268,6 +295,11 @@ TEST_CASE("bad study files: exit 2 naming the file, the JSON path and what was e
       {R"({"name": "x", "kind": "scene", "base": {"scene": "nowhere.json"}, "curves": [{"label": "a", "vary": {"time.safety": [0.1]}}]})",
        "nowhere.json"},
       {R"({"name": "x", "kind": "terzaghi", "curves": [)", "valid JSON"},
+      {R"({"name": "x", "kind": "terzaghi", "seeds": 3, "curves": [{"label": "a", "vary": {"cells_x": [2]}}]})", "/seeds"},
+      {R"({"name": "x", "kind": "scene", "seeds": [1, 1], "base": {"scene": "scenes/verify/undrained_small.json"}, "curves": [{"label": "a", "vary": {"time.safety": [0.1]}}]})",
+       "/seeds/1"},
+      {R"({"name": "x", "kind": "scene", "seeds": 0, "base": {"scene": "scenes/verify/undrained_small.json"}, "curves": [{"label": "a", "vary": {"time.safety": [0.1]}}]})",
+       "/seeds"},
   };
   int n = 0;
   for (const Case& c : cases) {
