@@ -15,10 +15,11 @@ namespace porebox {
 
 namespace {
 
+// Axial strain window of the smoothed curves (as the peak in summary.json).
 constexpr double kWindow = 0.005;
 // A margin of a criterion counts as holding (or failing) when it is this many of its
 // standard errors above (below) zero; between, the realisations cannot tell.
-constexpr double kSignificance = 2.0;  // axial strain window of the smoothed curves (as the peak in summary.json)
+constexpr double kSignificance = 2.0;  // standard errors
 
 double deg(double sin_phi) { return std::asin(std::clamp(sin_phi, -1.0, 1.0)) * 180.0 / kPi; }
 

@@ -146,6 +146,7 @@ const StudyKind& study_kind(StudyKindName kind) {
     case StudyKindName::two_disk: return two_disk_study();
     case StudyKindName::scene: return scene_study();
     case StudyKindName::cyclic: return cyclic_study();
+    case StudyKindName::critical_state: return critical_state_study();
   }
   return scene_study();
 }
@@ -202,6 +203,7 @@ int collect(const Study& s, const std::string& out, std::ostream& os, std::ostre
   write_file_atomic(out + "/study.csv", csv.str());
   const json checks = kind.checks(s, results);
   if (!checks.is_null()) j["checks"] = checks;
+  kind.add_to_study(s, results, j);
   write_file_atomic(out + "/study.json", j.dump(2) + "\n");
   const std::string note =
       write_and_plot(out, "study.gp", kind.plot(s, results));

@@ -6,6 +6,8 @@
 //              (study_scene.cpp)
 //   cyclic     a cyclic scene, a specimen per curve: cycles to liquefaction against CSR,
 //              and the sweep's own checks (study_cyclic.cpp)
+//   critical_state  monotonic shears across states, a specimen per preparation: the
+//              critical state line and its checks (study_critical_state.cpp)
 // The study (study.cpp) loads the file, runs the variants, and asks the kind what to
 // run, what to measure, what to draw and what to check.
 #include <iosfwd>
@@ -47,6 +49,8 @@ class StudyKind {
   // The kind's own checks in study.json (null: none), and their lines on the terminal.
   virtual json checks(const Study&, const std::vector<json>&) const { return nullptr; }
   virtual void print_checks(const json& /*checks*/, std::ostream& /*os*/) const {}
+  // What else the kind puts in study.json (a fit over the variants, means over seeds).
+  virtual void add_to_study(const Study&, const std::vector<json>& /*results*/, json& /*study*/) const {}
   // A variant's further figures on the terminal's line.
   virtual void describe(const json& /*r*/, std::ostream& /*os*/) const {}
   // Whether a running variant's progress is its series' axial strain (a monotonic shear).
@@ -60,5 +64,6 @@ const StudyKind& terzaghi_study();
 const StudyKind& two_disk_study();
 const StudyKind& scene_study();
 const StudyKind& cyclic_study();
+const StudyKind& critical_state_study();
 
 }  // namespace porebox

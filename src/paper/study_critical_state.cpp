@@ -1,0 +1,594 @@
+// Specimens across states sheared far: drained, constant-volume and coupled monotonic
+// tests of loose to dense specimens at several sigma3', each over the study's seeds.
+// Each variant's specimen is prepared once per preparation (density, sigma3', seed) and
+// shared by the tests that shear it; the critical state line is fitted to the tests'
+// end states, and the checks of docs/critical-state.md are decided on them, each a
+// margin against its standard error (as `reproduce --seeds` decides).
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <iomanip>
+#include <map>
+#include <ostream>
+#include <set>
+#include <sstream>
+
+#include "base/constants.h"
+#include "base/number_text.h"
+#include "observe/series_row.h"
+#include "paper/line_fit.h"
+#include "paper/study_kind.h"
+#include "paper/study_variants.h"
+#include "sim/preparation.h"
+
+namespace porebox {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kSignificance = 2.0;  // standard errors, as reproduce --seeds decides
+constexpr double kMSpread = 0.02;      // -, the families' M within this of each other (issue 26)
+constexpr double kFlowBrittleness = 0.5;  // -, I_B above which a specimen flows (static liquefaction)
+constexpr double kFlowRu = 0.9;        // -, u_max / sigma3' a flowing specimen reaches (ru toward 1)
+constexpr double kReferenceStress = 1e3;  // Pa: the line e = Gamma - lambda ln(p' / 1 kPa)
+
+// The summary keys a variant keeps (its end state and response), in study.csv's order.
+std::vector<const char*> kept_numbers() {
+  return {summary_key(&Summary::sigma3_Pa),
+          summary_key(&Summary::generation_friction),
+          summary_key(&Summary::void_ratio_initial),
+          summary_key(&Summary::sin_phi_critical),
+          summary_key(&Summary::sin_phi_contacts_critical),
+          summary_key(&Summary::mean_effective_stress_critical_Pa),
+          summary_key(&Summary::deviator_critical_Pa),
+          summary_key(&Summary::void_ratio_critical),
+          summary_key(&Summary::void_ratio_interior_critical),
+          summary_key(&Summary::void_ratio_band_final),
+          summary_key(&Summary::void_ratio_outside_band_final),
+          summary_key(&Summary::sin_phi_peak),
+          summary_key(&Summary::deviator_peak_Pa),
+          summary_key(&Summary::brittleness_index),
+          summary_key(&Summary::phase_transformation_strain),
+          summary_key(&Summary::deviator_min_after_peak_Pa),
+          summary_key(&Summary::mean_effective_stress_min_Pa),
+          summary_key(&Summary::pore_pressure_max_Pa),
+          summary_key(&Summary::pore_pressure_min_Pa),
+          summary_key(&Summary::dilatancy_rate_max),
+          summary_key(&Summary::dilatancy_angle_max_deg),
+          summary_key(&Summary::axial_strain_final)};
+}
+// The end state's keys (issue 26, item 2), given per test as mean and sd over seeds.
+std::vector<const char*> end_state_keys() {
+  return {summary_key(&Summary::sin_phi_critical), summary_key(&Summary::sin_phi_contacts_critical),
+          summary_key(&Summary::mean_effective_stress_critical_Pa), summary_key(&Summary::deviator_critical_Pa),
+          summary_key(&Summary::void_ratio_critical), summary_key(&Summary::void_ratio_interior_critical),
+          summary_key(&Summary::void_ratio_initial), summary_key(&Summary::sin_phi_peak),
+          summary_key(&Summary::brittleness_index), summary_key(&Summary::pore_pressure_max_Pa),
+          summary_key(&Summary::pore_pressure_min_Pa), summary_key(&Summary::dilatancy_angle_max_deg)};
+}
+
+const char* kStrainRate = "strain_rate";  // the variant's shear.strain_rate, 1/s
+const char* kReached = "critical_state_reached";
+
+// One completed variant's end state.
+struct State {
+  const json* r = nullptr;
+  int curve = 0, index = 0;
+  std::int64_t seed = 0;
+  std::string method;
+  double sigma3 = NAN, friction = NAN, rate = NAN, e0 = NAN;
+  double p = NAN, q = NAN, e = NAN;
+  bool base_rate = true;  // sheared at the study's usual rate (not a rate variant)
+  double num(const char* key) const { return number_or_nan(*r, key); }
+};
+
+std::vector<State> states_of(const std::vector<json>& results) {
+  std::vector<State> out;
+  std::map<double, int> rates;
+  for (const json& r : results) {
+    if (r.value("status", "") != "completed") continue;
+    State s;
+    s.r = &r;
+    s.curve = r["curve"].get<int>();
+    s.index = r["index"].get<int>();
+    s.seed = r.value("seed", std::int64_t(0));
+    s.method = r.value(summary_key(&Summary::method), "");
+    s.sigma3 = s.num(summary_key(&Summary::sigma3_Pa));
+    s.friction = s.num(summary_key(&Summary::generation_friction));
+    s.rate = s.num(kStrainRate);
+    s.e0 = s.num(summary_key(&Summary::void_ratio_initial));
+    s.p = s.num(summary_key(&Summary::mean_effective_stress_critical_Pa));
+    s.q = s.num(summary_key(&Summary::deviator_critical_Pa));
+    s.e = s.num(summary_key(&Summary::void_ratio_critical));
+    if (!(s.p > 0) || !std::isfinite(s.q) || !std::isfinite(s.e)) continue;
+    ++rates[s.rate];
+    out.push_back(s);
+  }
+  // The usual rate: the one most variants shear at; the others are rate variants.
+  double usual = NAN;
+  int most = 0;
+  for (const auto& [rate, n] : rates)
+    if (n > most) most = n, usual = rate;
+  for (State& s : out) s.base_rate = s.rate == usual;
+  return out;
+}
+
+std::vector<State> at_base_rate(const std::vector<State>& all) {
+  std::vector<State> out;
+  for (const State& s : all)
+    if (s.base_rate) out.push_back(s);
+  return out;
+}
+
+struct Csl {
+  LineFit line;  // e = a + b ln(p' / 1 kPa): Gamma = a, lambda = -b
+  LineFit m;     // q = M p'
+  double e_at(double p) const { return line.a + line.b * std::log(p / kReferenceStress); }
+};
+
+Csl fit_csl(const std::vector<State>& states) {
+  std::vector<double> lnp, e, p, q;
+  for (const State& s : states) {
+    lnp.push_back(std::log(s.p / kReferenceStress));
+    e.push_back(s.e);
+    p.push_back(s.p);
+    q.push_back(s.q);
+  }
+  return {fit_line(lnp, e), fit_through_origin(p, q)};
+}
+
+json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+// A check's verdict from its margin (positive: holds) and the margin's standard error.
+json verdict(const std::string& check, double margin, double se, const std::string& measured) {
+  const bool holds = std::isfinite(margin) && std::isfinite(se) && margin > kSignificance * se;
+  const bool fails = std::isfinite(margin) && std::isfinite(se) && margin < -kSignificance * se;
+  return {{"check", check},
+          {"margin", number(margin)},
+          {"standard_error", number(se)},
+          {"holds", holds},
+          {"verdict", holds ? "holds" : fails ? "does not hold" : "within noise"},
+          {"measured", measured}};
+}
+
+// The jackknife standard error over the seeds of a margin computed from the states.
+double jackknife(const std::vector<State>& states, const std::function<double(const std::vector<State>&)>& margin) {
+  std::set<std::int64_t> seeds;
+  for (const State& s : states) seeds.insert(s.seed);
+  if (seeds.size() < 2) return NAN;
+  std::vector<double> loo;
+  for (std::int64_t left_out : seeds) {
+    std::vector<State> rest;
+    for (const State& s : states)
+      if (s.seed != left_out) rest.push_back(s);
+    loo.push_back(margin(rest));
+  }
+  const double n = double(loo.size());
+  double m = 0, ss = 0;
+  for (double v : loo) m += v / n;
+  for (double v : loo) ss += (v - m) * (v - m);
+  return std::sqrt((n - 1) / n * ss);
+}
+
+std::string fmt(double v, int digits = 3) {
+  std::ostringstream o;
+  o << std::setprecision(digits) << v;
+  return o.str();
+}
+
+// Families: the methods the states were sheared by.
+std::vector<std::string> families(const std::vector<State>& states) {
+  std::vector<std::string> f;
+  for (const State& s : states)
+    if (std::find(f.begin(), f.end(), s.method) == f.end()) f.push_back(s.method);
+  return f;
+}
+
+double family_m(const std::vector<State>& states, const std::string& family) {
+  std::vector<double> p, q;
+  for (const State& s : states)
+    if (s.method == family) p.push_back(s.p), q.push_back(s.q);
+  return fit_through_origin(p, q).b;
+}
+
+json one_line_checks(const std::vector<State>& states, const Csl& csl) {
+  json out = json::array();
+  for (const std::string& f : families(states)) {
+    std::vector<double> residual;
+    for (const State& s : states)
+      if (s.method == f) residual.push_back(s.e - csl.e_at(s.p));
+    const Spread r = spread(residual);
+    // Within its standard error: the margin is kSignificance se - |offset|, whose own
+    // error is se (the offset's).
+    json c = verdict("the " + f + " end states lie on the one line: mean offset of e within its standard error",
+                     kSignificance * r.se - std::fabs(r.mean), r.se,
+                     "offset " + fmt(r.mean) + " +- " + fmt(r.se) + " over " + std::to_string(r.n) + " tests");
+    c["family"] = f;
+    c["offset"] = number(r.mean);
+    c["offset_se"] = number(r.se);
+    c["within_one_se"] = std::isfinite(r.se) && std::fabs(r.mean) <= r.se;
+    out.push_back(c);
+  }
+  auto m_margin = [](const std::vector<State>& ss) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (const std::string& f : families(ss)) {
+      const double m = family_m(ss, f);
+      lo = std::min(lo, m);
+      hi = std::max(hi, m);
+    }
+    return kMSpread - (hi - lo);
+  };
+  std::string measured;
+  json per = json::object();
+  for (const std::string& f : families(states)) {
+    per[f] = number(family_m(states, f));
+    measured += (measured.empty() ? "" : ", ") + f + " " + fmt(family_m(states, f));
+  }
+  json c = verdict("M of each family within 0.02 of the others", m_margin(states), jackknife(states, m_margin),
+                   "M: " + measured);
+  c["M_by_family"] = per;
+  out.push_back(c);
+  return out;
+}
+
+json m_pressure_check(const std::vector<State>& states) {
+  std::vector<double> lnp, m;
+  for (const State& s : states) lnp.push_back(std::log(s.p / kReferenceStress)), m.push_back(s.q / s.p);
+  const LineFit f = fit_line(lnp, m);
+  json c = verdict("M independent of p': the slope of q/p' on ln p' within noise of zero",
+                   kSignificance * f.b_se - std::fabs(f.b), f.b_se,
+                   "d(q/p')/d ln p' = " + fmt(f.b) + " +- " + fmt(f.b_se));
+  c["slope"] = number(f.b);
+  c["slope_se"] = number(f.b_se);
+  return c;
+}
+
+// The states' mean of key over those that pass `keep`, with its standard error.
+Spread mean_of(const std::vector<State>& states, const std::function<bool(const State&)>& keep,
+               const std::function<double(const State&)>& value) {
+  std::vector<double> v;
+  for (const State& s : states)
+    if (keep(s) && std::isfinite(value(s))) v.push_back(value(s));
+  return spread(v);
+}
+
+json undrained_checks(const std::vector<State>& states, const Csl& csl) {
+  json out = json::array();
+  const bool any_undrained = std::any_of(states.begin(), states.end(), [](const State& s) { return s.method != "drained"; });
+  if (!any_undrained) return out;
+  // Loosest and densest undrained specimens by their initial state parameter.
+  double lo = INFINITY, hi = -INFINITY;
+  auto psi0 = [&](const State& s) { return s.e0 - csl.e_at(s.sigma3); };
+  for (const State& s : states)
+    if (s.method != "drained") lo = std::min(lo, s.friction), hi = std::max(hi, s.friction);
+  auto loose = [&](const State& s) { return s.method != "drained" && s.friction == hi; };
+  auto dense = [&](const State& s) { return s.method != "drained" && s.friction == lo; };
+  const Spread ib = mean_of(states, loose, [](const State& s) { return s.num(summary_key(&Summary::brittleness_index)); });
+  out.push_back(verdict("loose undrained specimens flow: brittleness index above 0.5", ib.mean - kFlowBrittleness, ib.se,
+                        "I_B " + fmt(ib.mean) + " +- " + fmt(ib.se) + " (generation friction " + fmt(hi) + ")"));
+  const Spread ru = mean_of(states, loose, [](const State& s) {
+    return s.num(summary_key(&Summary::pore_pressure_max_Pa)) / s.sigma3;
+  });
+  out.push_back(verdict("loose undrained specimens: u_max / sigma3' toward 1 (above 0.9)", ru.mean - kFlowRu, ru.se,
+                        "u_max / sigma3' " + fmt(ru.mean) + " +- " + fmt(ru.se)));
+  const Spread umin = mean_of(states, dense, [](const State& s) {
+    return -s.num(summary_key(&Summary::pore_pressure_min_Pa)) / s.sigma3;
+  });
+  out.push_back(verdict("dense undrained specimens dilate: u turns negative", umin.mean, umin.se,
+                        "-u_min / sigma3' " + fmt(umin.mean) + " +- " + fmt(umin.se) + " (generation friction " + fmt(lo) + ")"));
+  const Spread climb = mean_of(states, dense, [](const State& s) { return s.p / s.sigma3 - 1.0; });
+  out.push_back(verdict("dense undrained specimens: p' climbs above sigma3' toward the line", climb.mean, climb.se,
+                        "p'_cs / sigma3' - 1 = " + fmt(climb.mean) + " +- " + fmt(climb.se)));
+  std::vector<double> x, y;
+  for (const State& s : states)
+    if (s.method != "drained") x.push_back(psi0(s)), y.push_back(s.num(summary_key(&Summary::brittleness_index)));
+  const LineFit t = fit_line(x, y);
+  json c = verdict("the transition: brittleness rises with the initial state parameter psi_0", t.b, t.b_se,
+                   "dI_B/dpsi_0 = " + fmt(t.b) + " +- " + fmt(t.b_se));
+  c["slope"] = number(t.b);
+  c["slope_se"] = number(t.b_se);
+  out.push_back(c);
+  return out;
+}
+
+double deg(double s) { return std::asin(std::clamp(s, -1.0, 1.0)) * 180.0 / kPi; }
+
+json dilatancy_check(const std::vector<State>& states, const Csl& csl) {
+  const double phi_cs = deg(0.5 * csl.m.b);  // M = 2 sin phi_cs in plane strain
+  std::vector<double> x, y;
+  for (const State& s : states) {
+    if (s.method != "drained") continue;
+    const double psi = s.num(summary_key(&Summary::dilatancy_angle_max_deg));
+    const double peak = s.num(summary_key(&Summary::sin_phi_peak));
+    if (std::isfinite(psi) && std::isfinite(peak)) x.push_back(psi), y.push_back(deg(peak) - phi_cs);
+  }
+  const LineFit f = fit_line(x, y);
+  json c = verdict("stress-dilatancy: phi_peak - phi_cs grows with the peak dilatancy angle (drained)", f.b, f.b_se,
+                   "slope " + fmt(f.b) + " +- " + fmt(f.b_se) + " (Bolton 1986: 0.8 in plane strain), phi_cs " +
+                       fmt(phi_cs) + " deg");
+  c["slope"] = number(f.b);
+  c["slope_se"] = number(f.b_se);
+  c["intercept_deg"] = number(f.a);
+  c["phi_cs_deg"] = number(phi_cs);
+  return c;
+}
+
+// Each rate variant against the same test at the usual rate (same method, density,
+// sigma3', seed): the change of sin phi'_cs and of e's offset from the line, against
+// the usual tests' seed-to-seed spread.
+json rate_checks(const std::vector<State>& all, const Csl& csl) {
+  json out = json::array();
+  std::set<std::pair<int, int>> tests;
+  for (const State& s : all)
+    if (!s.base_rate) tests.insert({s.curve, s.index});
+  for (const auto& [curve, index] : tests) {
+    std::vector<double> d_sin, d_e, base_sin, base_e;
+    std::string label;
+    for (const State& slow : all) {
+      if (slow.base_rate || slow.curve != curve || slow.index != index) continue;
+      for (const State& s : all)
+        if (s.base_rate && s.method == slow.method && s.friction == slow.friction && s.sigma3 == slow.sigma3 &&
+            s.seed == slow.seed) {
+          const char* k = summary_key(&Summary::sin_phi_critical);
+          d_sin.push_back(slow.num(k) - s.num(k));
+          d_e.push_back((slow.e - csl.e_at(slow.p)) - (s.e - csl.e_at(s.p)));
+          base_sin.push_back(s.num(k));
+          base_e.push_back(s.e - csl.e_at(s.p));
+          label = slow.method + ", generation friction " + fmt(slow.friction) + ", sigma3' " + fmt(slow.sigma3 / 1e3) +
+                  " kPa, rate " + fmt(slow.rate) + "/s";
+        }
+    }
+    if (d_sin.empty()) continue;
+    const Spread ds = spread(d_sin), de = spread(d_e), bs = spread(base_sin), be = spread(base_e);
+    out.push_back(verdict("halving the rate moves sin phi'_cs by less than the seed spread (" + label + ")",
+                          bs.sd - std::fabs(ds.mean), ds.se,
+                          "change " + fmt(ds.mean) + " +- " + fmt(ds.se) + ", seed sd " + fmt(bs.sd)));
+    out.push_back(verdict("halving the rate moves e's offset from the line by less than the seed spread (" + label + ")",
+                          be.sd - std::fabs(de.mean), de.se,
+                          "change " + fmt(de.mean) + " +- " + fmt(de.se) + ", seed sd " + fmt(be.sd)));
+  }
+  return out;
+}
+
+class CriticalStateStudy : public StudyKind {
+ public:
+  const std::vector<Measure>& measures() const override {
+    static const std::vector<Measure> none;  // end states, not errors
+    return none;
+  }
+  std::vector<std::string> extras() const override {
+    std::vector<std::string> x = {summary_key(&Summary::steps), kStrainRate};
+    for (const char* k : kept_numbers()) x.push_back(k);
+    return x;
+  }
+  bool runs_scenes() const override { return true; }
+  bool progress_by_strain() const override { return true; }
+  void check(const Study& s, const json& p, const std::string& path) const override {
+    LoadedScene scene;
+    try {
+      scene = variant_scene(s, p, "");
+    } catch (const SceneError& e) {
+      study_error(s.file, path, "settings the scene accepts (" + std::string(e.what()) + ")");
+    }
+    const Scene& sc = scene.scene;
+    if (!sc.shear || sc.shear->cyclic)
+      study_error(s.file, path, "a monotonic shear (a critical state study shears to shear.axial_strain_end)");
+    if (sc.shear->axial_strain_end < sc.shear->critical_state.window)
+      study_error(s.file, path, "shear.axial_strain_end at least shear.critical_state.window (" +
+                                    format_number(sc.shear->critical_state.window) + ")");
+  }
+  // The variant's specimen: one file per preparation in OUT/specimens, named by a hash
+  // of its preparation settings, so the tests of one density, sigma3' and seed share it.
+  void run(const Study& s, const StudyVariant& v, const json& p, const std::string& out, std::ostream& log,
+           json& r) const override {
+    const LoadedScene bare = variant_scene(s, p, "");
+    json q = p;
+    q["specimen.file"] = fs::absolute(out + "/specimens/" + preparation_hash(bare.scene) + ".specimen").string();
+    q["specimen.same_preparation"] = true;
+    const LoadedScene scene = variant_scene(s, q, "");
+    const Summary sum = run_variant_scene(scene, s, v, out, log, r);
+    const json j = summary_json(sum);
+    for (const char* k : kept_numbers()) r[k] = j.contains(k) ? j[k] : json(nullptr);
+    r[summary_key(&Summary::method)] = sum.method.value_or("");
+    r[kReached] = sum.critical_state_reached.value_or(false);
+    r[summary_key(&Summary::critical_state_window)] = j.value(summary_key(&Summary::critical_state_window), json(nullptr));
+    r[kStrainRate] = scene.scene.shear->strain_rate;
+  }
+  std::string plot(const Study& s, const std::vector<json>& results) const override;
+  json checks(const Study& s, const std::vector<json>& results) const override;
+  void add_to_study(const Study& s, const std::vector<json>& results, json& j) const override;
+  void print_checks(const json& checks, std::ostream& os) const override {
+    for (const json& c : checks)
+      os << "  check: " << c["check"].get<std::string>() << ": " << c["verdict"].get<std::string>() << " ("
+         << c["measured"].get<std::string>() << ")\n";
+  }
+  void describe(const json& r, std::ostream& os) const override {
+    const double e = number_or_nan(r, summary_key(&Summary::void_ratio_critical));
+    const double p = number_or_nan(r, summary_key(&Summary::mean_effective_stress_critical_Pa));
+    const double sp = number_or_nan(r, summary_key(&Summary::sin_phi_critical));
+    if (std::isfinite(e))
+      os << "  e_cs " << fmt(e, 4) << " p'_cs " << fmt(p / 1e3) << " kPa sin phi'_cs " << fmt(sp)
+         << (r.value(kReached, false) ? "" : " (not steady)");
+  }
+
+ private:
+  static std::string preparation_hash(const Scene& scene) {
+    std::uint64_t h = 1469598103934665603ULL;  // FNV-1a
+    for (unsigned char c : preparation_key(scene)) h = (h ^ c) * 1099511628211ULL;
+    std::ostringstream o;
+    o << std::hex << std::setw(16) << std::setfill('0') << h;
+    return o.str();
+  }
+};
+
+json CriticalStateStudy::checks(const Study&, const std::vector<json>& results) const {
+  const std::vector<State> all = states_of(results);
+  const std::vector<State> base = at_base_rate(all);
+  json out = json::array();
+  if (base.size() < 3) return out;
+  const Csl csl = fit_csl(base);
+  for (const json& c : one_line_checks(base, csl)) out.push_back(c);
+  out.push_back(m_pressure_check(base));
+  for (const json& c : undrained_checks(base, csl)) out.push_back(c);
+  out.push_back(dilatancy_check(base, csl));
+  for (const json& c : rate_checks(all, csl)) out.push_back(c);
+  return out;
+}
+
+// study.json's csl (the line and M with their standard errors) and each test's end
+// state as mean and sd over its seeds.
+void CriticalStateStudy::add_to_study(const Study& s, const std::vector<json>& results, json& j) const {
+  const std::vector<State> all = states_of(results);
+  const std::vector<State> base = at_base_rate(all);
+  const Csl csl = fit_csl(base);
+  int reached = 0;
+  for (const State& st : base) reached += st.r->value(kReached, false);
+  j["csl"] = {{"gamma", number(csl.line.a)},
+              {"gamma_se", number(csl.line.a_se)},
+              {"lambda", number(-csl.line.b)},
+              {"lambda_se", number(csl.line.b_se)},
+              {"M", number(csl.m.b)},
+              {"M_se", number(csl.m.b_se)},
+              {"sin_phi_cs", number(0.5 * csl.m.b)},
+              {"scatter_e", number(csl.line.scatter)},
+              {"tests", base.size()},
+              {"tests_steady", reached},
+              {"line", "e = gamma - lambda ln(p' / 1 kPa), q = M p' (plane strain: M = 2 sin phi'_cs)"}};
+  json tests = json::array();
+  std::set<std::pair<int, int>> seen;
+  for (const StudyVariant& v : study_variants(s)) {
+    if (!seen.insert({v.curve, v.index}).second) continue;
+    json t;
+    t["curve"] = s.curves[std::size_t(v.curve)].label;
+    t["test"] = "c" + std::to_string(v.curve) + "v" + std::to_string(v.index);
+    std::string label = v.label;
+    const std::size_t cut = label.find(" seed=");
+    t["label"] = cut == std::string::npos ? label : label.substr(0, cut);
+    int n = 0, steady = 0;
+    std::vector<const State*> mine;
+    for (const State& st : all)
+      if (st.curve == v.curve && st.index == v.index) mine.push_back(&st), ++n, steady += st.r->value(kReached, false);
+    t["seeds_completed"] = n;
+    t["seeds_steady"] = steady;
+    json mean = json::object(), sd = json::object();
+    for (const char* k : end_state_keys()) {
+      std::vector<double> x;
+      for (const State* st : mine)
+        if (std::isfinite(st->num(k))) x.push_back(st->num(k));
+      const Spread sp = spread(x);
+      mean[k] = number(sp.mean);
+      sd[k] = number(sp.sd);
+    }
+    std::vector<double> psi;
+    for (const State* st : mine) psi.push_back(st->e0 - csl.e_at(st->sigma3));
+    mean["state_parameter_initial"] = number(spread(psi).mean);
+    sd["state_parameter_initial"] = number(spread(psi).sd);
+    if (!mine.empty()) t["method"] = mine.front()->method;
+    t["mean"] = mean;
+    t["sd"] = sd;
+    tests.push_back(t);
+  }
+  j["end_states"] = tests;
+}
+
+// Figures (study.png, six panels): e against ln p' (the paths, their end states, the
+// line with a band of twice its scatter); q against p' with the M line; drained peak
+// sin phi' against the largest dilatancy rate; phi_peak - phi_cs against the peak
+// dilatancy angle with its fitted line; brittleness and peak sin phi' against psi_0.
+std::string CriticalStateStudy::plot(const Study& s, const std::vector<json>& results) const {
+  const std::vector<State> all = states_of(results);
+  const std::vector<State> base = at_base_rate(all);
+  const Csl csl = fit_csl(base);
+  const std::vector<std::string> fams = families(base);
+  auto colour = [&](const std::string& f) {
+    return int(std::find(fams.begin(), fams.end(), f) - fams.begin()) + 1;
+  };
+  const std::string s1 = series_column(&SeriesRow::sigma1_eff), s3 = series_column(&SeriesRow::sigma3_eff);
+  const std::string ev = series_column(&SeriesRow::void_ratio), qv = series_column(&SeriesRow::deviator);
+  const std::string p_expr = "(0.5*(column(\"" + s1 + "\")+column(\"" + s3 + "\"))/1000)";
+  std::ostringstream g;
+  g << std::setprecision(8);
+  g << "# porebox study " << s.name << ": the critical state across states.\n"
+    << "set terminal pngcairo noenhanced size 1500,950 font ',9'\nset output 'study.png'\n"
+    << "set datafile separator ','\nset grid\nset key top right font ',8'\n";
+  // The end states by family, inline.
+  for (const std::string& f : fams) {
+    g << "$end_" << colour(f) << " << EOD\n";
+    for (const State& st : base)
+      if (st.method == f)
+        g << st.p / 1e3 << "," << st.e << "," << st.q / 1e3 << "," << st.e0 - csl.e_at(st.sigma3) << ","
+          << number_or_nan(*st.r, summary_key(&Summary::brittleness_index)) << ","
+          << number_or_nan(*st.r, summary_key(&Summary::sin_phi_peak)) << ","
+          << number_or_nan(*st.r, summary_key(&Summary::dilatancy_rate_max)) << ","
+          << number_or_nan(*st.r, summary_key(&Summary::dilatancy_angle_max_deg)) << ","
+          << number_or_nan(*st.r, summary_key(&Summary::sin_phi_critical)) << "\n";
+    g << "EOD\n";
+  }
+  auto paths = [&](const std::string& x, const std::string& y) {
+    std::ostringstream o;
+    for (const State& st : base)
+      o << (o.tellp() > 0 ? ", \\\n     " : "plot ") << "'variants/" << st.r->at("id").get<std::string>()
+        << "/series.csv' using " << x << ":" << y << " every 50 with lines lw 0.5 lc " << colour(st.method)
+        << " notitle";
+    return o.str();
+  };
+  const double gamma = csl.line.a, lambda = -csl.line.b, band = 2 * csl.line.scatter, m = csl.m.b;
+  g << "set multiplot layout 2,3 title " << json("porebox study " + s.name + ": CSL e = " + fmt(gamma, 4) + " - " +
+                                                  fmt(lambda, 3) + " ln(p'/1 kPa), M = " + fmt(m, 3)).dump() << "\n";
+  g << "set title 'e against ln p (paths, end states, the line +- 2 scatter)'\nset xlabel 'ln(p'' / 1 kPa)'\nset ylabel 'void ratio e'\n";
+  g << paths("(log" + p_expr + ")", "(column(\"" + ev + "\"))");
+  for (const std::string& f : fams)
+    g << ", $end_" << colour(f) << " using (log($1)):2 with points pt 7 ps 1.3 lc " << colour(f) << " title " << json(f).dump();
+  g << ", " << gamma << " - " << lambda << "*x with lines lw 2 lc 'black' title 'CSL', " << gamma << " - " << lambda
+    << "*x + " << band << " with lines dt 2 lc 'black' notitle, " << gamma << " - " << lambda << "*x - " << band
+    << " with lines dt 2 lc 'black' notitle\n";
+  g << "set title 'q against p (paths, end states, q = M p)'\nset xlabel 'p'' (kPa)'\nset ylabel 'q (kPa)'\n";
+  g << paths(p_expr, "(column(\"" + qv + "\")/1000)");
+  for (const std::string& f : fams)
+    g << ", $end_" << colour(f) << " using 1:3 with points pt 7 ps 1.3 lc " << colour(f) << " title " << json(f).dump();
+  g << ", " << m << "*x with lines lw 2 lc 'black' title 'M line'\n";
+  g << "set title 'drained: peak sin phi against the largest dilatancy rate (open: sin phi_cs at d = 0)'\n"
+    << "set xlabel '-d eps_v / d eps_1 (largest)'\nset ylabel 'sin phi'''\n";
+  if (std::find(fams.begin(), fams.end(), "drained") != fams.end()) {
+    const int c = colour("drained");
+    g << "plot $end_" << c << " using 7:6 with points pt 7 ps 1.3 lc " << c << " title 'peak', $end_" << c
+      << " using (0):9 with points pt 6 ps 1.3 lc " << c << " title 'critical'\n";
+    g << "set title 'drained: phi_peak - phi_cs against the peak dilatancy angle'\n"
+      << "set xlabel 'psi_max (deg)'\nset ylabel 'phi_peak - phi_cs (deg)'\n";
+    const json d = dilatancy_check(base, csl);
+    g << "plot $end_" << c << " using 8:(asin($6)*180/pi - " << d["phi_cs_deg"].get<double>()
+      << ") with points pt 7 ps 1.3 lc " << c << " title 'tests'";
+    if (d["slope"].is_number())
+      g << ", " << d["intercept_deg"].get<double>() << " + " << d["slope"].get<double>()
+        << "*x with lines lw 2 lc 'black' title " << json("fit, slope " + fmt(d["slope"].get<double>())).dump();
+    g << ", 0.8*x with lines dt 2 lc 'gray' title 'Bolton 0.8'\n";
+  } else {
+    g << "set multiplot next\nset multiplot next\n";
+  }
+  g << "set title 'undrained: brittleness against the initial state parameter'\nset xlabel 'psi_0 = e_0 - e_cs(sigma3)'\n"
+    << "set ylabel 'brittleness index I_B'\n";
+  std::ostringstream under;
+  for (const std::string& f : fams)
+    if (f != "drained")
+      under << (under.tellp() > 0 ? ", " : "plot ") << "$end_" << colour(f) << " using 4:5 with points pt 7 ps 1.3 lc "
+            << colour(f) << " title " << json(f).dump();
+  g << (under.tellp() > 0 ? under.str() : std::string("plot [0:1][0:1] NaN notitle")) << "\n";
+  g << "set title 'peak sin phi against the initial state parameter'\nset xlabel 'psi_0'\nset ylabel 'sin phi'' peak'\n";
+  std::ostringstream peak;
+  for (const std::string& f : fams)
+    peak << (peak.tellp() > 0 ? ", " : "plot ") << "$end_" << colour(f) << " using 4:6 with points pt 7 ps 1.3 lc "
+         << colour(f) << " title " << json(f).dump();
+  g << peak.str() << "\nunset multiplot\n";
+  return g.str();
+}
+
+}  // namespace
+
+const StudyKind& critical_state_study() {
+  static const CriticalStateStudy k;
+  return k;
+}
+
+}  // namespace porebox
