@@ -233,6 +233,50 @@ json one_line_checks(const std::vector<State>& states, const Csl& csl) {
   return out;
 }
 
+// The skeleton's own M: 2 sin phi' of the grains' contact stress (what no boundary
+// effect reaches), per state.
+double m_contacts(const State& s) { return 2.0 * s.num(summary_key(&Summary::sin_phi_contacts_critical)); }
+
+double family_m_contacts(const std::vector<State>& states, const std::string& family) {
+  std::vector<double> m;
+  for (const State& s : states)
+    if (s.method == family && std::isfinite(m_contacts(s))) m.push_back(m_contacts(s));
+  return spread(m).mean;
+}
+
+// The same two checks on the grains' own M: within 0.02 across families, and against p'.
+json contacts_checks(const std::vector<State>& states) {
+  json out = json::array();
+  auto margin = [](const std::vector<State>& ss) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (const std::string& f : families(ss)) {
+      lo = std::min(lo, family_m_contacts(ss, f));
+      hi = std::max(hi, family_m_contacts(ss, f));
+    }
+    return kMSpread - (hi - lo);
+  };
+  std::string measured;
+  json per = json::object();
+  for (const std::string& f : families(states)) {
+    per[f] = number(family_m_contacts(states, f));
+    measured += (measured.empty() ? "" : ", ") + f + " " + fmt(family_m_contacts(states, f));
+  }
+  json c = verdict("M by the grains' contact stress (2 sin_phi_contacts_critical) of each family within 0.02 of the others",
+                   margin(states), jackknife(states, margin), "M by the contacts: " + measured);
+  c["M_by_family"] = per;
+  out.push_back(c);
+  std::vector<double> lnp, m;
+  for (const State& s : states)
+    if (std::isfinite(m_contacts(s))) lnp.push_back(std::log(s.p / kReferenceStress)), m.push_back(m_contacts(s));
+  const LineFit f = fit_line(lnp, m);
+  json d = verdict("M by the grains' contact stress independent of p': its slope on ln p' within noise of zero",
+                   kSignificance * f.b_se - std::fabs(f.b), f.b_se, "dM/d ln p' = " + fmt(f.b) + " +- " + fmt(f.b_se));
+  d["slope"] = number(f.b);
+  d["slope_se"] = number(f.b_se);
+  out.push_back(d);
+  return out;
+}
+
 json m_pressure_check(const std::vector<State>& states) {
   std::vector<double> lnp, m;
   for (const State& s : states) lnp.push_back(std::log(s.p / kReferenceStress)), m.push_back(s.q / s.p);
@@ -431,6 +475,7 @@ json CriticalStateStudy::checks(const Study&, const std::vector<json>& results) 
   const Csl csl = fit_csl(base);
   for (const json& c : one_line_checks(base, csl)) out.push_back(c);
   out.push_back(m_pressure_check(base));
+  for (const json& c : contacts_checks(base)) out.push_back(c);
   for (const json& c : undrained_checks(base, csl)) out.push_back(c);
   out.push_back(dilatancy_check(base, csl));
   for (const json& c : rate_checks(all, csl)) out.push_back(c);
@@ -444,7 +489,12 @@ void CriticalStateStudy::add_to_study(const Study& s, const std::vector<json>& r
   const std::vector<State> base = at_base_rate(all);
   const Csl csl = fit_csl(base);
   int reached = 0;
-  for (const State& st : base) reached += st.r->value(kReached, false);
+  std::vector<double> mcs;
+  for (const State& st : base) {
+    reached += st.r->value(kReached, false);
+    if (std::isfinite(m_contacts(st))) mcs.push_back(m_contacts(st));
+  }
+  const Spread mc = spread(mcs);
   j["csl"] = {{"gamma", number(csl.line.a)},
               {"gamma_se", number(csl.line.a_se)},
               {"lambda", number(-csl.line.b)},
@@ -452,10 +502,13 @@ void CriticalStateStudy::add_to_study(const Study& s, const std::vector<json>& r
               {"M", number(csl.m.b)},
               {"M_se", number(csl.m.b_se)},
               {"sin_phi_cs", number(0.5 * csl.m.b)},
+              {"M_contacts", number(mc.mean)},
+              {"M_contacts_se", number(mc.se)},
               {"scatter_e", number(csl.line.scatter)},
               {"tests", base.size()},
               {"tests_steady", reached},
-              {"line", "e = gamma - lambda ln(p' / 1 kPa), q = M p' (plane strain: M = 2 sin phi'_cs)"}};
+              {"line", "e = gamma - lambda ln(p' / 1 kPa), q = M p' (plane strain: M = 2 sin phi'_cs); M_contacts: "
+                       "the mean over the tests of 2 sin_phi_contacts_critical, the grains' own"}};
   json tests = json::array();
   std::set<std::pair<int, int>> seen;
   for (const StudyVariant& v : study_variants(s)) {

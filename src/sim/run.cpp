@@ -136,11 +136,28 @@ std::string headline(const Scene& scene, const Summary& s, const std::string& di
   h << std::fixed;
   h << "porebox: " << scene.name << " " << s.status.value_or("done") << " in " << std::setprecision(1)
     << value_or_nan(s.wall_time_s) << " s; outputs in " << dir << "\n";
-  if (s.sin_phi_peak)
+  if (s.sin_phi_peak && std::isfinite(*s.sin_phi_peak)) {
     h << "  sin phi' peak " << std::setprecision(3) << *s.sin_phi_peak << " at " << std::setprecision(2)
-      << 100 * value_or_nan(s.axial_strain_at_peak) << "% axial strain, " << std::setprecision(3)
-      << value_or_nan(s.sin_phi_final) << " at the end (" << std::setprecision(2)
-      << 100 * value_or_nan(s.axial_strain_final) << "%)\n";
+      << 100 * value_or_nan(s.axial_strain_at_peak) << "% axial strain, ";
+    if (std::isfinite(value_or_nan(s.sin_phi_final))) h << std::setprecision(3) << *s.sin_phi_final;
+    else h << "not read";
+    h << " at the end (" << std::setprecision(2) << 100 * value_or_nan(s.axial_strain_final) << "%)\n";
+  } else if (s.sin_phi_peak) {
+    h << "  sin phi' not read: p' below " << std::setprecision(1) << value_or_nan(s.sin_phi_min_mean_stress_Pa) / 1e3
+      << " kPa at every row\n";
+  }
+  if (s.sin_phi_rows_below && *s.sin_phi_rows_below > 0)
+    h << "  (" << *s.sin_phi_rows_below << " rows with p' below " << std::setprecision(1)
+      << value_or_nan(s.sin_phi_min_mean_stress_Pa) / 1e3 << " kPa left out of sin phi')\n";
+  if (s.brittleness_index)
+    h << "  undrained: brittleness index " << std::setprecision(2) << value_or_nan(s.brittleness_index)
+      << ", least p' " << std::setprecision(1) << value_or_nan(s.mean_effective_stress_min_Pa) / 1e3 << " kPa\n";
+  if (s.critical_state_window && s.critical_state_window->size() == 2 && std::isfinite((*s.critical_state_window)[0]))
+    h << "  " << (s.critical_state_reached.value_or(false) ? "critical state over " : "end state (not steady) over ")
+      << std::setprecision(1) << 100 * (*s.critical_state_window)[0] << "-" << 100 * (*s.critical_state_window)[1]
+      << "%: sin phi' " << std::setprecision(3) << value_or_nan(s.sin_phi_critical) << ", p' " << std::setprecision(1)
+      << value_or_nan(s.mean_effective_stress_critical_Pa) / 1e3 << " kPa, e " << std::setprecision(4)
+      << value_or_nan(s.void_ratio_critical) << "\n";
   if (s.cyclic_control) {
     auto cycles = [&](const std::optional<double>& n) {
       std::ostringstream c;
