@@ -11,6 +11,7 @@ endif()
 option(POREBOX_TESTS "Build the doctest unit tests" ON)
 option(POREBOX_FUZZ "Build the libFuzzer targets (clang; tests/fuzz/run)" OFF)
 option(POREBOX_WERROR "Warnings are errors (CI)" OFF)
+option(POREBOX_PYTHON "Build the Python package (pybind11; docs/python.md)" ON)
 
 # The warning flags of every porebox target: the rooms, the tests, the benchmarks.
 set(POREBOX_WARNINGS -Wall -Wextra -Wpedantic)
@@ -24,7 +25,20 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 
+if(POREBOX_PYTHON)
+  # Debian's python3, the one with numpy and pytest (another python3 may come first on PATH).
+  if(NOT DEFINED PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(PYTHON_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(pybind11 CONFIG REQUIRED)
+  # The rooms go into the Python module too, a shared object.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 add_subdirectory(src)
+if(POREBOX_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(POREBOX_TESTS)
   enable_testing()

@@ -1,0 +1,13 @@
+# The Python package: python/porebox (pure Python) and its C++ side _porebox, linked
+# with the same room libraries as the command line. Both land in build/python/porebox,
+# which tools/bootstrap puts on Debian python3's path (a .pth file).
+add_library(_porebox MODULE module.cpp)
+target_link_libraries(_porebox PRIVATE porebox_app pybind11::module)
+target_compile_options(_porebox PRIVATE ${POREBOX_WARNINGS})
+set_target_properties(_porebox PROPERTIES PREFIX "" SUFFIX "${PYTHON_MODULE_EXTENSION}"
+                      LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/python/porebox")
+file(GLOB _porebox_py CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/porebox/*.py")
+foreach(f ${_porebox_py})
+  get_filename_component(n ${f} NAME)
+  configure_file(${f} "${CMAKE_BINARY_DIR}/python/porebox/${n}" COPYONLY)
+endforeach()

@@ -1,0 +1,72 @@
+// porebox's C++ side for Python (the `porebox` package, python/porebox/__init__.py):
+// scenes resolved and runs made by the same functions the command line calls, so a run
+// through Python writes the same files. Text in, text out: the package turns JSON into
+// dicts and the series into numpy arrays.
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <csignal>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "base/version.h"
+#include "scene/scene_load.h"
+#include "sim/run.h"
+
+namespace py = pybind11;
+using namespace porebox;
+
+namespace {
+
+// Python's own SIGINT and SIGTERM handlers, kept while a run installs porebox's (which
+// stop it after the current step, with its outputs and a checkpoint while shearing).
+struct SignalsKept {
+  struct sigaction interrupt {}, terminate {};
+  SignalsKept() {
+    sigaction(SIGINT, nullptr, &interrupt);
+    sigaction(SIGTERM, nullptr, &terminate);
+  }
+  ~SignalsKept() {
+    sigaction(SIGINT, &interrupt, nullptr);
+    sigaction(SIGTERM, &terminate, nullptr);
+  }
+};
+
+// The resolved scene as scene.json has it (defaults, overrides, provenance), as text.
+std::string resolve(const std::string& text, const std::string& file, const std::vector<std::string>& overrides) {
+  return scene_record(load_scene_text(text, file, overrides)).dump();
+}
+
+// Runs the scene into out_dir as `porebox run` does; returns (exit code, what it said on
+// stdout, on stderr). The GIL is released while it runs.
+py::tuple run(const std::string& text, const std::string& file, const std::vector<std::string>& overrides,
+              const std::string& out_dir, bool force, bool progress) {
+  const LoadedScene scene = load_scene_text(text, file, overrides);
+  RunOptions opt;
+  opt.scene_file = file;
+  opt.out_dir = out_dir;
+  opt.force = force;
+  opt.progress = progress;
+  std::ostringstream out, err;
+  int code = 0;
+  {
+    py::gil_scoped_release free;
+    SignalsKept kept;
+    std::ostream& messages = progress ? static_cast<std::ostream&>(std::cerr) : err;  // progress on the terminal
+    code = run_scene(scene, opt, out, messages);
+  }
+  return py::make_tuple(code, out.str(), err.str());
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_porebox, m) {
+  m.doc() = "porebox's C++ side; use the porebox package";
+  m.attr("__version__") = kVersion;
+  py::register_exception<SceneError>(m, "SceneError", PyExc_ValueError);
+  m.def("resolve", &resolve, py::arg("text"), py::arg("file"), py::arg("overrides"));
+  m.def("run", &run, py::arg("text"), py::arg("file"), py::arg("overrides"), py::arg("out_dir"), py::arg("force"),
+        py::arg("progress"));
+}
