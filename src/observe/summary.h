@@ -88,6 +88,17 @@ struct Summary {
   // Summary. The same list writes summary.json, reads it back and documents it.
   template <class Self, class V>
   static void fields(Self& s, V& v) {
+    run_fields(s, v);
+    specimen_fields(s, v);
+    shear_fields(s, v);
+    state_fields(s, v);
+    response_fields(s, v);
+    cyclic_fields(s, v);
+    cost_fields(s, v);
+  }
+  // The run and its time steps.
+  template <class Self, class V>
+  static void run_fields(Self& s, V& v) {
     v("status", s.status, "-", "how the run ended: completed, unstable, interrupted or failed");
     v("message", s.message, "-", "why it stopped, when it did not complete");
     v("test", s.test, "-", "the scene's name");
@@ -104,6 +115,10 @@ struct Summary {
     v("dt_limited_by", s.dt_limited_by, "-", "which bound set the time step");
     v("dt_preparation_s", s.dt_preparation_s, "s", "the preparation's step, when it differs from the shear's");
     v("dt_generation_s", s.dt_generation_s, "s", "the generation's step (grains and box walls only)");
+  }
+  // The specimen it sheared.
+  template <class Self, class V>
+  static void specimen_fields(Self& s, V& v) {
     v("specimen_source", s.specimen_source, "-", "where the specimen came from: prepared in this run, or a specimen file");
     v("specimen_prepared_with_other_settings", s.specimen_prepared_with_other_settings, "-", "true when a specimen file made with other preparation settings was used");
     v("void_ratio_tuning", s.void_ratio_tuning, "-", "the generation friction's trials toward generation.target_void_ratio");
@@ -112,6 +127,10 @@ struct Summary {
     v("generation_friction", s.generation_friction, "-", "the grains' friction during generation");
     v("void_ratio_target", s.void_ratio_target, "-", "generation.target_void_ratio");
     v("void_ratio_target_reached", s.void_ratio_target_reached, "-", "whether the prepared void ratio is within generation.target_tolerance of it");
+  }
+  // The shear: its strength and the curves' values.
+  template <class Self, class V>
+  static void shear_fields(Self& s, V& v) {
     v("method", s.method, "-", "the shear: drained, constant_volume or undrained_coupled");
     v("void_ratio_initial", s.void_ratio_initial, "-", "void ratio when shear began");
     v("void_ratio_interior_initial", s.void_ratio_interior_initial, "-", "void ratio of the interior region at the first series row");
@@ -129,6 +148,10 @@ struct Summary {
     v("sin_phi_contacts_at_10pct", s.sin_phi_contacts_at_10pct, "-", "sin_phi_contacts at 10% (null: stopped short)");
     v("sin_phi_mean_5_10pct", s.sin_phi_mean_5_10pct, "-", "mean sin phi' over 5-10% axial strain (null: stopped short)");
     v("sin_phi_contacts_mean_5_10pct", s.sin_phi_contacts_mean_5_10pct, "-", "mean sin_phi_contacts over 5-10% (null: stopped short)");
+  }
+  // The state it reached: the floor of sin phi', the critical state, the undrained response, the dilatancy.
+  template <class Self, class V>
+  static void state_fields(Self& s, V& v) {
     v("sin_phi_min_mean_stress_Pa", s.sin_phi_min_mean_stress_Pa, "Pa", "monotonic: the sin phi' results read only rows where p' = (sigma1' + sigma3') / 2 is at least this (shear.sin_phi_min_mean_stress x sigma3'); sin_phi_contacts only where the grains' mean stress is");
     v("sin_phi_rows_below", s.sin_phi_rows_below, "-", "monotonic: rows left out of the sin phi' results for p' below it");
     v("critical_state_reached", s.critical_state_reached, "-", "monotonic: whether the test's last window of shear.critical_state.window is steady (q, p', e by shear.critical_state)");
@@ -148,6 +171,10 @@ struct Summary {
     v("dilatancy_rate_max", s.dilatancy_rate_max, "-", "monotonic: largest -d(eps_v)/d(eps_1), fitted over 1% axial strain");
     v("dilatancy_angle_max_deg", s.dilatancy_angle_max_deg, "deg", "monotonic: psi at it, sin psi = d / (2 + d) in plane strain");
     v("axial_strain_at_dilatancy_max", s.axial_strain_at_dilatancy_max, "-", "monotonic: where the dilatancy rate is largest");
+  }
+  // Extremes, the fluid, the specimen's shape and the records of the shear.
+  template <class Self, class V>
+  static void response_fields(Self& s, V& v) {
     v("deviator_peak_Pa", s.deviator_peak_Pa, "Pa", "largest deviator q = sigma1 - sigma3 at a row");
     v("void_ratio_min", s.void_ratio_min, "-", "smallest void ratio at a row");
     v("void_ratio_final", s.void_ratio_final, "-", "void ratio at the last row");
@@ -167,6 +194,10 @@ struct Summary {
     v("fabric", s.fabric, "-", "per fabric strain (or cycle): contacts, anisotropies, directions and the files");
     v("frames", s.frames, "-", "the frames written: their files");
     v("vtk_frames", s.vtk_frames, "-", "VTK frames written");
+  }
+  // Cyclic loading.
+  template <class Self, class V>
+  static void cyclic_fields(Self& s, V& v) {
     v("cyclic_control", s.cyclic_control, "-", "cyclic: stress or strain");
     v("stop_reason", s.stop_reason, "-", "cyclic: why it ended: cycles, liquefaction or axial_strain_limit");
     v("cyclic_stress_ratio", s.cyclic_stress_ratio, "-", "cyclic, stress control: CSR = q_amplitude / (2 sigma3')");
@@ -180,6 +211,10 @@ struct Summary {
     v("state_at_liquefaction_ru", s.state_at_liquefaction_ru, "-", "cyclic: cycles, time, strain, ru, p', q, contacts, coordination, anisotropies one step after the ru criterion (null: not reached)");
     v("state_at_liquefaction_strain", s.state_at_liquefaction_strain, "-", "cyclic: the same at the strain criterion");
     v("per_cycle", s.per_cycle, "-", "cyclic: per completed cycle its double-amplitude strain, ru max, p' min, contacts at its end");
+  }
+  // What the shear cost.
+  template <class Self, class V>
+  static void cost_fields(Self& s, V& v) {
     v("shear_wall_time_s", s.shear_wall_time_s, "s", "wall time of the shear, resumed parts included");
     v("ns_per_particle_step", s.ns_per_particle_step, "ns", "shear wall time per body and step");
     v("steps", s.steps, "-", "steps of shear taken");

@@ -546,95 +546,121 @@ void CriticalStateStudy::add_to_study(const Study& s, const std::vector<json>& r
   j["end_states"] = tests;
 }
 
-// Figures (study.png, six panels): e against ln p' (the paths, their end states, the
-// line with a band of twice its scatter); q against p' with the M line; drained peak
-// sin phi' against the largest dilatancy rate; phi_peak - phi_cs against the peak
-// dilatancy angle with its fitted line; brittleness and peak sin phi' against psi_0.
-std::string CriticalStateStudy::plot(const Study& s, const std::vector<json>& results) const {
-  const std::vector<State> all = states_of(results);
-  const std::vector<State> base = at_base_rate(all);
-  const Csl csl = fit_csl(base);
-  const std::vector<std::string> fams = families(base);
-  auto colour = [&](const std::string& f) {
-    return int(std::find(fams.begin(), fams.end(), f) - fams.begin()) + 1;
-  };
-  const std::string s1 = series_column(&SeriesRow::sigma1_eff), s3 = series_column(&SeriesRow::sigma3_eff);
-  const std::string ev = series_column(&SeriesRow::void_ratio), qv = series_column(&SeriesRow::deviator);
-  const std::string p_expr = "(0.5*(column(\"" + s1 + "\")+column(\"" + s3 + "\"))/1000)";
+// The figure's script, a panel group per method: the states at the usual rate, their
+// line, and a gnuplot colour per family.
+struct CslFigure {
+  std::vector<State> base;
+  Csl csl;
+  std::vector<std::string> fams;
   std::ostringstream g;
-  g << std::setprecision(8);
-  g << "# porebox study " << s.name << ": the critical state across states.\n"
-    << "set terminal pngcairo noenhanced size 1500,950 font ',9'\nset output 'study.png'\n"
-    << "set datafile separator ','\nset grid\nset key top right font ',8'\n";
-  // The end states by family, inline.
-  for (const std::string& f : fams) {
-    g << "$end_" << colour(f) << " << EOD\n";
-    for (const State& st : base)
-      if (st.method == f)
-        g << st.p / 1e3 << "," << st.e << "," << st.q / 1e3 << "," << st.e0 - csl.e_at(st.sigma3) << ","
-          << number_or_nan(*st.r, summary_key(&Summary::brittleness_index)) << ","
-          << number_or_nan(*st.r, summary_key(&Summary::sin_phi_peak)) << ","
-          << number_or_nan(*st.r, summary_key(&Summary::dilatancy_rate_max)) << ","
-          << number_or_nan(*st.r, summary_key(&Summary::dilatancy_angle_max_deg)) << ","
-          << number_or_nan(*st.r, summary_key(&Summary::sin_phi_critical)) << "\n";
-    g << "EOD\n";
+
+  int colour(const std::string& f) const { return int(std::find(fams.begin(), fams.end(), f) - fams.begin()) + 1; }
+  // The end states by family, inline: p', e, q, psi_0, I_B, peak, dilatancy rate and
+  // angle, sin phi'_cs.
+  void end_states() {
+    for (const std::string& f : fams) {
+      g << "$end_" << colour(f) << " << EOD\n";
+      for (const State& st : base)
+        if (st.method == f)
+          g << st.p / 1e3 << "," << st.e << "," << st.q / 1e3 << "," << st.e0 - csl.e_at(st.sigma3) << ","
+            << st.num(summary_key(&Summary::brittleness_index)) << "," << st.num(summary_key(&Summary::sin_phi_peak))
+            << "," << st.num(summary_key(&Summary::dilatancy_rate_max)) << ","
+            << st.num(summary_key(&Summary::dilatancy_angle_max_deg)) << ","
+            << st.num(summary_key(&Summary::sin_phi_critical)) << "\n";
+      g << "EOD\n";
+    }
   }
-  auto paths = [&](const std::string& x, const std::string& y) {
+  // Every test's path from its series.csv, columns by name.
+  std::string paths(const std::string& x, const std::string& y) const {
     std::ostringstream o;
     for (const State& st : base)
       o << (o.tellp() > 0 ? ", \\\n     " : "plot ") << "'variants/" << st.r->at("id").get<std::string>()
         << "/series.csv' using " << x << ":" << y << " every 50 with lines lw 0.5 lc " << colour(st.method)
         << " notitle";
     return o.str();
-  };
-  const double gamma = csl.line.a, lambda = -csl.line.b, band = 2 * csl.line.scatter, m = csl.m.b;
-  g << "set multiplot layout 2,3 title " << json("porebox study " + s.name + ": CSL e = " + fmt(gamma, 4) + " - " +
-                                                  fmt(lambda, 3) + " ln(p'/1 kPa), M = " + fmt(m, 3)).dump() << "\n";
-  g << "set title 'e against ln p (paths, end states, the line +- 2 scatter)'\nset xlabel 'ln(p'' / 1 kPa)'\nset ylabel 'void ratio e'\n";
-  g << paths("(log" + p_expr + ")", "(column(\"" + ev + "\"))");
-  for (const std::string& f : fams)
-    g << ", $end_" << colour(f) << " using (log($1)):2 with points pt 7 ps 1.3 lc " << colour(f) << " title " << json(f).dump();
-  g << ", " << gamma << " - " << lambda << "*x with lines lw 2 lc 'black' title 'CSL', " << gamma << " - " << lambda
-    << "*x + " << band << " with lines dt 2 lc 'black' notitle, " << gamma << " - " << lambda << "*x - " << band
-    << " with lines dt 2 lc 'black' notitle\n";
-  g << "set title 'q against p (paths, end states, q = M p)'\nset xlabel 'p'' (kPa)'\nset ylabel 'q (kPa)'\n";
-  g << paths(p_expr, "(column(\"" + qv + "\")/1000)");
-  for (const std::string& f : fams)
-    g << ", $end_" << colour(f) << " using 1:3 with points pt 7 ps 1.3 lc " << colour(f) << " title " << json(f).dump();
-  g << ", " << m << "*x with lines lw 2 lc 'black' title 'M line'\n";
-  g << "set title 'drained: peak sin phi against the largest dilatancy rate (open: sin phi_cs at d = 0)'\n"
-    << "set xlabel '-d eps_v / d eps_1 (largest)'\nset ylabel 'sin phi'''\n";
-  if (std::find(fams.begin(), fams.end(), "drained") != fams.end()) {
+  }
+  // The end states of the families `keep` takes, as further plot items (", ..." each).
+  std::string points(const std::string& columns, const std::function<bool(const std::string&)>& keep) const {
+    std::ostringstream o;
+    for (const std::string& f : fams)
+      if (keep(f))
+        o << ", $end_" << colour(f) << " using " << columns << " with points pt 7 ps 1.3 lc " << colour(f)
+          << " title " << json(f).dump();
+    return o.str();
+  }
+  void state_paths() {
+    const std::string s1 = series_column(&SeriesRow::sigma1_eff), s3 = series_column(&SeriesRow::sigma3_eff);
+    const std::string ev = series_column(&SeriesRow::void_ratio), qv = series_column(&SeriesRow::deviator);
+    const std::string p = "(0.5*(column(\"" + s1 + "\")+column(\"" + s3 + "\"))/1000)";
+    const double gamma = csl.line.a, lambda = -csl.line.b, band = 2 * csl.line.scatter;
+    auto all = [](const std::string&) { return true; };
+    g << "set title 'e against ln p (paths, end states, the line +- 2 scatter)'\nset xlabel 'ln(p'' / 1 kPa)'\n"
+      << "set ylabel 'void ratio e'\n"
+      << paths("(log" + p + ")", "(column(\"" + ev + "\"))") << points("(log($1)):2", all) << ", " << gamma << " - "
+      << lambda << "*x with lines lw 2 lc 'black' title 'CSL', " << gamma << " - " << lambda << "*x + " << band
+      << " with lines dt 2 lc 'black' notitle, " << gamma << " - " << lambda << "*x - " << band
+      << " with lines dt 2 lc 'black' notitle\n";
+    g << "set title 'q against p (paths, end states, q = M p)'\nset xlabel 'p'' (kPa)'\nset ylabel 'q (kPa)'\n"
+      << paths(p, "(column(\"" + qv + "\")/1000)") << points("1:3", all) << ", " << csl.m.b
+      << "*x with lines lw 2 lc 'black' title 'M line'\n";
+  }
+  void dilatancy_panels() {
+    if (std::find(fams.begin(), fams.end(), "drained") == fams.end()) {
+      g << "set multiplot next\nset multiplot next\n";
+      return;
+    }
     const int c = colour("drained");
-    g << "plot $end_" << c << " using 7:6 with points pt 7 ps 1.3 lc " << c << " title 'peak', $end_" << c
+    g << "set title 'drained: peak sin phi against the largest dilatancy rate (open: sin phi_cs at d = 0)'\n"
+      << "set xlabel '-d eps_v / d eps_1 (largest)'\nset ylabel 'sin phi'''\n"
+      << "plot $end_" << c << " using 7:6 with points pt 7 ps 1.3 lc " << c << " title 'peak', $end_" << c
       << " using (0):9 with points pt 6 ps 1.3 lc " << c << " title 'critical'\n";
-    g << "set title 'drained: phi_peak - phi_cs against the peak dilatancy angle'\n"
-      << "set xlabel 'psi_max (deg)'\nset ylabel 'phi_peak - phi_cs (deg)'\n";
     const json d = dilatancy_check(base, csl);
-    g << "plot $end_" << c << " using 8:(asin($6)*180/pi - " << d["phi_cs_deg"].get<double>()
+    g << "set title 'drained: phi_peak - phi_cs against the peak dilatancy angle'\n"
+      << "set xlabel 'psi_max (deg)'\nset ylabel 'phi_peak - phi_cs (deg)'\n"
+      << "plot $end_" << c << " using 8:(asin($6)*180/pi - " << d["phi_cs_deg"].get<double>()
       << ") with points pt 7 ps 1.3 lc " << c << " title 'tests'";
     if (d["slope"].is_number())
       g << ", " << d["intercept_deg"].get<double>() << " + " << d["slope"].get<double>()
         << "*x with lines lw 2 lc 'black' title " << json("fit, slope " + fmt(d["slope"].get<double>())).dump();
     g << ", 0.8*x with lines dt 2 lc 'gray' title 'Bolton 0.8'\n";
-  } else {
-    g << "set multiplot next\nset multiplot next\n";
   }
-  g << "set title 'undrained: brittleness against the initial state parameter'\nset xlabel 'psi_0 = e_0 - e_cs(sigma3)'\n"
-    << "set ylabel 'brittleness index I_B'\n";
-  std::ostringstream under;
-  for (const std::string& f : fams)
-    if (f != "drained")
-      under << (under.tellp() > 0 ? ", " : "plot ") << "$end_" << colour(f) << " using 4:5 with points pt 7 ps 1.3 lc "
-            << colour(f) << " title " << json(f).dump();
-  g << (under.tellp() > 0 ? under.str() : std::string("plot [0:1][0:1] NaN notitle")) << "\n";
-  g << "set title 'peak sin phi against the initial state parameter'\nset xlabel 'psi_0'\nset ylabel 'sin phi'' peak'\n";
-  std::ostringstream peak;
-  for (const std::string& f : fams)
-    peak << (peak.tellp() > 0 ? ", " : "plot ") << "$end_" << colour(f) << " using 4:6 with points pt 7 ps 1.3 lc "
-         << colour(f) << " title " << json(f).dump();
-  g << peak.str() << "\nunset multiplot\n";
-  return g.str();
+  // A panel of points only; an empty one is drawn empty (gnuplot refuses to autoscale nothing).
+  void points_panel(const std::string& columns, const std::function<bool(const std::string&)>& keep) {
+    const std::string items = points(columns, keep);
+    g << (items.empty() ? std::string("plot [0:1][0:1] NaN notitle") : "plot " + items.substr(2)) << "\n";
+  }
+  void state_parameter_panels() {
+    g << "set title 'undrained: brittleness against the initial state parameter'\n"
+      << "set xlabel 'psi_0 = e_0 - e_cs(sigma3)'\nset ylabel 'brittleness index I_B'\n";
+    points_panel("4:5", [](const std::string& f) { return f != "drained"; });
+    g << "set title 'peak sin phi against the initial state parameter'\nset xlabel 'psi_0'\nset ylabel 'sin phi'' peak'\n";
+    points_panel("4:6", [](const std::string&) { return true; });
+  }
+};
+
+// Figures (study.png, six panels): e against ln p' (the paths, their end states, the
+// line with a band of twice its scatter); q against p' with the M line; drained peak
+// sin phi' against the largest dilatancy rate; phi_peak - phi_cs against the peak
+// dilatancy angle with its fitted line; brittleness and peak sin phi' against psi_0.
+std::string CriticalStateStudy::plot(const Study& s, const std::vector<json>& results) const {
+  CslFigure f;
+  f.base = at_base_rate(states_of(results));
+  f.csl = fit_csl(f.base);
+  f.fams = families(f.base);
+  f.g << std::setprecision(8) << "# porebox study " << s.name << ": the critical state across states.\n"
+      << "set terminal pngcairo noenhanced size 1500,950 font ',9'\nset output 'study.png'\n"
+      << "set datafile separator ','\nset grid\nset key top right font ',8'\n";
+  f.end_states();
+  f.g << "set multiplot layout 2,3 title "
+      << json("porebox study " + s.name + ": CSL e = " + fmt(f.csl.line.a, 4) + " - " + fmt(-f.csl.line.b, 3) +
+              " ln(p'/1 kPa), M = " + fmt(f.csl.m.b, 3))
+             .dump()
+      << "\n";
+  f.state_paths();
+  f.dilatancy_panels();
+  f.state_parameter_panels();
+  f.g << "unset multiplot\n";
+  return f.g.str();
 }
 
 }  // namespace

@@ -84,8 +84,6 @@ TEST_CASE("interior region: the void ratio of disks whose areas in it are known"
   const std::vector<Vec2> ring = bulged_ring(2000);
   const double d = 1e-3, inset = 3 * d;
   const std::vector<Rect> strips = interior_region(ring, inset, H - inset, inset, d);
-  double area = 0;
-  for (const Rect& r : strips) area += r.area();
   // Disks wholly inside (a lattice around the centre, across strips' edges) and one
   // cut in half by a strip's vertical edge, within that strip's height.
   std::vector<Disk> disks;
