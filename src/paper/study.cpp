@@ -416,9 +416,14 @@ int emit_jobs(const StudyOptions& opt, const Study& s, const std::vector<StudyVa
       << "or as a Slurm array (sbatch --array=1-" << vs.size() << "), each task running\n"
       << "  sed -n \"${SLURM_ARRAY_TASK_ID}p\" " << abs_dir << "/jobs.txt | sh\n"
       << "then: porebox study " << opt.file << " --collect " << dir << "\n";
-  if (study_kind(s.kind).runs_scenes())
-    out << "(the first variant to start prepares the shared specimen " << dir
-        << "/specimen.bin; others starting before it is written prepare the same one)\n";
+  const StudyKind& kind = study_kind(s.kind);
+  if (kind.shares_specimen() || kind.specimen_per_curve())
+    out << "(the first variant to start prepares " << (kind.specimen_per_curve() ? "its curve's" : "the shared")
+        << " specimen, as " << specimen_file(dir, vs.front(), kind.specimen_per_curve())
+        << " for the first; others starting before it is written prepare the same one)\n";
+  else if (kind.runs_scenes())
+    out << "(each variant prepares its specimen in " << dir
+        << "/specimens, one per preparation; others starting before it is written prepare the same one)\n";
   return kExitOk;
 }
 
