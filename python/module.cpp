@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "app/resources.h"
 #include "base/version.h"
 #include "scene/scene_load.h"
 #include "sim/run.h"
@@ -44,6 +45,7 @@ std::string resolve(const std::string& text, const std::string& file, const std:
 py::tuple run(const std::string& text, const std::string& file, const std::vector<std::string>& overrides,
               const std::string& out_dir, bool force, bool progress) {
   const LoadedScene scene = load_scene_text(text, file, overrides);
+  check_resources(scene.scene, file, available_memory());  // refused up front, as porebox run does
   RunOptions opt;
   opt.scene_file = file;
   opt.out_dir = out_dir;
@@ -60,6 +62,22 @@ py::tuple run(const std::string& text, const std::string& file, const std::vecto
   return py::make_tuple(code, out.str(), err.str());
 }
 
+// Continues the stopped run in dir from its checkpoint, as `porebox resume` does; returns
+// (exit code, stdout, stderr).
+py::tuple resume(const std::string& dir, bool progress) {
+  RunOptions opt;
+  opt.progress = progress;
+  std::ostringstream out, err;
+  int code = 0;
+  {
+    py::gil_scoped_release free;
+    SignalsKept kept;
+    std::ostream& messages = progress ? static_cast<std::ostream&>(std::cerr) : err;
+    code = resume_run(dir, opt, out, messages);
+  }
+  return py::make_tuple(code, out.str(), err.str());
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_porebox, m) {
@@ -67,6 +85,7 @@ PYBIND11_MODULE(_porebox, m) {
   m.attr("__version__") = kVersion;
   py::register_exception<SceneError>(m, "SceneError", PyExc_ValueError);
   m.def("resolve", &resolve, py::arg("text"), py::arg("file"), py::arg("overrides"));
+  m.def("resume", &resume, py::arg("dir"), py::arg("progress"));
   m.def("run", &run, py::arg("text"), py::arg("file"), py::arg("overrides"), py::arg("out_dir"), py::arg("force"),
         py::arg("progress"));
 }

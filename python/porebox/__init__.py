@@ -12,7 +12,7 @@ import numpy as np
 from . import _porebox
 
 __version__ = _porebox.__version__
-__all__ = ["Scene", "SceneError", "RunError", "Result", "run", "__version__"]
+__all__ = ["Scene", "SceneError", "RunError", "Result", "run", "resume", "__version__"]
 
 #: A scene refused: the command line's message (file, JSON path, expected, found).
 SceneError = _porebox.SceneError
@@ -132,6 +132,19 @@ def run(scene, out=None, force=False, progress=False):
     if code in (130, 143):
         raise KeyboardInterrupt(f"porebox: run interrupted; outputs so far in {out}" + (
             f"; continue with: porebox resume {out}" if os.path.exists(os.path.join(out, "checkpoint.pbox")) else ""))
+    return Result(out, code, said + errors)
+
+
+def resume(out, progress=False):
+    """Continues the stopped run in ``out`` from its checkpoint, as ``porebox resume``
+    does: its outputs then equal those of the run had it not stopped. A missing or
+    damaged checkpoint raises RunError naming it; Ctrl-C as in run()."""
+    out = os.fspath(out)
+    code, said, errors = _porebox.resume(out, bool(progress))
+    if code == 2:
+        raise RunError(errors.strip() or f"porebox: {out} cannot be resumed")
+    if code in (130, 143):
+        raise KeyboardInterrupt(f"porebox: run interrupted again; continue with: porebox resume {out}")
     return Result(out, code, said + errors)
 
 

@@ -143,6 +143,46 @@ def test_a_run_into_a_directory_in_use_raises(tmp_path):
     assert (tmp_path / "busy" / "keep.txt").read_text() == "mine"
 
 
+def interrupt_while_shearing(scene, out):
+    """Runs scene into out and sends SIGINT once its shear has written a few rows."""
+    def interrupt_when_shearing():
+        for _ in range(600):
+            if (out / "series.csv").exists() and (out / "series.csv").stat().st_size > 2000:
+                os.kill(os.getpid(), signal.SIGINT)
+                return
+            threading.Event().wait(0.05)
+    t = threading.Thread(target=interrupt_when_shearing)
+    t.start()
+    try:
+        porebox.run(scene, out=out)
+    finally:
+        t.join()
+
+
+def test_resume_continues_an_interrupted_run_to_the_uninterrupted_ones_series(tmp_path):
+    scene = porebox.Scene.load(SMALL).set("shear.axial_strain_end", 0.01)
+    with pytest.raises(KeyboardInterrupt):
+        interrupt_while_shearing(scene, tmp_path / "stopped")
+    r = porebox.resume(tmp_path / "stopped")
+    whole = porebox.run(scene, out=tmp_path / "whole")
+    assert r.status == whole.status == "completed"
+    assert (tmp_path / "stopped" / "series.csv").read_bytes() == (tmp_path / "whole" / "series.csv").read_bytes()
+    assert r.summary["resumed_from_step"] > 0
+
+
+def test_resume_without_a_checkpoint_raises_naming_it(tmp_path):
+    porebox.run(small_scene(), out=tmp_path / "done")  # completed: its checkpoint is gone
+    with pytest.raises(porebox.RunError) as e:
+        porebox.resume(tmp_path / "done")
+    assert "checkpoint" in str(e.value) and "done" in str(e.value)
+    (tmp_path / "bad").mkdir()
+    (tmp_path / "bad" / "scene.json").write_text("{}")
+    (tmp_path / "bad" / "checkpoint.pbox").write_bytes(b"not a checkpoint")
+    with pytest.raises(porebox.RunError) as e:
+        porebox.resume(tmp_path / "bad")
+    assert "checkpoint.pbox" in str(e.value)
+
+
 def test_ctrl_c_stops_the_run_after_its_step_and_raises_keyboard_interrupt(tmp_path):
     scene = porebox.Scene.load(SMALL).set("shear.axial_strain_end", 0.5)
     out = tmp_path / "long"
