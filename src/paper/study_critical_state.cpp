@@ -193,6 +193,29 @@ double family_m(const std::vector<State>& states, const std::string& family) {
   return fit_through_origin(p, q).b;
 }
 
+// Each family's M (by `m_of`) within kMSpread of the others: the margin kMSpread less
+// the range, its standard error by the jackknife over seeds.
+json family_m_check(const std::vector<State>& states, double (*m_of)(const std::vector<State>&, const std::string&),
+                    const std::string& check, const std::string& measured_as) {
+  auto margin = [m_of](const std::vector<State>& ss) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (const std::string& f : families(ss)) {
+      lo = std::min(lo, m_of(ss, f));
+      hi = std::max(hi, m_of(ss, f));
+    }
+    return kMSpread - (hi - lo);
+  };
+  std::string measured;
+  json per = json::object();
+  for (const std::string& f : families(states)) {
+    per[f] = number(m_of(states, f));
+    measured += (measured.empty() ? "" : ", ") + f + " " + fmt(m_of(states, f));
+  }
+  json c = verdict(check, margin(states), jackknife(states, margin), measured_as + measured);
+  c["M_by_family"] = per;
+  return c;
+}
+
 json one_line_checks(const std::vector<State>& states, const Csl& csl) {
   json out = json::array();
   for (const std::string& f : families(states)) {
@@ -211,25 +234,7 @@ json one_line_checks(const std::vector<State>& states, const Csl& csl) {
     c["within_one_se"] = std::isfinite(r.se) && std::fabs(r.mean) <= r.se;
     out.push_back(c);
   }
-  auto m_margin = [](const std::vector<State>& ss) {
-    double lo = INFINITY, hi = -INFINITY;
-    for (const std::string& f : families(ss)) {
-      const double m = family_m(ss, f);
-      lo = std::min(lo, m);
-      hi = std::max(hi, m);
-    }
-    return kMSpread - (hi - lo);
-  };
-  std::string measured;
-  json per = json::object();
-  for (const std::string& f : families(states)) {
-    per[f] = number(family_m(states, f));
-    measured += (measured.empty() ? "" : ", ") + f + " " + fmt(family_m(states, f));
-  }
-  json c = verdict("M of each family within 0.02 of the others", m_margin(states), jackknife(states, m_margin),
-                   "M: " + measured);
-  c["M_by_family"] = per;
-  out.push_back(c);
+  out.push_back(family_m_check(states, family_m, "M of each family within 0.02 of the others", "M: "));
   return out;
 }
 
@@ -247,24 +252,10 @@ double family_m_contacts(const std::vector<State>& states, const std::string& fa
 // The same two checks on the grains' own M: within 0.02 across families, and against p'.
 json contacts_checks(const std::vector<State>& states) {
   json out = json::array();
-  auto margin = [](const std::vector<State>& ss) {
-    double lo = INFINITY, hi = -INFINITY;
-    for (const std::string& f : families(ss)) {
-      lo = std::min(lo, family_m_contacts(ss, f));
-      hi = std::max(hi, family_m_contacts(ss, f));
-    }
-    return kMSpread - (hi - lo);
-  };
-  std::string measured;
-  json per = json::object();
-  for (const std::string& f : families(states)) {
-    per[f] = number(family_m_contacts(states, f));
-    measured += (measured.empty() ? "" : ", ") + f + " " + fmt(family_m_contacts(states, f));
-  }
-  json c = verdict("M by the grains' contact stress (2 sin_phi_contacts_critical) of each family within 0.02 of the others",
-                   margin(states), jackknife(states, margin), "M by the contacts: " + measured);
-  c["M_by_family"] = per;
-  out.push_back(c);
+  out.push_back(family_m_check(states, family_m_contacts,
+                               "M by the grains' contact stress (2 sin_phi_contacts_critical) of each family within 0.02 "
+                               "of the others",
+                               "M by the contacts: "));
   std::vector<double> lnp, m;
   for (const State& s : states)
     if (std::isfinite(m_contacts(s))) lnp.push_back(std::log(s.p / kReferenceStress)), m.push_back(m_contacts(s));

@@ -186,18 +186,8 @@ def test_resume_without_a_checkpoint_raises_naming_it(tmp_path):
 def test_ctrl_c_stops_the_run_after_its_step_and_raises_keyboard_interrupt(tmp_path):
     scene = porebox.Scene.load(SMALL).set("shear.axial_strain_end", 0.5)
     out = tmp_path / "long"
-    # SIGINT to this process while the run holds no GIL, once its shear has started.
-    def interrupt_when_shearing():
-        for _ in range(600):
-            if (out / "series.csv").exists() and (out / "series.csv").stat().st_size > 2000:
-                os.kill(os.getpid(), signal.SIGINT)
-                return
-            threading.Event().wait(0.05)
-    t = threading.Thread(target=interrupt_when_shearing)
-    t.start()
-    with pytest.raises(KeyboardInterrupt) as e:
-        porebox.run(scene, out=out)
-    t.join()
+    with pytest.raises(KeyboardInterrupt) as e:  # SIGINT while the run holds no GIL
+        interrupt_while_shearing(scene, out)
     assert "porebox resume" in str(e.value)
     with open(out / "summary.json", encoding="utf-8") as f:
         assert json.load(f)["status"] == "interrupted"
