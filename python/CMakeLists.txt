@@ -1,7 +1,7 @@
 # The Python package: python/porebox (pure Python) and its C++ side _porebox, linked
 # with the same room libraries as the command line. Both land in build/python/porebox,
 # which tools/bootstrap puts on Debian python3's path (a .pth file).
-add_library(_porebox MODULE module.cpp)
+add_library(_porebox MODULE module.cpp simulation.cpp)
 target_link_libraries(_porebox PRIVATE porebox_app pybind11::module)
 target_compile_options(_porebox PRIVATE ${POREBOX_WARNINGS})
 set_target_properties(_porebox PROPERTIES PREFIX "" SUFFIX "${PYTHON_MODULE_EXTENSION}"

@@ -5,7 +5,6 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include <csignal>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -15,25 +14,13 @@
 #include "base/version.h"
 #include "scene/scene_load.h"
 #include "sim/run.h"
+#include "signals_kept.h"
+#include "simulation.h"
 
 namespace py = pybind11;
 using namespace porebox;
 
 namespace {
-
-// Python's own SIGINT and SIGTERM handlers, kept while a run installs porebox's (which
-// stop it after the current step, with its outputs and a checkpoint while shearing).
-struct SignalsKept {
-  struct sigaction interrupt {}, terminate {};
-  SignalsKept() {
-    sigaction(SIGINT, nullptr, &interrupt);
-    sigaction(SIGTERM, nullptr, &terminate);
-  }
-  ~SignalsKept() {
-    sigaction(SIGINT, &interrupt, nullptr);
-    sigaction(SIGTERM, &terminate, nullptr);
-  }
-};
 
 // The resolved scene as scene.json has it (defaults, overrides, provenance), as text.
 std::string resolve(const std::string& text, const std::string& file, const std::vector<std::string>& overrides) {
@@ -88,4 +75,5 @@ PYBIND11_MODULE(_porebox, m) {
   m.def("resume", &resume, py::arg("dir"), py::arg("progress"));
   m.def("run", &run, py::arg("text"), py::arg("file"), py::arg("overrides"), py::arg("out_dir"), py::arg("force"),
         py::arg("progress"));
+  bind_simulation(m);
 }

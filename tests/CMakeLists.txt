@@ -37,9 +37,10 @@ set_tests_properties("vtk: the bodies, contacts, pore grid and walls read by VTK
 # The Python package (python/, docs/python.md) against the command line: Debian's
 # python3 -m pytest over tests/python, on the package as built in build/python.
 if(POREBOX_PYTHON)
-  add_test(NAME "python: scenes, runs byte for byte as the command line's, the series as numpy arrays, Ctrl-C (pytest)"
+  set(_pytest "python: scenes, runs and the live Simulation byte for byte as the command line's, numpy arrays against the series, callbacks, Ctrl-C (pytest)")
+  add_test(NAME "${_pytest}"
            COMMAND "${POREBOX_VTK_PYTHON}" -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/python")
-  set_tests_properties("python: scenes, runs byte for byte as the command line's, the series as numpy arrays, Ctrl-C (pytest)"
+  set_tests_properties("${_pytest}"
                        PROPERTIES LABELS python
                        ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;POREBOX_BINARY=$<TARGET_FILE:porebox>;POREBOX_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
 endif()

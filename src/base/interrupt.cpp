@@ -18,6 +18,8 @@ void install_interrupt_handlers() {
 
 int pending_signal() { return g_signal; }
 
+void request_interrupt(int signal) { g_signal = signal; }
+
 void check_interrupt(const char* stage, long long step, double time) {
   if (g_signal == 0) return;
   std::ostringstream s;

@@ -19,6 +19,9 @@ class Interrupted : public std::runtime_error {
 
 void install_interrupt_handlers();
 int pending_signal();  // 0 if none
+// Records `signal` as if it had arrived: the run stops after its current step, as on
+// Ctrl-C (the live Simulation's close()).
+void request_interrupt(int signal);
 // Throws Interrupted (naming the stage, step and time) when a signal has arrived.
 void check_interrupt(const char* stage, long long step, double time);
 

@@ -11,6 +11,7 @@ namespace porebox {
 
 enum class Kind : std::uint8_t { grain = 0, bead = 1, wall = 2 };
 constexpr int kKinds = 3;
+inline const char* kind_name(Kind k) { return k == Kind::grain ? "grain" : k == Kind::bead ? "bead" : "wall"; }
 
 // What the contact pass reads of a body: one cache line.
 struct HotState {

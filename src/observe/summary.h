@@ -28,6 +28,7 @@ struct Summary {
   Opt<double> peak_memory_MB;        // MB, peak resident set of the last process
   Opt<std::int64_t> resumed_from_step;
   Opt<std::int64_t> checkpoint_step;  // the step a signal's checkpoint was taken at
+  Opt<std::vector<std::string>> stages_ended_by_callback;  // "consolidation at step 1200"
   // Time steps, s.
   Opt<double> dt_s, dt_critical_contact_s, dt_stable_fluid_s, dt_stable_grains_fluid_s, dt_stable_fixed_point_s;
   Opt<std::string> dt_limited_by;
@@ -107,6 +108,7 @@ struct Summary {
     v("peak_memory_MB", s.peak_memory_MB, "MB", "peak resident memory of the last process");
     v("resumed_from_step", s.resumed_from_step, "-", "the shear step a resumed run continued from");
     v("checkpoint_step", s.checkpoint_step, "-", "the step a signal's checkpoint was taken at");
+    v("stages_ended_by_callback", s.stages_ended_by_callback, "-", "the stages a Python callback ended (porebox.Simulation), each with its step: \"consolidation at step 1200\"");
     v("dt_s", s.dt_s, "s", "the time step of the shear");
     v("dt_critical_contact_s", s.dt_critical_contact_s, "s", "the contact springs' critical step on the lightest disk");
     v("dt_stable_fluid_s", s.dt_stable_fluid_s, "s", "a membrane bead's stable step on the pore fluid (with a fluid)");
@@ -199,7 +201,7 @@ struct Summary {
   template <class Self, class V>
   static void cyclic_fields(Self& s, V& v) {
     v("cyclic_control", s.cyclic_control, "-", "cyclic: stress or strain");
-    v("stop_reason", s.stop_reason, "-", "cyclic: why it ended: cycles, liquefaction or axial_strain_limit");
+    v("stop_reason", s.stop_reason, "-", "cyclic: why it ended: cycles, liquefaction or axial_strain_limit; callback: a Python callback ended the shear (monotonic too)");
     v("cyclic_stress_ratio", s.cyclic_stress_ratio, "-", "cyclic, stress control: CSR = q_amplitude / (2 sigma3')");
     v("cyclic_strain_amplitude", s.cyclic_strain_amplitude, "-", "cyclic, strain control: the axial strain's amplitude");
     v("frequency_Hz", s.frequency_Hz, "Hz", "cyclic: the loading's frequency");

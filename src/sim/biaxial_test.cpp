@@ -1,5 +1,6 @@
 #include "sim/biaxial_test.h"
 
+#include <algorithm>
 #include <memory>
 
 #include "observe/local_strain.h"
@@ -23,9 +24,9 @@ namespace porebox {
 namespace {
 
 // The parts of a shear, in the order the step runs them: the cell pressure set (constant
-// volume) before the membrane carries it, the end caps after it; the cyclic criteria
-// and the end condition before the recorders, which write the last step too; progress
-// before the checkpoint. Monotonic or cyclic, drained, constant volume or coupled is
+// volume) before the membrane carries it, the end caps after it; the cyclic criteria,
+// the end condition and the onlooker (which can end the test too) before the
+// recorders, which write the last step; progress before the checkpoint. Monotonic or cyclic, drained, constant volume or coupled is
 // which parts are here.
 struct ShearParts {
   std::unique_ptr<ConstantVolumeServo> servo;
@@ -33,6 +34,7 @@ struct ShearParts {
   std::unique_ptr<SnapshotPart> snapshots;
   std::unique_ptr<CyclicLoading> cyclic;
   std::unique_ptr<AxialStrainEnd> end;
+  std::unique_ptr<WatchPart> watch;
   std::unique_ptr<VtkPart> vtk;
   std::unique_ptr<SeriesRecorder> series;
   std::unique_ptr<ShearProgress> progress;
@@ -40,7 +42,7 @@ struct ShearParts {
   std::vector<Part*> list;
 
   ShearParts(const Scene& scene, const ShearStart& start, double sigma3, const Assembly& a, const std::string& dir,
-             SeriesWriter& writer, std::ostream* out) {
+             SeriesWriter& writer, std::ostream* out, Watch* onlooker) {
     const Shear& shear = *scene.shear;
     if (shear.method == ShearMethod::constant_volume)
       servo = std::make_unique<ConstantVolumeServo>(AreaServo{shear.servo_stiffness, shear.servo_time}, start.A0, sigma3);
@@ -55,9 +57,25 @@ struct ShearParts {
     series = std::make_unique<SeriesRecorder>(scene, writer, cyclic.get(), membrane, start.A0);
     progress = std::make_unique<ShearProgress>(out, name_of(shear.method), cyclic.get(),
                                                cyclic ? shear.cyclic->cycles : shear.axial_strain_end);
-    for (Part* p : std::initializer_list<Part*>{servo.get(), &membrane, cyclic.get(), end.get(), snapshots.get(),
-                                                vtk.get(), series.get(), progress.get()})
+    if (onlooker) watch = std::make_unique<WatchPart>(*onlooker, "shear", measures(scene));
+    for (Part* p : std::initializer_list<Part*>{servo.get(), &membrane, cyclic.get(), end.get(), watch.get(),
+                                                snapshots.get(), vtk.get(), series.get(), progress.get()})
       if (p) list.push_back(p);
+  }
+  // What an onlooker is shown of a step: the row series.csv would have, with p'.
+  WatchPart::MeasureFn measures(const Scene& scene) const {
+    const SeriesRecorder* recorder = series.get();
+    const std::vector<std::string> names = series_columns(scene);
+    return [recorder, names](const StepContext& ctx) {
+      const SeriesRow r = recorder->row(ctx);
+      const std::vector<double> values = r.values();
+      Measures m;
+      for (std::size_t k = 0; k < names.size(); ++k) m.emplace_back(names[k], values[k]);
+      const std::string p = series_column(&SeriesRow::mean_effective_stress);
+      if (std::find(names.begin(), names.end(), p) == names.end())
+        m.emplace_back(p, 0.5 * (r.sigma1_eff + r.sigma3_eff));
+      return m;
+    };
   }
   void add(std::unique_ptr<Checkpointer> c) {
     checkpoints = std::move(c);
@@ -152,7 +170,7 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
   }
   FluidCoupling coupling;
   if (scene.fluid) coupling.fluid = pore_fluid(scene, a, start.e0, resumed);
-  ShearParts parts(scene, start, sigma3, a, dir, series, progress);
+  ShearParts parts(scene, start, sigma3, a, dir, series, progress, opt.watch);
   const Checkpointer::Setup setup{opt.checkpoint_path, opt.checkpoint_every, scene_hash(scene), opt.written_by, dt,
                                   sigma3, start, resumed ? resumed->shear_wall_time : 0.0, opt.wall_time_before,
                                   opt.run_start, std::chrono::steady_clock::now()};
@@ -177,6 +195,7 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
   w.set_recording(true);
   parts.progress->done(ctx);
   summarise(scene, ctx, start, parts, coupling, summary);
+  if (parts.watch && parts.watch->ended()) summary.stop_reason = "callback";
 }
 
 }  // namespace porebox

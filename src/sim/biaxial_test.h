@@ -12,6 +12,7 @@
 #include "sim/checkpoint.h"
 #include "base/output_files.h"
 #include "observe/summary.h"
+#include "sim/watch.h"
 
 namespace porebox {
 
@@ -22,6 +23,7 @@ struct ShearOptions {
   std::string written_by;           // versions, recorded in checkpoints
   double wall_time_before = 0;      // s of the run before this process (resumed runs)
   std::chrono::steady_clock::time_point run_start = std::chrono::steady_clock::now();
+  Watch* watch = nullptr;           // an onlooker of the steps (sim/watch.h), nullptr = none
 };
 
 // Runs the shear of `specimen` (or continues opt.resume) and writes its results into

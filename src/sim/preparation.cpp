@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <memory>
 #include <sstream>
 
 #include "base/interrupt.h"
@@ -15,6 +17,7 @@
 #include "sim/step.h"
 #include "sim/time_step.h"
 #include "base/constants.h"
+#include "observe/series_row.h"
 
 namespace porebox {
 
@@ -26,29 +29,56 @@ constexpr int kSettledChecks = 3;      // consecutive checks that must pass
 constexpr double kGenerationStressTolerance = 0.02;
 
 // One step of a preparation stage (sim/step.h). Contact records where the stage reads
-// them: the checks every kCheckEvery steps, and what its parts ask for.
-void advance(const Stage& stage, StepContext& ctx) {
-  step(stage, ctx);
+// them: the checks every kCheckEvery steps, and what its parts ask for. Returns false
+// when the stage's onlooker ended it (nothing integrated).
+bool advance(const Stage& stage, StepContext& ctx) {
+  const bool going = step(stage, ctx);
   check_interrupt("preparation", ctx.a.steps, ctx.a.time);
+  return going;
 }
 
 // A preparation stage: `motion` moves the walls or the radii, the membrane (once there
-// is one) carries the cell pressure.
+// is one) carries the cell pressure, the onlooker (if any) looks last.
 Stage preparation_stage(const char* name, Part& motion, MembraneLoad& membrane, double cell_pressure,
-                        GuardLimits limits = {}) {
+                        WatchPart* watch, GuardLimits limits = {}) {
   Stage s;
   s.name = name;
   s.parts = {&motion, &membrane};
+  if (watch) s.parts.push_back(watch);
   s.cell_pressure = cell_pressure;
   s.check_every = kCheckEvery;
   s.limits = limits;
   return s;
 }
 
+// preparation.csv's row (preparation_columns()): the stage (0 generation, 1
+// consolidation), the step, the time, e, the two stresses, the unbalance, the contacts
+// and the friction.
+std::vector<double> row_values(int stage, const Assembly& a, double sx, double sy, double friction) {
+  return {double(stage), double(a.steps), a.time, void_ratio(a), sx, sy, a.world->unbalanced_ratio(),
+          double(a.world->contacts().size()), friction};
+}
+
 void row(const StageIO& io, int stage, const Assembly& a, double sx, double sy, double friction) {
-  if (!io.preparation_csv) return;
-  io.preparation_csv->row({double(stage), double(a.steps), a.time, void_ratio(a), sx, sy,
-                           a.world->unbalanced_ratio(), double(a.world->contacts().size()), friction});
+  if (io.preparation_csv) io.preparation_csv->row(row_values(stage, a, sx, sy, friction));
+}
+
+// What an onlooker is shown of a preparation step: its row, with p' and q (no pore
+// fluid: sigma' = sigma). `stresses` gives the lateral and the axial stress.
+std::unique_ptr<WatchPart> watch_part(const StageIO& io, const char* name, int stage, double friction,
+                                      std::function<void(const Assembly&, double&, double&)> stresses) {
+  if (!io.watch) return nullptr;
+  return std::make_unique<WatchPart>(*io.watch, name, [=](const StepContext& ctx) {
+    double sx = 0, sy = 0;
+    stresses(ctx.a, sx, sy);
+    const std::vector<std::string> names = preparation_columns();
+    const std::vector<double> values = row_values(stage, ctx.a, sx, sy, friction);
+    Measures m;
+    for (std::size_t k = 0; k < names.size(); ++k) m.emplace_back(names[k], values[k]);
+    m.emplace_back(series_column(&SeriesRow::mean_effective_stress), 0.5 * (sx + sy));
+    m.emplace_back(series_column(&SeriesRow::deviator), sy - sx);
+    return m;
+  });
 }
 
 std::vector<double> draw_radii(const Scene& scene, Random& rng) {
@@ -177,17 +207,18 @@ std::vector<double> generate_box(const Scene& scene, double dt, double generatio
   return radii;
 }
 
-// Grow: radii from r / shrink to r over growth_time, walls still.
-void grow(const Scene& scene, const std::vector<double>& radii, double generation_friction, const StageIO& io,
-          Assembly& a) {
+// Grow: radii from r / shrink to r over growth_time, walls still. Returns false when the
+// onlooker ended the generation.
+bool grow(const Scene& scene, const std::vector<double>& radii, double generation_friction, const StageIO& io,
+          WatchPart* watch, Assembly& a) {
   const Generation& gen = scene.generation;
   Progress bar(io.progress, "generation: growth");
   RadiusGrowth growth(radii, gen.shrink, std::max<long long>(1, (long long)std::ceil(gen.growth_time / a.dt)));
   MembraneLoad membrane;
-  const Stage stage = preparation_stage("generation", growth, membrane, 0, GuardLimits{1.0});
+  const Stage stage = preparation_stage("generation", growth, membrane, 0, watch, GuardLimits{1.0});
   StepContext ctx(a);
   for (; !growth.done(); growth.advance()) {
-    advance(stage, ctx);
+    if (!advance(stage, ctx)) return false;
     if (a.steps % kRowEvery == 0) {
       double sx, sy;
       box_stresses(a, sx, sy);
@@ -197,11 +228,12 @@ void grow(const Scene& scene, const std::vector<double>& radii, double generatio
   }
   bar.done("grown to full radii");
   check_stability(a, "generation", {1.0});  // the growth's last steps, at the growth's bound
+  return true;
 }
 
 // The box's walls close to the generation pressure until the packing settles. Returns
 // its void ratio.
-double settle_box(const Scene& scene, double generation_friction, const StageIO& io, Assembly& a) {
+double settle_box(const Scene& scene, double generation_friction, const StageIO& io, WatchPart* watch, Assembly& a) {
   const Generation& gen = scene.generation;
   DemWorld& w = *a.world;
   const double kn_wall = w.law(Kind::wall, Kind::grain).kn;
@@ -212,10 +244,10 @@ double settle_box(const Scene& scene, double generation_friction, const StageIO&
   const double t_end = a.time + gen.max_time;
   BoxServo servo(box_servo, gen.pressure);
   MembraneLoad membrane;
-  const Stage settle = preparation_stage("generation", servo, membrane, 0);
+  const Stage settle = preparation_stage("generation", servo, membrane, 0, watch);
   StepContext ctx(a);
   while (settled < kSettledChecks) {
-    advance(settle, ctx);
+    if (!advance(settle, ctx)) break;
     if (a.steps % kCheckEvery != 0) continue;
     box_stresses(a, sx, sy);
     const bool ok = std::fabs(sx - gen.pressure) < kGenerationStressTolerance * gen.pressure &&
@@ -230,7 +262,7 @@ double settle_box(const Scene& scene, double generation_friction, const StageIO&
                         " s: " + settle_report(a, sx, sy, gen.pressure));
   }
   const double e = void_ratio(a);
-  close.done("settled at e = " + std::to_string(e));
+  close.done((watch && watch->ended() ? "ended by a callback at e = " : "settled at e = ") + std::to_string(e));
   return e;
 }
 
@@ -259,7 +291,7 @@ void enclose(const Scene& scene, double dt, Assembly& a) {
 
 // Consolidate at sigma3: the cell pressure on the whole membrane; the walls only keep
 // touching it (servo to a deviator of 1e-3 sigma3).
-void consolidate(const Scene& scene, const StageIO& io, Assembly& a) {
+void consolidate(const Scene& scene, const StageIO& io, WatchPart* watch, Assembly& a) {
   DemWorld& w = *a.world;
   const Consolidation& con = *scene.consolidation;
   const double sigma3 = con.sigma3, touch = 1e-3 * sigma3;
@@ -272,10 +304,10 @@ void consolidate(const Scene& scene, const StageIO& io, Assembly& a) {
   // The checks read the loads against the width the servo used (the step's measure).
   PlatenTouch platens(wall_servo, touch);
   MembraneLoad membrane;
-  const Stage stage = preparation_stage("consolidation", platens, membrane, sigma3);
+  const Stage stage = preparation_stage("consolidation", platens, membrane, sigma3, watch);
   StepContext ctx(a);
   while (settled < kSettledChecks) {
-    advance(stage, ctx);
+    if (!advance(stage, ctx)) break;
     if (a.steps % kCheckEvery != 0) continue;
     s1 = sigma3 + wall_deviator(a);
     const double width = ctx.m.width;
@@ -292,8 +324,10 @@ void consolidate(const Scene& scene, const StageIO& io, Assembly& a) {
                         format_number(con.max_time) + " s: " + settle_report(a, sigma3, s1, sigma3));
   }
   for (int wall : {a.bottom, a.top}) w.set_wall_velocity(wall, 0, 0);
+  s1 = sigma3 + wall_deviator(a);  // the last step's, as its check read it
   row(io, 1, a, sigma3, s1, con.friction);
-  cons.done("equilibrium at e = " + std::to_string(void_ratio(a)));
+  cons.done((watch && watch->ended() ? "ended by a callback at e = " : "equilibrium at e = ") +
+            std::to_string(void_ratio(a)));
 }
 
 }  // namespace
@@ -301,8 +335,10 @@ void consolidate(const Scene& scene, const StageIO& io, Assembly& a) {
 SpecimenState prepare_specimen(const Scene& scene, double dt, double generation_friction, const StageIO& io) {
   Assembly a;
   const std::vector<double> radii = generate_box(scene, dt, generation_friction, a);
-  grow(scene, radii, generation_friction, io, a);
-  const double generation_e = settle_box(scene, generation_friction, io, a);
+  const std::unique_ptr<WatchPart> watch = watch_part(io, "generation", 0, generation_friction, box_stresses);
+  const double generation_e = grow(scene, radii, generation_friction, io, watch.get(), a)
+                                  ? settle_box(scene, generation_friction, io, watch.get(), a)
+                                  : void_ratio(a);
   if (!scene.consolidation) {  // generation only: the settled box is the result
     for (int wall : {a.left, a.right, a.bottom, a.top}) a.world->set_wall_velocity(wall, 0, 0);
     SpecimenState s = capture(a);
@@ -312,7 +348,13 @@ SpecimenState prepare_specimen(const Scene& scene, double dt, double generation_
     return s;
   }
   enclose(scene, dt, a);
-  consolidate(scene, io, a);
+  const double sigma3 = scene.consolidation->sigma3;
+  const std::unique_ptr<WatchPart> watch_consolidation =
+      watch_part(io, "consolidation", 1, scene.consolidation->friction, [=](const Assembly& b, double& sx, double& sy) {
+        sx = sigma3;
+        sy = sigma3 + wall_deviator(b);
+      });
+  consolidate(scene, io, watch_consolidation.get(), a);
   SpecimenState s = capture(a);
   s.void_ratio = void_ratio(a);
   s.sigma3 = scene.consolidation->sigma3;

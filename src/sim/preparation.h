@@ -15,12 +15,14 @@
 
 #include "specimen/assembly.h"
 #include "base/output_files.h"
+#include "sim/watch.h"
 
 namespace porebox {
 
 struct StageIO {
   SeriesWriter* preparation_csv = nullptr;  // a row every few hundred steps
   std::ostream* progress = nullptr;         // terminal progress, nullptr = quiet
+  Watch* watch = nullptr;                   // an onlooker of the stages (sim/watch.h), nullptr = none
 };
 
 std::vector<std::string> preparation_columns();

@@ -58,6 +58,10 @@ SpecimenState obtain_specimen(const Scene& scene, double dt, const StageIO& io, 
     summary.void_ratio_tuning = tuning;
     out << tuning;
   }
+  if (io.watch && io.watch->ended_a_preparation()) {  // not the specimen its settings make
+    summary.specimen_source = "prepared in this run, a stage ended by a callback (not saved to specimen.file)";
+    return s;
+  }
   if (!cache.empty()) {
     const auto parent = std::filesystem::path(cache).parent_path();
     if (!parent.empty()) std::filesystem::create_directories(parent);
@@ -89,7 +93,7 @@ SpecimenState prepare_stage(const Scene& scene, const RunOptions& opt, double dt
   const std::string& dir = opt.out_dir;
   SeriesWriter prep_csv;
   prep_csv.open(dir + "/preparation.csv", preparation_columns());
-  StageIO io{&prep_csv, progress};
+  StageIO io{&prep_csv, progress, opt.watch};
   // Preparation has no pore fluid: its step is the dry one (the fluid bounds, which
   // can be 100x smaller on fine grids, apply from shear on).
   Scene dry = scene;
@@ -222,6 +226,7 @@ void run_stages(const LoadedScene& loaded, const RunOptions& opt, const Checkpoi
     so.written_by = written_by();
     so.wall_time_before = before;
     so.run_start = t0;
+    so.watch = opt.watch;
     shearing = true;
     run_biaxial_test(scene, specimen, dt, dir, series, progress, summary, so);
   }
@@ -262,6 +267,7 @@ int execute(const LoadedScene& loaded, const RunOptions& opt, const Checkpoint* 
   auto finish = [&](const std::string& status, const std::string& message) {
     summary.status = status;
     if (!message.empty()) summary.message = message;
+    if (opt.watch && !opt.watch->ended().empty()) summary.stages_ended_by_callback = opt.watch->ended();
     summary.wall_time_s = before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     struct rusage ru {};
     if (::getrusage(RUSAGE_SELF, &ru) == 0) summary.peak_memory_MB = double(ru.ru_maxrss) / 1024.0;  // this process

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "scene/scene_load.h"
+#include "sim/watch.h"
 
 namespace porebox {
 
@@ -13,6 +14,7 @@ struct RunOptions {
   bool force = false;      // write into a non-empty out_dir
   bool progress = false;   // progress line on the terminal
   long long checkpoint_every = 0;  // steps between shear checkpoints; 0 = only on SIGINT/SIGTERM
+  Watch* watch = nullptr;  // an onlooker of every stage's steps (sim/watch.h): the live Simulation
 };
 
 // Writes out_dir/scene.json first (the resolved scene, with versions), then runs

@@ -30,7 +30,7 @@ void check_stability(const Assembly& a, const std::string& stage, const GuardLim
   const DemWorld& w = *a.world;
   auto where = [&](int id) {
     std::ostringstream s;
-    s << (w.kind(id) == Kind::grain ? "grain" : w.kind(id) == Kind::bead ? "bead" : "wall") << " " << id;
+    s << kind_name(w.kind(id)) << " " << id;
     return s.str();
   };
   auto when = [&]() {

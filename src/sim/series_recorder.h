@@ -38,6 +38,8 @@ class SeriesRecorder : public Part {
   // consolidation's sigma3', Pa.
   void summarise(Summary& s, double strain_final, double sigma3) const;
   double void_ratio_interior_initial() const { return s_.e_interior0; }
+  // The row this step's state makes (what on_observe writes when a row is due).
+  SeriesRow row(const StepContext& ctx) const;
 
  private:
   struct State {
@@ -75,7 +77,6 @@ class SeriesRecorder : public Part {
   bool due(const StepContext& ctx) const;
   void summarise_sin_phi(Summary& s, double strain_final, double sigma3) const;
   void summarise_state(Summary& s, double sigma3) const;
-  SeriesRow row(const StepContext& ctx) const;
   void keep(const StepContext& ctx, const SeriesRow& r);
 
   const Scene& scene_;

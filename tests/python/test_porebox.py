@@ -14,16 +14,7 @@ import numpy as np
 import pytest
 
 import porebox
-
-SOURCE = os.environ.get("POREBOX_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
-BINARY = os.environ.get("POREBOX_BINARY", os.path.join(SOURCE, "build", "porebox"))
-SMALL = os.path.join(SOURCE, "scenes", "verify", "undrained_small.json")
-# What differs between two runs of one scene: the clocks and the memory.
-TIMINGS = {"wall_time_s", "shear_wall_time_s", "ns_per_particle_step", "peak_memory_MB"}
-
-
-def small_scene():
-    return porebox.Scene.load(SMALL).set("shear.axial_strain_end", 0.003)
+from outputs_compared import BINARY, SMALL, assert_same_outputs, cli_run, interrupt_when, series_written, small_scene
 
 
 def test_version_is_the_command_lines():
@@ -99,26 +90,12 @@ def test_bad_scenes_from_dicts_and_files():
 
 
 def test_a_run_writes_what_the_command_line_writes(tmp_path):
-    scene = small_scene()
-    r = porebox.run(scene, out=tmp_path / "py")
-    subprocess.run([BINARY, "run", SMALL, "--set", "shear.axial_strain_end=0.003", "--out", str(tmp_path / "cli"),
-                    "--quiet"], check=True, capture_output=True)
+    r = porebox.run(small_scene(), out=tmp_path / "py")
+    cli_run(tmp_path / "cli")
     assert r.status == "completed"
-    py = sorted(os.path.relpath(f, tmp_path / "py") for f in r.files)
-    cli = sorted(os.path.relpath(os.path.join(d, f), tmp_path / "cli")
-                 for d, _, fs in os.walk(tmp_path / "cli") for f in fs)
-    assert py == cli
-    for name in py:
-        a, b = (tmp_path / "py" / name).read_bytes(), (tmp_path / "cli" / name).read_bytes()
-        if name == "summary.json":
-            ja, jb = json.loads(a), json.loads(b)
-            for k in TIMINGS:
-                ja.pop(k, None), jb.pop(k, None)
-            assert ja == jb
-        elif name.endswith(".png"):
-            continue  # gnuplot's own rendering; the data it draws is compared above
-        else:
-            assert a == b, name
+    assert sorted(os.path.relpath(f, tmp_path / "py") for f in r.files) == sorted(
+        os.path.relpath(os.path.join(d, f), tmp_path / "cli") for d, _, fs in os.walk(tmp_path / "cli") for f in fs)
+    assert_same_outputs(tmp_path / "py", tmp_path / "cli")
 
 
 def test_the_series_as_numpy_arrays(tmp_path):
@@ -145,18 +122,7 @@ def test_a_run_into_a_directory_in_use_raises(tmp_path):
 
 def interrupt_while_shearing(scene, out):
     """Runs scene into out and sends SIGINT once its shear has written a few rows."""
-    def interrupt_when_shearing():
-        for _ in range(600):
-            if (out / "series.csv").exists() and (out / "series.csv").stat().st_size > 2000:
-                os.kill(os.getpid(), signal.SIGINT)
-                return
-            threading.Event().wait(0.05)
-    t = threading.Thread(target=interrupt_when_shearing)
-    t.start()
-    try:
-        porebox.run(scene, out=out)
-    finally:
-        t.join()
+    interrupt_when(series_written(out), lambda: porebox.run(scene, out=out))
 
 
 def test_resume_continues_an_interrupted_run_to_the_uninterrupted_ones_series(tmp_path):
