@@ -10,7 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "app/cli.h"
 #include "app/resources.h"
+#include "base/subprocess.h"
 #include "base/version.h"
 #include "scene/scene_load.h"
 #include "sim/run.h"
@@ -65,6 +67,27 @@ py::tuple resume(const std::string& dir, bool progress) {
   return py::make_tuple(code, out.str(), err.str());
 }
 
+// Runs `call(out, err)` as the command line runs a verb: the GIL released, porebox's
+// signal handlers in place; returns (exit code, stdout, stderr).
+template <class Verb>
+py::tuple as_verb(bool progress, Verb call) {
+  std::ostringstream out, err;
+  int code = 0;
+  {
+    py::gil_scoped_release free;
+    SignalsKept kept;
+    std::ostream& messages = progress ? static_cast<std::ostream&>(std::cerr) : err;
+    code = call(out, messages);
+  }
+  return py::make_tuple(code, out.str(), err.str());
+}
+
+// A verb of the command line (reproduce, study) with its arguments, as `porebox ARGS`
+// runs it: the same parsing, defaults and refusals. Returns (exit code, stdout, stderr).
+py::tuple verb(const std::vector<std::string>& args, bool progress) {
+  return as_verb(progress, [&](std::ostream& out, std::ostream& err) { return cli_main(args, out, err); });
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_porebox, m) {
@@ -75,5 +98,9 @@ PYBIND11_MODULE(_porebox, m) {
   m.def("resume", &resume, py::arg("dir"), py::arg("progress"));
   m.def("run", &run, py::arg("text"), py::arg("file"), py::arg("overrides"), py::arg("out_dir"), py::arg("force"),
         py::arg("progress"));
+  m.def("verb", &verb, py::arg("args"), py::arg("progress"));
+  // The command line that study and reproduce start for each test (this process is python3).
+  m.def("set_binary", &set_self_executable, py::arg("path"));
+  m.attr("built_binary") = POREBOX_BINARY_PATH;
   bind_simulation(m);
 }

@@ -12,8 +12,11 @@ import numpy as np
 from . import _porebox
 
 __version__ = _porebox.__version__
-__all__ = ["Scene", "SceneError", "RunError", "SimulationError", "Result", "Simulation", "run", "resume",
-           "__version__"]
+__all__ = ["Scene", "SceneError", "RunError", "SimulationError", "Result", "StudyResult", "ReproduceResult",
+           "Simulation", "run", "resume", "study", "reproduce", "__version__"]
+
+# The command line study() and reproduce() start for each of their tests.
+_porebox.set_binary(os.environ.get("POREBOX_BINARY") or _porebox.built_binary)
 
 #: A scene refused: the command line's message (file, JSON path, expected, found).
 SceneError = _porebox.SceneError
@@ -110,9 +113,7 @@ class Result:
         self.summary = _read_json(os.path.join(out, "summary.json"))
         self.status = self.summary.get("status", "failed")
         self.series = _read_series(os.path.join(out, "series.csv"))
-        self.files = sorted(
-            os.path.join(root, f) for root, _, names in os.walk(out) for f in names
-        )
+        self.files = _files_under(out)
 
     def series_frame(self):
         """The series as a pandas DataFrame (pandas installed)."""
@@ -152,6 +153,91 @@ def resume(out, progress=False):
     if code in (130, 143):
         raise KeyboardInterrupt(f"porebox: run interrupted again; continue with: porebox resume {out}")
     return Result(out, code, said + errors)
+
+
+class StudyResult:
+    """A study's outputs (docs/studies.md): ``study`` (study.json as a dict), ``table``
+    (study.csv: a numpy array per column, text columns as str arrays), ``files``, ``out``,
+    ``exit_code`` and ``log``. ``ok`` is whether every variant wrote its result."""
+
+    def __init__(self, out, code, log):
+        self.out, self.exit_code, self.log = out, code, log
+        self.ok = code == 0
+        self.study = _read_json(os.path.join(out, "study.json"))
+        self.table = _read_table(os.path.join(out, "study.csv"))
+        self.files = _files_under(out)
+
+    def __repr__(self):
+        return f"porebox.StudyResult({self.out!r}, exit {self.exit_code})"
+
+
+class ReproduceResult:
+    """Table 6 reproduced: ``report`` (report.json as a dict), ``files``, ``out``,
+    ``exit_code`` and ``log``; each test's run is a directory of ``out``."""
+
+    def __init__(self, out, code, log):
+        self.out, self.exit_code, self.log = out, code, log
+        self.ok = code == 0
+        self.report = _read_json(os.path.join(out, "report.json"))
+        self.files = _files_under(out)
+
+    def __repr__(self):
+        return f"porebox.ReproduceResult({self.out!r}, exit {self.exit_code})"
+
+
+def study(file, out=None, jobs=0, force=False, progress=False, emit_jobs=False, collect=None, variant=None):
+    """Runs the study in ``file`` as ``porebox study`` does (its options by the same
+    names: ``collect`` a directory, ``variant`` an id; out defaults to
+    runs/study_<name>). Returns a StudyResult; a refused study file raises SceneError,
+    an output directory in use RunError, Ctrl-C KeyboardInterrupt."""
+    file = os.fspath(file)
+    if out is None:
+        data = _read_json(file)
+        if not isinstance(data.get("name"), str):
+            raise SceneError(f"{file}: a study file with a \"name\" (docs/studies.md)")
+        out = os.path.join("runs", "study_" + data["name"])
+    args = ["study", file, "--out", os.fspath(out)] + _options(
+        jobs=jobs, force=force, progress=progress, emit_jobs=emit_jobs, collect=collect, variant=variant)
+    code, said, errors = _porebox.verb(args, bool(progress))
+    if code == 2:
+        error = SceneError if file in errors and "--out" not in errors else RunError
+        raise error((errors.strip() or f"porebox study: {file} refused").removeprefix("porebox study: "))
+    _raise_if_interrupted(code, out)
+    return StudyResult(os.fspath(out), code, said + errors)
+
+
+def reproduce(out=None, scenes=None, jobs=0, seeds=1, quick=False, force=False, progress=False, report_only=False):
+    """Runs Table 6 as ``porebox reproduce`` does (its options by the same names;
+    ``scenes`` the directory of the nine test<N>_*.json, default scenes/paper; out
+    defaults to runs/reproduce, or runs/reproduce_quick). Returns a ReproduceResult;
+    refused options raise RunError, Ctrl-C KeyboardInterrupt."""
+    out = os.fspath(out) if out is not None else os.path.join("runs", "reproduce_quick" if quick else "reproduce")
+    args = ["reproduce", "--out", out] + _options(jobs=jobs, seeds=seeds if seeds != 1 else 0, quick=quick,
+                                                   force=force, progress=progress, report_only=report_only,
+                                                   scenes=scenes)
+    code, said, errors = _porebox.verb(args, bool(progress))
+    if code == 2:
+        raise RunError(errors.strip() or "porebox reproduce: refused")
+    _raise_if_interrupted(code, out)
+    return ReproduceResult(out, code, said + errors)
+
+
+def _options(progress, **given):
+    """Command-line options from keyword arguments: a true flag as --name, a value as
+    --name VALUE (underscores as dashes); False, None and 0 left out."""
+    args = [] if progress else ["--quiet"]
+    for name, value in given.items():
+        flag = "--" + name.replace("_", "-")
+        if value is True:
+            args.append(flag)
+        elif value is not None and value is not False and not (isinstance(value, int) and value == 0):
+            args += [flag, os.fspath(value) if isinstance(value, os.PathLike) else str(value)]
+    return args
+
+
+def _raise_if_interrupted(code, out):
+    if code in (130, 143):
+        raise KeyboardInterrupt(f"porebox: interrupted; outputs so far in {out}")
 
 
 class Simulation:
@@ -338,6 +424,29 @@ def _count(n, what):
     if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
         raise TypeError(f"{what}: a whole number of steps >= 1, not {n!r}")
     return int(n)
+
+
+def _files_under(d):
+    return sorted(os.path.join(root, f) for root, _, names in os.walk(d) for f in names)
+
+
+def _read_table(path):
+    """A CSV file as a numpy array per column: float where every value parses, else str."""
+    try:
+        with open(path, newline="", encoding="utf-8") as f:
+            rows = list(csv.reader(f))
+    except OSError:
+        return {}
+    if not rows:
+        return {}
+    table = {}
+    for k, name in enumerate(rows[0]):
+        column = [r[k] if k < len(r) else "" for r in rows[1:]]
+        try:
+            table[name] = np.array([float(x) if x != "" else np.nan for x in column], dtype=float)
+        except ValueError:
+            table[name] = np.array(column, dtype=str)
+    return table
 
 
 def _read_json(path):

@@ -75,7 +75,14 @@ int wait_any(int& code) {
   return int(pid);
 }
 
+namespace {
+std::string g_executable;  // "" = the running one
+}  // namespace
+
+void set_self_executable(const std::string& path) { g_executable = path; }
+
 std::string self_executable() {
+  if (!g_executable.empty()) return g_executable;
   std::error_code ec;
   const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
   return ec ? std::string("porebox") : p.string();

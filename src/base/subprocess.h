@@ -17,7 +17,10 @@ int wait_child(int pid);
 // Waits for any child; returns its pid and sets `code`; -1 when none is left.
 int wait_any(int& code);
 
-// Path of the running executable (/proc/self/exe).
+// Path of porebox's executable, which reproduce and study start for their tests: the
+// running one (/proc/self/exe) unless another was named (the Python module names the
+// command line, since its own process is python3's).
 std::string self_executable();
+void set_self_executable(const std::string& path);
 
 }  // namespace porebox
