@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Three confining pressures on one scene: q and sin phi' against axial strain, into
-sigma3_sweep.png. Run from the repository after tools/bootstrap (about a minute):
+sigma3_sweep.png. Run from the repository after tools/bootstrap (about 15 s):
 
     /usr/bin/python3 examples/sigma3_sweep.py [OUT_DIR]
 """

@@ -5,12 +5,15 @@ Python exception naming it."""
 import csv
 import json
 import math
+import os
+import subprocess
+import sys
 
 import numpy as np
 import pytest
 
 import porebox
-from outputs_compared import assert_same_outputs, cli_run, interrupt_when, series_written, small_scene
+from outputs_compared import SOURCE, assert_same_outputs, cli_run, interrupt_when, series_written, small_scene
 
 
 def read_series(path):
@@ -216,3 +219,16 @@ def test_numpy_values_in_a_scene_and_an_array_of_the_wrong_shape(tmp_path):
         s.set("gravity", np.zeros((2, 2)))
     assert "gravity" in str(e.value)
     assert s.to_dict()["gravity"] == [0.0, -9.81]  # refused: left as it was
+
+
+def test_the_live_assembly_example_runs_and_its_callback_ends_the_shear(tmp_path):
+    pytest.importorskip("matplotlib")
+    example = os.path.join(SOURCE, "examples", "live_assembly.py")
+    done = subprocess.run([sys.executable, example, str(tmp_path / "ex")], capture_output=True, text=True,
+                          env=dict(os.environ, PYTHONPATH=os.path.dirname(porebox.__path__[0])))
+    assert done.returncode == 0, done.stderr
+    assert (tmp_path / "ex" / "live_assembly.png").stat().st_size > 10000
+    with open(tmp_path / "ex" / "summary.json", encoding="utf-8") as f:
+        summary = json.load(f)
+    # The scene goes to 8%; its specimen (one seed, deterministic) softens 10% off its peak q at 1.2%.
+    assert summary["stop_reason"] == "callback" and summary["axial_strain_final"] < 0.08
