@@ -3,9 +3,11 @@
 The scene is read, checked and run by the same C++ code as the command line
 (``_porebox``); a run through Python writes the same files as ``porebox run``.
 """
+import atexit
 import csv
 import json
 import os
+import weakref
 
 import numpy as np
 
@@ -257,6 +259,7 @@ class Simulation:
         self.out = os.fspath(out) if out is not None else os.path.join("runs", scene.name)
         self._live = _porebox.Simulation(scene._text, scene._file, scene._overrides, self.out, bool(force),
                                          bool(progress))
+        _open_simulations.add(self)
         self._callbacks = []  # (every, fn)
         self._in_callback = False
         self._stop = False
@@ -409,6 +412,17 @@ class Simulation:
     def __repr__(self):
         state = "ended" if self.finished else f"at {self.stage} step" if self._live.at_step else "not started"
         return f"porebox.Simulation({self.scene.name!r}, {state})"
+
+
+# Simulations not yet ended: closed when Python exits (a run left waiting then ends as
+# close() ends it, with its summary and a checkpoint while shearing, not cut off).
+_open_simulations = weakref.WeakSet()
+
+
+@atexit.register
+def _close_open_simulations():
+    for sim in list(_open_simulations):
+        sim._live.close()
 
 
 def _plain(v):

@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 import porebox
-from outputs_compared import SOURCE, assert_same_outputs, cli_run, interrupt_when, series_written, small_scene
+from outputs_compared import SMALL, SOURCE, assert_same_outputs, cli_run, interrupt_when, series_written, small_scene
 
 
 def read_series(path):
@@ -232,3 +232,16 @@ def test_the_live_assembly_example_runs_and_its_callback_ends_the_shear(tmp_path
         summary = json.load(f)
     # The scene goes to 8%; its specimen (one seed, deterministic) softens 10% off its peak q at 1.2%.
     assert summary["stop_reason"] == "callback" and summary["axial_strain_final"] < 0.08
+
+
+def test_a_simulation_left_waiting_when_python_exits_is_closed_not_cut_off(tmp_path):
+    script = (f"import porebox\n"
+              f"sim = porebox.Simulation({SMALL!r}, out={str(tmp_path / 'left')!r})\n"
+              f"sim.run_stage(); sim.run_stage(); sim.step(100)\n"
+              f"assert sim.stage == 'shear'\n")
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300,
+                          env=dict(os.environ, PYTHONPATH=os.path.dirname(porebox.__path__[0])))
+    assert done.returncode == 0, done.stderr
+    with open(tmp_path / "left" / "summary.json", encoding="utf-8") as f:
+        assert json.load(f)["status"] == "interrupted"
+    assert (tmp_path / "left" / "checkpoint.pbox").exists()
