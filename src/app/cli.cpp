@@ -31,6 +31,7 @@ struct Args {
   bool quiet = false, force = false, quick = false, report_only = false;
   int jobs = 0;
   int seeds = 1;  // reproduce: realisations per test
+  int grains = 0;  // reproduce: test 1's grains (0: the scenes' own)
   long long checkpoint_every = 0;
 };
 
@@ -67,6 +68,14 @@ std::string parse(const std::vector<std::string>& a, Args& r) {
       const long n = std::strtol(v.c_str(), &end, 10);
       if (v.empty() || *end || n < 1 || n > 100) throw std::string("--seeds needs a whole number in [1, 100], found \"") + v + "\"";
       r.seeds = int(n);
+    }
+    else if (s == "--grains" && r.command == "reproduce") {
+      const std::string v = value("--grains");
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end || n < 50 || n > 1000000)
+        throw std::string("--grains needs a whole number in [50, 1000000], found \"") + v + "\"";
+      r.grains = int(n);
     }
     else if (s == "--emit-jobs" && r.command == "study") r.emit_jobs = true;
     else if (s == "--collect" && r.command == "study") r.collect = value("--collect");
@@ -114,10 +123,18 @@ int reproduce_verb(const Args& a, std::ostream& out, std::ostream& err) {
     err << "porebox reproduce: takes no scene and no --set (it runs scenes/paper; see --scenes)\n";
     return kExitBadInput;
   }
+  if (a.quick && a.grains > 0) {
+    err << "porebox reproduce: --quick and --grains go one at a time (--quick is the 300-grain smoke test)\n";
+    return kExitBadInput;
+  }
   ReproduceOptions o;
   o.quick = a.quick;
+  o.grains = a.grains;
   o.report_only = a.report_only;
-  o.out_dir = a.out.empty() ? (a.quick ? "runs/reproduce_quick" : "runs/reproduce") : a.out;
+  o.out_dir = !a.out.empty() ? a.out
+              : a.quick      ? "runs/reproduce_quick"
+              : a.grains > 0 ? "runs/reproduce_g" + std::to_string(a.grains)
+                             : "runs/reproduce";
   if (!a.scenes.empty()) o.scenes_dir = a.scenes;
   o.jobs = a.jobs;
   o.seeds = a.seeds;
@@ -242,12 +259,14 @@ const Verb kVerbs[] = {
      "validate a scene and print it fully resolved; the time step chosen and the\n"
      "stable step of each mechanism go to stderr",
      check_verb},
-    {"reproduce", "reproduce [--out DIR] [--jobs N] [--seeds N] [--quick] [--scenes DIR] [--quiet] [--force] [--report-only]",
+    {"reproduce", "reproduce [--out DIR] [--jobs N] [--seeds N] [--quick | --grains N] [--scenes DIR] [--quiet] [--force] [--report-only]",
      "Table 6: prepares the specimens once, runs the nine tests of --scenes DIR\n"
      "(default scenes/paper: the paper's system; scenes/consistent: ours)\n"
      "N at a time (default: the cores), writes comparison plots and\n"
-     "DIR/report.md + report.json (DIR defaults to runs/reproduce[_quick]);\n"
+     "DIR/report.md + report.json (DIR defaults to runs/reproduce[_quick|_g<N>]);\n"
      "--quick: 300-grain specimens sheared to 4% (a smoke test);\n"
+     "--grains N: test 1 at N grains, the others in proportion, the beads with\n"
+     "the perimeter, the pore grid's cells of the scenes' size in grains;\n"
      "--report-only: rebuild plots and report from the runs in DIR;\n"
      "--seeds N: N realisations (seeds s .. s + N - 1, the others in DIR/seed<k>/),\n"
      "the report and plots of their means, each observation decided on them\n"

@@ -71,9 +71,26 @@ std::string find_tests(const std::string& scenes_dir, std::vector<Job>& jobs) {
   return "";
 }
 
-// Each test's name, specimen file and --set list (the quick variant's too). Throws
-// SceneError for a scene, or a variant of it, that does not load.
+}  // namespace
+
+std::vector<std::string> grain_scaling(const Scene& s, int base_grains, int grains) {
+  const double f = double(grains) / base_grains, side = std::sqrt(f);
+  auto scaled = [](double x, double by) { return std::to_string(std::max(1L, std::lround(x * by))); };
+  std::vector<std::string> sets = {"grains.count=" + scaled(s.grains.count, f)};
+  if (s.membrane) sets.push_back("membrane.beads=" + scaled(s.membrane->beads, side));
+  if (s.fluid) {
+    sets.push_back("fluid.cells_x=" + scaled(s.fluid->cells_x, side));
+    sets.push_back("fluid.cells_y=" + scaled(s.fluid->cells_y, side));
+  }
+  return sets;
+}
+
+namespace {
+
+// Each test's name, specimen file and --set list (the quick variant's and the scaled
+// one's too). Throws SceneError for a scene, or a variant of it, that does not load.
 void configure(std::vector<Job>& jobs, const ReproduceOptions& opt, const std::string& specimens) {
+  const int base_grains = jobs.empty() ? 0 : load_scene_file(jobs.front().scene_file, {}).scene.grains.count;
   for (Job& j : jobs) {
     const LoadedScene base = load_scene_file(j.scene_file, {});
     const Scene& s = base.scene;
@@ -81,8 +98,11 @@ void configure(std::vector<Job>& jobs, const ReproduceOptions& opt, const std::s
     j.has_frames = bool(s.frames);
     j.end_strain = s.shear ? s.shear->axial_strain_end : 0.1;
     const std::string spec = fs::path(s.specimen.file.empty() ? s.name + ".specimen" : s.specimen.file).filename().string();
-    j.specimen = specimens + "/" + (opt.quick ? "quick_" : "") + spec;
+    const std::string prefix = opt.quick ? "quick_" : opt.grains > 0 ? "g" + std::to_string(opt.grains) + "_" : "";
+    j.specimen = specimens + "/" + prefix + spec;
     j.sets = {"specimen.file=" + j.specimen};
+    if (opt.grains > 0)
+      for (const std::string& set : grain_scaling(s, base_grains, opt.grains)) j.sets.push_back(set);
     if (opt.quick) {
       j.end_strain = std::min(j.end_strain, kQuickStrain);
       const int grains = std::max(50, int(std::lround(s.grains.count * double(kQuickGrains) / 1228.0)));
@@ -230,6 +250,7 @@ json write_reports(const std::vector<Job>& jobs, const ReproduceOptions& opt, do
     const std::vector<TestResult> results = results_of(rjobs, rdir);
     plot_comparisons(rjobs, rdir, false, plot_note);
     json report = report_json(results, wall, opt.quick);
+    report["grains"] = opt.grains > 0 ? json(opt.grains) : json("the scenes' own");
     report["parallel_jobs"] = parallel;
     report["interrupted"] = !finished;
     report["seed_offset"] = k;
@@ -256,6 +277,7 @@ json write_reports(const std::vector<Job>& jobs, const ReproduceOptions& opt, do
     }
     plot_comparisons(first, dir, true, plot_note);
     report = report_json(realisations, wall, opt.quick);
+    report["grains"] = opt.grains > 0 ? json(opt.grains) : json("the scenes' own");
     report["parallel_jobs"] = parallel;
     report["interrupted"] = !finished;
   }
@@ -305,8 +327,9 @@ int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err)
   const int parallel = opt.jobs > 0 ? opt.jobs : std::max(1u, std::thread::hardware_concurrency());
   install_interrupt_handlers();
   const std::string self = self_executable();
-  out << "porebox reproduce: " << (opt.quick ? "quick" : "full-scale") << " Table 6 into " << dir << ", " << parallel
-      << " at a time\n";
+  out << "porebox reproduce: " << (opt.quick ? "quick" : "full-scale")
+      << (opt.grains > 0 ? " at " + std::to_string(opt.grains) + " grains" : std::string()) << " Table 6 into " << dir
+      << ", " << parallel << " at a time\n";
 
   // 2. The preparations.
   std::map<std::string, Job*> first_of;

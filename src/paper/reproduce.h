@@ -9,6 +9,9 @@
 // --quick scales the specimens down (300 grains) and shears to 4%: a smoke test.
 #include <iosfwd>
 #include <string>
+#include <vector>
+
+#include "scene/scene.h"
 
 namespace porebox {
 
@@ -24,7 +27,18 @@ struct ReproduceOptions {
   // (new specimens) in out_dir/seed<k>/, and the report counts each observation's
   // verdict over the N (verdicts near a threshold flip between realisations).
   int seeds = 1;
+  // Grains of test 1 (0: the scenes' own); the others keep their counts' ratio to its,
+  // the membrane's beads follow the perimeter and the pore grid keeps cells of the
+  // scenes' size in grains (grain_scaling). Not with quick.
+  int grains = 0;
 };
+
+// What --grains N sets on a scene of test 1's `base_grains`: its own count scaled by
+// N / base_grains, the beads by the square root (the perimeter), and the pore grid's
+// cells in each direction by the square root too, so that a cell holds as many grains
+// as in the scene (its porosity as well averaged, its drainage number the same:
+// docs/results.md, Table 6 at four times the grains).
+std::vector<std::string> grain_scaling(const Scene& s, int base_grains, int grains);
 
 int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err);
 

@@ -3,6 +3,8 @@
 // (Khalili & Mahboubi 2013, Tables 3-6). The JSON scene maps onto these one to one
 // (scene_fields.h); `porebox keys` prints every key with its unit and default.
 // Optional components (std::optional) are built only when the scene declares them.
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -99,7 +101,7 @@ struct Generation {
   double target_tolerance = 0.003;  // -, accepted |e - target|
   double growth_time = 0.01;        // s of simulated time to grow radii
   double settle_unbalanced = 1e-2;  // settled when mean unbalanced / mean contact force below this, -
-  double max_time = 0.5;            // s of simulated time before giving up
+  double max_time = 0.5;            // s of simulated time before giving up (unset: scaled_max_time)
 
   template <class V>
   void fields(V& v) {
@@ -115,7 +117,17 @@ struct Generation {
     v.number("growth_time", growth_time, "s", positive(), "simulated time over which radii grow");
     v.number("settle_unbalanced", settle_unbalanced, "-", positive(),
              "settled when mean unbalanced force / mean contact force is below this");
-    v.number("max_time", max_time, "s", positive(), "simulated time allowed for settling");
+    v.number("max_time", max_time, "s", positive(),
+             "simulated time allowed for settling; unset: 0.5 s x max(1, grains.count / 1228)^(2/3)");
+  }
+
+  // The settling time allowed when the scene sets none, s. The walls close at their
+  // servo's speed cap over a distance that grows with the box's side (sqrt of the grain
+  // count) and the packing's last compaction takes longer in a larger box: settling took
+  // 0.30 s at 1228 grains and 0.71 s at 4912, time ~ count^0.62. Rounded up to 2/3 and
+  // kept at 0.5 s below 1228 grains, the limit holds 1.7-1.8x the time measured at both.
+  static double scaled_max_time(int grains) {
+    return 0.5 * std::pow(std::max(1.0, double(grains) / 1228.0), 2.0 / 3.0);
   }
 };
 

@@ -180,6 +180,8 @@ LoadedScene load_scene_text(const std::string& text, const std::string& file,
   JsonReader r(root, "", file);
   out.scene.fields(r);
   r.finish();
+  if (!root.contains(json::json_pointer("/generation/max_time")))
+    out.scene.generation.max_time = Generation::scaled_max_time(out.scene.grains.count);
   check_scene(out.scene, file);
   out.resolved = resolved_json(out.scene);
   return out;
