@@ -79,6 +79,7 @@ struct Summary {
   Opt<std::string> cyclic_control, stop_reason;
   Opt<double> cyclic_stress_ratio, cyclic_strain_amplitude, frequency_Hz, cycles_completed;
   Opt<double> cycles_to_liquefaction_ru, cycles_to_liquefaction_strain, pore_pressure_ratio_max;
+  Opt<double> cycles_to_ru_0p90, cycles_to_double_amplitude_2p5pct, cycles_to_mean_effective_stress_5pct;
   Opt<double> mean_effective_stress_min_Pa;
   Opt<MomentRecord> state_at_liquefaction_ru, state_at_liquefaction_strain;  // contacts, fabric, stresses then
   Opt<std::vector<CycleRecord>> per_cycle;  // per completed cycle
@@ -208,6 +209,9 @@ struct Summary {
     v("cycles_completed", s.cycles_completed, "-", "cyclic: f t at the end");
     v("cycles_to_liquefaction_ru", s.cycles_to_liquefaction_ru, "-", "cyclic: cycles at the first ru_filtered >= ru_liquefaction (null: not reached)");
     v("cycles_to_liquefaction_strain", s.cycles_to_liquefaction_strain, "-", "cyclic: cycles at the first double amplitude >= strain_liquefaction (null: not reached)");
+    v("cycles_to_ru_0p90", s.cycles_to_ru_0p90, "-", "cyclic: cycles at the first ru_filtered >= 0.90 (null: not reached)");
+    v("cycles_to_double_amplitude_2p5pct", s.cycles_to_double_amplitude_2p5pct, "-", "cyclic: cycles at the first double amplitude >= 2.5% (null: not reached)");
+    v("cycles_to_mean_effective_stress_5pct", s.cycles_to_mean_effective_stress_5pct, "-", "cyclic: cycles at the first p' (averaged as ru_filtered) <= 5% of sigma3' (null: not reached)");
     v("pore_pressure_ratio_max", s.pore_pressure_ratio_max, "-", "cyclic: largest ru_filtered");
     v("mean_effective_stress_min_Pa", s.mean_effective_stress_min_Pa, "Pa", "smallest p': cyclic, averaged over 1% of a period; undrained monotonic, smoothed over sin_phi_peak_window");
     v("state_at_liquefaction_ru", s.state_at_liquefaction_ru, "-", "cyclic: cycles, time, strain, ru, p', q, contacts, coordination, anisotropies one step after the ru criterion (null: not reached)");

@@ -1,12 +1,16 @@
-// A cyclic scene swept over CSR (and density, a curve each): each curve shears a
-// specimen of its own, prepared with the curve's `with`; each variant's cycles to
-// liquefaction by both criteria; the CSR-N figure; and the sweep's own checks.
+// A cyclic scene swept over CSR (and density, a curve each), over seeds when the study
+// has them: each curve shears a specimen of its own per seed, prepared with the curve's
+// `with`; each variant's cycles to liquefaction by five criteria; over the seeds each
+// point's N and each curve's fitted CSR = a N^-b (paper/csr_n_curve.h); the CSR-N
+// figure; and the sweep's own checks.
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <ostream>
 #include <sstream>
 
 #include "base/number_text.h"
+#include "paper/csr_n_curve.h"
 #include "paper/study_kind.h"
 #include "paper/study_variants.h"
 
@@ -14,12 +18,19 @@ namespace porebox {
 
 namespace {
 
-// The two criteria: the summary's field and what it counts.
+// The criteria: the summary's field and what it counts. The scene's two first (the
+// checks and the single-seed figure read those), then the three beside them
+// (sim/cyclic_loading.h, kOtherCriteria).
 struct Criterion {
   std::optional<double> Summary::*cycles;
   const char* key() const { return summary_key(cycles); }
 };
 const Criterion kCriteria[] = {{&Summary::cycles_to_liquefaction_ru}, {&Summary::cycles_to_liquefaction_strain}};
+const Criterion kAllCriteria[] = {{&Summary::cycles_to_liquefaction_ru},
+                                  {&Summary::cycles_to_liquefaction_strain},
+                                  {&Summary::cycles_to_ru_0p90},
+                                  {&Summary::cycles_to_double_amplitude_2p5pct},
+                                  {&Summary::cycles_to_mean_effective_stress_5pct}};
 
 // Cycles to liquefaction by one criterion, or, when the variant did not liquefy, the
 // cycles it ran with `censored` set: at least that many.
@@ -31,6 +42,38 @@ double cycles_to(const json& r, const Criterion& c, bool& censored) {
 
 double csr(const json& r) { return number_or_nan(r, summary_key(&Summary::cyclic_stress_ratio)); }
 bool done(const json& r) { return r.value("status", "") == "completed"; }
+
+// The study's points by one criterion: per curve and CSR, the completed runs over its
+// seeds (paper/csr_n_curve.h); in curve, then variant order.
+std::vector<CsrPoint> points_of(const std::vector<json>& results, const Criterion& k) {
+  std::vector<CsrPoint> points;
+  std::vector<std::pair<int, int>> seen;
+  for (const json& r : results) {
+    const std::pair<int, int> at{r["curve"].get<int>(), r["index"].get<int>()};
+    if (std::find(seen.begin(), seen.end(), at) != seen.end()) continue;
+    seen.push_back(at);
+    std::vector<CyclesTo> runs;
+    double x = NAN;
+    for (const json& q : results)
+      if (q["curve"].get<int>() == at.first && q["index"].get<int>() == at.second && done(q)) {
+        CyclesTo c;
+        c.n = cycles_to(q, k, c.censored);
+        runs.push_back(c);
+        x = csr(q);
+      }
+    if (!runs.empty()) points.push_back(csr_point(at.first, x, runs));
+  }
+  return points;
+}
+
+std::vector<CsrPoint> of_curve(const std::vector<CsrPoint>& points, int c) {
+  std::vector<CsrPoint> out;
+  for (const CsrPoint& p : points)
+    if (p.curve == c) out.push_back(p);
+  return out;
+}
+
+json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 // What the criteria are in curve c's scene: "ru >= 0.95", "DA strain >= 5%".
 std::string criterion_text(const Study& s, int c, int k) {
@@ -95,8 +138,11 @@ class CyclicStudy : public StudyKind {
             summary_key(&Summary::void_ratio_initial),
             summary_key(&Summary::cyclic_stress_ratio),
             summary_key(&Summary::cycles_completed),
-            kCriteria[0].key(),
-            kCriteria[1].key(),
+            kAllCriteria[0].key(),
+            kAllCriteria[1].key(),
+            kAllCriteria[2].key(),
+            kAllCriteria[3].key(),
+            kAllCriteria[4].key(),
             summary_key(&Summary::pore_pressure_ratio_max)};
   }
   bool runs_scenes() const override { return true; }
@@ -109,12 +155,14 @@ class CyclicStudy : public StudyKind {
     const Summary& sum = *ran;
     for (std::optional<double> Summary::*f :
          {&Summary::void_ratio_initial, &Summary::cyclic_stress_ratio, &Summary::cycles_completed,
-          kCriteria[0].cycles, kCriteria[1].cycles, &Summary::pore_pressure_ratio_max})
+          &Summary::pore_pressure_ratio_max})
       r[summary_key(f)] = value_or_nan(sum.*f);
+    for (const Criterion& k : kAllCriteria) r[k.key()] = value_or_nan(sum.*k.cycles);
     r[summary_key(&Summary::stop_reason)] = sum.stop_reason.value_or("");
   }
   std::string plot(const Study& s, const std::vector<json>& results) const override;
   json checks(const Study& s, const std::vector<json>& results) const override;
+  void add_to_study(const Study& s, const std::vector<json>& results, json& j) const override;
   void print_checks(const json& checks, std::ostream& os) const override {
     for (const json& c : checks)
       os << "  check: " << c["check"].get<std::string>() << " ("
@@ -182,6 +230,41 @@ json CyclicStudy::checks(const Study& s, const std::vector<json>& results) const
         if (e0[d] < e0[l]) checks.push_back(density_check(s, results, key, d, l, e0));
   }
   return checks;
+}
+
+// study.json over the seeds: per criterion each point's runs, fraction liquefied, N's
+// mean, sd, se and median; per curve and criterion the fitted CSR = a N^-b; and per
+// curve each criterion's relative spread, the least of which is the best conditioned.
+void CyclicStudy::add_to_study(const Study& s, const std::vector<json>& results, json& j) const {
+  json points = json::array(), fits = json::array(), conditioning = json::array();
+  for (const Criterion& k : kAllCriteria) {
+    const std::vector<CsrPoint> all = points_of(results, k);
+    for (const CsrPoint& p : all)
+      points.push_back({{"criterion", k.key()}, {"curve", s.curves[std::size_t(p.curve)].label}, {"csr", p.csr},
+                        {"runs", p.runs}, {"liquefied", p.liquefied}, {"fraction_liquefied", p.fraction},
+                        {"n_mean", number(p.n.mean)}, {"n_sd", number(p.n.sd)}, {"n_se", number(p.n.se)},
+                        {"n_median", number(p.median)}});
+    for (std::size_t c = 0; c < s.curves.size(); ++c) {
+      const PowerFit f = fit_csr_n(of_curve(all, int(c)));
+      fits.push_back({{"criterion", k.key()}, {"curve", s.curves[c].label}, {"a", number(f.a)}, {"a_se", number(f.a_se)},
+                      {"b", number(f.b)}, {"b_se", number(f.b_se)}, {"points", f.points}});
+    }
+  }
+  for (std::size_t c = 0; c < s.curves.size(); ++c) {
+    json spreads = json::object();
+    std::string best;
+    double least = INFINITY;
+    for (const Criterion& k : kAllCriteria) {
+      const double r = relative_spread(of_curve(points_of(results, k), int(c)));
+      spreads[k.key()] = number(r);
+      if (r < least) least = r, best = k.key();
+    }
+    conditioning.push_back({{"curve", s.curves[c].label}, {"relative_spread", spreads},
+                            {"best_conditioned", best.empty() ? json(nullptr) : json(best)}});
+  }
+  j["points"] = points;
+  j["fits"] = fits;
+  j["conditioning"] = conditioning;
 }
 
 }  // namespace

@@ -133,6 +133,12 @@ void CyclicLoading::on_observe(StepContext& ctx) {
     s_.n_strain = n;
     s_.pending_strain = true;
   }
+  auto first = [n](double& at, bool met) {
+    if (std::isnan(at) && met) at = n;
+  };
+  first(s_.n_ru_90, r >= kOtherCriteria.ru);
+  first(s_.n_strain_2p5, double_amplitude() >= kOtherCriteria.double_amplitude);
+  first(s_.n_p_5pct, p_eff <= kOtherCriteria.mean_effective_stress * sigma3_eff0_);
   if (const char* why = end_reason(ctx)) {
     s_.stop_reason = why;
     ctx.last = ctx.stop = true;
@@ -183,6 +189,9 @@ void CyclicLoading::summarise(Summary& s, double time) const {
   s.cycles_completed = cycles(time);
   s.cycles_to_liquefaction_ru = s_.n_ru;  // NaN: written as null
   s.cycles_to_liquefaction_strain = s_.n_strain;
+  s.cycles_to_ru_0p90 = s_.n_ru_90;
+  s.cycles_to_double_amplitude_2p5pct = s_.n_strain_2p5;
+  s.cycles_to_mean_effective_stress_5pct = s_.n_p_5pct;
   s.pore_pressure_ratio_max = finite_or_nan(s_.ru_max);
   s.mean_effective_stress_min_Pa = finite_or_nan(s_.p_min);
   s.state_at_liquefaction_ru = s_.state_ru;

@@ -4,7 +4,8 @@
 // measured by: the excess pore-pressure ratio ru = du / sigma3', the double-amplitude
 // axial strain of each cycle, the mean effective stress, and liquefaction by both
 // usual criteria (first ru >= ru_liquefaction, first double amplitude >=
-// strain_liquefaction). A part of the shear stage: its drive in phase 0, the end caps'
+// strain_liquefaction) and by three more, for how well each is conditioned: ru >= 0.90,
+// double amplitude >= 2.5%, p' <= 5% of sigma3' (kOtherCriteria). A part of the shear stage: its drive in phase 0, the end caps'
 // pull in phase 4 (after the membrane's load), its criteria and its end in observe
 // (before the recorders).
 //
@@ -29,6 +30,15 @@ namespace porebox {
 
 class SnapshotPart;
 class VtkPart;
+
+// The criteria reported beside the scene's two: thresholds fixed so that every test is
+// read at the same ones (the scene's own stay the field's 0.95 and 5%).
+struct OtherCriteria {
+  double ru = 0.90;                  // -, ru_filtered at least this
+  double double_amplitude = 0.025;   // -, a cycle's double-amplitude axial strain at least this
+  double mean_effective_stress = 0.05;  // -, p' (averaged as ru is) at most this x sigma3'
+};
+inline constexpr OtherCriteria kOtherCriteria{};
 
 class CyclicLoading : public Part {
  public:
@@ -79,6 +89,7 @@ class CyclicLoading : public Part {
     double cycle_ru_max = -INFINITY, cycle_p_min = INFINITY;  // -, Pa
     double ru_max = -INFINITY, p_min = INFINITY;              // -, Pa
     double n_ru = NAN, n_strain = NAN;      // cycles at liquefaction by each criterion
+    double n_ru_90 = NAN, n_strain_2p5 = NAN, n_p_5pct = NAN;  // the same by kOtherCriteria
     bool pending_ru = false, pending_strain = false;  // met last step: captured this step
     MomentRecord state_ru, state_strain;
     std::vector<CycleRecord> per_cycle;
@@ -102,6 +113,9 @@ class CyclicLoading : public Part {
       v("p_min", p_min);
       v("n_ru", n_ru);
       v("n_strain", n_strain);
+      v("n_ru_90", n_ru_90);
+      v("n_strain_2p5", n_strain_2p5);
+      v("n_p_5pct", n_p_5pct);
       v("pending_ru", pending_ru);
       v("pending_strain", pending_strain);
       v("state_ru", state_ru);

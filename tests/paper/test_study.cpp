@@ -244,6 +244,22 @@ TEST_CASE("study cyclic: a specimen per curve - cycles to liquefaction per CSR -
     CHECK(c["violations"].get<int>() == violations);
     CHECK(c["holds"].get<bool>() == (pairs > 0 && violations == 0));
   }
+  // Over the seeds (here one): each point of each criterion is its variant's own count
+  // (liquefied) or censored; two CSRs a curve are too few for a power law.
+  REQUIRE(s["points"].is_array());
+  CHECK(s["points"].size() == 5 * 4);  // 5 criteria x 2 curves x 2 CSRs
+  for (const json& p : s["points"]) {
+    INFO(p.dump());
+    const char* id = p["curve"] == "dense" ? (p["csr"] == 0.15 ? "c0v0" : "c0v1") : (p["csr"] == 0.15 ? "c1v0" : "c1v1");
+    const json own = read_json(dir + "/run/variants/" + id + "/summary.json");
+    const std::string key = p["criterion"].get<std::string>();
+    CHECK(p["runs"] == 1);
+    CHECK(p["liquefied"] == (own[key].is_number() ? 1 : 0));
+    if (own[key].is_number()) CHECK(p["n_mean"] == own[key]);
+    else CHECK(p["n_mean"].is_null());
+  }
+  for (const json& f : s["fits"]) CHECK((f["b"].is_null() && f["points"].get<int>() <= 2));
+  CHECK(s["conditioning"].size() == 2);
   CHECK(fs::exists(dir + "/run/study.gp"));
   if (on_path("gnuplot")) CHECK(fs::exists(dir + "/run/study.png"));
   CHECK(out.find("check: the denser specimen needs more cycles at the same CSR") != std::string::npos);

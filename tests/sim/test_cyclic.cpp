@@ -87,13 +87,30 @@ TEST_CASE("cyclic - stress control - coupled: q follows its target - ru rises to
   // on its loose specimen): p' then near zero.
   const double threshold = r.cyclic()["ru_liquefaction"].get<double>();
   const double row_spacing = 1.0 / r.cyclic()["rows_per_cycle"].get<double>();
-  std::size_t met = 0;
-  while (met < r.series["ru_filtered"].size() && r.series["ru_filtered"][met] < threshold) ++met;
-  REQUIRE(met < r.series["ru_filtered"].size());
-  REQUIRE(r.summary["cycles_to_liquefaction_ru"].is_number());
-  const double n_ru = r.summary["cycles_to_liquefaction_ru"].get<double>();
-  CHECK(n_ru <= r.series["cycles"][met] + 1e-9);
-  CHECK(n_ru > r.series["cycles"][met] - row_spacing - 1e-9);
+  // The summary's cycles at a criterion lie between the row before the first row that
+  // meets it and that row.
+  auto bracketed = [&](const char* key, const char* column, double at_least) {
+    INFO(key);
+    const auto& v = r.series[column];
+    std::size_t met = 0;
+    while (met < v.size() && v[met] < at_least) ++met;
+    REQUIRE(met < v.size());
+    REQUIRE(r.summary[key].is_number());
+    const double n = r.summary[key].get<double>();
+    CHECK(n <= r.series["cycles"][met] + 1e-9);
+    CHECK(n > r.series["cycles"][met] - row_spacing - 1e-9);
+    return n;
+  };
+  const double n_ru = bracketed("cycles_to_liquefaction_ru", "ru_filtered", threshold);
+  // The criteria beside the scene's: ru 0.90 first met no later than 0.95, DA 2.5% than
+  // 5% (a cycle's double amplitude only grows); p' <= 5% of sigma3' met exactly when
+  // the least averaged p' went below it.
+  CHECK(bracketed("cycles_to_ru_0p90", "ru_filtered", 0.90) <= n_ru);
+  const double n_da = bracketed("cycles_to_double_amplitude_2p5pct", "double_amplitude_strain", 0.025);
+  if (r.summary["cycles_to_liquefaction_strain"].is_number())
+    CHECK(n_da <= r.summary["cycles_to_liquefaction_strain"].get<double>());
+  CHECK(r.summary["cycles_to_mean_effective_stress_5pct"].is_number() ==
+        (r.summary["mean_effective_stress_min_Pa"].get<double>() <= 0.05 * sigma3));
   CHECK(r.summary["pore_pressure_ratio_max"].get<double>() >= threshold);
   // At ru = threshold, p' = (1 - ru) sigma3 + q / 2, and q passes zero twice a cycle;
   // 0.1 sigma3 more for the 1% filter's lag.
