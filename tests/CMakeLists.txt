@@ -37,10 +37,18 @@ set_tests_properties("vtk: the bodies, contacts, pore grid and walls read by VTK
 # The Python package (python/, docs/python.md) against the command line: Debian's
 # python3 -m pytest over tests/python, on the package as built in build/python.
 if(POREBOX_PYTHON)
-  set(_pytest "python: scenes, runs and the live Simulation byte for byte as the command line's, numpy arrays against the series, callbacks, Ctrl-C (pytest)")
-  add_test(NAME "${_pytest}"
-           COMMAND "${POREBOX_VTK_PYTHON}" -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/python")
-  set_tests_properties("${_pytest}"
-                       PROPERTIES LABELS python
-                       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;POREBOX_BINARY=$<TARGET_FILE:porebox>;POREBOX_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+  # One CTest entry per file, so that they run side by side under ctest -j.
+  set(_pytest_files
+      "test_porebox.py|python: scenes, runs byte for byte as the command line's, the series as numpy arrays, Ctrl-C (pytest)"
+      "test_simulation.py|python: the live Simulation byte for byte as the command line's, its arrays against the series, callbacks, close and Ctrl-C (pytest)"
+      "test_study_reproduce.py|python: study and reproduce as the command line's, resumed after SIGKILL and SIGINT to the uninterrupted outputs (pytest)")
+  foreach(entry ${_pytest_files})
+    string(REPLACE "|" ";" parts "${entry}")
+    list(GET parts 0 file)
+    list(GET parts 1 name)
+    add_test(NAME "${name}"
+             COMMAND "${POREBOX_VTK_PYTHON}" -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/python/${file}")
+    set_tests_properties("${name}" PROPERTIES LABELS python
+                         ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;POREBOX_BINARY=$<TARGET_FILE:porebox>;POREBOX_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+  endforeach()
 endif()

@@ -187,10 +187,11 @@ class ReproduceResult:
         return f"porebox.ReproduceResult({self.out!r}, exit {self.exit_code})"
 
 
-def study(file, out=None, jobs=0, force=False, progress=False, emit_jobs=False, collect=None, variant=None):
+def study(file, out=None, jobs=0, force=False, progress=False, emit_jobs=False, collect=None, variant=None,
+          resume=False):
     """Runs the study in ``file`` as ``porebox study`` does (its options by the same
-    names: ``collect`` a directory, ``variant`` an id; out defaults to
-    runs/study_<name>). Returns a StudyResult; a refused study file raises SceneError,
+    names: ``collect`` a directory, ``variant`` an id, ``resume`` to continue a study
+    stopped in ``out``; out defaults to runs/study_<name>). Returns a StudyResult; a refused study file raises SceneError,
     an output directory in use RunError, Ctrl-C KeyboardInterrupt."""
     file = os.fspath(file)
     if out is None:
@@ -199,7 +200,8 @@ def study(file, out=None, jobs=0, force=False, progress=False, emit_jobs=False, 
             raise SceneError(f"{file}: a study file with a \"name\" (docs/studies.md)")
         out = os.path.join("runs", "study_" + data["name"])
     args = ["study", file, "--out", os.fspath(out)] + _options(
-        jobs=jobs, force=force, progress=progress, emit_jobs=emit_jobs, collect=collect, variant=variant)
+        jobs=jobs, force=force, progress=progress, emit_jobs=emit_jobs, collect=collect, variant=variant,
+        resume=resume)
     code, said, errors = _porebox.verb(args, bool(progress))
     if code == 2:
         error = SceneError if file in errors and "--out" not in errors else RunError
@@ -208,15 +210,19 @@ def study(file, out=None, jobs=0, force=False, progress=False, emit_jobs=False, 
     return StudyResult(os.fspath(out), code, said + errors)
 
 
-def reproduce(out=None, scenes=None, jobs=0, seeds=1, quick=False, force=False, progress=False, report_only=False):
+def reproduce(out=None, scenes=None, jobs=0, seeds=1, quick=False, force=False, progress=False, report_only=False,
+              grains=0, resume=False):
     """Runs Table 6 as ``porebox reproduce`` does (its options by the same names;
-    ``scenes`` the directory of the nine test<N>_*.json, default scenes/paper; out
-    defaults to runs/reproduce, or runs/reproduce_quick). Returns a ReproduceResult;
-    refused options raise RunError, Ctrl-C KeyboardInterrupt."""
-    out = os.fspath(out) if out is not None else os.path.join("runs", "reproduce_quick" if quick else "reproduce")
+    ``scenes`` the directory of the nine test<N>_*.json, default scenes/paper;
+    ``grains`` test 1's grain count; ``resume`` to continue a reproduce stopped in
+    ``out``; out defaults to runs/reproduce, runs/reproduce_quick or
+    runs/reproduce_g<grains>). Returns a ReproduceResult; refused options raise
+    RunError, Ctrl-C KeyboardInterrupt."""
+    default = "reproduce_quick" if quick else f"reproduce_g{grains}" if grains else "reproduce"
+    out = os.fspath(out) if out is not None else os.path.join("runs", default)
     args = ["reproduce", "--out", out] + _options(jobs=jobs, seeds=seeds if seeds != 1 else 0, quick=quick,
                                                    force=force, progress=progress, report_only=report_only,
-                                                   scenes=scenes)
+                                                   scenes=scenes, grains=grains, resume=resume)
     code, said, errors = _porebox.verb(args, bool(progress))
     if code == 2:
         raise RunError(errors.strip() or "porebox reproduce: refused")

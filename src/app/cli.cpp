@@ -28,7 +28,7 @@ struct Args {
   std::string command, scene, out, scenes, collect, variant;
   bool emit_jobs = false;
   std::vector<std::string> sets;
-  bool quiet = false, force = false, quick = false, report_only = false;
+  bool quiet = false, force = false, quick = false, report_only = false, resume = false;
   int jobs = 0;
   int seeds = 1;  // reproduce: realisations per test
   int grains = 0;  // reproduce: test 1's grains (0: the scenes' own)
@@ -78,6 +78,7 @@ std::string parse(const std::vector<std::string>& a, Args& r) {
       r.grains = int(n);
     }
     else if (s == "--emit-jobs" && r.command == "study") r.emit_jobs = true;
+    else if (s == "--resume" && (r.command == "study" || r.command == "reproduce")) r.resume = true;
     else if (s == "--collect" && r.command == "study") r.collect = value("--collect");
     else if (s == "--variant" && r.command == "study") r.variant = value("--variant");
     else if (s == "--jobs" && (r.command == "reproduce" || r.command == "study")) {
@@ -127,9 +128,14 @@ int reproduce_verb(const Args& a, std::ostream& out, std::ostream& err) {
     err << "porebox reproduce: --quick and --grains go one at a time (--quick is the 300-grain smoke test)\n";
     return kExitBadInput;
   }
+  if (a.resume && (a.force || a.report_only)) {
+    err << "porebox reproduce: --resume continues the runs in --out; --force and --report-only go without it\n";
+    return kExitBadInput;
+  }
   ReproduceOptions o;
   o.quick = a.quick;
   o.grains = a.grains;
+  o.resume = a.resume;
   o.report_only = a.report_only;
   o.out_dir = !a.out.empty() ? a.out
               : a.quick      ? "runs/reproduce_quick"
@@ -156,6 +162,10 @@ int study_verb(const Args& a, std::ostream& out, std::ostream& err) {
     err << "porebox study: --emit-jobs, --collect and --variant go one at a time\n";
     return kExitBadInput;
   }
+  if (a.resume && (!a.collect.empty() || !a.variant.empty())) {
+    err << "porebox study: --resume continues a study's run (with or without --emit-jobs), not --collect or --variant\n";
+    return kExitBadInput;
+  }
   StudyOptions o;
   o.file = a.scene;
   o.out_dir = a.out;
@@ -163,6 +173,7 @@ int study_verb(const Args& a, std::ostream& out, std::ostream& err) {
   o.variant = a.variant;
   o.emit_jobs = a.emit_jobs;
   o.force = a.force;
+  o.resume = a.resume;
   o.jobs = a.jobs;
   o.progress = !a.quiet && isatty(STDERR_FILENO);
   return run_study(o, out, err);
@@ -259,7 +270,7 @@ const Verb kVerbs[] = {
      "validate a scene and print it fully resolved; the time step chosen and the\n"
      "stable step of each mechanism go to stderr",
      check_verb},
-    {"reproduce", "reproduce [--out DIR] [--jobs N] [--seeds N] [--quick | --grains N] [--scenes DIR] [--quiet] [--force] [--report-only]",
+    {"reproduce", "reproduce [--out DIR] [--jobs N] [--seeds N] [--quick | --grains N] [--scenes DIR] [--quiet] [--force | --resume] [--report-only]",
      "Table 6: prepares the specimens once, runs the nine tests of --scenes DIR\n"
      "(default scenes/paper: the paper's system; scenes/consistent: ours)\n"
      "N at a time (default: the cores), writes comparison plots and\n"
@@ -268,16 +279,22 @@ const Verb kVerbs[] = {
      "--grains N: test 1 at N grains, the others in proportion, the beads with\n"
      "the perimeter, the pore grid's cells of the scenes' size in grains;\n"
      "--report-only: rebuild plots and report from the runs in DIR;\n"
+     "--resume: continue a reproduce stopped in DIR with the same options: the tests\n"
+     "that completed are kept, those stopped by a signal resume, the rest run;\n"
      "--seeds N: N realisations (seeds s .. s + N - 1, the others in DIR/seed<k>/),\n"
      "the report and plots of their means, each observation decided on them\n"
      "against their standard errors",
      reproduce_verb},
-    {"study", "study STUDY [--out DIR] [--jobs N] [--quiet] [--force] [--emit-jobs | --collect DIR | --variant ID]",
+    {"study", "study STUDY [--out DIR] [--jobs N] [--quiet] [--force | --resume] [--emit-jobs | --collect DIR | --variant ID]",
      "run a study's variants N at a time and write DIR/study.csv, study.json and\n"
      "study.png: each variant's error (against the closed form, or its curve's\n"
      "reference run) against its wall time (DIR defaults to runs/study_<name>);\n"
      "--emit-jobs: write DIR/jobs.txt, one self-contained command per variant (GNU\n"
-     "parallel, a Slurm array), then --collect DIR builds the outputs from them;\n"
+     "parallel, a Slurm array), then --collect DIR builds the outputs from them\n"
+     "(naming the variants still missing);\n"
+     "--resume: continue a study stopped in DIR (killed, Ctrl-C, lost jobs): the\n"
+     "variants whose results stand are kept, the rest run (from their checkpoints\n"
+     "when stopped by a signal); with --emit-jobs, only their commands;\n"
      "--variant ID: run one variant (what jobs.txt holds)",
      study_verb},
     {"keys", "keys", "list every scene key with its type, default, unit and meaning (Markdown)", keys_verb},

@@ -22,6 +22,7 @@
 #include "observe/summary.h"
 #include "scene/scene_load.h"
 #include "base/subprocess.h"
+#include "sim/checkpoint.h"
 
 namespace porebox {
 
@@ -142,11 +143,12 @@ std::string job_label(const Job& j) {
   return j.name.substr(0, j.name.find('_')) + (j.realisation > 0 ? " " + fs::path(j.dir).filename().string() : "");
 }
 
-// One preparation per distinct specimen file: the first test naming it, without shear.
+// One preparation per distinct specimen file a test still runs on: the first test
+// naming it, without shear (a test kept by --resume has no command and needs none).
 std::vector<PoolJob*> preparations(std::vector<Job>& jobs, std::map<std::string, Job*>& first_of, const std::string& self) {
   std::vector<PoolJob*> pool;
   for (Job& j : jobs) {
-    if (first_of.count(j.specimen)) continue;
+    if (first_of.count(j.specimen) || j.run.argv.empty()) continue;
     first_of[j.specimen] = &j;
     PoolJob& p = j.prepare;
     p.name = job_name(j);
@@ -160,16 +162,46 @@ std::vector<PoolJob*> preparations(std::vector<Job>& jobs, std::map<std::string,
 }
 
 // The tests' own runs.
-void describe_runs(std::vector<Job>& jobs, const std::string& self) {
+// Where a test's run stands in its directory (ReproduceOptions::resume): its run there
+// is of its scene (scene.json), and completed (summary.json) or stopped with a checkpoint.
+enum class Left { nothing, completed, checkpoint };
+Left left_by(const Job& j) {
+  const std::string dir = j.dir + "/" + j.name;
+  try {
+    if (!fs::exists(dir + "/scene.json") ||
+        scene_hash(load_scene_file(dir + "/scene.json").scene) != scene_hash(load_scene_file(j.scene_file, j.sets).scene))
+      return Left::nothing;
+    std::ifstream in(dir + "/summary.json");
+    if (in && json::parse(in).value("status", "") == "completed") return Left::completed;
+  } catch (const std::exception&) {
+    return Left::nothing;
+  }
+  return fs::exists(dir + "/checkpoint.pbox") ? Left::checkpoint : Left::nothing;
+}
+
+// Each test's command: its run, or resuming, the rest of it (none when it completed).
+// Returns the tests kept.
+int describe_runs(std::vector<Job>& jobs, const std::string& self, bool resume) {
+  int kept = 0;
   for (Job& j : jobs) {
     PoolJob& r = j.run;
     r.name = job_name(j);
     r.label = job_label(j);
-    r.argv = {self, "run", j.scene_file, "--out", j.dir + "/" + j.name, "--force", "--quiet"};
-    for (const auto& s : j.sets) r.argv.insert(r.argv.end(), {"--set", s});
-    r.series_csv = j.dir + "/" + j.name + "/series.csv";
+    const std::string dir = j.dir + "/" + j.name;
+    const Left left = resume ? left_by(j) : Left::nothing;
+    if (left == Left::completed) {
+      r.argv.clear();
+      ++kept;
+    } else if (left == Left::checkpoint) {
+      r.argv = {self, "resume", dir, "--quiet"};
+    } else {
+      r.argv = {self, "run", j.scene_file, "--out", dir, "--force", "--quiet"};
+      for (const auto& s : j.sets) r.argv.insert(r.argv.end(), {"--set", s});
+    }
+    r.series_csv = dir + "/series.csv";
     r.end_strain = j.end_strain;
   }
+  return kept;
 }
 
 // What each test of a realisation left: its summary and series.
@@ -308,8 +340,10 @@ int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err)
     return kExitBadInput;
   }
   const std::string dir = opt.out_dir;
-  const std::string bad_dir = opt.report_only ? (fs::is_directory(dir, ec) ? "" : dir + " does not exist (nothing to report)")
-                                              : prepare_output_dir(dir, opt.force);
+  const std::string bad_dir =
+      opt.report_only || opt.resume
+          ? (fs::is_directory(dir, ec) ? "" : dir + " does not exist (nothing to " + (opt.resume ? "resume)" : "report)"))
+          : prepare_output_dir(dir, opt.force);
   if (!bad_dir.empty()) {
     err << "porebox reproduce: --out " << bad_dir << " (specimens prepared there are reused with --force)\n";
     return kExitBadInput;
@@ -331,7 +365,9 @@ int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err)
       << (opt.grains > 0 ? " at " + std::to_string(opt.grains) + " grains" : std::string()) << " Table 6 into " << dir
       << ", " << parallel << " at a time\n";
 
-  // 2. The preparations.
+  // 2. The preparations, of the specimens the tests to run need.
+  const int kept = describe_runs(jobs, self, opt.resume);
+  if (opt.resume) out << "porebox reproduce: --resume: " << kept << " of " << jobs.size() << " tests kept\n";
   std::map<std::string, Job*> first_of;
   std::vector<PoolJob*> prep_pool = preparations(jobs, first_of, self);
   PoolOptions pool{"porebox reproduce", "prepare", logs, opt.progress};
@@ -340,11 +376,11 @@ int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err)
     for (Job& j : jobs) j.run.code = 0;
   std::vector<PoolJob*> runs;
   for (Job& j : jobs)
-    if (opt.report_only || first_of[j.specimen]->prepare.code == 0) runs.push_back(&j.run);
+    if (j.run.argv.empty()) j.run.code = 0;  // kept: completed before
+    else if (opt.report_only || first_of[j.specimen]->prepare.code == 0) runs.push_back(&j.run);
     else j.run.code = first_of[j.specimen]->prepare.code;
 
   // 3. The tests.
-  describe_runs(jobs, self);
   pool.stage = "run";
   if (finished && !opt.report_only) finished = run_pool(runs, parallel, pool, out, err);
 

@@ -31,6 +31,10 @@ struct ReproduceOptions {
   // the membrane's beads follow the perimeter and the pore grid keeps cells of the
   // scenes' size in grains (grain_scaling). Not with quick.
   int grains = 0;
+  // Continue a reproduce stopped part way in out_dir: each test whose run completed of
+  // its scene (scene.json, summary.json) is kept, one stopped by a signal resumes from
+  // its checkpoint, the rest run.
+  bool resume = false;
 };
 
 // What --grains N sets on a scene of test 1's `base_grains`: its own count scaled by

@@ -22,6 +22,7 @@
 #include "base/job_pool.h"
 #include "base/output_files.h"
 #include "observe/plot_scripts.h"
+#include "sim/checkpoint.h"
 #include "paper/report.h"
 #include "observe/summary.h"
 #include "sim/run.h"
@@ -60,6 +61,36 @@ json run_variant(const Study& s, const StudyVariant& v, const std::string& out, 
   r["status"] = "completed";
   kind.run(s, v, p, out, log, r);
   return r;
+}
+
+// Whether variant v's result in out stands (StudyOptions::resume): never trusted for
+// being there, only for agreeing with what the variant is now.
+bool kept_result(const Study& s, const StudyVariant& v, const std::string& out) {
+  const StudyKind& kind = study_kind(s.kind);
+  const std::string dir = variant_dir(out, v.id);
+  auto read = [](const std::string& f) {
+    std::ifstream in(f);
+    try {
+      return in ? json::parse(in) : json();
+    } catch (const std::exception&) {
+      return json();
+    }
+  };
+  const json r = read(dir + "/result.json");
+  if (!r.is_object() || r.value("id", "") != v.id || r.value("curve", -1) != v.curve || r.value("index", -1) != v.index ||
+      r.value("seed", std::int64_t(0)) != v.seed || r.value("parameters", json()) != variant_parameters(s, v, kind.runs_scenes()))
+    return false;
+  const std::string status = r.value("status", "");
+  if (status != "completed" && status != "diverged" && status != "unstable") return false;
+  if (!kind.runs_scenes()) return true;
+  const json summary = read(dir + "/summary.json");
+  if (!summary.is_object() || summary.value("status", "") != status) return false;
+  try {  // the run's scene is the variant's, with the specimen it read
+    const Scene ran = load_scene_file(dir + "/scene.json").scene;
+    return scene_hash(ran) == scene_hash(variant_scene(s, r["parameters"], ran.specimen.file).scene);
+  } catch (const SceneError&) {
+    return false;
+  }
 }
 
 // Errors of every variant against its curve's reference (kinds without a closed form).
@@ -138,7 +169,6 @@ std::string StudyKind::plot(const Study& s, const std::vector<json>& results) co
   g << "unset multiplot\n";
   return g.str();
 }
-
 
 const StudyKind& study_kind(StudyKindName kind) {
   switch (kind) {
@@ -227,7 +257,11 @@ int collect(const Study& s, const std::string& out, std::ostream& os, std::ostre
   if (!note.empty()) os << "porebox study: " << note << "\n";
   if (missing) {
     err << "porebox study: " << missing << " variant(s) wrote no result.json in " << out
-        << "/variants (not run yet, or failed before their result)\n";
+        << "/variants (not run yet, or failed before their result):";
+    for (const json& r : results)
+      if (r["status"] == "missing") err << " " << r["id"].get<std::string>();
+    err << "\nporebox study: their commands alone: porebox study " << s.file << " --out " << out
+        << " --resume --emit-jobs; or run them here: porebox study " << s.file << " --out " << out << " --resume\n";
     return kExitFailed;
   }
   return kExitOk;
@@ -443,12 +477,23 @@ int run_study(const StudyOptions& opt, std::ostream& out, std::ostream& err) {
 
   if (!opt.variant.empty()) return run_one_variant(opt, s, vs, dir, out, err);
 
-  const std::string bad_dir = prepare_output_dir(dir, opt.force);
+  if (opt.resume && !fs::is_directory(dir + "/variants")) {
+    err << "porebox study: --resume: " << dir << " holds no study to continue (no variants/); run without --resume\n";
+    return kExitBadInput;
+  }
+  const std::string bad_dir = opt.resume ? "" : prepare_output_dir(dir, opt.force);
   if (!bad_dir.empty()) {
-    err << "porebox study: --out " << bad_dir << "\n";
+    err << "porebox study: --out " << bad_dir << " (--resume continues a study stopped there)\n";
     return kExitBadInput;
   }
   fs::create_directories(dir + "/variants");
+  // Resuming: the variants whose results stand are kept, the others run (again).
+  std::vector<StudyVariant> todo;
+  for (const StudyVariant& v : vs)
+    if (!opt.resume || !kept_result(s, v, dir)) todo.push_back(v);
+  if (opt.resume)
+    out << "porebox study: --resume: " << vs.size() - todo.size() << " of " << vs.size() << " variants kept, "
+        << todo.size() << " to run\n";
   const std::string self = self_executable();
   const std::string cwd = fs::current_path().string();
   const std::string abs_dir = fs::absolute(dir).string(), abs_file = fs::absolute(opt.file).string();
@@ -456,11 +501,11 @@ int run_study(const StudyOptions& opt, std::ostream& out, std::ostream& err) {
     return std::vector<std::string>{self, "study", abs_file, "--variant", v.id, "--out", abs_dir, "--quiet"};
   };
 
-  if (opt.emit_jobs) return emit_jobs(opt, s, vs, dir, cwd, abs_dir, argv_of, out);
+  if (opt.emit_jobs) return emit_jobs(opt, s, todo, dir, cwd, abs_dir, argv_of, out);
 
   install_interrupt_handlers();
   const int parallel = opt.jobs > 0 ? opt.jobs : std::max(1u, std::thread::hardware_concurrency());
-  out << "porebox study " << s.name << ": " << vs.size() << " variants into " << dir << ", " << parallel
+  out << "porebox study " << s.name << ": " << todo.size() << " variants into " << dir << ", " << parallel
       << " at a time\n";
   fs::create_directories(dir + "/logs");
   const StudyKind& kind = study_kind(s.kind);
@@ -468,7 +513,7 @@ int run_study(const StudyOptions& opt, std::ostream& out, std::ostream& err) {
     // One specimen per distinct file the variants shear (per curve or shared, per seed).
     std::vector<std::string> files;
     std::vector<const StudyVariant*> firsts;
-    for (const StudyVariant& v : vs) {
+    for (const StudyVariant& v : todo) {
       const std::string f = specimen_file(dir, v, kind.specimen_per_curve());
       if (std::find(files.begin(), files.end(), f) == files.end()) files.push_back(f), firsts.push_back(&v);
     }
@@ -483,16 +528,16 @@ int run_study(const StudyOptions& opt, std::ostream& out, std::ostream& err) {
       }
     }
   }
-  std::vector<PoolJob> pool_jobs(vs.size());
+  std::vector<PoolJob> pool_jobs(todo.size());
   std::vector<PoolJob*> pool;
-  for (std::size_t i = 0; i < vs.size(); ++i) {
+  for (std::size_t i = 0; i < todo.size(); ++i) {
     PoolJob& p = pool_jobs[i];
-    p.name = vs[i].id;
-    p.label = vs[i].id;
-    p.argv = argv_of(vs[i]);
+    p.name = todo[i].id;
+    p.label = todo[i].id;
+    p.argv = argv_of(todo[i]);
     if (kind.progress_by_strain()) {  // a cyclic test's strain goes both ways
-      p.series_csv = variant_dir(dir, vs[i].id) + "/series.csv";
-      const LoadedScene sc = variant_scene(s, variant_parameters(s, vs[i], true), "");
+      p.series_csv = variant_dir(dir, todo[i].id) + "/series.csv";
+      const LoadedScene sc = variant_scene(s, variant_parameters(s, todo[i], true), "");
       p.end_strain = sc.scene.shear ? sc.scene.shear->axial_strain_end : 0;
     }
     pool.push_back(&p);

@@ -67,6 +67,12 @@ struct StudyOptions {
   std::string collect_dir;   // build the outputs from the variants in this directory
   bool emit_jobs = false;
   bool force = false;
+  // Continue a study stopped part way in out_dir: keep each variant whose result stands
+  // (its result.json names this variant, its parameters and a finished outcome; a scene
+  // variant's run is there, of the variant's scene, ended as the result says), run the
+  // rest (interrupted scene variants from their checkpoints); with emit_jobs, emit only
+  // the commands still needed.
+  bool resume = false;
   int jobs = 0;              // 0 = the number of cores
   bool progress = false;
 };

@@ -7,6 +7,7 @@
 #include <ostream>
 
 #include "base/exit_code.h"
+#include "sim/checkpoint.h"
 #include "sim/run.h"
 
 namespace porebox {
@@ -101,7 +102,17 @@ Summary run_variant_scene(const LoadedScene& scene, const Study& s, const StudyV
   ro.scene_file = study_scene_path(s);
   ro.out_dir = dir;
   ro.force = true;
-  const int code = run_scene(scene, ro, log, log);
+  // A run of this scene stopped there (a study interrupted) goes on from its checkpoint;
+  // one the resume refuses (another build) runs again.
+  int code = kExitBadInput;
+  if (fs::exists(dir + "/checkpoint.pbox") && fs::exists(dir + "/scene.json")) {
+    try {
+      if (scene_hash(load_scene_file(dir + "/scene.json").scene) == scene_hash(scene.scene))
+        code = resume_run(dir, ro, log, log);
+    } catch (const SceneError&) {
+    }
+  }
+  if (code == kExitBadInput) code = run_scene(scene, ro, log, log);
   std::ifstream in(dir + "/summary.json");
   Summary sum;
   try {
