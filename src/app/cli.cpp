@@ -77,9 +77,9 @@ std::string parse(const std::vector<std::string>& a, Args& r) {
         throw std::string("--grains needs a whole number in [50, 1000000], found \"") + v + "\"";
       r.grains = int(n);
     }
-    else if (s == "--emit-jobs" && r.command == "study") r.emit_jobs = true;
+    else if (s == "--emit-jobs" && (r.command == "study" || r.command == "reproduce")) r.emit_jobs = true;
     else if (s == "--resume" && (r.command == "study" || r.command == "reproduce")) r.resume = true;
-    else if (s == "--collect" && r.command == "study") r.collect = value("--collect");
+    else if (s == "--collect" && (r.command == "study" || r.command == "reproduce")) r.collect = value("--collect");
     else if (s == "--variant" && r.command == "study") r.variant = value("--variant");
     else if (s == "--jobs" && (r.command == "reproduce" || r.command == "study")) {
       const std::string v = value("--jobs");
@@ -128,16 +128,23 @@ int reproduce_verb(const Args& a, std::ostream& out, std::ostream& err) {
     err << "porebox reproduce: --quick and --grains go one at a time (--quick is the 300-grain smoke test)\n";
     return kExitBadInput;
   }
-  if (a.resume && (a.force || a.report_only)) {
-    err << "porebox reproduce: --resume continues the runs in --out; --force and --report-only go without it\n";
+  if (a.resume && (a.force || a.report_only || !a.collect.empty())) {
+    err << "porebox reproduce: --resume continues the runs in --out; --force, --report-only and --collect go without it\n";
+    return kExitBadInput;
+  }
+  if (!a.collect.empty() && (a.emit_jobs || !a.out.empty())) {
+    err << "porebox reproduce: --collect DIR builds the report in DIR: no --emit-jobs or --out with it\n";
     return kExitBadInput;
   }
   ReproduceOptions o;
   o.quick = a.quick;
   o.grains = a.grains;
   o.resume = a.resume;
-  o.report_only = a.report_only;
-  o.out_dir = !a.out.empty() ? a.out
+  o.emit_jobs = a.emit_jobs;
+  o.collect = !a.collect.empty();
+  o.report_only = a.report_only || o.collect;
+  o.out_dir = !a.collect.empty() ? a.collect
+              : !a.out.empty() ? a.out
               : a.quick      ? "runs/reproduce_quick"
               : a.grains > 0 ? "runs/reproduce_g" + std::to_string(a.grains)
                              : "runs/reproduce";
@@ -281,6 +288,9 @@ const Verb kVerbs[] = {
      "--report-only: rebuild plots and report from the runs in DIR;\n"
      "--resume: continue a reproduce stopped in DIR with the same options: the tests\n"
      "that completed are kept, those stopped by a signal resume, the rest run;\n"
+     "--emit-jobs: DIR/jobs.txt, one self-contained command per test (GNU parallel,\n"
+     "a Slurm array; with --resume only those still needed), then --collect DIR\n"
+     "with the same options writes the report, naming the tests missing;\n"
      "--seeds N: N realisations (seeds s .. s + N - 1, the others in DIR/seed<k>/),\n"
      "the report and plots of their means, each observation decided on them\n"
      "against their standard errors",

@@ -16,7 +16,9 @@ namespace porebox {
 namespace fs = std::filesystem;
 
 void write_file_atomic(const std::string& path, const std::string& contents) {
-  const std::string tmp = path + ".tmp";
+  // A temp name of this process's own: runs started together (emitted jobs preparing
+  // one shared specimen) never write into each other's.
+  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (fd < 0) throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(errno));
   std::size_t done = 0;

@@ -81,6 +81,12 @@ std::string g_executable;  // "" = the running one
 
 void set_self_executable(const std::string& path) { g_executable = path; }
 
+std::string shell_quoted(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
 std::string self_executable() {
   if (!g_executable.empty()) return g_executable;
   std::error_code ec;

@@ -23,4 +23,7 @@ int wait_any(int& code);
 std::string self_executable();
 void set_self_executable(const std::string& path);
 
+// `s` as one word for a POSIX shell: in single quotes, a quote inside as '\''.
+std::string shell_quoted(const std::string& s);
+
 }  // namespace porebox

@@ -204,6 +204,29 @@ int describe_runs(std::vector<Job>& jobs, const std::string& self, bool resume) 
   return kept;
 }
 
+// --emit-jobs: the commands of the tests still to run in DIR/jobs.txt, each run
+// preparing its specimen or loading it (tests sharing one and starting together
+// prepare the same one), and how to run them.
+int emit_jobs(const std::vector<Job>& jobs, const std::string& dir, std::ostream& out) {
+  const std::string cwd = fs::current_path().string();
+  std::ostringstream lines;
+  int n = 0;
+  for (const Job& j : jobs) {
+    if (j.run.argv.empty()) continue;
+    lines << "cd " << shell_quoted(cwd) << " &&";
+    for (const std::string& a : j.run.argv) lines << " " << shell_quoted(a);
+    lines << "\n";
+    ++n;
+  }
+  write_file_atomic(dir + "/jobs.txt", lines.str());
+  out << "porebox reproduce: " << n << " commands in " << dir << "/jobs.txt, one per test. Run them with\n"
+      << "  parallel --jobs " << std::max(1u, std::thread::hardware_concurrency()) << " < " << dir << "/jobs.txt\n"
+      << "or as a Slurm array (sbatch --array=1-" << n << "), each task running\n"
+      << "  sed -n \"${SLURM_ARRAY_TASK_ID}p\" " << fs::absolute(dir).string() << "/jobs.txt | sh\n"
+      << "then the same command with --collect (instead of --emit-jobs) for the report\n";
+  return kExitOk;
+}
+
 // What each test of a realisation left: its summary and series.
 std::vector<TestResult> results_of(const std::vector<const Job*>& rjobs, const std::string& rdir) {
   std::vector<TestResult> results;
@@ -368,6 +391,7 @@ int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err)
   // 2. The preparations, of the specimens the tests to run need.
   const int kept = describe_runs(jobs, self, opt.resume);
   if (opt.resume) out << "porebox reproduce: --resume: " << kept << " of " << jobs.size() << " tests kept\n";
+  if (opt.emit_jobs) return emit_jobs(jobs, dir, out);
   std::map<std::string, Job*> first_of;
   std::vector<PoolJob*> prep_pool = preparations(jobs, first_of, self);
   PoolOptions pool{"porebox reproduce", "prepare", logs, opt.progress};
@@ -401,9 +425,16 @@ int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err)
                                            : std::string())
       << "; " << std::fixed << std::setprecision(0) << wall << " s; report in " << dir << "/report.md\n";
   if (!finished) {
-    err << "porebox reproduce: interrupted; the report covers what finished (run again with --force to redo; "
-           "prepared specimens are reused)\n";
+    err << "porebox reproduce: interrupted; the report covers what finished (continue with the same command and "
+           "--resume)\n";
     return 128 + pending_signal();
+  }
+  if (opt.collect && failed) {
+    err << "porebox reproduce: --collect: " << failed << " of " << total << " tests did not complete in " << dir << ":";
+    for (const Job& j : jobs)
+      if (left_by(j) != Left::completed) err << " " << job_name(j);
+    err << "\nporebox reproduce: their commands alone: the same command with --out " << dir
+        << " --resume --emit-jobs (instead of --collect)\n";
   }
   return failed ? kExitFailed : kExitOk;
 }

@@ -35,6 +35,11 @@ struct ReproduceOptions {
   // its scene (scene.json, summary.json) is kept, one stopped by a signal resumes from
   // its checkpoint, the rest run.
   bool resume = false;
+  // Beyond one machine: write out_dir/jobs.txt, one self-contained command per test
+  // (its run prepares or loads its specimen), for GNU parallel or a Slurm array; then
+  // `collect` builds the report from what they wrote, naming the tests still missing.
+  bool emit_jobs = false;
+  bool collect = false;
 };
 
 // What --grains N sets on a scene of test 1's `base_grains`: its own count scaled by

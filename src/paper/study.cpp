@@ -36,12 +36,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string quoted(const std::string& s) {  // for a POSIX shell
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 void check_variant(const Study& s, int c, int i) {
   const std::string path = "/curves/" + std::to_string(c) + " (value " + std::to_string(i) + ")";
   const StudyKind& kind = study_kind(s.kind);
@@ -440,8 +434,8 @@ int emit_jobs(const StudyOptions& opt, const Study& s, const std::vector<StudyVa
               const std::function<std::vector<std::string>(const StudyVariant&)>& argv_of, std::ostream& out) {
   std::ostringstream jobs;
   for (const StudyVariant& v : vs) {
-    jobs << "cd " << quoted(cwd) << " &&";
-    for (const std::string& a : argv_of(v)) jobs << " " << quoted(a);
+    jobs << "cd " << shell_quoted(cwd) << " &&";
+    for (const std::string& a : argv_of(v)) jobs << " " << shell_quoted(a);
     jobs << "\n";
   }
   write_file_atomic(dir + "/jobs.txt", jobs.str());

@@ -281,13 +281,13 @@ TEST_CASE("paper scale: the corner-pinch specimen stays between the platens past
   CHECK(r.summary["lateral_drift_max_m"].get<double>() < 0.1 * reach);
 }
 
-// A VTK file that cannot be written (here: a directory where its temp file goes, as a
-// full disk refuses a write) stops the run with the file named; the collections list
-// only the frames written whole before it.
+// A VTK file that cannot be written (here: a directory where it goes, so that its temp
+// file cannot take its place, as a full disk refuses a write) stops the run with the
+// file named; the collections list only the frames written whole before it.
 TEST_CASE("VTK output: a write that fails stops the run and the collections list only complete files" * doctest::test_suite("slow")) {
   const std::string out = (fs::temp_directory_path() / ("porebox_vtkfail_" + std::to_string(::getpid()))).string();
   fs::remove_all(out);
-  fs::create_directories(out + "/vtk/bodies_000002.vtu.tmp");
+  fs::create_directories(out + "/vtk/bodies_000002.vtu/x");
   std::ostringstream o, e;
   const int code = cli_main({"run", std::string(POREBOX_SOURCE_DIR) + "/scenes/default.json", "--out", out, "--quiet",
                              "--force", "--set", R"(vtk={"interval_strain": 0.01})"},

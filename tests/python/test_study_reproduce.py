@@ -3,6 +3,7 @@ the same files with the same contents (wall times aside), their tables as numpy 
 and their refusals as Python exceptions with the command line's messages."""
 import json
 import os
+import shutil
 import signal
 import subprocess
 import time
@@ -180,3 +181,34 @@ def test_a_reproduce_killed_part_way_resumes_to_the_uninterrupted_outputs(tmp_pa
     for n in range(1, 10):
         name = f"tiny{n}/series.csv"
         assert (stopped / name).read_bytes() == (tmp_path / "whole" / name).read_bytes(), name
+
+
+def test_reproduce_emitted_as_jobs_and_collected_is_the_direct_run(tmp_path):
+    """--emit-jobs, the commands run by GNU parallel two at a time (tests sharing a
+    specimen start together and prepare it side by side), then --collect."""
+    scenes = tiny_table(tmp_path)
+    out = tmp_path / "jobs"
+    subprocess.run([BINARY, "reproduce", "--scenes", str(scenes), "--out", str(out), "--emit-jobs"], check=True,
+                   capture_output=True)
+    lines = (out / "jobs.txt").read_text().splitlines()
+    assert len(lines) == 9
+    with open(out / "jobs.txt", encoding="utf-8") as f:
+        subprocess.run(["parallel", "--jobs", "2"], stdin=f, check=True, capture_output=True)
+    collected = subprocess.run([BINARY, "reproduce", "--scenes", str(scenes), "--collect", str(out), "--quiet"],
+                               capture_output=True, text=True)
+    assert collected.returncode == 0, collected.stderr
+    direct = porebox.reproduce(out=tmp_path / "direct", scenes=scenes, jobs=2)
+    with open(out / "report.json", encoding="utf-8") as f:
+        assert without_timings(json.load(f)) == without_timings(direct.report)
+    for n in range(1, 10):
+        name = f"tiny{n}/series.csv"
+        assert (out / name).read_bytes() == (tmp_path / "direct" / name).read_bytes(), name
+    # One test lost: --collect names it and fails; --resume --emit-jobs gives its command alone.
+    shutil.rmtree(out / "tiny4")
+    lost = subprocess.run([BINARY, "reproduce", "--scenes", str(scenes), "--collect", str(out), "--quiet"],
+                          capture_output=True, text=True)
+    assert lost.returncode == 1 and "tiny4" in lost.stderr
+    subprocess.run([BINARY, "reproduce", "--scenes", str(scenes), "--out", str(out), "--resume", "--emit-jobs"],
+                   check=True, capture_output=True)
+    [line] = (out / "jobs.txt").read_text().splitlines()
+    assert "tiny4" in line
