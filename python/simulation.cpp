@@ -52,6 +52,13 @@ py::array_t<double> grid_of(const std::vector<double>& v, int nx, int ny) {
   return a;
 }
 
+// Named arrays as a dict, in the order given.
+py::dict arrays(std::initializer_list<std::pair<const char*, py::object>> columns) {
+  py::dict d;
+  for (const auto& [name, values] : columns) d[name] = values;
+  return d;
+}
+
 class Simulation {
  public:
   Simulation(const std::string& text, const std::string& file, const std::vector<std::string>& overrides,
@@ -143,17 +150,15 @@ class Simulation {
       spin.push_back(w.spin(b));
       torque.push_back(w.torque(b));
     }
-    py::dict d;
-    d["id"] = ints_of(id);
-    d["kind"] = py::array(py::cast(kind));
-    d["radius"] = vector_of(radius);
-    d["mass"] = vector_of(mass);
-    d["position"] = pairs_of(position);
-    d["velocity"] = pairs_of(velocity);
-    d["angular_velocity"] = vector_of(spin);
-    d["force"] = pairs_of(force);
-    d["torque"] = vector_of(torque);
-    return d;
+    return arrays({{"id", ints_of(id)},
+                   {"kind", py::array(py::cast(kind))},
+                   {"radius", vector_of(radius)},
+                   {"mass", vector_of(mass)},
+                   {"position", pairs_of(position)},
+                   {"velocity", pairs_of(velocity)},
+                   {"angular_velocity", vector_of(spin)},
+                   {"force", pairs_of(force)},
+                   {"torque", vector_of(torque)}});
   }
 
   py::dict contacts() const {
@@ -172,34 +177,30 @@ class Simulation {
       overlap.push_back(c.overlap);
       sliding.push_back(c.sliding);
     }
-    py::dict d;
-    d["a"] = ints_of(a);
-    d["b"] = ints_of(b);
-    d["normal"] = pairs_of(normal);
-    d["point"] = pairs_of(point);
-    d["normal_force"] = vector_of(fn);
-    d["tangential_force"] = vector_of(fs);
-    d["overlap"] = vector_of(overlap);
     py::array_t<bool> s(py::ssize_t(sliding.size()));
     for (std::size_t k = 0; k < sliding.size(); ++k) s.mutable_data()[k] = sliding[k];
-    d["sliding"] = s;
-    return d;
+    return arrays({{"a", ints_of(a)},
+                   {"b", ints_of(b)},
+                   {"normal", pairs_of(normal)},
+                   {"point", pairs_of(point)},
+                   {"normal_force", vector_of(fn)},
+                   {"tangential_force", vector_of(fs)},
+                   {"overlap", vector_of(overlap)},
+                   {"sliding", s}});
   }
 
   py::object pore_grid() const {
     const PoreFluid* f = pore_fluid(*view().ctx);
     if (!f) return py::none();
     const PoreGrid& g = f->grid();
-    std::vector<double> x, y, porosity(std::size_t(g.cells()));
+    std::vector<double> x, y;
     for (int i = 0; i < g.nx(); ++i) x.push_back(g.x0() + (i + 0.5) * g.dx());
     for (int j = 0; j < g.ny(); ++j) y.push_back(g.y0() + (j + 0.5) * g.dy());
-    py::dict d;
-    d["x"] = vector_of(x);
-    d["y"] = vector_of(y);
-    d["u"] = grid_of(f->pressure(), g.nx(), g.ny());
-    d["porosity"] = grid_of(f->porosity(), g.nx(), g.ny());
-    d["permeability"] = grid_of(f->permeability(), g.nx(), g.ny());
-    return d;
+    return arrays({{"x", vector_of(x)},
+                   {"y", vector_of(y)},
+                   {"u", grid_of(f->pressure(), g.nx(), g.ny())},
+                   {"porosity", grid_of(f->porosity(), g.nx(), g.ny())},
+                   {"permeability", grid_of(f->permeability(), g.nx(), g.ny())}});
   }
 
  private:

@@ -114,7 +114,7 @@ class Result:
         self.log = log
         self.summary = _read_json(os.path.join(out, "summary.json"))
         self.status = self.summary.get("status", "failed")
-        self.series = _read_series(os.path.join(out, "series.csv"))
+        self.series = _read_table(os.path.join(out, "series.csv"))
         self.files = _files_under(out)
 
     def series_frame(self):
@@ -475,16 +475,3 @@ def _read_json(path):
             return json.load(f)
     except (OSError, ValueError):
         return {}
-
-
-def _read_series(path):
-    try:
-        with open(path, newline="", encoding="utf-8") as f:
-            rows = list(csv.reader(f))
-    except OSError:
-        return {}
-    if not rows:
-        return {}
-    header, body = rows[0], rows[1:]
-    data = np.array([[float(x) for x in r] for r in body], dtype=float).reshape(len(body), len(header))
-    return {name: data[:, k].copy() for k, name in enumerate(header)}

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "support/temp_files.h"
 #include "app/cli.h"
 #include "app/resources.h"
 #include "scene/scene_load.h"
@@ -28,11 +29,7 @@ Result cli(std::vector<std::string> args) {
   return {code, out.str(), err.str()};
 }
 
-std::string temp_dir(const std::string& name) {
-  const auto d = fs::temp_directory_path() / ("porebox_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  return d.string();
-}
+std::string temp_dir(const std::string& name) { return testing::temp_dir("test", name, false); }
 
 std::string write_scene(const std::string& dir, const std::string& text) {
   fs::create_directories(dir);

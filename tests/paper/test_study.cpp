@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "support/temp_files.h"
 #include "base/subprocess.h"
 #include "paper/report.h"
 #include "paper/study_variants.h"
@@ -19,12 +20,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string temp_dir(const std::string& name) {
-  const auto d = fs::temp_directory_path() / ("porebox_study_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d.string();
-}
+std::string temp_dir(const std::string& name) { return testing::temp_dir("study", name); }
 
 // Runs a shell command; returns its exit code, its output in `out`.
 int shell(const std::string& command, std::string* out = nullptr) {

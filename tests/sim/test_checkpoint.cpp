@@ -16,6 +16,7 @@
 #include <sstream>
 #include <thread>
 
+#include "support/temp_files.h"
 #include "base/state_fields.h"
 #include "sim/checkpoint.h"
 #include "app/cli.h"
@@ -35,19 +36,9 @@ int whole_frames(const std::string& pvd) {
   return n;
 }
 
-std::string temp_dir(const std::string& name) {
-  const auto d = fs::temp_directory_path() / ("porebox_ck_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d.string();
-}
+std::string temp_dir(const std::string& name) { return testing::temp_dir("ck", name); }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using testing::slurp;
 
 int lines(const std::string& path) {
   std::ifstream in(path);

@@ -13,6 +13,7 @@
 #include <map>
 #include <sstream>
 
+#include "support/temp_files.h"
 #include "app/cli.h"
 #include "paper/report.h"
 
@@ -21,12 +22,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string temp_dir(const std::string& name) {
-  const auto d = fs::temp_directory_path() / ("porebox_cs_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d.string();
-}
+std::string temp_dir(const std::string& name) { return testing::temp_dir("cs", name); }
 
 json read_json(const std::string& path) {
   std::ifstream in(path);

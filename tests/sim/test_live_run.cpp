@@ -3,31 +3,19 @@
 // run closed while shearing stops as on SIGINT, with a checkpoint.
 #include <doctest/doctest.h>
 
-#include <unistd.h>
-
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "sim/live_run.h"
+#include "support/temp_files.h"
 
 using namespace porebox;
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string fresh_dir(const std::string& name) {
-  const auto d = fs::temp_directory_path() / ("porebox_live_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  return d.string();
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string fresh_dir(const std::string& name) { return testing::temp_dir("live", name, false); }
+using testing::slurp;
 
 LoadedScene small(double strain_end) {
   return load_scene_file(std::string(POREBOX_SOURCE_DIR) + "/scenes/verify/undrained_small.json",
