@@ -11,7 +11,9 @@
 #include <sstream>
 
 #include "paper/realisations.h"
+#include "paper/reproduce.h"
 #include "paper/report.h"
+#include "scene/scene_load.h"
 #include "base/subprocess.h"
 
 using namespace porebox;
@@ -169,4 +171,21 @@ TEST_CASE("mean over realisations: series on the first run's strains, summaries 
   CHECK(sd["fabric"][0]["contacts"].get<double>() == doctest::Approx(std::sqrt(50.0)));
   const Series s = mean_series_with_sd({&a, &b});
   CHECK(s["void_ratio_sd"][200] == doctest::Approx(std::sqrt(2e-6)).epsilon(1e-9));
+}
+
+TEST_CASE("reproduce --grains: counts in proportion, beads with the perimeter, cells of the scenes' size in grains") {
+  const std::string dir = std::string(POREBOX_SOURCE_DIR) + "/scenes/consistent/";
+  const Scene test1 = load_scene_file(dir + "test1_undrained_coupled.json").scene;
+  const Scene test3 = load_scene_file(dir + "test3_undrained_coupled.json").scene;
+  // Four times the grains: the side of the specimen doubles, so do beads and cells.
+  CHECK(grain_scaling(test1, 1228, 4912) ==
+        std::vector<std::string>{"grains.count=4912", "membrane.beads=600", "fluid.cells_x=6", "fluid.cells_y=12"});
+  // Another test keeps its count's ratio to test 1's (1209 / 1228); twice the grains
+  // scales the side by sqrt 2: 300 -> 424 beads, 3 x 6 -> 4 x 8 cells (rounded).
+  CHECK(grain_scaling(test3, 1228, 4912)[0] == "grains.count=" + std::to_string(std::lround(1209 * 4.0)));
+  CHECK(grain_scaling(test1, 1228, 2456) ==
+        std::vector<std::string>{"grains.count=2456", "membrane.beads=424", "fluid.cells_x=4", "fluid.cells_y=8"});
+  // The drained test has no fluid: no cells to scale.
+  const Scene test9 = load_scene_file(dir + "test9_drained.json").scene;
+  CHECK(grain_scaling(test9, 1228, 4912).size() == 2);
 }
