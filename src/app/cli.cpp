@@ -277,7 +277,7 @@ const Verb kVerbs[] = {
      "validate a scene and print it fully resolved; the time step chosen and the\n"
      "stable step of each mechanism go to stderr",
      check_verb},
-    {"reproduce", "reproduce [--out DIR] [--jobs N] [--seeds N] [--quick | --grains N] [--scenes DIR] [--quiet] [--force | --resume] [--report-only]",
+    {"reproduce", "reproduce [--out DIR] [--jobs N] [--seeds N] [--quick | --grains N] [--scenes DIR] [--quiet] [--force | --resume] [--report-only | --emit-jobs | --collect DIR]",
      "Table 6: prepares the specimens once, runs the nine tests of --scenes DIR\n"
      "(default scenes/paper: the paper's system; scenes/consistent: ours)\n"
      "N at a time (default: the cores), writes comparison plots and\n"
