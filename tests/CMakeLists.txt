@@ -41,14 +41,16 @@ if(POREBOX_PYTHON)
   set(_pytest_files
       "test_porebox.py|python: scenes, runs byte for byte as the command line's, the series as numpy arrays, Ctrl-C (pytest)"
       "test_simulation.py|python: the live Simulation byte for byte as the command line's, its arrays against the series, callbacks, close and Ctrl-C (pytest)"
-      "test_study_reproduce.py|python: study and reproduce as the command line's, resumed after SIGKILL and SIGINT to the uninterrupted outputs (pytest)")
+      "test_study.py|python: study as the command line's, resumed after SIGKILL and SIGINT to the uninterrupted outputs (pytest)"
+      "test_reproduce.py|python: reproduce as the command line's, resumed after SIGKILL, emitted as jobs and collected (pytest)")
   foreach(entry ${_pytest_files})
     string(REPLACE "|" ";" parts "${entry}")
     list(GET parts 0 file)
     list(GET parts 1 name)
     add_test(NAME "${name}"
              COMMAND "${POREBOX_VTK_PYTHON}" -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/python/${file}")
-    set_tests_properties("${name}" PROPERTIES LABELS python
+    # COST: started first under ctest -j (each takes 15-60 s), not left to the end.
+    set_tests_properties("${name}" PROPERTIES LABELS python COST 1000
                          ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;POREBOX_BINARY=$<TARGET_FILE:porebox>;POREBOX_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
   endforeach()
 endif()

@@ -64,3 +64,12 @@ def interrupt_when(ready, go):
 def series_written(out, size=2000):
     """Whether out/series.csv has grown past size bytes (the shear is under way)."""
     return lambda: (out / "series.csv").exists() and (out / "series.csv").stat().st_size > size
+
+
+def without_timings(x):
+    """A JSON value less its wall times and memory, at any depth."""
+    if isinstance(x, dict):
+        return {k: without_timings(v) for k, v in x.items() if k not in TIMINGS}
+    if isinstance(x, list):
+        return [without_timings(v) for v in x]
+    return x

@@ -49,8 +49,10 @@ TEST_CASE("300 grains prepare at the defaults") {
   CHECK(s.void_ratio < test9(300, 150).generation.initial_void_ratio);  // the box only closes in
 }
 
+// In the suite "large" (95 s on one core): left out of the default test run, which it
+// would take past its 15 minutes; `ctest --test-dir build -L large` runs it.
 TEST_CASE("4912 grains prepare at the defaults: the box settles and consolidation reaches equilibrium" *
-          doctest::test_suite("slow")) {
+          doctest::test_suite("large")) {
   // Measured at seed 1: settled at 0.71 s of the 1.26 s allowed (0.5 s failed), then
   // consolidated in 0.011 s of the 1 s allowed (as at 1228 grains: an intensive criterion).
   const SpecimenState s = prepared(test9(4912, 600));
