@@ -352,6 +352,32 @@ double wall_time(const ReproduceOptions& opt, std::chrono::steady_clock::time_po
 
 }  // namespace
 
+namespace {
+
+// The reports and plots, and the line that sums them up. Returns the tests that did not
+// complete.
+int report_all(const std::vector<Job>& jobs, const ReproduceOptions& opt, double wall, int parallel, bool finished,
+               std::ostream& out) {
+  const std::string& dir = opt.out_dir;
+  std::string plot_note;
+  int failed = 0;
+  json report = write_reports(jobs, opt, wall, parallel, finished, plot_note, failed);
+  report["scenes"] = opt.scenes_dir;
+  write_file_atomic(dir + "/report.json", report.dump(2) + "\n");
+  write_file_atomic(dir + "/report.md", report_markdown(report));
+  if (!plot_note.empty()) out << "porebox reproduce: " << plot_note << "\n";
+  const int total = 9 * opt.seeds;
+  out << "porebox reproduce: " << (total - failed) << " of " << total << " tests completed; "
+      << report["observations_reproduced"].get<int>() << " of " << report["observations_evaluated"].get<int>()
+      << " observations reproduced" << (opt.seeds > 1 ? " on the means over " + std::to_string(opt.seeds) + " realisations, " +
+                                                 std::to_string(report["observations_within_noise"].get<int>()) + " within noise"
+                                           : std::string())
+      << "; " << std::fixed << std::setprecision(0) << wall << " s; report in " << dir << "/report.md\n";
+  return failed;
+}
+
+}  // namespace
+
 int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err) {
   const auto t0 = std::chrono::steady_clock::now();
   // 1. The nine scenes, each test's runs, the realisations.
@@ -410,20 +436,8 @@ int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err)
 
   // 4. Comparisons and the report, per realisation.
   const double wall = wall_time(opt, t0);
-  std::string plot_note;
-  int failed = 0;
-  json report = write_reports(jobs, opt, wall, parallel, finished, plot_note, failed);
-  report["scenes"] = opt.scenes_dir;
-  write_file_atomic(dir + "/report.json", report.dump(2) + "\n");
-  write_file_atomic(dir + "/report.md", report_markdown(report));
-  if (!plot_note.empty()) out << "porebox reproduce: " << plot_note << "\n";
+  const int failed = report_all(jobs, opt, wall, parallel, finished, out);
   const int total = 9 * opt.seeds;
-  out << "porebox reproduce: " << (total - failed) << " of " << total << " tests completed; "
-      << report["observations_reproduced"].get<int>() << " of " << report["observations_evaluated"].get<int>()
-      << " observations reproduced" << (opt.seeds > 1 ? " on the means over " + std::to_string(opt.seeds) + " realisations, " +
-                                                 std::to_string(report["observations_within_noise"].get<int>()) + " within noise"
-                                           : std::string())
-      << "; " << std::fixed << std::setprecision(0) << wall << " s; report in " << dir << "/report.md\n";
   if (!finished) {
     err << "porebox reproduce: interrupted; the report covers what finished (continue with the same command and "
            "--resume)\n";

@@ -177,6 +177,17 @@ const StudyKind& study_kind(StudyKindName kind) {
 
 namespace {
 
+// The variants that wrote no result, and how to run or emit just them.
+void name_missing(const Study& s, const std::string& out, const std::vector<json>& results, int missing,
+                  std::ostream& err) {
+  err << "porebox study: " << missing << " variant(s) wrote no result.json in " << out
+      << "/variants (not run yet, or failed before their result):";
+  for (const json& r : results)
+    if (r["status"] == "missing") err << " " << r["id"].get<std::string>();
+  err << "\nporebox study: their commands alone: porebox study " << s.file << " --out " << out
+      << " --resume --emit-jobs; or run them here: porebox study " << s.file << " --out " << out << " --resume\n";
+}
+
 int collect(const Study& s, const std::string& out, std::ostream& os, std::ostream& err) {
   const std::vector<StudyVariant> vs = study_variants(s);
   std::vector<json> results;
@@ -250,12 +261,7 @@ int collect(const Study& s, const std::string& out, std::ostream& os, std::ostre
   os << "porebox study: " << out << "/study.csv, study.json" << (note.empty() ? ", study.png" : "") << "\n";
   if (!note.empty()) os << "porebox study: " << note << "\n";
   if (missing) {
-    err << "porebox study: " << missing << " variant(s) wrote no result.json in " << out
-        << "/variants (not run yet, or failed before their result):";
-    for (const json& r : results)
-      if (r["status"] == "missing") err << " " << r["id"].get<std::string>();
-    err << "\nporebox study: their commands alone: porebox study " << s.file << " --out " << out
-        << " --resume --emit-jobs; or run them here: porebox study " << s.file << " --out " << out << " --resume\n";
+    name_missing(s, out, results, missing, err);
     return kExitFailed;
   }
   return kExitOk;
@@ -457,6 +463,47 @@ int emit_jobs(const StudyOptions& opt, const Study& s, const std::vector<StudyVa
 
 }  // namespace
 
+namespace {
+
+// The variants a run of the study runs: all, or resuming, those whose results do not stand.
+std::vector<StudyVariant> variants_to_run(const StudyOptions& opt, const Study& s, const std::vector<StudyVariant>& vs,
+                                          const std::string& dir, std::ostream& out) {
+  std::vector<StudyVariant> todo;
+  for (const StudyVariant& v : vs)
+    if (!opt.resume || !kept_result(s, v, dir)) todo.push_back(v);
+  if (opt.resume)
+    out << "porebox study: --resume: " << vs.size() - todo.size() << " of " << vs.size() << " variants kept, "
+        << todo.size() << " to run\n";
+  return todo;
+}
+
+// Kinds that shear a shared or a per-curve specimen: one per distinct file the variants
+// to run shear (per curve or shared, per seed), before they start. Returns an exit code.
+int prepare_specimens(const Study& s, const std::vector<StudyVariant>& todo, const std::string& dir, std::ostream& out,
+                      std::ostream& err) {
+  const StudyKind& kind = study_kind(s.kind);
+  if (!kind.shares_specimen() && !kind.specimen_per_curve()) return kExitOk;
+  std::vector<std::string> files;
+  std::vector<const StudyVariant*> firsts;
+  for (const StudyVariant& v : todo) {
+    const std::string f = specimen_file(dir, v, kind.specimen_per_curve());
+    if (std::find(files.begin(), files.end(), f) == files.end()) files.push_back(f), firsts.push_back(&v);
+  }
+  out << "porebox study: preparing " << (files.size() > 1 ? "the curves' specimens" : "the shared specimen") << "\n" << std::flush;
+  for (const StudyVariant* v : firsts) {
+    const std::string log_file = dir + "/logs/prepare_" + fs::path(specimen_file(dir, *v, kind.specimen_per_curve())).stem().string() + ".log";
+    std::ofstream log(log_file);
+    const int code = ensure_specimen(s, dir, *v, kind.specimen_per_curve(), log);
+    if (code != kExitOk) {
+      err << "porebox study: preparing the specimen failed (exit " << code << "); see " << log_file << "\n";
+      return code;
+    }
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
 int run_study(const StudyOptions& opt, std::ostream& out, std::ostream& err) {
   Study s;
   try {
@@ -481,13 +528,7 @@ int run_study(const StudyOptions& opt, std::ostream& out, std::ostream& err) {
     return kExitBadInput;
   }
   fs::create_directories(dir + "/variants");
-  // Resuming: the variants whose results stand are kept, the others run (again).
-  std::vector<StudyVariant> todo;
-  for (const StudyVariant& v : vs)
-    if (!opt.resume || !kept_result(s, v, dir)) todo.push_back(v);
-  if (opt.resume)
-    out << "porebox study: --resume: " << vs.size() - todo.size() << " of " << vs.size() << " variants kept, "
-        << todo.size() << " to run\n";
+  const std::vector<StudyVariant> todo = variants_to_run(opt, s, vs, dir, out);
   const std::string self = self_executable();
   const std::string cwd = fs::current_path().string();
   const std::string abs_dir = fs::absolute(dir).string(), abs_file = fs::absolute(opt.file).string();
@@ -503,25 +544,7 @@ int run_study(const StudyOptions& opt, std::ostream& out, std::ostream& err) {
       << " at a time\n";
   fs::create_directories(dir + "/logs");
   const StudyKind& kind = study_kind(s.kind);
-  if (kind.shares_specimen() || kind.specimen_per_curve()) {
-    // One specimen per distinct file the variants shear (per curve or shared, per seed).
-    std::vector<std::string> files;
-    std::vector<const StudyVariant*> firsts;
-    for (const StudyVariant& v : todo) {
-      const std::string f = specimen_file(dir, v, kind.specimen_per_curve());
-      if (std::find(files.begin(), files.end(), f) == files.end()) files.push_back(f), firsts.push_back(&v);
-    }
-    out << "porebox study: preparing " << (files.size() > 1 ? "the curves' specimens" : "the shared specimen") << "\n" << std::flush;
-    for (const StudyVariant* v : firsts) {
-      const std::string log_file = dir + "/logs/prepare_" + fs::path(specimen_file(dir, *v, kind.specimen_per_curve())).stem().string() + ".log";
-      std::ofstream log(log_file);
-      const int code = ensure_specimen(s, dir, *v, kind.specimen_per_curve(), log);
-      if (code != kExitOk) {
-        err << "porebox study: preparing the specimen failed (exit " << code << "); see " << log_file << "\n";
-        return code;
-      }
-    }
-  }
+  if (const int code = prepare_specimens(s, todo, dir, out, err); code != kExitOk) return code;
   std::vector<PoolJob> pool_jobs(todo.size());
   std::vector<PoolJob*> pool;
   for (std::size_t i = 0; i < todo.size(); ++i) {
