@@ -468,24 +468,24 @@ namespace {
 // The variants a run of the study runs: all, or resuming, those whose results do not stand.
 std::vector<StudyVariant> variants_to_run(const StudyOptions& opt, const Study& s, const std::vector<StudyVariant>& vs,
                                           const std::string& dir, std::ostream& out) {
-  std::vector<StudyVariant> todo;
+  std::vector<StudyVariant> to_run;
   for (const StudyVariant& v : vs)
-    if (!opt.resume || !kept_result(s, v, dir)) todo.push_back(v);
+    if (!opt.resume || !kept_result(s, v, dir)) to_run.push_back(v);
   if (opt.resume)
-    out << "porebox study: --resume: " << vs.size() - todo.size() << " of " << vs.size() << " variants kept, "
-        << todo.size() << " to run\n";
-  return todo;
+    out << "porebox study: --resume: " << vs.size() - to_run.size() << " of " << vs.size() << " variants kept, "
+        << to_run.size() << " to run\n";
+  return to_run;
 }
 
 // Kinds that shear a shared or a per-curve specimen: one per distinct file the variants
 // to run shear (per curve or shared, per seed), before they start. Returns an exit code.
-int prepare_specimens(const Study& s, const std::vector<StudyVariant>& todo, const std::string& dir, std::ostream& out,
+int prepare_specimens(const Study& s, const std::vector<StudyVariant>& to_run, const std::string& dir, std::ostream& out,
                       std::ostream& err) {
   const StudyKind& kind = study_kind(s.kind);
   if (!kind.shares_specimen() && !kind.specimen_per_curve()) return kExitOk;
   std::vector<std::string> files;
   std::vector<const StudyVariant*> firsts;
-  for (const StudyVariant& v : todo) {
+  for (const StudyVariant& v : to_run) {
     const std::string f = specimen_file(dir, v, kind.specimen_per_curve());
     if (std::find(files.begin(), files.end(), f) == files.end()) files.push_back(f), firsts.push_back(&v);
   }
@@ -528,7 +528,7 @@ int run_study(const StudyOptions& opt, std::ostream& out, std::ostream& err) {
     return kExitBadInput;
   }
   fs::create_directories(dir + "/variants");
-  const std::vector<StudyVariant> todo = variants_to_run(opt, s, vs, dir, out);
+  const std::vector<StudyVariant> to_run = variants_to_run(opt, s, vs, dir, out);
   const std::string self = self_executable();
   const std::string cwd = fs::current_path().string();
   const std::string abs_dir = fs::absolute(dir).string(), abs_file = fs::absolute(opt.file).string();
@@ -536,25 +536,25 @@ int run_study(const StudyOptions& opt, std::ostream& out, std::ostream& err) {
     return std::vector<std::string>{self, "study", abs_file, "--variant", v.id, "--out", abs_dir, "--quiet"};
   };
 
-  if (opt.emit_jobs) return emit_jobs(opt, s, todo, dir, cwd, abs_dir, argv_of, out);
+  if (opt.emit_jobs) return emit_jobs(opt, s, to_run, dir, cwd, abs_dir, argv_of, out);
 
   install_interrupt_handlers();
   const int parallel = opt.jobs > 0 ? opt.jobs : std::max(1u, std::thread::hardware_concurrency());
-  out << "porebox study " << s.name << ": " << todo.size() << " variants into " << dir << ", " << parallel
+  out << "porebox study " << s.name << ": " << to_run.size() << " variants into " << dir << ", " << parallel
       << " at a time\n";
   fs::create_directories(dir + "/logs");
   const StudyKind& kind = study_kind(s.kind);
-  if (const int code = prepare_specimens(s, todo, dir, out, err); code != kExitOk) return code;
-  std::vector<PoolJob> pool_jobs(todo.size());
+  if (const int code = prepare_specimens(s, to_run, dir, out, err); code != kExitOk) return code;
+  std::vector<PoolJob> pool_jobs(to_run.size());
   std::vector<PoolJob*> pool;
-  for (std::size_t i = 0; i < todo.size(); ++i) {
+  for (std::size_t i = 0; i < to_run.size(); ++i) {
     PoolJob& p = pool_jobs[i];
-    p.name = todo[i].id;
-    p.label = todo[i].id;
-    p.argv = argv_of(todo[i]);
+    p.name = to_run[i].id;
+    p.label = to_run[i].id;
+    p.argv = argv_of(to_run[i]);
     if (kind.progress_by_strain()) {  // a cyclic test's strain goes both ways
-      p.series_csv = variant_dir(dir, todo[i].id) + "/series.csv";
-      const LoadedScene sc = variant_scene(s, variant_parameters(s, todo[i], true), "");
+      p.series_csv = variant_dir(dir, to_run[i].id) + "/series.csv";
+      const LoadedScene sc = variant_scene(s, variant_parameters(s, to_run[i], true), "");
       p.end_strain = sc.scene.shear ? sc.scene.shear->axial_strain_end : 0;
     }
     pool.push_back(&p);
