@@ -1,7 +1,12 @@
 #pragma once
-// The engine's per-body data, by body id: what each body is, its hot state (the one
+// The engine's per-body data, by slot: what each body is, its hot state (the one
 // cache line the contact pass reads, which Box2D's island writes after each step), its
 // inertia, and this step's total force. Walls are bodies too (kinematic, no mass).
+// A body's slot is where it lies in these arrays and in Box2D's creation order; its id
+// is the number the rest of porebox knows it by, handed out in the order bodies are
+// added. The two differ once the grains are laid out along a space-filling curve
+// (DemWorld::renumber_along_curve); a sum over bodies that reaches an output runs in id
+// order, so it does not depend on the layout.
 #include <cstdint>
 #include <vector>
 
@@ -24,6 +29,8 @@ struct HotState {
 };
 
 struct Bodies {
+  std::vector<int> id;    // by slot: the body's id
+  std::vector<int> slot;  // by id: the body's slot
   std::vector<std::uint8_t> alive;  // 0 once removed
   std::vector<Kind> kind;
   std::vector<HotState> state;      // x, y, vx, vy written by Box2D's island (patch external-state)

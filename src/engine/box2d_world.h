@@ -25,14 +25,15 @@ struct ThreadsForBox2D : b2ParallelFor {
 struct DemWorld::Box2D {
   ThreadsForBox2D threads;  // before world: it outlives the world's use of it
   std::unique_ptr<b2World> world;
-  std::vector<b2Body*> body;    // by body id; nullptr once removed
-  std::vector<b2Vec2> force;    // applied force of this step, N, read by Box2D's island
+  std::vector<b2Body*> body;    // by slot; nullptr once removed
+  std::vector<b2Vec2> force;    // by slot: applied force of this step, N, read by Box2D's island
   std::vector<b2Joint*> links;  // by link index
 
-  static int id_of(b2Fixture* f) { return int(f->GetUserData().pointer) - 1; }
-  // The record's body ids, cached in the contact (patch proximity-contacts) on its first
-  // evaluation, ordered as the law wants them: the wall first, else the smaller id first.
-  static Pair pair_of(b2Contact* c, const std::vector<Kind>& kind);
+  static int slot_of(b2Fixture* f) { return int(f->GetUserData().pointer) - 1; }
+  // The record's bodies' slots, cached in the contact (patch proximity-contacts) on its
+  // first evaluation, ordered as the law wants them: the wall first, else the smaller id
+  // first (ids, not slots: a pair's roles do not depend on the layout).
+  static Pair pair_of(b2Contact* c, const Bodies& bodies);
 };
 
 inline b2Vec2 to_b2(Vec2 v) { return b2Vec2(v.x, v.y); }

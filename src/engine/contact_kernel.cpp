@@ -22,10 +22,10 @@ void ContactKernel::add_body() {
   fixed_v_.push_back(FixedVelocity());
 }
 
-void ContactKernel::set_velocity(int id, const HotState& s) {
+void ContactKernel::set_velocity(int slot, const HotState& s) {
   bool overflow = false;  // |v| beyond 1e9 m/s: the energy and overlap guards stop such a run
-  fixed_v_[id].x = fixed(s.vx, overflow);
-  fixed_v_[id].y = fixed(s.vy, overflow);
+  fixed_v_[slot].x = fixed(s.vx, overflow);
+  fixed_v_[slot].y = fixed(s.vy, overflow);
 }
 
 void ContactKernel::clear(std::size_t bodies) {
@@ -148,9 +148,9 @@ bool ContactKernel::disk_contact(double& shear, int a, int b, const Bodies& bodi
   add_pair(l, a, b, fixed(F.x, l.overflow), fixed(F.y, l.overflow), fixed(la * f.fs, l.overflow),
            fixed(lb * f.fs, l.overflow));
   const Vec2 point(A.x + la * n.x, A.y + la * n.y);
-  if (recorded_) record_contact(l, a, b, n, point, f, overlap);
+  if (recorded_) record_contact(l, bodies.id[a], bodies.id[b], n, point, f, overlap);
   const double r_min = std::min(ra, rb);
-  if (overlap > l.deepest.ratio * r_min) note_deepest(l, overlap / r_min, a, b, point.x, point.y);  // (divides on a new maximum only)
+  if (overlap > l.deepest.ratio * r_min) note_deepest(l, overlap / r_min, bodies.id[a], bodies.id[b], point.x, point.y);  // (divides on a new maximum only)
   return true;
 }
 
@@ -176,8 +176,8 @@ bool ContactKernel::wall_contact(double& shear, int w, int b, const Bodies& bodi
   const Vec2 F = f.fn * n + f.fs * t;
   add_pair(l, w, b, fixed(F.x, l.overflow), fixed(F.y, l.overflow), 0, fixed(lb * f.fs, l.overflow));  // the wall carries the reaction
   const Vec2 point(B.x - lb * n.x, B.y - lb * n.y);
-  if (recorded_) record_contact(l, w, b, n, point, f, overlap);
-  if (overlap > l.deepest.ratio * rb) note_deepest(l, overlap / rb, w, b, point.x, point.y);
+  if (recorded_) record_contact(l, bodies.id[w], bodies.id[b], n, point, f, overlap);
+  if (overlap > l.deepest.ratio * rb) note_deepest(l, overlap / rb, bodies.id[w], bodies.id[b], point.x, point.y);
   return true;
 }
 

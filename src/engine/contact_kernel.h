@@ -59,7 +59,7 @@ class ContactKernel {
   void set_damping_relative_to_neighbours(bool on) { damp_relative_ = on; }
 
   void add_body();                              // a new body: no contacts yet
-  void set_velocity(int id, const HotState& s);  // its velocity in fixed point
+  void set_velocity(int slot, const HotState& s);  // its velocity in fixed point
   // A new pass over `bodies` bodies: records cleared; then clear_sums() over every
   // range of bodies clears their sums and counts (split over threads by the caller).
   void clear(std::size_t bodies);
@@ -73,15 +73,15 @@ class ContactKernel {
   // A pass split into `lanes` shares evaluated side by side, each with sums, records
   // and a deepest overlap of its own (lane 0 is the pass's own); join() adds them up.
   struct Lane {
-    std::vector<FixedForce> q;             // by body id
+    std::vector<FixedForce> q;             // by slot (engine/bodies.h)
     std::vector<ContactRecord> records;    // this share's touching pairs, in its order
     DeepestOverlap deepest;
     bool overflow = false;                 // a force beyond the fixed-point range
   };
   void open_lanes(int lanes);
   Lane& lane(int k) { return lanes_[std::size_t(k)]; }
-  // The law on one pair (the wall first, else the smaller id first), in lane `l`; true
-  // if touching.
+  // The law on one pair of slots (the wall first, else the smaller id first), in lane
+  // `l`; true if touching. Records and the deepest overlap name the bodies by id.
   bool evaluate(double& shear, int a, int b, const Bodies& bodies, double dt, Lane& l) {
     return bodies.kind[a] == Kind::wall ? bodies.kind[b] != Kind::wall && wall_contact(shear, a, b, bodies, dt, l)
                                         : disk_contact(shear, a, b, bodies, dt, l);
@@ -91,10 +91,10 @@ class ContactKernel {
   // pass's sums into each body's force.
   void join(int lanes, Bodies& bodies);
 
-  // What the pass found.
-  const FixedForce& sums(int id) const { return lanes_[0].q[std::size_t(id)]; }
-  const FixedVelocity& velocity(int id) const { return fixed_v_[id]; }
-  int contact_count(int id) const { return int(sums(id).count); }
+  // What the pass found, by slot.
+  const FixedForce& sums(int slot) const { return lanes_[0].q[std::size_t(slot)]; }
+  const FixedVelocity& velocity(int slot) const { return fixed_v_[slot]; }
+  int contact_count(int slot) const { return int(sums(slot).count); }
   const std::vector<ContactRecord>& records() const;  // throws if the pass made none
   void set_recording(bool on) { record_next_ = on; }
   bool recorded() const { return recorded_; }

@@ -16,11 +16,11 @@ namespace porebox {
 using fixed_point::fixed;
 using fixed_point::unfixed;
 
-DemWorld::Pair DemWorld::Box2D::pair_of(b2Contact* c, const std::vector<Kind>& kind) {
+DemWorld::Pair DemWorld::Box2D::pair_of(b2Contact* c, const Bodies& bodies) {
   b2ContactUserData& u = c->GetUserData();
   if (u.index[0] == 0) {
-    int a = id_of(c->GetFixtureA()), b = id_of(c->GetFixtureB());
-    if (kind[b] == Kind::wall || (kind[a] != Kind::wall && a > b)) std::swap(a, b);
+    int a = slot_of(c->GetFixtureA()), b = slot_of(c->GetFixtureB());
+    if (bodies.kind[b] == Kind::wall || (bodies.kind[a] != Kind::wall && bodies.id[a] > bodies.id[b])) std::swap(a, b);
     u.index[0] = a + 1;
     u.index[1] = b + 1;
   }
@@ -49,7 +49,7 @@ bool DemWorld::evaluate_contact(Pair p, double dt) {
 
 void DemWorld::rebuild_pairs() {
   pairs_.clear();
-  for (b2Contact* c = b2_->world->GetContactList(); c; c = c->GetNext()) pairs_.push_back(Box2D::pair_of(c, bodies_.kind));
+  for (b2Contact* c = b2_->world->GetContactList(); c; c = c->GetNext()) pairs_.push_back(Box2D::pair_of(c, bodies_));
   std::reverse(pairs_.begin(), pairs_.end());
   pairs_created_ = b2_->world->GetContactsCreated();
   pairs_edits_ = b2_->world->GetContactListEdits();
@@ -61,7 +61,7 @@ void DemWorld::append_new_pairs() {
   const std::size_t old_size = pairs_.size();
   b2Contact* c = b2_->world->GetContactList();
   for (unsigned long long k = pairs_created_; k < created; ++k, c = c->GetNext())
-    pairs_.push_back(Box2D::pair_of(c, bodies_.kind));
+    pairs_.push_back(Box2D::pair_of(c, bodies_));
   std::reverse(pairs_.begin() + old_size, pairs_.end());  // oldest of the new first
   pairs_created_ = created;
 }
@@ -81,7 +81,7 @@ void DemWorld::compute_contact_forces(double dt) {
       DemWorld* world;
       double dt;
       bool Evaluate(b2Contact* c) override {
-        return world->evaluate_contact(Box2D::pair_of(c, world->bodies_.kind), dt);
+        return world->evaluate_contact(Box2D::pair_of(c, world->bodies_), dt);
       }
     } pass;
     pass.world = this;
@@ -145,7 +145,8 @@ double DemWorld::elastic_energy() const {
 double DemWorld::unbalanced_ratio() const {
   double net = 0, contact = 0;
   int grains = 0;
-  for (int i = 0, n = size(); i < n; ++i) {
+  for (int id = 0, n = size(); id < n; ++id) {  // in id order: the sum is the same for any layout
+    const int i = slot(id);
     if (!bodies_.alive[i] || bodies_.kind[i] != Kind::grain) continue;
     net += std::sqrt(bodies_.fx[i] * bodies_.fx[i] + bodies_.fy[i] * bodies_.fy[i]);
     ++grains;
@@ -165,7 +166,7 @@ std::vector<DemWorld::History> DemWorld::histories() const {
   flush_histories();
   std::vector<History> out;
   for (b2Contact* c = b2_->world->GetContactList(); c; c = c->GetNext()) {
-    const int a = Box2D::id_of(c->GetFixtureA()), b = Box2D::id_of(c->GetFixtureB());
+    const int a = bodies_.id[Box2D::slot_of(c->GetFixtureA())], b = bodies_.id[Box2D::slot_of(c->GetFixtureB())];
     out.push_back({std::min(a, b), std::max(a, b), c->GetUserData().value[0]});
   }
   return out;
@@ -175,7 +176,8 @@ void DemWorld::restore_histories(const std::function<double(int, int)>& shear_of
   flush_histories();
   pairs_live_ = false;  // the contacts' values are the ones now: pairs_ is rebuilt from them
   for (b2Contact* c = b2_->world->GetContactList(); c; c = c->GetNext())
-    c->GetUserData().value[0] = shear_of(Box2D::id_of(c->GetFixtureA()), Box2D::id_of(c->GetFixtureB()));
+    c->GetUserData().value[0] =
+        shear_of(bodies_.id[Box2D::slot_of(c->GetFixtureA())], bodies_.id[Box2D::slot_of(c->GetFixtureB())]);
 }
 
 }  // namespace porebox

@@ -9,10 +9,31 @@
 #include <stdexcept>
 
 #include "base/parallel.h"
+#include "engine/body_order.h"
 #include "engine/box2d_world.h"
 #include "engine/fixed_point.h"
+#include "engine/hilbert_curve.h"
 
 namespace porebox {
+
+namespace {
+BodyOrder process_body_order = BodyOrder::along_curve;
+
+// Box2D's world as porebox uses it.
+std::unique_ptr<b2World> make_box2d_world(b2ParallelFor* threads) {
+  auto world = std::make_unique<b2World>(b2Vec2(0, 0));
+  world->SetAllowSleeping(false);
+  world->SetContinuousPhysics(false);  // no time-of-impact sub-steps: contacts are soft
+  // Box2D's broad phase finds the pairs; its contacts stay proximity records (patch
+  // proximity-contacts: no manifold, no rigid response) and our spring law evaluates each of them.
+  world->SetContactEvaluation(false);
+  world->SetParallelFor(threads);
+  return world;
+}
+}  // namespace
+
+void set_body_order(BodyOrder order) { process_body_order = order; }
+BodyOrder body_order() { return process_body_order; }
 
 double critical_time_step(double m_min, double kn_max, double ks_max) {
   double dt = 2.0 * std::sqrt(m_min / kn_max);
@@ -22,61 +43,41 @@ double critical_time_step(double m_min, double kn_max, double ks_max) {
 
 DemWorld::DemWorld(double gx, double gy)
     : b2_(std::make_unique<Box2D>()), gx_(gx), gy_(gy) {
-  b2_->world = std::make_unique<b2World>(b2Vec2(0, 0));
-  b2_->world->SetAllowSleeping(false);
-  b2_->world->SetContinuousPhysics(false);  // no time-of-impact sub-steps: contacts are soft
-  // Box2D's broad phase finds the pairs; its contacts stay proximity records (patch
-  // proximity-contacts: no manifold, no rigid response) and our spring law evaluates each of them.
-  b2_->world->SetContactEvaluation(false);
-  b2_->world->SetParallelFor(&b2_->threads);
+  b2_->world = make_box2d_world(&b2_->threads);
 }
 
 DemWorld::~DemWorld() = default;
 
 int DemWorld::add_disk(Kind kind, double x, double y, double radius, double density) {
-  b2BodyDef def;
-  def.type = b2_dynamicBody;
-  def.position.Set(x, y);
-  def.allowSleep = false;
-  def.bullet = false;
-  def.fixedRotation = true;  // rotation is integrated by DemWorld (see the header)
-  b2Body* body = b2_->world->CreateBody(&def);
-  b2CircleShape circle;
-  circle.m_radius = radius;
-  b2FixtureDef fd;
-  fd.shape = &circle;
-  fd.density = density;
-  fd.friction = 0;
-  const int id = size();
-  fd.userData.pointer = uintptr_t(id + 1);
-  body->CreateFixture(&fd);
-  const double mass = body->GetMass();
-  b2_->body.push_back(body);
-  return append_body(kind, radius, density, mass, mass * (0.5 * radius * radius), Vec2(0, 0), 0);
+  const double mass = density * b2_pi * radius * radius;  // Box2D's b2CircleShape::ComputeMass, to the bit
+  return append_body(kind, x, y, radius, density, mass, mass * (0.5 * radius * radius), Vec2(0, 0), 0);
 }
 
-// Every per-body array grows together (Box2D's body is the last of b2_->body); the new
-// body has no contacts yet (a body added since the last contact pass has none).
-int DemWorld::append_body(Kind kind, double radius, double density, double mass, double inertia, Vec2 normal,
-                          double half_length) {
-  const b2Body* body = b2_->body.back();
+int DemWorld::add_wall(double x, double y, double nx, double ny, double half_length) {
+  const double len = std::hypot(nx, ny);
+  return append_body(Kind::wall, x, y, 0, 0, 0, 0, Vec2(nx / len, ny / len), half_length);
+}
+
+// Every per-body array grows together, Box2D's body last; the new body's id and slot
+// are both the next number, and it has no contacts yet (a body added since the last
+// contact pass has none).
+int DemWorld::append_body(Kind kind, double x, double y, double radius, double density, double mass,
+                          double inertia, Vec2 normal, double half_length) {
   Bodies& b = bodies_;
+  const int n = b.size();
+  b.id.push_back(n);
+  b.slot.push_back(n);
   b.alive.push_back(1);
   b.kind.push_back(kind);
   HotState st;
-  st.x = body->GetPosition().x;
-  st.y = body->GetPosition().y;
+  st.x = x;
+  st.y = y;
   st.radius = radius;
   st.mass = mass;
   const HotState* state_was = b.state.data();
   const b2Vec2* force_was = b2_->force.data();
   b.state.push_back(st);
   b2_->force.push_back(b2Vec2(0, 0));
-  if (b.state.data() != state_was || b2_->force.data() != force_was) {
-    for (int i = 0; i + 1 < b.size(); ++i)
-      if (b.alive[i]) point_box2d_at_state(i);
-  }
-  point_box2d_at_state(b.size() - 1);
   b.density.push_back(density);
   b.inertia.push_back(inertia);
   b.inv_inertia.push_back(inertia > 0 ? 1.0 / inertia : 0.0);
@@ -85,37 +86,127 @@ int DemWorld::append_body(Kind kind, double radius, double density, double mass,
   b.wall_normal.push_back(normal);
   b.wall_half.push_back(half_length);
   kernel_.add_body();
-  return size() - 1;
+  b2_->body.push_back(nullptr);
+  create_box2d_body(n);
+  if (b.state.data() != state_was || b2_->force.data() != force_was) {
+    for (int i = 0; i < n; ++i)
+      if (b.alive[i]) point_box2d_at_state(i);
+  }
+  return n;
 }
 
-int DemWorld::add_wall(double x, double y, double nx, double ny, double half_length) {
+// A disk: dynamic, no rotation (DemWorld integrates it, see the header), its mass set
+// as given (a circle's own mass unless set_mass changed it). A wall: kinematic, a
+// two-sided edge along its tangent.
+void DemWorld::create_box2d_body(int slot) {
+  const HotState& st = bodies_.state[slot];
   b2BodyDef def;
-  def.type = b2_kinematicBody;
-  def.position.Set(x, y);
-  b2Body* body = b2_->world->CreateBody(&def);
-  const double len = std::hypot(nx, ny);
-  const b2Vec2 n(nx / len, ny / len), t(-n.y, n.x);
-  b2EdgeShape edge;
-  edge.SetTwoSided(-half_length * t, half_length * t);
+  def.position.Set(st.x, st.y);
   b2FixtureDef fd;
-  fd.shape = &edge;
-  const int id = size();
-  fd.userData.pointer = uintptr_t(id + 1);
-  body->CreateFixture(&fd);
-  b2_->body.push_back(body);
-  return append_body(Kind::wall, 0, 0, 0, 0, from_b2(n), half_length);
+  fd.userData.pointer = uintptr_t(slot + 1);
+  b2CircleShape circle;
+  b2EdgeShape edge;
+  b2Body* body;
+  if (bodies_.kind[slot] == Kind::wall) {
+    def.type = b2_kinematicBody;
+    body = b2_->world->CreateBody(&def);
+    const b2Vec2 n = to_b2(bodies_.wall_normal[slot]), t(-n.y, n.x);
+    const double half = bodies_.wall_half[slot];
+    edge.SetTwoSided(-half * t, half * t);
+    fd.shape = &edge;
+    body->CreateFixture(&fd);
+  } else {
+    def.type = b2_dynamicBody;
+    def.allowSleep = false;
+    def.bullet = false;
+    def.fixedRotation = true;
+    body = b2_->world->CreateBody(&def);
+    circle.m_radius = st.radius;
+    fd.shape = &circle;
+    fd.density = bodies_.density[slot];
+    fd.friction = 0;
+    body->CreateFixture(&fd);
+    b2MassData md;
+    md.mass = st.mass;
+    md.center.SetZero();
+    md.I = 0;
+    body->SetMassData(&md);
+  }
+  body->SetLinearVelocity(b2Vec2(st.vx, st.vy));
+  b2_->body[slot] = body;
+  point_box2d_at_state(slot);
 }
 
 void DemWorld::remove_body(int id) {
-  if (!bodies_.alive[id]) return;
+  const int s = slot(id);
+  if (!bodies_.alive[s]) return;
   flush_histories();  // before its contacts go: pairs_ points into them
   pairs_live_ = false;
-  b2_->world->DestroyBody(b2_->body[id]);  // destroys its contacts and joints too
-  b2_->body[id] = nullptr;
-  bodies_.alive[id] = 0;
+  b2_->world->DestroyBody(b2_->body[s]);  // destroys its contacts and joints too
+  b2_->body[s] = nullptr;
+  bodies_.alive[s] = 0;
+}
+
+// The grains' slots, in order, are given to the grains in the order of their cells
+// along the curve on a 2^16 grid over the square that holds them (square, so that a
+// long specimen's cells stay square); then Box2D's world is made again with its
+// bodies created slot by slot.
+void DemWorld::renumber_along_curve() {
+  if (process_body_order == BodyOrder::as_built) return;
+  if (!b2_->links.empty() || b2_->world->GetContactCount() != 0)
+    throw std::logic_error("DemWorld::renumber_along_curve: only on bodies alone (no links, no pairs yet)");
+  Bodies& b = bodies_;
+  const int n = b.size();
+  std::vector<int> grain_slots;
+  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+  for (int s = 0; s < n; ++s) {
+    if (!b.alive[s]) throw std::logic_error("DemWorld::renumber_along_curve: only on bodies alone (one was removed)");
+    if (b.kind[s] != Kind::grain) continue;
+    grain_slots.push_back(s);
+    x0 = std::min(x0, b.state[s].x);
+    x1 = std::max(x1, b.state[s].x);
+    y0 = std::min(y0, b.state[s].y);
+    y1 = std::max(y1, b.state[s].y);
+  }
+  if (grain_slots.size() < 2) return;
+  constexpr int kBits = 16;
+  const double side = std::max(x1 - x0, y1 - y0), scale = side > 0 ? ((1u << kBits) - 1) / side : 0.0;
+  std::vector<std::pair<std::uint64_t, int>> order;  // (curve index, slot): ties keep the slots' order
+  for (int s : grain_slots)
+    order.emplace_back(hilbert_index(std::uint32_t((b.state[s].x - x0) * scale), std::uint32_t((b.state[s].y - y0) * scale), kBits), s);
+  std::sort(order.begin(), order.end());
+  std::vector<int> from(static_cast<std::size_t>(n));  // the slot each slot's body comes from
+  for (int s = 0; s < n; ++s) from[std::size_t(s)] = s;
+  for (std::size_t k = 0; k < grain_slots.size(); ++k) from[std::size_t(grain_slots[k])] = order[k].second;
+  auto permute = [&from](auto& v) {
+    auto old = v;
+    for (std::size_t s = 0; s < from.size(); ++s) v[s] = old[std::size_t(from[s])];
+  };
+  permute(b.id);
+  permute(b.alive);
+  permute(b.kind);
+  permute(b.state);
+  permute(b.density);
+  permute(b.inertia);
+  permute(b.inv_inertia);
+  permute(b.fixed_rotation);
+  permute(b.wall_normal);
+  permute(b.wall_half);
+  permute(b.fx);
+  permute(b.fy);
+  permute(b.tq);
+  permute(b2_->force);
+  for (int s = 0; s < n; ++s) b.slot[std::size_t(b.id[std::size_t(s)])] = s;
+  b2_->world = make_box2d_world(&b2_->threads);
+  for (int s = 0; s < n; ++s) {
+    create_box2d_body(s);
+    kernel_.set_velocity(s, b.state[std::size_t(s)]);
+  }
 }
 
 int DemWorld::link(int a, int b, double length) {
+  a = slot(a);
+  b = slot(b);
   b2DistanceJointDef def;
   def.Initialize(b2_->body[a], b2_->body[b], b2_->body[a]->GetPosition(), b2_->body[b]->GetPosition());
   def.length = length;
@@ -135,6 +226,7 @@ int DemWorld::link(int a, int b, double length) {
 }
 
 void DemWorld::set_radius_keep_mass(int id, double radius) {
+  id = slot(id);
   // Only the shape changes: Box2D's mass data (mass, centre) stays as it is, and the
   // broad phase picks the new radius up when it syncs the fixture after the next step
   // (patch proximity-island: told to, rather than skipping the sync while the body stays put).
@@ -144,6 +236,7 @@ void DemWorld::set_radius_keep_mass(int id, double radius) {
 }
 
 void DemWorld::set_mass(int id, double mass, double inertia) {
+  id = slot(id);
   b2MassData md;
   md.mass = mass;
   md.center.SetZero();
@@ -157,15 +250,17 @@ void DemWorld::set_mass(int id, double mass, double inertia) {
 void DemWorld::set_beads_rotate(bool on) {
   beads_rotate_ = on;
   for (int id = 0, n = size(); id < n; ++id)
-    if (bodies_.kind[id] == Kind::bead) set_fixed_rotation(id, !on);
+    if (kind(id) == Kind::bead) set_fixed_rotation(id, !on);
 }
 
 void DemWorld::set_fixed_rotation(int id, bool fixed) {
+  id = slot(id);
   bodies_.fixed_rotation[id] = fixed;
   if (fixed) bodies_.state[id].w = 0;
 }
 
 void DemWorld::set_velocity(int id, double vx, double vy, double w) {
+  id = slot(id);
   b2_->body[id]->SetLinearVelocity(b2Vec2(vx, vy));
   bodies_.state[id].vx = vx;
   bodies_.state[id].vy = vy;
@@ -174,6 +269,7 @@ void DemWorld::set_velocity(int id, double vx, double vy, double w) {
 }
 
 void DemWorld::set_position(int id, double x, double y, double angle) {
+  id = slot(id);
   b2_->body[id]->SetTransform(b2Vec2(x, y), 0.0);  // Box2D's angle stays 0 (ours is in state_)
   bodies_.state[id].x = x;
   bodies_.state[id].y = y;
@@ -181,6 +277,7 @@ void DemWorld::set_position(int id, double x, double y, double angle) {
 }
 
 void DemWorld::set_wall_velocity(int id, double vx, double vy) {
+  id = slot(id);
   b2_->body[id]->SetLinearVelocity(b2Vec2(vx, vy));
   bodies_.state[id].vx = vx;
   bodies_.state[id].vy = vy;
@@ -203,7 +300,8 @@ void DemWorld::point_box2d_at_state(int id) {
 
 double DemWorld::kinetic_energy() const {
   double e = 0;
-  for (int i = 0, n = size(); i < n; ++i) {
+  for (int id = 0, n = size(); id < n; ++id) {
+    const int i = slot(id);
     if (!bodies_.alive[i] || bodies_.kind[i] == Kind::wall) continue;
     const HotState& b = bodies_.state[i];
     e += 0.5 * (b.mass * (b.vx * b.vx + b.vy * b.vy) + bodies_.inertia[i] * b.w * b.w);

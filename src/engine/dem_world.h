@@ -43,6 +43,16 @@ class DemWorld {
   // normal (nx, ny) pointing to the side disks are pushed to.
   int add_wall(double x, double y, double nx, double ny, double half_length);
   void remove_body(int id);  // the id stays allocated, marked dead
+  // Lays the grains out along a Hilbert curve through their positions, in the
+  // engine's arrays and in Box2D's creation order (grains only: beads and walls keep
+  // their places, so the ring's joints are solved in the same order). Ids do not
+  // change, and no output does: sums reach the outputs in fixed point or in id order,
+  // and a pair's roles follow the ids. Bodies that touch then lie near each other in
+  // memory, which the contact pass, the broad phase and the island read in their
+  // order. Only on a world of bodies alone (before links and the first pairing);
+  // nothing when the process asks for the order as built (set_body_order).
+  void renumber_along_curve();
+  int slot(int id) const { return bodies_.slot[id]; }  // where the body lies in memory
   // Tension-only link: resists separation beyond `length`, not approach. Returns the
   // link's index.
   int link(int a, int b, double length);
@@ -103,30 +113,31 @@ class DemWorld {
   void find_pairs();
   void compute_contact_forces(double dt);  // after find_pairs()
   void add_force(int id, double fx, double fy) {
-    bodies_.fx[id] += fx;
-    bodies_.fy[id] += fy;
+    const int s = bodies_.slot[id];
+    bodies_.fx[s] += fx;
+    bodies_.fy[s] += fy;
   }
-  void add_torque(int id, double t) { bodies_.tq[id] += t; }
+  void add_torque(int id, double t) { bodies_.tq[bodies_.slot[id]] += t; }
   void integrate(double dt);
 
   // --- state --------------------------------------------------------------------
   int size() const { return bodies_.size(); }
-  bool alive(int id) const { return bodies_.alive[id] != 0; }
-  Kind kind(int id) const { return bodies_.kind[id]; }
-  double radius(int id) const { return bodies_.state[id].radius; }
-  double mass(int id) const { return bodies_.state[id].mass; }
-  double inertia(int id) const { return bodies_.inertia[id]; }
-  double density(int id) const { return bodies_.density[id]; }
-  double wall_half_length(int id) const { return bodies_.wall_half[id]; }
-  Vec2 position(int id) const { return Vec2(bodies_.state[id].x, bodies_.state[id].y); }
-  double angle(int id) const { return bodies_.state[id].angle; }
-  Vec2 velocity(int id) const { return Vec2(bodies_.state[id].vx, bodies_.state[id].vy); }
-  double spin(int id) const { return bodies_.state[id].w; }
-  Vec2 wall_normal(int id) const { return bodies_.wall_normal[id]; }
+  bool alive(int id) const { return bodies_.alive[slot(id)] != 0; }
+  Kind kind(int id) const { return bodies_.kind[slot(id)]; }
+  double radius(int id) const { return state(id).radius; }
+  double mass(int id) const { return state(id).mass; }
+  double inertia(int id) const { return bodies_.inertia[slot(id)]; }
+  double density(int id) const { return bodies_.density[slot(id)]; }
+  double wall_half_length(int id) const { return bodies_.wall_half[slot(id)]; }
+  Vec2 position(int id) const { return Vec2(state(id).x, state(id).y); }
+  double angle(int id) const { return state(id).angle; }
+  Vec2 velocity(int id) const { return Vec2(state(id).vx, state(id).vy); }
+  double spin(int id) const { return state(id).w; }
+  Vec2 wall_normal(int id) const { return bodies_.wall_normal[slot(id)]; }
   // Total force of this step on a body before damping: contacts + external, N.
-  double force_x(int id) const { return bodies_.fx[id]; }
-  double force_y(int id) const { return bodies_.fy[id]; }
-  double torque(int id) const { return bodies_.tq[id]; }
+  double force_x(int id) const { return bodies_.fx[slot(id)]; }
+  double force_y(int id) const { return bodies_.fy[slot(id)]; }
+  double torque(int id) const { return bodies_.tq[slot(id)]; }
   // This step's touching pairs, in Box2D's list order (which depends on the broad
   // phase's history): for counts and maxima. Sums that reach the outputs use
   // contacts_in_pair_order(), so they are the same in a run resumed from a checkpoint.
@@ -140,7 +151,7 @@ class DemWorld {
   bool recorded() const { return kernel_.recorded(); }  // the last contact pass made records
   // A contact force beyond the fixed-point range (1e9 N) was seen: the run is unstable.
   bool force_overflow() const { return kernel_.force_overflow(); }
-  int contact_count(int id) const { return kernel_.contact_count(id); }  // touching pairs of a body this step
+  int contact_count(int id) const { return kernel_.contact_count(slot(id)); }  // touching pairs of a body this step
   // Mean |net force| on dynamic disks over mean contact force (this step), -.
   double unbalanced_ratio() const;
   // The deepest overlap since the last reset_max_overlap(), over every step in
@@ -182,11 +193,14 @@ class DemWorld {
 
  private:
   struct Box2D;  // Box2D's world, bodies, joints and the force each body reads (box2d_world.h)
-  int append_body(Kind kind, double radius, double density, double mass, double inertia, Vec2 normal,
+  const HotState& state(int id) const { return bodies_.state[slot(id)]; }
+  // Box2D's body for the body in `slot`, made from what bodies_ holds of it.
+  void create_box2d_body(int slot);
+  int append_body(Kind kind, double x, double y, double radius, double density, double mass, double inertia, Vec2 normal,
                   double half_length);
   // One of Box2D's proximity records (patch proximity-contacts) as the contact pass
-  // sees it: the two body ids ordered as the law wants them (the wall first, else the
-  // smaller id first) and the contact's history, held here while pairs_ is live and
+  // sees it: the two bodies' slots ordered as the law wants them (the wall first, else
+  // the smaller id first) and the contact's history, held here while pairs_ is live and
   // written back to its home in Box2D's contact before anything reads or destroys
   // contacts (flush_histories): on a large specimen the contact objects are out of
   // cache, and the contiguous array is not.
@@ -214,7 +228,7 @@ class DemWorld {
   ContactKernel kernel_;
   Integrator integrator_;
   bool beads_rotate_ = false;
-  std::vector<int> link_a_, link_b_;
+  std::vector<int> link_a_, link_b_;  // each link's bodies, by slot
   std::vector<Vec2> link_force_;  // each link's reaction in the last step (on b), N; empty = none yet
   double gx_ = 0.0, gy_ = 0.0;  // gravity, m/s^2 (applied by us, so damping sees it)
   int link_velocity_iterations_ = 8, link_position_iterations_ = 3;

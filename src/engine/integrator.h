@@ -73,7 +73,7 @@ void Integrator::damp_and_rotate(Bodies& b, const ContactKernel& k, double dt, A
         fy += locally_damped(ty, v.y, alpha_) - ty;
         tq = locally_damped(tq, st.w, alpha_);
       }
-      // |P| of the non-contact forces, W per metre; summed in body order below.
+      // |P| of the non-contact forces, W per metre; summed in id order below.
       power_[i] = std::fabs((fx - unfixed(q.x)) * st.vx + (fy - unfixed(q.y)) * st.vy) +
                   std::fabs((tq - unfixed(q.torque)) * st.w);
       apply(int(i), fx, fy);
@@ -83,10 +83,10 @@ void Integrator::damp_and_rotate(Bodies& b, const ContactKernel& k, double dt, A
       st.angle += dt * st.w;
     }
   });
-  double power = 0;
-  for (std::size_t i = 0; i < b.state.size(); ++i)
+  double power = 0;  // summed in id order: the same for any layout of the bodies
+  for (int i : b.slot)
     if (b.alive[i] && b.kind[i] != Kind::wall) power += power_[i];
-  for (std::size_t i = 0; i < b.state.size(); ++i)  // moving walls: their contact force times their velocity
+  for (int i : b.slot)  // moving walls: their contact force times their velocity
     if (b.alive[i] && b.kind[i] == Kind::wall) power += std::fabs(b.fx[i] * b.state[i].vx + b.fy[i] * b.state[i].vy);
   work_in_ += power * dt;
 }

@@ -203,6 +203,7 @@ std::vector<double> generate_box(const Scene& scene, double dt, double generatio
   a.top = w.add_wall(0, 0.5 * H, 0, -1, half);
   a.left = w.add_wall(-0.5 * W, 0, 1, 0, half);
   a.right = w.add_wall(0.5 * W, 0, -1, 0, half);
+  w.renumber_along_curve();
   w.refresh_pairs();
   return radii;
 }

@@ -95,6 +95,7 @@ Assembly build(const SpecimenState& s, const Scene& scene, double grain_friction
     }
     (void)id;
   }
+  w.renumber_along_curve();
   a.grains = s.grains;
   a.ring.beads = s.beads;
   a.ring.bead_radius = s.bead_radius;

@@ -13,7 +13,9 @@
 #include <set>
 #include <sstream>
 
+#include "engine/body_order.h"
 #include "specimen/servo.h"
+#include "support/temp_files.h"
 #include "app/cli.h"
 #include "scene/scene_fields.h"
 
@@ -215,6 +217,33 @@ TEST_CASE("determinism inside one process: a second run of the same scene gives 
   REQUIRE(b.code == 0);
   CHECK(a.rows.size() > 10);
   CHECK(a.rows == b.rows);
+}
+
+// The whole run (generation, consolidation, the coupled shear) on grains laid out as
+// they were made and along the curve: every output the same (engine/body_order.h).
+TEST_CASE("body order: a fresh run with the grains along the curve gives the as-built run's preparation, series and summary byte for byte") {
+  auto run = [](BodyOrder order, const std::string& tag) {
+    const BodyOrder was = body_order();
+    set_body_order(order);
+    const std::string out = testing::temp_dir("order", tag, false);
+    std::ostringstream o, e;
+    const int code = cli_main({"run", std::string(POREBOX_SOURCE_DIR) + "/scenes/verify/undrained_small.json", "--out",
+                               out, "--quiet", "--set", "shear.axial_strain_end=0.01"},
+                              o, e);
+    set_body_order(was);
+    REQUIRE(code == 0);
+    json summary = json::parse(testing::slurp(out + "/summary.json"));
+    for (const char* timing : {"wall_time_s", "shear_wall_time_s", "ns_per_particle_step", "peak_memory_MB"}) summary.erase(timing);
+    std::vector<std::string> files{testing::slurp(out + "/preparation.csv"), testing::slurp(out + "/series.csv"), summary.dump()};
+    fs::remove_all(out);
+    return files;
+  };
+  const auto built = run(BodyOrder::as_built, "built"), curve = run(BodyOrder::along_curve, "curve");
+  CHECK(built[0].size() > 1000);
+  CHECK(built[1].size() > 1000);
+  CHECK(built[0] == curve[0]);
+  CHECK(built[1] == curve[1]);
+  CHECK(built[2] == curve[2]);
 }
 
 TEST_CASE("frames: declared frames are rendered at their strains, fabric roses at output.fabric_strains") {
