@@ -10,10 +10,18 @@
 //   bench_dem SPECIMEN SCENE STEPS 1 OUT overlay_state
 // The 3 x 6 coupled shear run STEPS steps, then the overlay's input (bead centres, bead
 // radius, grid bounds, grains) written to OUT for bench/overlay_ab.
-//   bench_dem SPECIMEN SCENE STEPS REPEATS - scaling
+//   bench_dem SPECIMEN SCENE 0 1 - layout_drift
+// The dry shear of the specimen to 10% axial strain with its grains laid out along the
+// curve once, at the start: each 1% of strain, "layout_drift strain <e> mean_slot_gap
+// <g> near_share <s>" (over the touching grain pairs: the mean |slot(a) - slot(b)|, and
+// the share within 64 slots, a few cache lines of HotState), which says whether the
+// layout decays enough as the grains move to be worth making again during a run.
+//   bench_dem SPECIMEN SCENE STEPS REPEATS - scaling [as_generated]
 // The dry shear of 1, 12 and 120 copies of the specimen side by side (1.5k, 18k and
 // 183k particles): "scaling <particles> ns_per_particle_step min <x> median <y>
-// contacts_per_particle <z>".
+// contacts_per_particle <z>". as_generated: the grains of all copies in one random
+// order, as generation numbers the grains of a specimen that size, and left in it
+// (BodyOrder::as_built) rather than laid out along the curve.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -24,6 +32,8 @@
 #include <vector>
 
 #include "base/parallel.h"
+#include "base/random.h"
+#include "engine/body_order.h"
 #include "sim/time_step.h"
 #include "sim/fluid_coupling.h"
 #include "sim/membrane_load.h"
@@ -87,6 +97,39 @@ CaseTime run_case(const Scene& scene, const SpecimenState& spec, double dt, int 
   CaseTime c{per * secs, double(w.contacts().size()) / bodies, per * (times.fluid_forces + times.boundary_loads), times};
   StepTimes::fields(c.phases, [per](const char*, double& t) { t *= per; });
   return c;
+}
+
+void layout_drift(const Scene& scene, const SpecimenState& spec, double dt) {
+  Assembly a = build(spec, scene, scene.grains.contact.friction, dt);
+  DemWorld& w = *a.world;
+  const double h0 = specimen_height(a), rate = 0.5;  // 1/s, the bench's shear rate
+  w.set_wall_velocity(a.top, 0, -rate * h0);
+  w.set_damping_relative_to_neighbours(scene.damping.shear_frame == ShearFrame::neighbours);
+  MembraneLoad membrane;
+  Stage stage;
+  stage.name = "bench layout drift";
+  stage.parts.push_back(&membrane);
+  stage.sigma3 = stage.cell_pressure = 100e3;
+  StepContext ctx(a);
+  const long long per_percent = (long long)std::llround(0.01 / (rate * dt));
+  for (int percent = 0; percent <= 10; ++percent) {
+    if (percent > 0)
+      for (long long s = 0; s < per_percent; ++s) step(stage, ctx, s + 1 == per_percent);
+    else
+      step(stage, ctx, true);
+    double gap = 0;
+    int pairs = 0, near = 0;
+    for (const ContactRecord& c : w.contacts())
+      if (w.kind(c.a) == Kind::grain && w.kind(c.b) == Kind::grain) {
+        const int d = std::abs(w.slot(c.a) - w.slot(c.b));
+        gap += d;
+        near += d <= 64;
+        ++pairs;
+      }
+    std::printf("layout_drift strain %.3f mean_slot_gap %.1f near_share %.3f\n", 1.0 - specimen_height(a) / h0,
+                gap / std::max(1, pairs), double(near) / std::max(1, pairs));
+    std::fflush(stdout);
+  }
 }
 
 // The packing as a LAMMPS data file (atom_style hybrid sphere bond: grains and
@@ -210,7 +253,33 @@ Tiled tiled(const SpecimenState& spec, int n) {
   return t;
 }
 
-void scaling(const SpecimenState& spec, const Scene& scene, double dt, int steps, int repeats) {
+// The grains' entries of `t` in a random order (indices in grains, rings and
+// histories follow), the rest in place.
+void shuffle_grains(Tiled& t, std::uint64_t seed) {
+  SpecimenState& s = t.state;
+  std::vector<int> slots;
+  for (int g : s.grains) slots.push_back(g);
+  std::sort(slots.begin(), slots.end());
+  std::vector<int> order = slots;
+  Random rng(seed);
+  for (std::size_t k = order.size(); k > 1; --k)
+    std::swap(order[k - 1], order[std::min(k - 1, std::size_t(rng.uniform() * double(k)))]);
+  std::vector<int> to(s.bodies.size());  // where each body's entry goes
+  for (std::size_t i = 0; i < to.size(); ++i) to[i] = int(i);
+  for (std::size_t k = 0; k < slots.size(); ++k) to[std::size_t(order[k])] = slots[k];
+  std::vector<BodyState> bodies(s.bodies.size());
+  for (std::size_t i = 0; i < to.size(); ++i) bodies[std::size_t(to[i])] = s.bodies[i];
+  s.bodies = bodies;
+  for (int& g : s.grains) g = to[std::size_t(g)];
+  for (auto& h : s.history) {
+    h.a = to[std::size_t(h.a)];
+    h.b = to[std::size_t(h.b)];
+  }
+  for (auto& ring : t.rings)
+    for (int& b : ring) b = to[std::size_t(b)];
+}
+
+void scaling(const SpecimenState& spec, const Scene& scene, double dt, int steps, int repeats, bool as_generated) {
   // The sizes interleaved within each repeat (the machine's slow and fast phases last
   // minutes, so the sizes' minima come from the same phases).
   const std::vector<int> copies = {1, 12, 120};
@@ -219,7 +288,11 @@ void scaling(const SpecimenState& spec, const Scene& scene, double dt, int steps
   std::vector<double> contacts_per_particle(copies.size(), 0.0);
   std::vector<int> particles(copies.size(), 0);
   std::vector<Tiled> tiles;
-  for (int n : copies) tiles.push_back(tiled(spec, n));
+  for (int n : copies) {
+    tiles.push_back(tiled(spec, n));
+    if (as_generated) shuffle_grains(tiles.back(), 17);
+  }
+  if (as_generated) set_body_order(BodyOrder::as_built);
   for (int r = 0; r < repeats; ++r) {
     for (std::size_t size = 0; size < copies.size(); ++size) {
       const Tiled& t = tiles[size];
@@ -328,8 +401,12 @@ int main(int argc, char** argv) {
     write_overlay_state(spec, scene, std::min(dt, choose_time_step(scene, argv[2])), steps, argv[5]);
     return 0;
   }
+  if (argc > 6 && std::string(argv[6]) == "layout_drift") {
+    layout_drift(scene, spec, dt);
+    return 0;
+  }
   if (argc > 6 && std::string(argv[6]) == "scaling") {
-    scaling(spec, scene, dt, steps, repeats);
+    scaling(spec, scene, dt, steps, repeats, argc > 7 && std::string(argv[7]) == "as_generated");
     return 0;
   }
   if (argc > 7 && std::string(argv[6]) == "export_tiled") {  // the scaling case's N copies, for LAMMPS

@@ -221,29 +221,38 @@ TEST_CASE("determinism inside one process: a second run of the same scene gives 
 
 // The whole run (generation, consolidation, the coupled shear) on grains laid out as
 // they were made and along the curve: every output the same (engine/body_order.h).
-TEST_CASE("body order: a fresh run with the grains along the curve gives the as-built run's preparation, series and summary byte for byte") {
+TEST_CASE("body order: a fresh run with the grains along the curve gives the as-built run's preparation, series, summary, frames and VTK files byte for byte") {
   auto run = [](BodyOrder order, const std::string& tag) {
     const BodyOrder was = body_order();
     set_body_order(order);
     const std::string out = testing::temp_dir("order", tag, false);
     std::ostringstream o, e;
     const int code = cli_main({"run", std::string(POREBOX_SOURCE_DIR) + "/scenes/verify/undrained_small.json", "--out",
-                               out, "--quiet", "--set", "shear.axial_strain_end=0.01"},
+                               out, "--quiet", "--set", "shear.axial_strain_end=0.01", "--set",
+                               R"(frames={"at_strains":[0.01],"width":300,"force_network":true})", "--set",
+                               R"(vtk={"interval_strain":0,"at_strains":[0.01]})"},
                               o, e);
     set_body_order(was);
     REQUIRE(code == 0);
     json summary = json::parse(testing::slurp(out + "/summary.json"));
     for (const char* timing : {"wall_time_s", "shear_wall_time_s", "ns_per_particle_step", "peak_memory_MB"}) summary.erase(timing);
     std::vector<std::string> files{testing::slurp(out + "/preparation.csv"), testing::slurp(out + "/series.csv"), summary.dump()};
+    for (const auto& f : fs::recursive_directory_iterator(out))  // the frames and the VTK files, by name
+      if (f.is_regular_file() && (f.path().extension() == ".png" || f.path().parent_path().filename() == "vtk"))
+        files.push_back(f.path().filename().string() + "\n" + testing::slurp(f.path().string()));
+    std::sort(files.begin() + 3, files.end());
     fs::remove_all(out);
     return files;
   };
   const auto built = run(BodyOrder::as_built, "built"), curve = run(BodyOrder::along_curve, "curve");
   CHECK(built[0].size() > 1000);
   CHECK(built[1].size() > 1000);
-  CHECK(built[0] == curve[0]);
-  CHECK(built[1] == curve[1]);
-  CHECK(built[2] == curve[2]);
+  REQUIRE(built.size() >= 7);  // the 3 above, a frame, bodies, contacts, walls and the pore grid at least
+  REQUIRE(curve.size() == built.size());
+  for (std::size_t k = 0; k < built.size(); ++k) {
+    CAPTURE(built[k].substr(0, built[k].find('\n')));
+    CHECK(built[k] == curve[k]);
+  }
 }
 
 TEST_CASE("frames: declared frames are rendered at their strains, fabric roses at output.fabric_strains") {
