@@ -255,7 +255,7 @@ int collect(const Study& s, const std::string& out, std::ostream& os, std::ostre
       const double e = number_or_nan(r, m.name);
       if (std::isfinite(e)) os << "  " << m.name << " " << std::setprecision(3) << e;
     }
-    kind.describe(r, os);
+    if (r["status"] != "missing") kind.describe(r, os);  // a missing variant has nothing to describe
     if (r.contains("message")) os << "  (" << r["message"].get<std::string>() << ")";
     os << "\n";
   }
