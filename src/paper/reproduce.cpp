@@ -146,8 +146,11 @@ std::string job_label(const Job& j) {
 
 // One preparation per distinct specimen file a test still runs on: the first test
 // naming it, without shear (a test kept by --resume has no command and needs none).
+// Those that tune their void ratio toward a target first: they cost 4-6 times the
+// others (at 4912 grains 650-980 s against 150-230 s), and the tests wait for the last
+// preparation, so the dear ones started last would leave a core idle for minutes.
 std::vector<PoolJob*> preparations(std::vector<Job>& jobs, std::map<std::string, Job*>& first_of, const std::string& self) {
-  std::vector<PoolJob*> pool;
+  std::vector<PoolJob*> pool, tuned;
   for (Job& j : jobs) {
     if (first_of.count(j.specimen) || j.run.argv.empty()) continue;
     first_of[j.specimen] = &j;
@@ -157,9 +160,10 @@ std::vector<PoolJob*> preparations(std::vector<Job>& jobs, std::map<std::string,
     p.argv = {self, "run", j.scene_file, "--out", j.dir + "/prepare/" + j.name, "--force", "--quiet"};
     for (const auto& s : j.sets) p.argv.insert(p.argv.end(), {"--set", s});
     p.argv.insert(p.argv.end(), {"--set", "shear=null", "--set", "fluid=null", "--set", "frames=null"});
-    pool.push_back(&p);
+    (load_scene_file(j.scene_file, j.sets).scene.generation.target_void_ratio > 0 ? tuned : pool).push_back(&p);
   }
-  return pool;
+  tuned.insert(tuned.end(), pool.begin(), pool.end());
+  return tuned;
 }
 
 // The tests' own runs.
