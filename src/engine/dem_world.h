@@ -139,7 +139,7 @@ class DemWorld {
   double force_y(int id) const { return bodies_.fy[slot(id)]; }
   double torque(int id) const { return bodies_.tq[slot(id)]; }
   // This step's touching pairs, in Box2D's list order (which depends on the broad
-  // phase's history): for counts and maxima. Sums that reach the outputs use
+  // phase's history and the bodies' layout): for counts and maxima. Sums that reach the outputs use
   // contacts_in_pair_order(), so they are the same in a run resumed from a checkpoint.
   const std::vector<ContactRecord>& contacts() const { return kernel_.records(); }
   std::vector<ContactRecord> contacts_in_pair_order() const;  // sorted by (a, b)

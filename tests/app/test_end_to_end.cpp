@@ -221,7 +221,7 @@ TEST_CASE("determinism inside one process: a second run of the same scene gives 
 
 // The whole run (generation, consolidation, the coupled shear) on grains laid out as
 // they were made and along the curve: every output the same (engine/body_order.h).
-TEST_CASE("body order: a fresh run with the grains along the curve gives the as-built run's preparation, series, summary, frames and VTK files byte for byte") {
+TEST_CASE("body order: a fresh run with the grains along the curve gives the as-built run's outputs byte for byte (preparation - series - summary - frames - VTK files)") {
   auto run = [](BodyOrder order, const std::string& tag) {
     const BodyOrder was = body_order();
     set_body_order(order);

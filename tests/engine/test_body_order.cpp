@@ -12,7 +12,7 @@
 using namespace porebox;
 using namespace porebox::testing;
 
-TEST_CASE("hilbert curve: each cell of a 2^b grid once, each step along it to an edge neighbour") {
+TEST_CASE("hilbert curve: each cell of a 2^b grid once and each step along it to an edge neighbour") {
   for (int bits : {1, 2, 5}) {
     CAPTURE(bits);
     const int n = 1 << bits;
@@ -38,7 +38,7 @@ TEST_CASE("hilbert curve: each cell of a 2^b grid once, each step along it to an
   }
 }
 
-TEST_CASE("body order: grains renumbered along the curve give the as-built world's bits by id; touching grains near in memory") {
+TEST_CASE("body order: grains renumbered along the curve give the as-built world's bits by id and touching grains lie near in memory") {
   const int before = threads();
   const int steps = 150;
   const Snapshot built = run_busy_world(1, BodyOrder::as_built, steps);
