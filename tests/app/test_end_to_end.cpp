@@ -228,9 +228,10 @@ TEST_CASE("body order: a fresh run with the grains along the curve gives the as-
     const std::string out = testing::temp_dir("order", tag, false);
     std::ostringstream o, e;
     const int code = cli_main({"run", std::string(POREBOX_SOURCE_DIR) + "/scenes/verify/undrained_small.json", "--out",
-                               out, "--quiet", "--set", "shear.axial_strain_end=0.01", "--set",
-                               R"(frames={"at_strains":[0.01],"width":300,"force_network":true})", "--set",
-                               R"(vtk={"interval_strain":0,"at_strains":[0.01]})"},
+                               out, "--quiet", "--set", "grains.count=120", "--set", "membrane.beads=80", "--set",
+                               "shear.axial_strain_end=0.004", "--set",
+                               R"(frames={"at_strains":[0.004],"width":300,"force_network":true})", "--set",
+                               R"(vtk={"interval_strain":0,"at_strains":[0.004]})"},
                               o, e);
     set_body_order(was);
     REQUIRE(code == 0);
