@@ -12,6 +12,15 @@ option(POREBOX_TESTS "Build the doctest unit tests" ON)
 option(POREBOX_FUZZ "Build the libFuzzer targets (clang; tests/fuzz/run)" OFF)
 option(POREBOX_WERROR "Warnings are errors (CI)" OFF)
 option(POREBOX_PYTHON "Build the Python package (pybind11; docs/python.md)" ON)
+# Unity build: each target's sources compiled in batches of 8, so the headers
+# (nlohmann/json, the standard library) are parsed and instantiated once a batch, not
+# once a file: a fresh build in less than half the time (docs/decisions/unity-build.md). Outputs are
+# the same bits (ISO C++17: no contraction of a*b+c across the inlined calls).
+option(POREBOX_UNITY "Compile each target's sources in batches (unity build)" ON)
+if(POREBOX_UNITY)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
 
 # The warning flags of every porebox target: the rooms, the tests, the benchmarks.
 set(POREBOX_WARNINGS -Wall -Wextra -Wpedantic)

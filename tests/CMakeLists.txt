@@ -20,6 +20,11 @@ add_dependencies(porebox_tests porebox)
 doctest_discover_tests(porebox_tests WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}" ADD_LABELS 1
                        PROPERTIES ENVIRONMENT "POREBOX_THREADS=1")
 
+# The suites' labels, which decide what the sanitizers' pass leaves out, checked
+# against doctest's own list of each suite's cases.
+add_test(NAME "labels: every doctest case of a suite carries the suite as its CTest label"
+         COMMAND sh "${CMAKE_SOURCE_DIR}/tools/check_labels" "$<TARGET_FILE:porebox_tests>" "${CMAKE_BINARY_DIR}")
+
 # The rooms' arrows, checked on the sources (the build enforces them through the
 # libraries' include directories; this names the offending line).
 add_test(NAME "architecture: rooms include only the rooms below them, Box2D only in the engine"

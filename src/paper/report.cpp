@@ -4,6 +4,7 @@
 #include "observe/series_row.h"
 #include "observe/summary.h"
 #include "paper/realisations.h"
+#include "paper/verdict.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,11 +18,6 @@ namespace {
 
 // Axial strain window of the smoothed curves (as the peak in summary.json).
 constexpr double kWindow = 0.005;
-// A margin of a criterion counts as holding (or failing) when it is this many of its
-// standard errors above (below) zero; between, the realisations cannot tell.
-constexpr double kSignificance = 2.0;  // standard errors
-
-double deg(double sin_phi) { return std::asin(std::clamp(sin_phi, -1.0, 1.0)) * 180.0 / kPi; }
 
 // The series' column, smoothed over kWindow of axial strain and scaled; empty when the
 // test, the column or a second row is missing.
@@ -60,7 +56,7 @@ json fabric_at(const TestResult* t, double target) {
   return nullptr;
 }
 
-std::string fmt(double v, int digits = 3) {
+std::string fixed(double v, int digits = 3) {
   if (!std::isfinite(v)) return "n/a";
   std::ostringstream s;
   s.precision(digits);
@@ -107,9 +103,9 @@ json test_row(const TestResult& t) {
   // At 10%, or at the end of a shorter (quick) test.
   const double s10 = std::isfinite(num(p, &Summary::sin_phi_at_10pct)) ? num(p, &Summary::sin_phi_at_10pct) : num(p, &Summary::sin_phi_final);
   put("sin_phi_at_10pct", s10);
-  put("phi_peak_deg", deg(num(p, &Summary::sin_phi_peak)));
-  put("phi_at_1p6pct_deg", deg(num(p, &Summary::sin_phi_at_1p6pct)));
-  put("phi_at_10pct_deg", deg(s10));
+  put("phi_peak_deg", degrees_of_sin(num(p, &Summary::sin_phi_peak)));
+  put("phi_at_1p6pct_deg", degrees_of_sin(num(p, &Summary::sin_phi_at_1p6pct)));
+  put("phi_at_10pct_deg", degrees_of_sin(s10));
   put("deviator_peak_kPa", num(p, &Summary::deviator_peak_Pa) / 1e3);
   put("pore_pressure_max_kPa", num(p, &Summary::pore_pressure_max_Pa) / 1e3);
   put("pore_pressure_min_kPa", num(p, &Summary::pore_pressure_min_Pa) / 1e3);
@@ -127,15 +123,14 @@ void drained_contraction_then_dilation(const ByTest& by, [[maybe_unused]] double
   const Curve e = curve(by[9], &SeriesRow::void_ratio), q = curve(by[9], &SeriesRow::deviator, 1e-3);
   const double e0 = !e.empty() ? e.y.front() : NAN, emin = e.min(), ef = !e.empty() ? e.y.back() : NAN;
   const double qp = q.max(), qf = !q.empty() ? q.y.back() : NAN, sp = q.argmax();
-  obs.push_back(decide(
-      "Drained dense specimen (test 9): e first decreases, then increases (dilation); the deviator peaks, then "
-      "falls to a residual value.",
-      "e_min < e_0 - 1e-4 and e_final > e_min + 0.002; q_final < 0.9 q_peak with the peak before 80% of the "
-      "strain range",
-      "e_0 " + fmt(e0, 4) + ", e_min " + fmt(emin, 4) + ", e_final " + fmt(ef, 4) + "; q_peak " + fmt(qp, 0) +
-          " kPa at " + fmt(100 * sp, 2) + "%, q_final " + fmt(qf, 0) + " kPa",
-      all_finite({e0, emin, ef, qp, qf}),
-      {e0 - 1e-4 - emin, ef - emin - 0.002, 0.9 * qp - qf, 0.8 * end - sp}));
+  obs.push_back(
+      decide("Drained dense specimen (test 9): e first decreases, then increases (dilation); the deviator peaks, then "
+             "falls to a residual value.",
+             "e_min < e_0 - 1e-4 and e_final > e_min + 0.002; q_final < 0.9 q_peak with the peak before 80% of the "
+             "strain range",
+             "e_0 " + fixed(e0, 4) + ", e_min " + fixed(emin, 4) + ", e_final " + fixed(ef, 4) + "; q_peak " +
+                 fixed(qp, 0) + " kPa at " + fixed(100 * sp, 2) + "%, q_final " + fixed(qf, 0) + " kPa",
+             all_finite({e0, emin, ef, qp, qf}), {e0 - 1e-4 - emin, ef - emin - 0.002, 0.9 * qp - qf, 0.8 * end - sp}));
 }
 
 // Observation 2: the undrained void ratio stays constant.
@@ -148,17 +143,18 @@ void undrained_void_ratio_constant(const ByTest& by, [[maybe_unused]] double end
   }
   obs.push_back(decide("Undrained (test 1): e nearly constant.",
                        "max |e - e_0| of test 1 < 0.2 x that of the drained test 9",
-                       "test 1: " + fmt(r1, 5) + ", test 9: " + fmt(r9, 5), all_finite({r1, r9}), {0.2 * r9 - r1}));
+                       "test 1: " + fixed(r1, 5) + ", test 9: " + fixed(r9, 5), all_finite({r1, r9}), {0.2 * r9 - r1}));
 }
 
 // Observation 3: the undrained pore pressure is positive, then negative.
 void undrained_pore_pressure_sign(const ByTest& by, [[maybe_unused]] double end, std::vector<Observation>& obs) {
   const Curve u = curve(by[1], &SeriesRow::pore_pressure, 1e-3);
   const double umax = u.max(), at = u.argmax(), uf = !u.empty() ? u.y.back() : NAN;
-  obs.push_back(decide("Undrained (test 1): pore pressure positive at small strain, then negative.",
-                       "smoothed u has a positive maximum before 3% strain and is negative at the end",
-                       "u_max " + fmt(umax, 1) + " kPa at " + fmt(100 * at, 2) + "%, u_final " + fmt(uf, 1) + " kPa",
-                       all_finite({umax, uf}), {umax, 0.03 - at, -uf}));
+  obs.push_back(
+      decide("Undrained (test 1): pore pressure positive at small strain, then negative.",
+             "smoothed u has a positive maximum before 3% strain and is negative at the end",
+             "u_max " + fixed(umax, 1) + " kPa at " + fixed(100 * at, 2) + "%, u_final " + fixed(uf, 1) + " kPa",
+             all_finite({umax, uf}), {umax, 0.03 - at, -uf}));
 }
 
 // Observation 4: drained stronger below about 2% strain, undrained above.
@@ -178,13 +174,13 @@ void drained_stronger_at_small_strain(const ByTest& by, double end, std::vector<
   // Mean differences over a strain range before and after 2%, linear in the curves.
   const double small = q9.mean(0.0025, 0.01) - q1.mean(0.0025, 0.01);
   const double large = q1.mean(0.03, std::min(end, 0.05)) - q9.mean(0.03, std::min(end, 0.05));
-  obs.push_back(decide(
-      "Below about 2% strain the drained specimen (test 9) is stronger, above it the undrained one (test 1).",
-      "mean of q_9 - q_1 over 0.25-1% strain > 0 and mean of q_1 - q_9 over 3-5% > 0",
-      "q_9 - q_1 over 0.25-1%: " + fmt(small, 0) + " kPa, q_1 - q_9 over 3-5%: " + fmt(large, 0) +
-          " kPa; crossing (q_1 above q_9 from there to 5%) at " +
-          (std::isfinite(cross) ? fmt(100 * cross, 2) + "%" : std::string("none")),
-      all_finite({small, large}), {small, large}));
+  obs.push_back(
+      decide("Below about 2% strain the drained specimen (test 9) is stronger, above it the undrained one (test 1).",
+             "mean of q_9 - q_1 over 0.25-1% strain > 0 and mean of q_1 - q_9 over 3-5% > 0",
+             "q_9 - q_1 over 0.25-1%: " + fixed(small, 0) + " kPa, q_1 - q_9 over 3-5%: " + fixed(large, 0) +
+                 " kPa; crossing (q_1 above q_9 from there to 5%) at " +
+                 (std::isfinite(cross) ? fixed(100 * cross, 2) + "%" : std::string("none")),
+             all_finite({small, large}), {small, large}));
 }
 
 // sin phi' of the residual state: the mean over 5-10% strain (a single strain's value
@@ -196,14 +192,17 @@ double sin_phi_residual(const TestResult* t) {
 
 // Observation 5: similar friction angles drained and undrained.
 void similar_friction_angles(const ByTest& by, [[maybe_unused]] double end, std::vector<Observation>& obs) {
-  const double p1 = deg(num(by[1], &Summary::sin_phi_peak)), p9 = deg(num(by[9], &Summary::sin_phi_peak));
-  const double r1 = deg(sin_phi_residual(by[1])), r9 = deg(sin_phi_residual(by[9]));
-  obs.push_back(decide(
-      "Drained and undrained give similar effective friction angles, with a peak and a lower residual value.",
-      "|phi_peak(1) - phi_peak(9)| <= 2 deg and |phi_res(1) - phi_res(9)| <= 2 deg (phi_res: mean of sin phi' "
-      "over 5-10% strain), and phi_res at least 0.5 deg below the peak in both",
-      "phi_peak " + fmt(p1, 1) + " / " + fmt(p9, 1) + " deg, phi_res " + fmt(r1, 1) + " / " + fmt(r9, 1) + " deg",
-      all_finite({p1, p9, r1, r9}), {2 - (p1 - p9), 2 + (p1 - p9), 2 - (r1 - r9), 2 + (r1 - r9), p1 - r1 - 0.5, p9 - r9 - 0.5}));
+  const double p1 = degrees_of_sin(num(by[1], &Summary::sin_phi_peak)),
+               p9 = degrees_of_sin(num(by[9], &Summary::sin_phi_peak));
+  const double r1 = degrees_of_sin(sin_phi_residual(by[1])), r9 = degrees_of_sin(sin_phi_residual(by[9]));
+  obs.push_back(
+      decide("Drained and undrained give similar effective friction angles, with a peak and a lower residual value.",
+             "|phi_peak(1) - phi_peak(9)| <= 2 deg and |phi_res(1) - phi_res(9)| <= 2 deg (phi_res: mean of sin phi' "
+             "over 5-10% strain), and phi_res at least 0.5 deg below the peak in both",
+             "phi_peak " + fixed(p1, 1) + " / " + fixed(p9, 1) + " deg, phi_res " + fixed(r1, 1) + " / " +
+                 fixed(r9, 1) + " deg",
+             all_finite({p1, p9, r1, r9}),
+             {2 - (p1 - p9), 2 + (p1 - p9), 2 - (r1 - r9), 2 + (r1 - r9), p1 - r1 - 0.5, p9 - r9 - 0.5}));
 }
 
 // Observation 6: larger initial void ratio (tests 1, 2, 3).
@@ -215,9 +214,9 @@ void effect_of_void_ratio(const ByTest& by, [[maybe_unused]] double end, std::ve
   obs.push_back(decide(
       "Larger initial e (tests 1, 2, 3): lower deviator, higher positive pore pressure peak, negative pressure later.",
       "q_peak(1) > q_peak(2) > q_peak(3); u_max(1) < u_max(2) < u_max(3); u_min < 0 in tests 2 and 3",
-      "q_peak " + fmt(q1 / 1e3, 0) + ", " + fmt(q2 / 1e3, 0) + ", " + fmt(q3 / 1e3, 0) + " kPa; u_max " +
-          fmt(u1 / 1e3, 1) + ", " + fmt(u2 / 1e3, 1) + ", " + fmt(u3 / 1e3, 1) + " kPa; u_min(2, 3) " + fmt(n2 / 1e3, 1) +
-          ", " + fmt(n3 / 1e3, 1) + " kPa",
+      "q_peak " + fixed(q1 / 1e3, 0) + ", " + fixed(q2 / 1e3, 0) + ", " + fixed(q3 / 1e3, 0) + " kPa; u_max " +
+          fixed(u1 / 1e3, 1) + ", " + fixed(u2 / 1e3, 1) + ", " + fixed(u3 / 1e3, 1) + " kPa; u_min(2, 3) " +
+          fixed(n2 / 1e3, 1) + ", " + fixed(n3 / 1e3, 1) + " kPa",
       all_finite({q1, q2, q3, u1, u2, u3, n2, n3}), {q1 - q2, q2 - q3, u2 - u1, u3 - u2, -n2, -n3}));
 }
 
@@ -227,32 +226,36 @@ void effect_of_sigma3(const ByTest& by, double end, std::vector<Observation>& ob
   const double m1 = curve(by[1], &SeriesRow::pore_pressure, 1e-3).mean(0, end),
                m4 = curve(by[4], &SeriesRow::pore_pressure, 1e-3).mean(0, end),
                m5 = curve(by[5], &SeriesRow::pore_pressure, 1e-3).mean(0, end);
-  const double p1 = deg(num(by[1], &Summary::sin_phi_peak)), p4 = deg(num(by[4], &Summary::sin_phi_peak)), p5 = deg(num(by[5], &Summary::sin_phi_peak));
+  const double p1 = degrees_of_sin(num(by[1], &Summary::sin_phi_peak)),
+               p4 = degrees_of_sin(num(by[4], &Summary::sin_phi_peak)),
+               p5 = degrees_of_sin(num(by[5], &Summary::sin_phi_peak));
   const double spread = std::max({p1, p4, p5}) - std::min({p1, p4, p5});
-  obs.push_back(decide(
-      "Larger sigma3 (tests 1, 4, 5: 100, 200, 300 kPa): larger deviator, the whole pore pressure curve shifted "
-      "upwards, effective friction angle almost independent of sigma3.",
-      "q_peak(1) < q_peak(4) < q_peak(5); mean u over the test increasing 1 < 4 < 5; phi_peak spread <= 2 deg",
-      "q_peak " + fmt(q1 / 1e3, 0) + ", " + fmt(q4 / 1e3, 0) + ", " + fmt(q5 / 1e3, 0) + " kPa; mean u " + fmt(m1, 1) +
-          ", " + fmt(m4, 1) + ", " + fmt(m5, 1) + " kPa; phi_peak " + fmt(p1, 1) + ", " + fmt(p4, 1) + ", " +
-          fmt(p5, 1) + " deg",
-      all_finite({q1, q4, q5, m1, m4, m5, spread}), {q4 - q1, q5 - q4, m4 - m1, m5 - m4, 2 - spread}));
+  obs.push_back(
+      decide("Larger sigma3 (tests 1, 4, 5: 100, 200, 300 kPa): larger deviator, the whole pore pressure curve shifted "
+             "upwards, effective friction angle almost independent of sigma3.",
+             "q_peak(1) < q_peak(4) < q_peak(5); mean u over the test increasing 1 < 4 < 5; phi_peak spread <= 2 deg",
+             "q_peak " + fixed(q1 / 1e3, 0) + ", " + fixed(q4 / 1e3, 0) + ", " + fixed(q5 / 1e3, 0) + " kPa; mean u " +
+                 fixed(m1, 1) + ", " + fixed(m4, 1) + ", " + fixed(m5, 1) + " kPa; phi_peak " + fixed(p1, 1) + ", " +
+                 fixed(p4, 1) + ", " + fixed(p5, 1) + " deg",
+             all_finite({q1, q4, q5, m1, m4, m5, spread}), {q4 - q1, q5 - q4, m4 - m1, m5 - m4, 2 - spread}));
 }
 
 // Observation 8: larger friction (tests 6, 1, 7).
 void effect_of_friction(const ByTest& by, [[maybe_unused]] double end, std::vector<Observation>& obs) {
   const double q6 = num(by[6], &Summary::deviator_peak_Pa), q1 = num(by[1], &Summary::deviator_peak_Pa), q7 = num(by[7], &Summary::deviator_peak_Pa);
-  const double p6 = deg(num(by[6], &Summary::sin_phi_peak)), p1 = deg(num(by[1], &Summary::sin_phi_peak)), p7 = deg(num(by[7], &Summary::sin_phi_peak));
-  const double r6 = deg(sin_phi_late(by[6])), r1 = deg(sin_phi_late(by[1])),
-               r7 = deg(sin_phi_late(by[7]));
+  const double p6 = degrees_of_sin(num(by[6], &Summary::sin_phi_peak)),
+               p1 = degrees_of_sin(num(by[1], &Summary::sin_phi_peak)),
+               p7 = degrees_of_sin(num(by[7], &Summary::sin_phi_peak));
+  const double r6 = degrees_of_sin(sin_phi_late(by[6])), r1 = degrees_of_sin(sin_phi_late(by[1])),
+               r7 = degrees_of_sin(sin_phi_late(by[7]));
   const double sp = std::max({p6, p1, p7}) - std::min({p6, p1, p7}), sr = std::max({r6, r1, r7}) - std::min({r6, r1, r7});
   obs.push_back(decide(
       "Larger mu (tests 6, 1, 7: 0.4, 0.5, 0.6): larger deviator and peak friction angle; friction angles converge "
       "at 10%.",
       "q_peak and phi_peak increasing 6 < 1 < 7; spread of phi at 10% < spread of phi_peak",
-      "q_peak " + fmt(q6 / 1e3, 0) + ", " + fmt(q1 / 1e3, 0) + ", " + fmt(q7 / 1e3, 0) + " kPa; phi_peak " + fmt(p6, 1) +
-          ", " + fmt(p1, 1) + ", " + fmt(p7, 1) + " deg; at 10% " + fmt(r6, 1) + ", " + fmt(r1, 1) + ", " + fmt(r7, 1) +
-          " deg",
+      "q_peak " + fixed(q6 / 1e3, 0) + ", " + fixed(q1 / 1e3, 0) + ", " + fixed(q7 / 1e3, 0) + " kPa; phi_peak " +
+          fixed(p6, 1) + ", " + fixed(p1, 1) + ", " + fixed(p7, 1) + " deg; at 10% " + fixed(r6, 1) + ", " +
+          fixed(r1, 1) + ", " + fixed(r7, 1) + " deg",
       all_finite({q6, q1, q7, p6, p1, p7, sp, sr}), {q1 - q6, q7 - q1, p1 - p6, p7 - p1, sp - sr}));
 }
 
@@ -265,8 +268,9 @@ void friction_and_pore_pressure(const ByTest& by, [[maybe_unused]] double end, s
   const double pos = std::max({u6, u1, u7}) - std::min({u6, u1, u7}), neg = std::max({n6, n1, n7}) - std::min({n6, n1, n7});
   obs.push_back(decide("Larger mu: positive pore pressures similar, negative ones differ.",
                        "spread of u_max over tests 6, 1, 7 < 0.5 x spread of u_min",
-                       "u_max " + fmt(u6 / 1e3, 1) + ", " + fmt(u1 / 1e3, 1) + ", " + fmt(u7 / 1e3, 1) + " kPa; u_min " +
-                           fmt(n6 / 1e3, 1) + ", " + fmt(n1 / 1e3, 1) + ", " + fmt(n7 / 1e3, 1) + " kPa",
+                       "u_max " + fixed(u6 / 1e3, 1) + ", " + fixed(u1 / 1e3, 1) + ", " + fixed(u7 / 1e3, 1) +
+                           " kPa; u_min " + fixed(n6 / 1e3, 1) + ", " + fixed(n1 / 1e3, 1) + ", " + fixed(n7 / 1e3, 1) +
+                           " kPa",
                        all_finite({pos, neg}), {0.5 * neg - pos}));
 }
 
@@ -288,8 +292,8 @@ void constant_volume_against_coupled(const ByTest& by, [[maybe_unused]] double e
   const double qp = q1.max();
   obs.push_back(decide("Constant volume (test 8) vs coupled (test 1): similar overall, differing around 6-8% strain.",
                        "mean |q_8 - q_1| over the test <= 0.15 q_peak(1), and larger over 6-8% than over 0-6%",
-                       "mean |q_8 - q_1|: all " + fmt(d_all, 0) + " kPa, 0-6% " + fmt(d_early, 0) + " kPa, 6-8% " +
-                           fmt(d_68, 0) + " kPa; q_peak(1) " + fmt(qp, 0) + " kPa",
+                       "mean |q_8 - q_1|: all " + fixed(d_all, 0) + " kPa, 0-6% " + fixed(d_early, 0) + " kPa, 6-8% " +
+                           fixed(d_68, 0) + " kPa; q_peak(1) " + fixed(qp, 0) + " kPa",
                        all_finite({d_all, d_early, d_68, qp}), {0.15 * qp - d_all, d_68 - d_early}));
   const double l1 = num(by[1], &Summary::shear_localisation_index), l8 = num(by[8], &Summary::shear_localisation_index);
   const double b1 = num(by[1], &Summary::bulge_ratio), b8 = num(by[8], &Summary::bulge_ratio);
@@ -297,7 +301,8 @@ void constant_volume_against_coupled(const ByTest& by, [[maybe_unused]] double e
       "The constant-volume specimen forms a shear band, the coupled one fails by bulging.",
       "at the end, localisation index (mean local shear strain of the top tenth of grains / mean) larger in test 8 "
       "than in test 1, and bulge ratio (membrane width at mid-height / near the ends) larger in test 1",
-      "localisation " + fmt(l8, 2) + " (8) vs " + fmt(l1, 2) + " (1); bulge " + fmt(b8, 3) + " (8) vs " + fmt(b1, 3) + " (1)",
+      "localisation " + fixed(l8, 2) + " (8) vs " + fixed(l1, 2) + " (1); bulge " + fixed(b8, 3) + " (8) vs " +
+          fixed(b1, 3) + " (1)",
       all_finite({l1, l8, b1, b8}), {l8 - l1, b1 - b8}));
 }
 
@@ -323,8 +328,8 @@ void fabric_evolution(const ByTest& by, [[maybe_unused]] double end, std::vector
       "grow) while contact orientations change little; the number of contacts falls as strain grows.",
       "a(0) < 0.1; a_f(1%) >= 0.2 with its major direction within 20 deg of vertical, and a_f(1%) - a_f(0) > 2 x "
       "(a(1%) - a(0)); grain-grain contacts at the last fabric strain < at 0",
-      "a " + fmt(a0) + " -> " + fmt(a1) + ", a_f " + fmt(af0) + " -> " + fmt(af1) + " (direction " + fmt(dir1, 1) +
-          " deg); contacts " + fmt(c0, 0) + " -> " + fmt(cend, 0),
+      "a " + fixed(a0) + " -> " + fixed(a1) + ", a_f " + fixed(af0) + " -> " + fixed(af1) + " (direction " +
+          fixed(dir1, 1) + " deg); contacts " + fixed(c0, 0) + " -> " + fixed(cend, 0),
       ok, {0.1 - a0, af1 - 0.2, 20 - std::fabs(dir1 - 90), af1 - af0 - 2 * (a1 - a0), c0 - cend}));
 }
 
@@ -555,8 +560,9 @@ std::string report_markdown(const json& r) {
   std::ostringstream s;
   const int n = r.value("realisation_count", 1);
   s << "# porebox reproduce: Table 6\n\n"
-    << "Mode: " << r["porebox_reproduce"].get<std::string>() << (r.contains("scenes") ? ", scenes `" + r["scenes"].get<std::string>() + "`" : std::string())
-    << ". Wall time " << (r["wall_time_s"].is_number() ? fmt(r["wall_time_s"].get<double>(), 0) : std::string("n/a"))
+    << "Mode: " << r["porebox_reproduce"].get<std::string>()
+    << (r.contains("scenes") ? ", scenes `" + r["scenes"].get<std::string>() + "`" : std::string()) << ". Wall time "
+    << (r["wall_time_s"].is_number() ? fixed(r["wall_time_s"].get<double>(), 0) : std::string("n/a"))
     << " s. Made by `porebox reproduce`; every number below is read from the runs in this directory.";
   if (n > 1)
     s << " Each figure is the mean over " << n << " realisations (the scenes' seeds and " << n - 1
@@ -565,17 +571,19 @@ std::string report_markdown(const json& r) {
        "peak | contacts: mean 5-10% | q peak (kPa) | u max (kPa) | u min (kPa) | wall (s) |\n"
     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   auto cell = [&](const json& row, const char* key, int digits) {
-    return row.contains(key) && row[key].is_number() ? fmt(row[key].get<double>(), digits) : std::string("-");
+    return row.contains(key) && row[key].is_number() ? fixed(row[key].get<double>(), digits) : std::string("-");
   };
   // mean +- sd of a summary key, scaled, and the paper's value where it states one.
   auto stat = [&](const json& row, const char* key, int digits, double scale = 1.0) {
     const json& m = row.contains("mean") ? row["mean"] : json(nullptr);
     if (!m.is_object() || !m.contains(key) || !m[key].is_number()) return std::string("-");
-    std::string t = fmt(m[key].get<double>() * scale, digits);
+    std::string t = fixed(m[key].get<double>() * scale, digits);
     const json& sd = row["sd"];
-    if (n > 1 && sd.is_object() && sd.contains(key) && sd[key].is_number()) t += " +- " + fmt(sd[key].get<double>() * scale, digits);
+    if (n > 1 && sd.is_object() && sd.contains(key) && sd[key].is_number())
+      t += " +- " + fixed(sd[key].get<double>() * scale, digits);
     const json& p = row.contains("paper") ? row["paper"] : json(nullptr);
-    if (p.is_object() && p.contains(key) && p[key].is_number()) t += " (" + fmt(p[key].get<double>() * scale, digits) + ")";
+    if (p.is_object() && p.contains(key) && p[key].is_number())
+      t += " (" + fixed(p[key].get<double>() * scale, digits) + ")";
     return t;
   };
   for (const auto& row : r["tests"]) {
@@ -591,7 +599,7 @@ std::string report_markdown(const json& r) {
   }
   s << "\nsin phi' by the boundary stresses less u; contacts: by the grains' own contact stress (Love-Weber). at 10%: "
        "of a test that stops earlier (quick), at its end. Peaks: maximum of the curve smoothed over "
-    << fmt(100 * r["smoothing_window_axial_strain"].get<double>(), 1)
+    << fixed(100 * r["smoothing_window_axial_strain"].get<double>(), 1)
     << "% axial strain; u: mean pore pressure (test 8: sigma3 - sigma3'); q = sigma1 - sigma3.\n\n"
     << "## The paper's observations\n\n"
     << r["observations_reproduced"].get<int>() << " of " << r["observations_evaluated"].get<int>()
@@ -599,7 +607,7 @@ std::string report_markdown(const json& r) {
   if (n > 1)
     s << ", " << r.value("observations_within_noise", 0) << " within noise. Each is decided on the mean curves and "
       << "numbers over the " << n << " realisations: every part of its criterion is a margin, positive when it holds, "
-      << "and counts only when it is more than " << fmt(r.value("significance_standard_errors", 2.0), 0)
+      << "and counts only when it is more than " << fixed(r.value("significance_standard_errors", 2.0), 0)
       << " standard errors from zero (jackknife over the realisations: the criterion again on the means without one "
          "realisation at a time). Reproduced: every margin holds; not reproduced: one fails; within noise: none "
          "fails but not all hold. The measured values are those of the means.";

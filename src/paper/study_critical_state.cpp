@@ -20,6 +20,7 @@
 #include "paper/line_fit.h"
 #include "paper/study_kind.h"
 #include "paper/study_variants.h"
+#include "paper/verdict.h"
 #include "sim/preparation.h"
 
 namespace porebox {
@@ -28,7 +29,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kSignificance = 2.0;  // standard errors, as reproduce --seeds decides
 constexpr double kMSpread = 0.02;      // -, the families' M within this of each other (issue 26)
 constexpr double kFlowBrittleness = 0.5;  // -, I_B above which a specimen flows (static liquefaction)
 constexpr double kFlowRu = 0.9;        // -, u_max / sigma3' a flowing specimen reaches (ru toward 1)
@@ -139,17 +139,17 @@ Csl fit_csl(const std::vector<State>& states) {
   return {fit_line(lnp, e), fit_through_origin(p, q)};
 }
 
-json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-
 // A check's verdict from its margin (positive: holds) and the margin's standard error.
 json verdict(const std::string& check, double margin, double se, const std::string& measured) {
   const bool holds = std::isfinite(margin) && std::isfinite(se) && margin > kSignificance * se;
   const bool fails = std::isfinite(margin) && std::isfinite(se) && margin < -kSignificance * se;
   return {{"check", check},
-          {"margin", number(margin)},
-          {"standard_error", number(se)},
+          {"margin", number_or_null(margin)},
+          {"standard_error", number_or_null(se)},
           {"holds", holds},
-          {"verdict", holds ? "holds" : fails ? "does not hold" : "within noise"},
+          {"verdict", holds   ? "holds"
+                      : fails ? "does not hold"
+                              : "within noise"},
           {"measured", measured}};
 }
 
@@ -172,7 +172,7 @@ double jackknife(const std::vector<State>& states, const std::function<double(co
   return std::sqrt((n - 1) / n * ss);
 }
 
-std::string fmt(double v, int digits = 3) {
+std::string significant(double v, int digits = 3) {
   std::ostringstream o;
   o << std::setprecision(digits) << v;
   return o.str();
@@ -208,8 +208,8 @@ json family_m_check(const std::vector<State>& states, double (*m_of)(const std::
   std::string measured;
   json per = json::object();
   for (const std::string& f : families(states)) {
-    per[f] = number(m_of(states, f));
-    measured += (measured.empty() ? "" : ", ") + f + " " + fmt(m_of(states, f));
+    per[f] = number_or_null(m_of(states, f));
+    measured += (measured.empty() ? "" : ", ") + f + " " + significant(m_of(states, f));
   }
   json c = verdict(check, margin(states), jackknife(states, margin), measured_as + measured);
   c["M_by_family"] = per;
@@ -225,12 +225,13 @@ json one_line_checks(const std::vector<State>& states, const Csl& csl) {
     const Spread r = spread(residual);
     // Within its standard error: the margin is kSignificance se - |offset|, whose own
     // error is se (the offset's).
-    json c = verdict("the " + f + " end states lie on the one line: mean offset of e within its standard error",
-                     kSignificance * r.se - std::fabs(r.mean), r.se,
-                     "offset " + fmt(r.mean) + " +- " + fmt(r.se) + " over " + std::to_string(r.n) + " tests");
+    json c = verdict(
+        "the " + f + " end states lie on the one line: mean offset of e within its standard error",
+        kSignificance * r.se - std::fabs(r.mean), r.se,
+        "offset " + significant(r.mean) + " +- " + significant(r.se) + " over " + std::to_string(r.n) + " tests");
     c["family"] = f;
-    c["offset"] = number(r.mean);
-    c["offset_se"] = number(r.se);
+    c["offset"] = number_or_null(r.mean);
+    c["offset_se"] = number_or_null(r.se);
     c["within_one_se"] = std::isfinite(r.se) && std::fabs(r.mean) <= r.se;
     out.push_back(c);
   }
@@ -261,9 +262,10 @@ json contacts_checks(const std::vector<State>& states) {
     if (std::isfinite(m_contacts(s))) lnp.push_back(std::log(s.p / kReferenceStress)), m.push_back(m_contacts(s));
   const LineFit f = fit_line(lnp, m);
   json d = verdict("M by the grains' contact stress independent of p': its slope on ln p' within noise of zero",
-                   kSignificance * f.b_se - std::fabs(f.b), f.b_se, "dM/d ln p' = " + fmt(f.b) + " +- " + fmt(f.b_se));
-  d["slope"] = number(f.b);
-  d["slope_se"] = number(f.b_se);
+                   kSignificance * f.b_se - std::fabs(f.b), f.b_se,
+                   "dM/d ln p' = " + significant(f.b) + " +- " + significant(f.b_se));
+  d["slope"] = number_or_null(f.b);
+  d["slope_se"] = number_or_null(f.b_se);
   out.push_back(d);
   return out;
 }
@@ -274,9 +276,9 @@ json m_pressure_check(const std::vector<State>& states) {
   const LineFit f = fit_line(lnp, m);
   json c = verdict("M independent of p': the slope of q/p' on ln p' within noise of zero",
                    kSignificance * f.b_se - std::fabs(f.b), f.b_se,
-                   "d(q/p')/d ln p' = " + fmt(f.b) + " +- " + fmt(f.b_se));
-  c["slope"] = number(f.b);
-  c["slope_se"] = number(f.b_se);
+                   "d(q/p')/d ln p' = " + significant(f.b) + " +- " + significant(f.b_se));
+  c["slope"] = number_or_null(f.b);
+  c["slope_se"] = number_or_null(f.b_se);
   return c;
 }
 
@@ -301,52 +303,52 @@ json undrained_checks(const std::vector<State>& states, const Csl& csl) {
   auto loose = [&](const State& s) { return s.method != "drained" && s.friction == hi; };
   auto dense = [&](const State& s) { return s.method != "drained" && s.friction == lo; };
   const Spread ib = mean_of(states, loose, [](const State& s) { return s.num(summary_key(&Summary::brittleness_index)); });
-  out.push_back(verdict("loose undrained specimens flow: brittleness index above 0.5", ib.mean - kFlowBrittleness, ib.se,
-                        "I_B " + fmt(ib.mean) + " +- " + fmt(ib.se) + " (generation friction " + fmt(hi) + ")"));
+  out.push_back(verdict(
+      "loose undrained specimens flow: brittleness index above 0.5", ib.mean - kFlowBrittleness, ib.se,
+      "I_B " + significant(ib.mean) + " +- " + significant(ib.se) + " (generation friction " + significant(hi) + ")"));
   const Spread ru = mean_of(states, loose, [](const State& s) {
     return s.num(summary_key(&Summary::pore_pressure_max_Pa)) / s.sigma3;
   });
   out.push_back(verdict("loose undrained specimens: u_max / sigma3' toward 1 (above 0.9)", ru.mean - kFlowRu, ru.se,
-                        "u_max / sigma3' " + fmt(ru.mean) + " +- " + fmt(ru.se)));
+                        "u_max / sigma3' " + significant(ru.mean) + " +- " + significant(ru.se)));
   const Spread umin = mean_of(states, dense, [](const State& s) {
     return -s.num(summary_key(&Summary::pore_pressure_min_Pa)) / s.sigma3;
   });
   out.push_back(verdict("dense undrained specimens dilate: u turns negative", umin.mean, umin.se,
-                        "-u_min / sigma3' " + fmt(umin.mean) + " +- " + fmt(umin.se) + " (generation friction " + fmt(lo) + ")"));
+                        "-u_min / sigma3' " + significant(umin.mean) + " +- " + significant(umin.se) +
+                            " (generation friction " + significant(lo) + ")"));
   const Spread climb = mean_of(states, dense, [](const State& s) { return s.p / s.sigma3 - 1.0; });
   out.push_back(verdict("dense undrained specimens: p' climbs above sigma3' toward the line", climb.mean, climb.se,
-                        "p'_cs / sigma3' - 1 = " + fmt(climb.mean) + " +- " + fmt(climb.se)));
+                        "p'_cs / sigma3' - 1 = " + significant(climb.mean) + " +- " + significant(climb.se)));
   std::vector<double> x, y;
   for (const State& s : states)
     if (s.method != "drained") x.push_back(psi0(s)), y.push_back(s.num(summary_key(&Summary::brittleness_index)));
   const LineFit t = fit_line(x, y);
   json c = verdict("the transition: brittleness rises with the initial state parameter psi_0", t.b, t.b_se,
-                   "dI_B/dpsi_0 = " + fmt(t.b) + " +- " + fmt(t.b_se));
-  c["slope"] = number(t.b);
-  c["slope_se"] = number(t.b_se);
+                   "dI_B/dpsi_0 = " + significant(t.b) + " +- " + significant(t.b_se));
+  c["slope"] = number_or_null(t.b);
+  c["slope_se"] = number_or_null(t.b_se);
   out.push_back(c);
   return out;
 }
 
-double deg(double s) { return std::asin(std::clamp(s, -1.0, 1.0)) * 180.0 / kPi; }
-
 json dilatancy_check(const std::vector<State>& states, const Csl& csl) {
-  const double phi_cs = deg(0.5 * csl.m.b);  // M = 2 sin phi_cs in plane strain
+  const double phi_cs = degrees_of_sin(0.5 * csl.m.b);  // M = 2 sin phi_cs in plane strain
   std::vector<double> x, y;
   for (const State& s : states) {
     if (s.method != "drained") continue;
     const double psi = s.num(summary_key(&Summary::dilatancy_angle_max_deg));
     const double peak = s.num(summary_key(&Summary::sin_phi_peak));
-    if (std::isfinite(psi) && std::isfinite(peak)) x.push_back(psi), y.push_back(deg(peak) - phi_cs);
+    if (std::isfinite(psi) && std::isfinite(peak)) x.push_back(psi), y.push_back(degrees_of_sin(peak) - phi_cs);
   }
   const LineFit f = fit_line(x, y);
   json c = verdict("stress-dilatancy: phi_peak - phi_cs grows with the peak dilatancy angle (drained)", f.b, f.b_se,
-                   "slope " + fmt(f.b) + " +- " + fmt(f.b_se) + " (Bolton 1986: 0.8 in plane strain), phi_cs " +
-                       fmt(phi_cs) + " deg");
-  c["slope"] = number(f.b);
-  c["slope_se"] = number(f.b_se);
-  c["intercept_deg"] = number(f.a);
-  c["phi_cs_deg"] = number(phi_cs);
+                   "slope " + significant(f.b) + " +- " + significant(f.b_se) +
+                       " (Bolton 1986: 0.8 in plane strain), phi_cs " + significant(phi_cs) + " deg");
+  c["slope"] = number_or_null(f.b);
+  c["slope_se"] = number_or_null(f.b_se);
+  c["intercept_deg"] = number_or_null(f.a);
+  c["phi_cs_deg"] = number_or_null(phi_cs);
   return c;
 }
 
@@ -371,18 +373,19 @@ json rate_checks(const std::vector<State>& all, const Csl& csl) {
           d_e.push_back((slow.e - csl.e_at(slow.p)) - (s.e - csl.e_at(s.p)));
           base_sin.push_back(s.num(k));
           base_e.push_back(s.e - csl.e_at(s.p));
-          label = slow.method + ", generation friction " + fmt(slow.friction) + ", sigma3' " + fmt(slow.sigma3 / 1e3) +
-                  " kPa, rate " + fmt(slow.rate) + "/s";
+          label = slow.method + ", generation friction " + significant(slow.friction) + ", sigma3' " +
+                  significant(slow.sigma3 / 1e3) + " kPa, rate " + significant(slow.rate) + "/s";
         }
     }
     if (d_sin.empty()) continue;
     const Spread ds = spread(d_sin), de = spread(d_e), bs = spread(base_sin), be = spread(base_e);
-    out.push_back(verdict("halving the rate moves sin phi'_cs by less than the seed spread (" + label + ")",
-                          bs.sd - std::fabs(ds.mean), ds.se,
-                          "change " + fmt(ds.mean) + " +- " + fmt(ds.se) + ", seed sd " + fmt(bs.sd)));
-    out.push_back(verdict("halving the rate moves e's offset from the line by less than the seed spread (" + label + ")",
-                          be.sd - std::fabs(de.mean), de.se,
-                          "change " + fmt(de.mean) + " +- " + fmt(de.se) + ", seed sd " + fmt(be.sd)));
+    out.push_back(verdict(
+        "halving the rate moves sin phi'_cs by less than the seed spread (" + label + ")", bs.sd - std::fabs(ds.mean),
+        ds.se, "change " + significant(ds.mean) + " +- " + significant(ds.se) + ", seed sd " + significant(bs.sd)));
+    out.push_back(
+        verdict("halving the rate moves e's offset from the line by less than the seed spread (" + label + ")",
+                be.sd - std::fabs(de.mean), de.se,
+                "change " + significant(de.mean) + " +- " + significant(de.se) + ", seed sd " + significant(be.sd)));
   }
   return out;
 }
@@ -444,8 +447,8 @@ class CriticalStateStudy : public StudyKind {
     const double p = number_or_nan(r, summary_key(&Summary::mean_effective_stress_critical_Pa));
     const double sp = number_or_nan(r, summary_key(&Summary::sin_phi_critical));
     if (std::isfinite(e))
-      os << "  e_cs " << fmt(e, 4) << " p'_cs " << fmt(p / 1e3) << " kPa sin phi'_cs " << fmt(sp)
-         << (r.value(kReached, false) ? "" : " (not steady)");
+      os << "  e_cs " << significant(e, 4) << " p'_cs " << significant(p / 1e3) << " kPa sin phi'_cs "
+         << significant(sp) << (r.value(kReached, false) ? "" : " (not steady)");
   }
 
  private:
@@ -486,20 +489,21 @@ void CriticalStateStudy::add_to_study(const Study& s, const std::vector<json>& r
     if (std::isfinite(m_contacts(st))) mcs.push_back(m_contacts(st));
   }
   const Spread mc = spread(mcs);
-  j["csl"] = {{"gamma", number(csl.line.a)},
-              {"gamma_se", number(csl.line.a_se)},
-              {"lambda", number(-csl.line.b)},
-              {"lambda_se", number(csl.line.b_se)},
-              {"M", number(csl.m.b)},
-              {"M_se", number(csl.m.b_se)},
-              {"sin_phi_cs", number(0.5 * csl.m.b)},
-              {"M_contacts", number(mc.mean)},
-              {"M_contacts_se", number(mc.se)},
-              {"scatter_e", number(csl.line.scatter)},
+  j["csl"] = {{"gamma", number_or_null(csl.line.a)},
+              {"gamma_se", number_or_null(csl.line.a_se)},
+              {"lambda", number_or_null(-csl.line.b)},
+              {"lambda_se", number_or_null(csl.line.b_se)},
+              {"M", number_or_null(csl.m.b)},
+              {"M_se", number_or_null(csl.m.b_se)},
+              {"sin_phi_cs", number_or_null(0.5 * csl.m.b)},
+              {"M_contacts", number_or_null(mc.mean)},
+              {"M_contacts_se", number_or_null(mc.se)},
+              {"scatter_e", number_or_null(csl.line.scatter)},
               {"tests", base.size()},
               {"tests_steady", reached},
-              {"line", "e = gamma - lambda ln(p' / 1 kPa), q = M p' (plane strain: M = 2 sin phi'_cs); M_contacts: "
-                       "the mean over the tests of 2 sin_phi_contacts_critical, the grains' own"}};
+              {"line",
+               "e = gamma - lambda ln(p' / 1 kPa), q = M p' (plane strain: M = 2 sin phi'_cs); M_contacts: "
+               "the mean over the tests of 2 sin_phi_contacts_critical, the grains' own"}};
   json tests = json::array();
   std::set<std::pair<int, int>> seen;
   for (const StudyVariant& v : study_variants(s)) {
@@ -522,13 +526,13 @@ void CriticalStateStudy::add_to_study(const Study& s, const std::vector<json>& r
       for (const State* st : mine)
         if (std::isfinite(st->num(k))) x.push_back(st->num(k));
       const Spread sp = spread(x);
-      mean[k] = number(sp.mean);
-      sd[k] = number(sp.sd);
+      mean[k] = number_or_null(sp.mean);
+      sd[k] = number_or_null(sp.sd);
     }
     std::vector<double> psi;
     for (const State* st : mine) psi.push_back(st->e0 - csl.e_at(st->sigma3));
-    mean["state_parameter_initial"] = number(spread(psi).mean);
-    sd["state_parameter_initial"] = number(spread(psi).sd);
+    mean["state_parameter_initial"] = number_or_null(spread(psi).mean);
+    sd["state_parameter_initial"] = number_or_null(spread(psi).sd);
     if (!mine.empty()) t["method"] = mine.front()->method;
     t["mean"] = mean;
     t["sd"] = sd;
@@ -612,7 +616,7 @@ struct CslFigure {
       << ") with points pt 7 ps 1.3 lc " << c << " title 'tests'";
     if (d["slope"].is_number())
       g << ", " << d["intercept_deg"].get<double>() << " + " << d["slope"].get<double>()
-        << "*x with lines lw 2 lc 'black' title " << json("fit, slope " + fmt(d["slope"].get<double>())).dump();
+        << "*x with lines lw 2 lc 'black' title " << json("fit, slope " + significant(d["slope"].get<double>())).dump();
     g << ", 0.8*x with lines dt 2 lc 'gray' title 'Bolton 0.8'\n";
   }
   // A panel of points only; an empty one is drawn empty (gnuplot refuses to autoscale nothing).
@@ -643,8 +647,8 @@ std::string CriticalStateStudy::plot(const Study& s, const std::vector<json>& re
       << "set datafile separator ','\nset grid\nset key top right font ',8'\n";
   f.end_states();
   f.g << "set multiplot layout 2,3 title "
-      << json("porebox study " + s.name + ": CSL e = " + fmt(f.csl.line.a, 4) + " - " + fmt(-f.csl.line.b, 3) +
-              " ln(p'/1 kPa), M = " + fmt(f.csl.m.b, 3))
+      << json("porebox study " + s.name + ": CSL e = " + significant(f.csl.line.a, 4) + " - " +
+              significant(-f.csl.line.b, 3) + " ln(p'/1 kPa), M = " + significant(f.csl.m.b, 3))
              .dump()
       << "\n";
   f.state_paths();

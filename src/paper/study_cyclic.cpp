@@ -13,6 +13,7 @@
 #include "paper/csr_n_curve.h"
 #include "paper/study_kind.h"
 #include "paper/study_variants.h"
+#include "paper/verdict.h"
 
 namespace porebox {
 
@@ -72,8 +73,6 @@ std::vector<CsrPoint> of_curve(const std::vector<CsrPoint>& points, int c) {
     if (p.curve == c) out.push_back(p);
   return out;
 }
-
-json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 // What the criteria are in curve c's scene: "ru >= 0.95", "DA strain >= 5%".
 std::string criterion_text(const Study& s, int c, int k) {
@@ -143,10 +142,15 @@ json same_as_checks(const Study& s, const std::vector<json>& results, const Crit
         if (std::fabs(p.csr - q.csr) > 1e-12) continue;
         const double diff = p.n.mean - q.n.mean, se = std::hypot(p.n.se, q.n.se);
         const bool decided = std::isfinite(diff) && std::isfinite(se);
-        checks.push_back({{"check", "N the same as the other curve's"}, {"criterion", key.key()},
-                          {"curve", s.curves[c].label}, {"other", s.curves[std::size_t(d)].label}, {"csr", p.csr},
-                          {"n_mean", number(p.n.mean)}, {"n_mean_other", number(q.n.mean)},
-                          {"difference", number(diff)}, {"difference_se", number(se)},
+        checks.push_back({{"check", "N the same as the other curve's"},
+                          {"criterion", key.key()},
+                          {"curve", s.curves[c].label},
+                          {"other", s.curves[std::size_t(d)].label},
+                          {"csr", p.csr},
+                          {"n_mean", number_or_null(p.n.mean)},
+                          {"n_mean_other", number_or_null(q.n.mean)},
+                          {"difference", number_or_null(diff)},
+                          {"difference_se", number_or_null(se)},
                           {"holds", decided ? json(std::fabs(diff) <= se) : json(nullptr)}});
       }
   }
@@ -279,14 +283,25 @@ void CyclicStudy::add_to_study(const Study& s, const std::vector<json>& results,
   for (const Criterion& k : kAllCriteria) {
     const std::vector<CsrPoint> all = points_of(results, k);
     for (const CsrPoint& p : all)
-      points.push_back({{"criterion", k.key()}, {"curve", s.curves[std::size_t(p.curve)].label}, {"csr", p.csr},
-                        {"runs", p.runs}, {"liquefied", p.liquefied}, {"fraction_liquefied", p.fraction},
-                        {"n_mean", number(p.n.mean)}, {"n_sd", number(p.n.sd)}, {"n_se", number(p.n.se)},
-                        {"n_median", number(p.median)}});
+      points.push_back({{"criterion", k.key()},
+                        {"curve", s.curves[std::size_t(p.curve)].label},
+                        {"csr", p.csr},
+                        {"runs", p.runs},
+                        {"liquefied", p.liquefied},
+                        {"fraction_liquefied", p.fraction},
+                        {"n_mean", number_or_null(p.n.mean)},
+                        {"n_sd", number_or_null(p.n.sd)},
+                        {"n_se", number_or_null(p.n.se)},
+                        {"n_median", number_or_null(p.median)}});
     for (std::size_t c = 0; c < s.curves.size(); ++c) {
       const PowerFit f = fit_csr_n(of_curve(all, int(c)));
-      fits.push_back({{"criterion", k.key()}, {"curve", s.curves[c].label}, {"a", number(f.a)}, {"a_se", number(f.a_se)},
-                      {"b", number(f.b)}, {"b_se", number(f.b_se)}, {"points", f.points}});
+      fits.push_back({{"criterion", k.key()},
+                      {"curve", s.curves[c].label},
+                      {"a", number_or_null(f.a)},
+                      {"a_se", number_or_null(f.a_se)},
+                      {"b", number_or_null(f.b)},
+                      {"b_se", number_or_null(f.b_se)},
+                      {"points", f.points}});
     }
   }
   for (std::size_t c = 0; c < s.curves.size(); ++c) {
@@ -295,7 +310,7 @@ void CyclicStudy::add_to_study(const Study& s, const std::vector<json>& results,
     double least = INFINITY;
     for (const Criterion& k : kAllCriteria) {
       const double r = relative_spread(of_curve(points_of(results, k), int(c)));
-      spreads[k.key()] = number(r);
+      spreads[k.key()] = number_or_null(r);
       if (r < least) least = r, best = k.key();
     }
     conditioning.push_back({{"curve", s.curves[c].label}, {"relative_spread", spreads},

@@ -13,6 +13,7 @@
 #include "paper/line_fit.h"
 #include "paper/study_kind.h"
 #include "paper/study_variants.h"
+#include "paper/verdict.h"
 
 namespace porebox {
 
@@ -28,7 +29,6 @@ constexpr const char* kShearAmplitude = "shear_strain_amplitude";  // 2 x the ax
 
 bool done(const json& r) { return r.value("status", "") == "completed"; }
 double amplitude(const json& r) { return number_or_nan(r, summary_key(&Summary::cyclic_strain_amplitude)); }
-json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 // One amplitude of one curve over the seeds.
 struct Level {
@@ -162,9 +162,9 @@ void ThresholdStrainStudy::add_to_study(const Study& s, const std::vector<json>&
                      {summary_key(&Summary::cyclic_strain_amplitude), l.amplitude},
                      {kShearAmplitude, shear_strain(l.amplitude)},
                      {"runs", int(l.ru.size())},
-                     {"ru_mean", number(l.mean())},
-                     {"ru_sd", number(l.sd())},
-                     {"ru_se", number(l.se())}});
+                     {"ru_mean", number_or_null(l.mean())},
+                     {"ru_sd", number_or_null(l.sd())},
+                     {"ru_se", number_or_null(l.se())}});
   j["levels"] = table;
 }
 

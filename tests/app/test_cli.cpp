@@ -29,8 +29,6 @@ Result cli(std::vector<std::string> args) {
   return {code, out.str(), err.str()};
 }
 
-std::string temp_dir(const std::string& name) { return testing::temp_dir("test", name, false); }
-
 std::string write_scene(const std::string& dir, const std::string& text) {
   fs::create_directories(dir);
   const std::string path = dir + "/scene.json";
@@ -60,7 +58,7 @@ TEST_CASE("usage errors exit 2") {
 }
 
 TEST_CASE("a bad scene exits 2 with the validator's message and writes nothing") {
-  const std::string dir = temp_dir("bad");
+  const std::string dir = testing::temp_dir("test", "bad", false);
   const std::string scene = write_scene(dir, R"({"grains": {"contact": {"kn": -1}}})");
   const auto r = cli({"run", scene, "--out", dir + "/out", "--quiet"});
   CHECK(r.code == kExitBadInput);
@@ -70,7 +68,7 @@ TEST_CASE("a bad scene exits 2 with the validator's message and writes nothing")
 }
 
 TEST_CASE("run writes the resolved scene, with --set applied, and a summary") {
-  const std::string dir = temp_dir("run");
+  const std::string dir = testing::temp_dir("test", "run", false);
   const std::string scene = write_scene(dir, R"({"name": "t", "grains": {"count": 10}})");
   const auto r = cli({"run", scene, "--out", dir + "/out", "--quiet", "--set", "seed=42"});
   REQUIRE(r.code == 0);
@@ -93,7 +91,7 @@ TEST_CASE("run writes the resolved scene, with --set applied, and a summary") {
 }
 
 TEST_CASE("the real binary's exit code for a bad scene is 2") {
-  const std::string dir = temp_dir("bin");
+  const std::string dir = testing::temp_dir("test", "bin", false);
   const std::string scene = write_scene(dir, R"({"grains": {"count": -3}})");
   const std::string cmd = std::string(POREBOX_BINARY) + " check " + scene + " 2> " + dir + "/err.txt";
   const int status = std::system(cmd.c_str());
@@ -106,7 +104,7 @@ TEST_CASE("the real binary's exit code for a bad scene is 2") {
 }
 
 TEST_CASE("SIGINT ends a run cleanly: exit 130, outputs kept, summary says interrupted") {
-  const std::string dir = temp_dir("sigint");
+  const std::string dir = testing::temp_dir("test", "sigint", false);
   const std::string scene = std::string(POREBOX_SOURCE_DIR) + "/scenes/default.json";
   const std::string cmd = std::string(POREBOX_BINARY) + " run " + scene + " --out " + dir + "/out --quiet > " + dir + "/log 2>&1 & pid=$!; sleep 2; kill -INT $pid; wait $pid; echo $? > " +
                           dir + "/code";

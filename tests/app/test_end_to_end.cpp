@@ -94,7 +94,8 @@ std::string column_pattern(const std::string& c) {
 
 }  // namespace
 
-TEST_CASE("docs/outputs.md names every summary key and series column of real runs: drained, coupled, cyclic") {
+TEST_CASE("docs/outputs.md names every summary key and series column of real runs (drained - coupled - cyclic)" *
+          doctest::test_suite("slow")) {
   const std::set<std::string> doc = documented_outputs();
   REQUIRE(doc.size() > 100);
   for (const auto& [scene, extra] : std::vector<std::pair<std::string, std::vector<std::string>>>{
@@ -221,7 +222,8 @@ TEST_CASE("determinism inside one process: a second run of the same scene gives 
 
 // The whole run (generation, consolidation, the coupled shear) on grains laid out as
 // they were made and along the curve: every output the same (engine/body_order.h).
-TEST_CASE("body order: a fresh run with the grains along the curve gives the as-built run's outputs byte for byte (preparation - series - summary - frames - VTK files)") {
+TEST_CASE("body order: a fresh run with the grains along the curve gives the as-built run's outputs byte for byte (preparation - series - summary - frames - VTK files)" *
+          doctest::test_suite("slow")) {
   auto run = [](BodyOrder order, const std::string& tag) {
     const BodyOrder was = body_order();
     set_body_order(order);

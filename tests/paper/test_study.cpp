@@ -21,8 +21,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string temp_dir(const std::string& name) { return testing::temp_dir("study", name); }
-
 // Runs a shell command; returns its exit code, its output in `out`.
 int shell(const std::string& command, std::string* out = nullptr) {
   const std::string log = fs::temp_directory_path() / ("porebox_study_log_" + std::to_string(::getpid()));
@@ -40,11 +38,6 @@ std::string binary() { return std::string("'") + POREBOX_BINARY + "'"; }
 std::string write(const std::string& path, const std::string& text) {
   std::ofstream(path) << text;
   return path;
-}
-
-json read_json(const std::string& path) {
-  std::ifstream in(path);
-  return json::parse(in);
 }
 
 const json& variant(const json& study, const std::string& id) {
@@ -70,12 +63,12 @@ const char* kTerzaghi = R"({
 }  // namespace
 
 TEST_CASE("study terzaghi: errors against the series solution fall with the grid, and the fixed point diverges where the direct solve does not") {
-  const std::string dir = temp_dir("terzaghi");
+  const std::string dir = testing::temp_dir("study", "terzaghi");
   const std::string file = write(dir + "/study.json", kTerzaghi);
   std::string out;
   REQUIRE(shell(binary() + " study " + file + " --out " + dir + "/run --quiet", &out) == 0);
   INFO(out);
-  const json s = read_json(dir + "/run/study.json");
+  const json s = testing::read_json(dir + "/run/study.json");
   CHECK(s["missing"] == 0);
   const double e6 = variant(s, "c0v0")["pressure_rms_error"], e12 = variant(s, "c0v1")["pressure_rms_error"],
                e24 = variant(s, "c0v2")["pressure_rms_error"];
@@ -99,7 +92,7 @@ TEST_CASE("study terzaghi: errors against the series solution fall with the grid
 TEST_CASE("study --emit-jobs: GNU parallel runs the commands, --collect gives the same errors") {
   std::string version;
   REQUIRE_MESSAGE(shell("parallel --version", &version) == 0, "GNU parallel is needed (tools/bootstrap installs it)");
-  const std::string dir = temp_dir("emit");
+  const std::string dir = testing::temp_dir("study", "emit");
   const std::string file = write(dir + "/study.json", kTerzaghi);
   REQUIRE(shell(binary() + " study " + file + " --out " + dir + "/direct --quiet") == 0);
   std::string out;
@@ -117,7 +110,7 @@ TEST_CASE("study --emit-jobs: GNU parallel runs the commands, --collect gives th
   CHECK(shell(binary() + " study " + file + " --collect " + dir + "/jobs") == 1);
   REQUIRE(shell("parallel --will-cite --jobs 2 < " + dir + "/jobs/jobs.txt", &out) == 0);
   REQUIRE(shell(binary() + " study " + file + " --collect " + dir + "/jobs", &out) == 0);
-  const json a = read_json(dir + "/direct/study.json"), b = read_json(dir + "/jobs/study.json");
+  const json a = testing::read_json(dir + "/direct/study.json"), b = testing::read_json(dir + "/jobs/study.json");
   REQUIRE(a["variants"].size() == b["variants"].size());
   for (std::size_t i = 0; i < a["variants"].size(); ++i) {
     const json& x = a["variants"][i];
@@ -130,12 +123,12 @@ TEST_CASE("study --emit-jobs: GNU parallel runs the commands, --collect gives th
 }
 
 TEST_CASE("study two_disk: second-order convergence of the undamped contact duration to pi sqrt(m_eff/kn)") {
-  const std::string dir = temp_dir("two_disk");
+  const std::string dir = testing::temp_dir("study", "two_disk");
   const std::string file = write(dir + "/study.json", R"({
     "name": "two_disk_test", "kind": "two_disk",
     "curves": [ { "label": "undamped", "vary": { "dt_fraction": [0.01, 0.05, 0.1] } } ] })");
   REQUIRE(shell(binary() + " study " + file + " --out " + dir + "/run --quiet") == 0);
-  const json s = read_json(dir + "/run/study.json");
+  const json s = testing::read_json(dir + "/run/study.json");
   const double e05 = variant(s, "c0v1")["duration_error_exact"], e10 = variant(s, "c0v2")["duration_error_exact"];
   CHECK(e05 < 2e-3);
   CHECK(e10 / e05 == doctest::Approx(4).epsilon(0.25));  // error ~ dt^2
@@ -144,7 +137,7 @@ TEST_CASE("study two_disk: second-order convergence of the undamped contact dura
 }
 
 TEST_CASE("study scene: variants sheared from one specimen - errors against the reference run" * doctest::test_suite("slow")) {
-  const std::string dir = temp_dir("scene");
+  const std::string dir = testing::temp_dir("study", "scene");
   const std::string file = write(dir + "/study.json", std::string(R"({
     "name": "scene_test", "kind": "scene",
     "base": { "scene": ")") + POREBOX_SOURCE_DIR + R"(/scenes/verify/undrained_small.json",
@@ -153,7 +146,7 @@ TEST_CASE("study scene: variants sheared from one specimen - errors against the 
   std::string out;
   REQUIRE(shell(binary() + " study " + file + " --out " + dir + "/run --quiet", &out) == 0);
   INFO(out);
-  const json s = read_json(dir + "/run/study.json");
+  const json s = testing::read_json(dir + "/run/study.json");
   const json& ref = variant(s, "c0v0");
   const json& v = variant(s, "c0v1");
   CHECK(ref["status"] == "completed");
@@ -166,18 +159,18 @@ TEST_CASE("study scene: variants sheared from one specimen - errors against the 
     CHECK(v[k].get<double>() >= 0.0);
   }
   // The peak's error is the variants' own summaries apart.
-  const double peak_ref = read_json(dir + "/run/variants/c0v0/summary.json")["sin_phi_peak"].get<double>();
-  const double peak_v = read_json(dir + "/run/variants/c0v1/summary.json")["sin_phi_peak"].get<double>();
+  const double peak_ref = testing::read_json(dir + "/run/variants/c0v0/summary.json")["sin_phi_peak"].get<double>();
+  const double peak_v = testing::read_json(dir + "/run/variants/c0v1/summary.json")["sin_phi_peak"].get<double>();
   CHECK(v["sin_phi_peak_error"].get<double>() == doctest::Approx(std::fabs(peak_v - peak_ref)).epsilon(1e-12));
   // Both sheared the one specimen the study prepared.
   CHECK(fs::exists(dir + "/run/specimen.bin"));
   for (const char* id : {"c0v0", "c0v1"})
-    CHECK(read_json(dir + "/run/variants/" + id + "/summary.json")["void_ratio_initial"] ==
-          read_json(dir + "/run/variants/c0v0/summary.json")["void_ratio_initial"]);
+    CHECK(testing::read_json(dir + "/run/variants/" + id + "/summary.json")["void_ratio_initial"] ==
+          testing::read_json(dir + "/run/variants/c0v0/summary.json")["void_ratio_initial"]);
 }
 
 TEST_CASE("study cyclic: a specimen per curve - cycles to liquefaction per CSR - the checks - the CSR-N plot" * doctest::test_suite("slow")) {
-  const std::string dir = temp_dir("cyclic");
+  const std::string dir = testing::temp_dir("study", "cyclic");
   const std::string file = write(dir + "/study.json", std::string(R"({
     "name": "cyclic_test", "kind": "cyclic",
     "base": { "scene": ")") + POREBOX_SOURCE_DIR + R"(/scenes/cyclic/small.json",
@@ -188,7 +181,7 @@ TEST_CASE("study cyclic: a specimen per curve - cycles to liquefaction per CSR -
   std::string out;
   REQUIRE(shell(binary() + " study " + file + " --out " + dir + "/run --quiet", &out) == 0);
   INFO(out);
-  const json s = read_json(dir + "/run/study.json");
+  const json s = testing::read_json(dir + "/run/study.json");
   // Each curve sheared its own specimen: the loose one's e0 is the higher.
   CHECK(fs::exists(dir + "/run/specimen_c0.bin"));
   CHECK(fs::exists(dir + "/run/specimen_c1.bin"));
@@ -198,7 +191,7 @@ TEST_CASE("study cyclic: a specimen per curve - cycles to liquefaction per CSR -
     CHECK(v["status"] == "completed");
     CHECK(v["cyclic_stress_ratio"].is_number());
     CHECK(v["cycles_completed"].get<double>() > 0);
-    const json own = read_json(dir + "/run/variants/" + id + "/summary.json");
+    const json own = testing::read_json(dir + "/run/variants/" + id + "/summary.json");
     for (const char* k : {"cycles_to_liquefaction_ru", "cycles_to_liquefaction_strain", "cycles_completed"}) CHECK(v[k] == own[k]);
   }
   // The checks are stated per criterion and curve, with their pair counts; each one's
@@ -208,7 +201,7 @@ TEST_CASE("study cyclic: a specimen per curve - cycles to liquefaction per CSR -
   REQUIRE(s["checks"].is_array());
   CHECK(s["checks"].size() == 6);  // 2 criteria x (2 curves' CSR order + 1 density pair)
   auto n = [&](const char* id, const std::string& key, bool& liquefied) {
-    const json own = read_json(dir + "/run/variants/" + id + "/summary.json");
+    const json own = testing::read_json(dir + "/run/variants/" + id + "/summary.json");
     liquefied = own[key].is_number();
     return liquefied ? own[key].get<double>() : own["cycles_completed"].get<double>();
   };
@@ -248,7 +241,7 @@ TEST_CASE("study cyclic: a specimen per curve - cycles to liquefaction per CSR -
   for (const json& p : s["points"]) {
     INFO(p.dump());
     const char* id = p["curve"] == "dense" ? (p["csr"] == 0.15 ? "c0v0" : "c0v1") : (p["csr"] == 0.15 ? "c1v0" : "c1v1");
-    const json own = read_json(dir + "/run/variants/" + id + "/summary.json");
+    const json own = testing::read_json(dir + "/run/variants/" + id + "/summary.json");
     const std::string key = p["criterion"].get<std::string>();
     CHECK(p["runs"] == 1);
     CHECK(p["liquefied"] == (own[key].is_number() ? 1 : 0));
@@ -263,7 +256,7 @@ TEST_CASE("study cyclic: a specimen per curve - cycles to liquefaction per CSR -
 }
 
 TEST_CASE("study seeds: every variant at every seed - its id, label, parameters and specimen file say which") {
-  const std::string dir = temp_dir("seeds");
+  const std::string dir = testing::temp_dir("study", "seeds");
   const Study s = load_study(write(dir + "/s.json", std::string(R"({
     "name": "seeds", "kind": "cyclic", "seeds": [4, 7],
     "base": { "scene": ")") + POREBOX_SOURCE_DIR + R"(/scenes/cyclic/small.json" },
@@ -289,7 +282,7 @@ TEST_CASE("study seeds: every variant at every seed - its id, label, parameters 
 }
 
 TEST_CASE("bad study files: exit 2 naming the file, the JSON path and what was expected") {
-  const std::string dir = temp_dir("bad");
+  const std::string dir = testing::temp_dir("study", "bad");
   struct Case {
     const char* text;
     const char* expect;
@@ -338,9 +331,9 @@ TEST_CASE("bad study files: exit 2 naming the file, the JSON path and what was e
   CHECK(out.find("no variant c9v9") != std::string::npos);
 }
 
-TEST_CASE("study threshold_strain: ru after the cycles per amplitude over the seeds, as the variants' own summaries give it" *
+TEST_CASE("study threshold_strain: ru after the cycles per amplitude over the seeds - as the variants' own summaries give it" *
           doctest::test_suite("slow")) {
-  const std::string dir = temp_dir("threshold");
+  const std::string dir = testing::temp_dir("study", "threshold");
   const std::string file = write(dir + "/study.json", std::string(R"({
     "name": "threshold_test", "kind": "threshold_strain", "seeds": 2,
     "base": { "scene": ")") + POREBOX_SOURCE_DIR + R"(/scenes/cyclic/small.json",
@@ -350,7 +343,7 @@ TEST_CASE("study threshold_strain: ru after the cycles per amplitude over the se
   std::string out;
   REQUIRE(shell(binary() + " study " + file + " --out " + dir + "/run --quiet", &out) == 0);
   INFO(out);
-  const json s = read_json(dir + "/run/study.json");
+  const json s = testing::read_json(dir + "/run/study.json");
   REQUIRE(s["levels"].is_array());
   REQUIRE(s["levels"].size() == 2);
   for (std::size_t k = 0; k < 2; ++k) {
@@ -359,7 +352,7 @@ TEST_CASE("study threshold_strain: ru after the cycles per amplitude over the se
     // The two seeds' own summaries: ru as the largest of the last completed cycle.
     std::vector<double> ru;
     for (const char* seed : {"s1", "s2"}) {
-      const json own = read_json(dir + "/run/variants/c0v" + std::to_string(k) + seed + "/summary.json");
+      const json own = testing::read_json(dir + "/run/variants/c0v" + std::to_string(k) + seed + "/summary.json");
       REQUIRE(own["per_cycle"].is_array());
       REQUIRE(!own["per_cycle"].empty());
       ru.push_back(own["per_cycle"].back()["ru_max"].get<double>());

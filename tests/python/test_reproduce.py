@@ -19,7 +19,8 @@ TESTS = range(1, 10)
 
 @pytest.fixture(scope="module")
 def table(tmp_path_factory):
-    """The nine reduced scenes (test<N>_tiny.json) and their direct run from Python."""
+    """The nine reduced scenes (test<N>_tiny.json), all on one specimen file as the paper's
+    tests 6-9 share test 1's (prepared once), and their direct run from Python."""
     d = tmp_path_factory.mktemp("table")
     with open(SMALL, encoding="utf-8") as f:
         base = json.load(f)
@@ -28,6 +29,7 @@ def table(tmp_path_factory):
         s = json.loads(json.dumps(base))
         s["name"] = f"tiny{n}"
         s["shear"]["axial_strain_end"] = 0.001 + 0.0002 * n
+        s["specimen"] = {"file": "tiny.specimen"}
         (d / "scenes" / f"test{n}_tiny.json").write_text(json.dumps(s))
     direct = porebox.reproduce(out=d / "direct", scenes=d / "scenes", jobs=2)
     assert direct.ok

@@ -36,8 +36,6 @@ int whole_frames(const std::string& pvd) {
   return n;
 }
 
-std::string temp_dir(const std::string& name) { return testing::temp_dir("ck", name); }
-
 using testing::slurp;
 
 int lines(const std::string& path) {
@@ -100,7 +98,7 @@ int cli(std::vector<std::string> args, std::string* err_text = nullptr) {
 }  // namespace
 
 TEST_CASE("resume after SIGKILL (coupled - with fluid): series - summary and fabric equal the uninterrupted run's" * doctest::test_suite("slow")) {
-  const std::string d = temp_dir("kill");
+  const std::string d = testing::temp_dir("ck", "kill");
   const std::string scene = "scenes/verify/undrained_small.json";
   REQUIRE(cli(run_args(scene, d + "/whole", {})) == 0);
   const int code = run_and_signal(run_args(scene, d + "/killed", {"--checkpoint-every", "400"}), d + "/killed/series.csv",
@@ -121,7 +119,7 @@ TEST_CASE("resume after SIGKILL (coupled - with fluid): series - summary and fab
 }
 
 TEST_CASE("resume after SIGKILL (cyclic - coupled): series and summary equal the uninterrupted run's - liquefaction included" * doctest::test_suite("slow")) {
-  const std::string d = temp_dir("killcyclic");
+  const std::string d = testing::temp_dir("ck", "killcyclic");
   const std::vector<std::string> small{"--quiet", "--set", "grains.count=120", "--set", "membrane.beads=80", "--set",
                                        "shear.cyclic.cycles=1.5", "--set", "shear.cyclic.csr=0.3", "--set", "output.plots=false"};
   auto args = [&](const std::string& out, std::vector<std::string> extra) {
@@ -143,7 +141,7 @@ TEST_CASE("resume after SIGKILL (cyclic - coupled): series and summary equal the
 }
 
 TEST_CASE("resume after SIGKILL with VTK output: every collection and frame equal the uninterrupted run's" * doctest::test_suite("slow")) {
-  const std::string d = temp_dir("killvtk");
+  const std::string d = testing::temp_dir("ck", "killvtk");
   const std::string scene = "scenes/verify/undrained_small.json";
   const std::vector<std::string> vtk{"--set", R"(vtk={"every_steps": 500, "interval_strain": 0})"};
   REQUIRE(cli(run_args(scene, d + "/whole", vtk)) == 0);
@@ -167,7 +165,7 @@ TEST_CASE("resume after SIGKILL with VTK output: every collection and frame equa
 }
 
 TEST_CASE("SIGINT while shearing (constant volume): checkpoint - exit 130 - how to resume - resumed run identical" * doctest::test_suite("slow")) {
-  const std::string d = temp_dir("int");
+  const std::string d = testing::temp_dir("ck", "int");
   const std::string scene = "scenes/default.json";
   const std::vector<std::string> cv{"--set", "shear.method=constant_volume"};
   REQUIRE(cli(run_args(scene, d + "/whole", cv)) == 0);
@@ -183,7 +181,7 @@ TEST_CASE("SIGINT while shearing (constant volume): checkpoint - exit 130 - how 
 }
 
 TEST_CASE("resume refuses a changed scene, a missing or damaged checkpoint, with the reason") {
-  const std::string d = temp_dir("refuse");
+  const std::string d = testing::temp_dir("ck", "refuse");
   const std::string scene = "scenes/default.json";
   const int code = run_and_signal(run_args(scene, d + "/r", {}), d + "/r/series.csv", 10, SIGTERM, d + "/log");
   REQUIRE(code == 143);

@@ -22,20 +22,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string temp_dir(const std::string& name) { return testing::temp_dir("cs", name); }
-
-json read_json(const std::string& path) {
-  std::ifstream in(path);
-  return json::parse(in);
-}
-
 const std::string kBase = std::string(POREBOX_SOURCE_DIR) + "/scenes/critical_state/base.json";
 
 }  // namespace
 
 TEST_CASE("static liquefaction: a loose 300-grain specimen sheared undrained flows - sin phi' read only where p' is" *
           doctest::test_suite("slow")) {
-  const std::string out = temp_dir("flow") + "/run";
+  const std::string out = testing::temp_dir("cs", "flow") + "/run";
   std::ostringstream o, e;
   const int code = cli_main({"run", kBase, "--out", out, "--quiet", "--set", "grains.count=300", "--set",
                              "membrane.beads=150", "--set", "generation.friction=1.0", "--set",
@@ -43,7 +36,7 @@ TEST_CASE("static liquefaction: a loose 300-grain specimen sheared undrained flo
                             o, e);
   INFO(e.str());
   REQUIRE(code == 0);
-  const json s = read_json(out + "/summary.json");
+  const json s = testing::read_json(out + "/summary.json");
   const Series series = read_series(out + "/series.csv");
   const double sigma3 = s["sigma3_Pa"].get<double>();
   // Flow: the strength collapses after its peak (Bishop's brittleness index above 0.5,
@@ -76,7 +69,7 @@ TEST_CASE("static liquefaction: a loose 300-grain specimen sheared undrained flo
 
 TEST_CASE("study critical_state: the line and the end states are the variants' own - the checks decided" *
           doctest::test_suite("slow")) {
-  const std::string dir = temp_dir("study");
+  const std::string dir = testing::temp_dir("cs", "study");
   std::ofstream(dir + "/s.json") << R"({
     "name": "cs_test", "kind": "critical_state", "seeds": 2,
     "base": { "scene": ")" << kBase << R"(",
@@ -99,13 +92,13 @@ TEST_CASE("study critical_state: the line and the end states are the variants' o
   INFO(text.str());
   REQUIRE(WIFEXITED(status));
   REQUIRE(WEXITSTATUS(status) == 0);
-  const json s = read_json(dir + "/run/study.json");
+  const json s = testing::read_json(dir + "/run/study.json");
   // The line fitted here from the variants' summaries (least squares, e on ln p').
   double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0, spp = 0, spq = 0;
   std::map<std::string, std::vector<double>> by_test;
   for (const json& v : s["variants"]) {
     REQUIRE(v["status"] == "completed");
-    const json sum = read_json(dir + "/run/variants/" + v["id"].get<std::string>() + "/summary.json");
+    const json sum = testing::read_json(dir + "/run/variants/" + v["id"].get<std::string>() + "/summary.json");
     const double p = sum["mean_effective_stress_critical_Pa"].get<double>(), q = sum["deviator_critical_Pa"].get<double>();
     const double x = std::log(p / 1e3), y = sum["void_ratio_critical"].get<double>();
     n += 1, sx += x, sy += y, sxx += x * x, sxy += x * y, spp += p * p, spq += p * q;
@@ -141,7 +134,7 @@ TEST_CASE("study critical_state: the line and the end states are the variants' o
   for (const auto& f : fs::directory_iterator(dir + "/run/specimens")) specimens += f.path().extension() == ".specimen";
   CHECK(specimens == 6);
   const auto source = [&](const char* id) {
-    return read_json(dir + "/run/variants/" + id + "/summary.json")["specimen_source"].get<std::string>();
+    return testing::read_json(dir + "/run/variants/" + id + "/summary.json")["specimen_source"].get<std::string>();
   };
   const auto file = [&](const char* id) { return source(id).substr(source(id).rfind(' ') + 1); };  // "... saved to F" or F
   CHECK(file("c1v0s1") == file("c0v1s1"));

@@ -30,7 +30,8 @@ RunOptions into(const std::string& dir) {
 
 }  // namespace
 
-TEST_CASE("a live run paused step by step and stage by stage writes the files porebox run writes") {
+TEST_CASE("a live run paused step by step and stage by stage writes the files porebox run writes" *
+          doctest::test_suite("slow")) {
   const std::string live_dir = fresh_dir("paused"), plain_dir = fresh_dir("plain");
   {
     LiveRun live(small(0.001), into(live_dir));
@@ -65,7 +66,8 @@ TEST_CASE("a live run paused step by step and stage by stage writes the files po
   fs::remove_all(plain_dir);
 }
 
-TEST_CASE("a look that ends the shear ends it at that step - a run closed while shearing stops with a checkpoint") {
+TEST_CASE("a look that ends the shear ends it at that step - a run closed while shearing stops with a checkpoint" *
+          doctest::test_suite("slow")) {
   const std::string ended_dir = fresh_dir("ended"), closed_dir = fresh_dir("closed");
   {
     LiveRun live(small(0.001), into(ended_dir));

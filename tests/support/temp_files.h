@@ -1,13 +1,15 @@
 #pragma once
 // Files the tests make and read: a fresh directory of their own under the system's temp
 // directory (named for the test and the process, so parallel test runs never share
-// one), and a file's bytes.
+// one), and a file's bytes or its JSON.
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+
+#include "scene/scene_fields.h"
 
 namespace porebox::testing {
 
@@ -26,6 +28,11 @@ inline std::string slurp(const std::string& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+inline json read_json(const std::string& path) {
+  std::ifstream in(path);
+  return json::parse(in);
 }
 
 }  // namespace porebox::testing
