@@ -50,7 +50,8 @@ if(POREBOX_PYTHON)
       "test_porebox.py|python: scenes, runs byte for byte as the command line's, the series as numpy arrays, Ctrl-C (pytest)"
       "test_simulation.py|python: the live Simulation byte for byte as the command line's, its arrays against the series, callbacks, close and Ctrl-C (pytest)"
       "test_study.py|python: study as the command line's, resumed after SIGKILL and SIGINT to the uninterrupted outputs (pytest)"
-      "test_reproduce.py|python: reproduce as the command line's, resumed after SIGKILL, emitted as jobs and collected (pytest)")
+      "test_reproduce.py|python: reproduce as the command line's, resumed after SIGKILL, emitted as jobs and collected (pytest)"
+      "test_compare_reports.py|tools/compare_reports: moved means, spread ratios and seeds to decide against hand-made reports (pytest)")
   foreach(entry ${_pytest_files})
     string(REPLACE "|" ";" parts "${entry}")
     list(GET parts 0 file)
