@@ -5,5 +5,6 @@
 namespace porebox {
 
 std::string format_number(double v);  // shortest text that reads back the same double
+std::string fixed_digits(double v, int digits);  // `digits` after the point, as std::fixed prints it
 
 }  // namespace porebox

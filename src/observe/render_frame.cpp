@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 #include "base/constants.h"
+#include "base/number_text.h"
 
 namespace porebox {
 
@@ -11,13 +12,6 @@ namespace {
 
 const Rgb kBead{0.35, 0.35, 0.38}, kWall{0.2, 0.2, 0.2}, kForce{0.05, 0.05, 0.05}, kArrow{0.85, 0.1, 0.1},
     kText{0, 0, 0}, kPlain{0.87, 0.80, 0.66};
-
-std::string fixed(double v, int digits) {
-  std::ostringstream s;
-  s.precision(digits);
-  s << std::fixed << v;
-  return s.str();
-}
 
 // The value below which `fraction` of the finite values lie.
 double quantile(std::vector<double> v, double fraction) {
@@ -45,8 +39,8 @@ void colour_bar(Image& img, double x, double y, double h, const ColourScale& s) 
     img.rect(x, y + h * i / steps, x + 18, y + h * (i + 1) / steps + 0.5, s.of(s.lo + t * (s.hi - s.lo)));
   }
   img.text(x - 10, y - 26, s.title, 1.4, kText);
-  img.text(x + 24, y - 4, fixed(s.hi, std::fabs(s.hi) < 10 ? 3 : 1), 1.5, kText);
-  img.text(x + 24, y + h - 10, fixed(s.lo, std::fabs(s.lo) < 10 ? 3 : 1), 1.5, kText);
+  img.text(x + 24, y - 4, fixed_digits(s.hi, std::fabs(s.hi) < 10 ? 3 : 1), 1.5, kText);
+  img.text(x + 24, y + h - 10, fixed_digits(s.lo, std::fabs(s.lo) < 10 ? 3 : 1), 1.5, kText);
   if (s.symmetric) img.text(x + 24, y + 0.5 * h - 7, "0", 1.5, kText);
 }
 
@@ -189,7 +183,7 @@ void draw_caption(Image& img, const View& v, const FrameInput& in, const Frames&
   if (p.force_network) second += "black lines: contact normal force, width ~ force";
   if (p.displacement_vectors)
     second += (second.empty() ? "" : ";  ") + std::string("red arrows: displacement since shear began x ") +
-              fixed(p.vector_scale, 1);
+              fixed_digits(p.vector_scale, 1);
   if (!second.empty()) legend.push_back(second);
   for (std::size_t i = 0; i < legend.size(); ++i)
     img.text(margin, v.draw_h + 2 * margin + 26 + 18 * double(i), legend[i], 1.4, {0.25, 0.25, 0.25});

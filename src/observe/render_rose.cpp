@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 #include "base/constants.h"
+#include "base/number_text.h"
 
 namespace porebox {
 
@@ -34,13 +35,6 @@ void rose(Image& img, double cx, double cy, double radius, const double* v, Rgb 
   img.text(cx + radius * 0.72, cy - radius * 0.72 - 12, ring_label, 1.4, {0.4, 0.4, 0.4});
 }
 
-std::string fixed(double v, int digits) {
-  std::ostringstream s;
-  s.precision(digits);
-  s << std::fixed << v;
-  return s.str();
-}
-
 }  // namespace
 
 Image render_rose(const Fabric& f, const std::string& caption) {
@@ -61,15 +55,15 @@ Image render_rose(const Fabric& f, const std::string& caption) {
     force[i] = fmax > 0 ? force[i] / fmax : 0.0;
   }
   rose(img, 300, 360, radius, frac, {0.20, 0.40, 0.70}, "contact normal orientation",
-       "outer ring " + fixed(100 * outer, 0) + "% of contacts");
+       "outer ring " + fixed_digits(100 * outer, 0) + "% of contacts");
   rose(img, 900, 360, radius, force, {0.75, 0.30, 0.15}, "mean normal force / max", "outer ring 1");
   img.text(40, 20, caption, 2.0, {0, 0, 0});
   img.text(60, 640,
-           "a = " + fixed(f.orientation.a, 3) + ", major direction " + fixed(f.orientation.direction_deg, 1) +
+           "a = " + fixed_digits(f.orientation.a, 3) + ", major direction " + fixed_digits(f.orientation.direction_deg, 1) +
                " deg; " + std::to_string(f.contacts) + " grain-grain contacts",
            1.6, {0.1, 0.1, 0.1});
   img.text(660, 640,
-           "a_f = " + fixed(f.force.a, 3) + ", major direction " + fixed(f.force.direction_deg, 1) + " deg", 1.6,
+           "a_f = " + fixed_digits(f.force.a, 3) + ", major direction " + fixed_digits(f.force.direction_deg, 1) + " deg", 1.6,
            {0.1, 0.1, 0.1});
   return img;
 }

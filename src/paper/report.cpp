@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 #include "base/constants.h"
+#include "base/number_text.h"
 
 namespace porebox {
 
@@ -56,13 +57,7 @@ json fabric_at(const TestResult* t, double target) {
   return nullptr;
 }
 
-std::string fixed(double v, int digits = 3) {
-  if (!std::isfinite(v)) return "n/a";
-  std::ostringstream s;
-  s.precision(digits);
-  s << std::fixed << v;
-  return s.str();
-}
+std::string fixed(double v, int digits = 3) { return std::isfinite(v) ? fixed_digits(v, digits) : "n/a"; }
 
 // One of the paper's observations and its criterion as margins: each a number that is
 // positive when its part of the criterion holds (a "similar" is two: tol - d, tol + d).
@@ -93,7 +88,7 @@ json test_row(const TestResult& t) {
   row["test"] = t.number;
   row["name"] = t.name;
   row["status"] = t.status;
-  auto put = [&](const char* key, double v) { row[key] = std::isfinite(v) ? json(v) : json(nullptr); };
+  auto put = [&](const char* key, double v) { row[key] = number_or_null(v); };
   const TestResult* p = &t;
   put("particles", num(p, &Summary::particles));
   put("sigma3_kPa", num(p, &Summary::sigma3_Pa) / 1e3);
