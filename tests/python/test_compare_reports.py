@@ -18,7 +18,7 @@ def report(seeds, peak, peak_sd, margin, se):
             "sd": {"sin_phi_peak": peak_sd, "void_ratio_initial": 0.001}}
     obs = {"observation": "Undrained (test 1): e nearly constant.", "verdict": "within noise",
            "margins": [{"margin": margin, "standard_error": se}]}
-    return {"realisation_count": seeds, "tests": [test], "observations": [obs], "observations_reproduced": 0,
+    return {"realisation_count": seeds, "significance_standard_errors": 2.0, "tests": [test], "observations": [obs], "observations_reproduced": 0,
             "observations_within_noise": 1, "observations_evaluated": 1, "wall_time_s": 1.0}
 
 
