@@ -463,7 +463,7 @@ int emit_jobs(const StudyOptions& opt, const Study& s, const std::vector<StudyVa
   const StudyKind& kind = study_kind(s.kind);
   if (kind.shares_specimen() || kind.specimen_per_curve())
     out << "(the first variant to start prepares " << (kind.specimen_per_curve() ? "its curve's" : "the shared")
-        << " specimen, as " << specimen_file(dir, vs.front(), kind.specimen_per_curve())
+        << " specimen, as " << specimen_file(s, dir, vs.front(), kind.specimen_per_curve())
         << " for the first; others starting before it is written prepare the same one)\n";
   else if (kind.runs_scenes())
     out << "(each variant prepares its specimen in " << dir
@@ -496,12 +496,14 @@ int prepare_specimens(const Study& s, const std::vector<StudyVariant>& to_run, c
   std::vector<std::string> files;
   std::vector<const StudyVariant*> firsts;
   for (const StudyVariant& v : to_run) {
-    const std::string f = specimen_file(dir, v, kind.specimen_per_curve());
+    const std::string f = specimen_file(s, dir, v, kind.specimen_per_curve());
     if (std::find(files.begin(), files.end(), f) == files.end()) files.push_back(f), firsts.push_back(&v);
   }
   out << "porebox study: preparing " << (files.size() > 1 ? "the curves' specimens" : "the shared specimen") << "\n" << std::flush;
   for (const StudyVariant* v : firsts) {
-    const std::string log_file = dir + "/logs/prepare_" + fs::path(specimen_file(dir, *v, kind.specimen_per_curve())).stem().string() + ".log";
+    const std::string log_file = dir + "/logs/prepare_" +
+                                 fs::path(specimen_file(s, dir, *v, kind.specimen_per_curve())).stem().string() +
+                                 ".log";
     std::ofstream log(log_file);
     const int code = ensure_specimen(s, dir, *v, kind.specimen_per_curve(), log);
     if (code != kExitOk) {

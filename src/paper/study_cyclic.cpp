@@ -1,6 +1,6 @@
 // A cyclic scene swept over CSR (and density, a curve each), over seeds when the study
-// has them: each curve shears a specimen of its own per seed, prepared with the curve's
-// `with`; each variant's cycles to liquefaction by five criteria; over the seeds each
+// has them: each curve shears a specimen per seed, prepared with the curve's `with`
+// (curves prepared alike share it: specimen_curve); each variant's cycles to liquefaction by five criteria; over the seeds each
 // point's N and each curve's fitted CSR = a N^-b (paper/csr_n_curve.h); the CSR-N
 // figure; and the sweep's own checks.
 #include <algorithm>
@@ -126,32 +126,72 @@ json density_check(const Study& s, const std::vector<json>& results, const Crite
           {"holds", pairs > 0 && violations == 0}};
 }
 
+// Per seed, N of a curve's variants at one CSR by one criterion (the completed ones that
+// liquefied).
+std::vector<std::pair<std::int64_t, double>> n_by_seed(const std::vector<json>& results, int curve, double x,
+                                                       const Criterion& key) {
+  std::vector<std::pair<std::int64_t, double>> n;
+  for (const json& r : results) {
+    if (r["curve"].get<int>() != curve || !done(r) || std::fabs(csr(r) - x) > 1e-12) continue;
+    bool censored = false;
+    const double c = cycles_to(r, key, censored);
+    if (!censored) n.emplace_back(r.value("seed", std::int64_t(0)), c);
+  }
+  return n;
+}
+
 // A curve that should equal an earlier one (`same_as`): at each CSR both ran with every
-// run liquefied, the difference of their mean N and its standard error (the two means'
-// combined); the check holds where the difference is within it (issue 27: "changes the
-// mean N by less than its standard error"). A point with a run that did not liquefy, or
-// with one run (no standard error), is listed undecided.
+// run liquefied, the difference of their mean N and its standard error; the check holds
+// where the difference is within it (issue 27: "changes the mean N by less than its
+// standard error"). Curves that shear one specimen per seed (specimen_curve) are
+// compared seed by seed: the mean of the per-seed differences and its standard error
+// (sd / sqrt n), which the specimens' own spread, common to both, does not enter;
+// otherwise the two means' combined standard error, sqrt(se_a^2 + se_b^2). A point
+// with a run that did not liquefy, or with one run (no standard error), is listed
+// undecided.
 json same_as_checks(const Study& s, const std::vector<json>& results, const Criterion& key) {
   json checks = json::array();
   const std::vector<CsrPoint> points = points_of(results, key);
   for (std::size_t c = 0; c < s.curves.size(); ++c) {
     const int d = s.curves[c].same_as;
     if (d < 0) continue;
+    const bool paired = specimen_curve(s, int(c)) == specimen_curve(s, d);
     for (const CsrPoint& p : of_curve(points, int(c)))
       for (const CsrPoint& q : of_curve(points, d)) {
         if (std::fabs(p.csr - q.csr) > 1e-12) continue;
-        const double diff = p.n.mean - q.n.mean, se = std::hypot(p.n.se, q.n.se);
+        double diff = p.n.mean - q.n.mean, se = std::hypot(p.n.se, q.n.se);
+        const double se_unpaired = se;
+        int seeds = 0;
+        if (paired) {
+          std::vector<double> each;
+          for (const auto& [seed, n] : n_by_seed(results, int(c), p.csr, key))
+            for (const auto& [seed_other, n_other] : n_by_seed(results, d, q.csr, key))
+              if (seed == seed_other) each.push_back(n - n_other);
+          seeds = int(each.size());
+          diff = se = NAN;
+          if (seeds >= 2 && std::isfinite(p.n.mean) && std::isfinite(q.n.mean)) {
+            const Spread e = spread(each);
+            diff = e.mean;
+            se = e.se;
+          }
+        }
         const bool decided = std::isfinite(diff) && std::isfinite(se);
-        checks.push_back({{"check", "N the same as the other curve's"},
-                          {"criterion", key.key()},
-                          {"curve", s.curves[c].label},
-                          {"other", s.curves[std::size_t(d)].label},
-                          {"csr", p.csr},
-                          {"n_mean", number_or_null(p.n.mean)},
-                          {"n_mean_other", number_or_null(q.n.mean)},
-                          {"difference", number_or_null(diff)},
-                          {"difference_se", number_or_null(se)},
-                          {"holds", decided ? json(std::fabs(diff) <= se) : json(nullptr)}});
+        json check = {{"check", "N the same as the other curve's"},
+                      {"criterion", key.key()},
+                      {"curve", s.curves[c].label},
+                      {"other", s.curves[std::size_t(d)].label},
+                      {"csr", p.csr},
+                      {"n_mean", number_or_null(p.n.mean)},
+                      {"n_mean_other", number_or_null(q.n.mean)},
+                      {"paired", paired},
+                      {"difference", number_or_null(diff)},
+                      {"difference_se", number_or_null(se)},
+                      {"holds", decided ? json(std::fabs(diff) <= se) : json(nullptr)}};
+        if (paired) {
+          check["seeds_paired"] = seeds;
+          check["difference_se_unpaired"] = number_or_null(se_unpaired);
+        }
+        checks.push_back(check);
       }
   }
   return checks;

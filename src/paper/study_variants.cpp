@@ -8,6 +8,7 @@
 
 #include "base/exit_code.h"
 #include "sim/checkpoint.h"
+#include "sim/preparation.h"
 #include "sim/run.h"
 
 namespace porebox {
@@ -54,23 +55,43 @@ LoadedScene variant_scene(const Study& s, const json& p, const std::string& spec
   return load_scene_file(study_scene_path(s), o);
 }
 
-std::string specimen_file(const std::string& out, const StudyVariant& v, bool per_curve) {
+namespace {
+
+// The scene that prepares curve c's specimen: the base scene with its `set`, the curve's
+// `with` when `per_curve` and the seed (0: the scene's own), writing it to `file` ("":
+// nowhere).
+LoadedScene preparation_scene(const Study& s, int c, std::int64_t seed, bool per_curve, const std::string& file) {
+  json set = s.base.value("set", json::object());
+  if (per_curve)
+    for (auto it = s.curves[std::size_t(c)].with.begin(); it != s.curves[std::size_t(c)].with.end(); ++it)
+      set[it.key()] = it.value();
+  if (seed > 0) set["seed"] = seed;
+  std::vector<std::string> o = scene_overrides(set);
+  for (const char* k : {"shear=null", "fluid=null", "frames=null", "output.plots=false"}) o.push_back(k);
+  if (!file.empty()) o.push_back("specimen.file=" + json(file).dump());
+  return load_scene_file(study_scene_path(s), o);
+}
+
+}  // namespace
+
+int specimen_curve(const Study& s, int c) {
+  const std::string key = preparation_key(preparation_scene(s, c, 0, true, "").scene);
+  for (int d = 0; d < c; ++d)
+    if (preparation_key(preparation_scene(s, d, 0, true, "").scene) == key) return d;
+  return c;
+}
+
+std::string specimen_file(const Study& s, const std::string& out, const StudyVariant& v, bool per_curve) {
   const std::string seed = v.seed > 0 ? "_s" + std::to_string(v.seed) : "";
-  return per_curve ? out + "/specimen_c" + std::to_string(v.curve) + seed + ".bin" : out + "/specimen" + seed + ".bin";
+  return per_curve ? out + "/specimen_c" + std::to_string(specimen_curve(s, v.curve)) + seed + ".bin"
+                   : out + "/specimen" + seed + ".bin";
 }
 
 int ensure_specimen(const Study& s, const std::string& out, const StudyVariant& v, bool per_curve, std::ostream& log) {
-  const std::string file = specimen_file(out, v, per_curve);
+  const std::string file = specimen_file(s, out, v, per_curve);
   if (fs::exists(file)) return kExitOk;
-  json set = s.base.value("set", json::object());
-  if (per_curve)
-    for (auto it = s.curves[std::size_t(v.curve)].with.begin(); it != s.curves[std::size_t(v.curve)].with.end(); ++it)
-      set[it.key()] = it.value();
-  if (v.seed > 0) set["seed"] = v.seed;
-  std::vector<std::string> o = scene_overrides(set);
-  for (const char* k : {"shear=null", "fluid=null", "frames=null", "output.plots=false"}) o.push_back(k);
-  o.push_back("specimen.file=" + json(file).dump());
-  const LoadedScene base = load_scene_file(study_scene_path(s), o);
+  const int c = per_curve ? specimen_curve(s, v.curve) : v.curve;
+  const LoadedScene base = preparation_scene(s, c, v.seed, per_curve, file);
   RunOptions ro;
   ro.scene_file = study_scene_path(s);
   ro.out_dir = out + "/prepare_" + std::to_string(::getpid());
@@ -89,7 +110,7 @@ std::optional<Summary> run_scene_variant(const Study& s, const StudyVariant& v, 
     r["message"] = "preparing the shared specimen failed (exit " + std::to_string(prepared) + ")";
     return std::nullopt;
   }
-  const LoadedScene scene = variant_scene(s, p, fs::absolute(specimen_file(out, v, per_curve)).string());
+  const LoadedScene scene = variant_scene(s, p, fs::absolute(specimen_file(s, out, v, per_curve)).string());
   Summary sum = run_variant_scene(scene, s, v, out, log, r);
   r[summary_key(&Summary::sin_phi_peak)] = value_or_nan(sum.sin_phi_peak);
   return sum;

@@ -44,10 +44,15 @@ LoadedScene variant_scene(const Study& s, const json& p, const std::string& spec
 // wrote (the kind takes its numbers from it); none when the specimen failed.
 std::optional<Summary> run_scene_variant(const Study& s, const StudyVariant& v, const json& p, const std::string& out,
                                          bool per_curve, std::ostream& log, json& r);
+// The curve whose specimen curve c's variants shear: the first curve whose preparation
+// (the base scene with its `set` and that curve's `with`, preparation_key) is the same,
+// so that curves differing only in their shear (frequency, method) shear one specimen per
+// seed and are compared on it.
+int specimen_curve(const Study& s, int c);
 // The specimen file of a variant's curve (and seed); prepared once, atomically
 // (concurrent variants that find it missing write the same bytes), from the base scene
-// with its `set`, the seed and, when `per_curve`, the curve's `with`.
-std::string specimen_file(const std::string& out, const StudyVariant& v, bool per_curve);
+// with its `set`, the seed and, when `per_curve`, the `with` of its specimen_curve.
+std::string specimen_file(const Study& s, const std::string& out, const StudyVariant& v, bool per_curve);
 int ensure_specimen(const Study& s, const std::string& out, const StudyVariant& v, bool per_curve, std::ostream& log);
 // A variant's run of its scene into its directory: status, wall time, dt, steps into r;
 // the summary it wrote.

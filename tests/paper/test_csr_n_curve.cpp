@@ -9,6 +9,7 @@
 
 #include "paper/csr_n_curve.h"
 #include "paper/study_kind.h"
+#include "paper/study_variants.h"
 #include "scene/scene_fields.h"
 #include "support/temp_files.h"
 
@@ -45,48 +46,83 @@ TEST_CASE("CSR-N over seeds: points, their censoring and the power law fitted to
 }
 
 // `same_as`: a curve that should equal an earlier one (another frequency at a kept
-// drainage number); the check is the difference of the two mean N against its standard
-// error, sqrt(se_a^2 + se_b^2), from the variants' own counts.
-TEST_CASE("cyclic study same_as: mean N against the other curve's, within the combined standard error") {
+// drainage number). Curves prepared alike shear one specimen per seed and are compared
+// seed by seed (the mean per-seed difference against sd / sqrt n); a curve prepared
+// otherwise against the two means' combined standard error, sqrt(se_a^2 + se_b^2),
+// from the variants' own counts.
+TEST_CASE(
+    "cyclic study same_as: the specimen shared by curves prepared alike - N compared seed by seed or by the means") {
   const std::string dir = testing::temp_dir("csr", "same_as");
   const std::string file = dir + "/s.json";
   std::ofstream(file) << R"({"name": "f", "kind": "cyclic", "seeds": 3,
-    "base": {"scene": ")" << POREBOX_SOURCE_DIR << R"(/scenes/cyclic/small.json"},
+    "base": {"scene": ")"
+                      << POREBOX_SOURCE_DIR << R"(/scenes/cyclic/small.json"},
     "curves": [{"label": "10 Hz", "vary": {"shear.cyclic.csr": [0.2, 0.3]}},
-               {"label": "5 Hz", "with": {"shear.cyclic.frequency": 5}, "vary": {"shear.cyclic.csr": [0.2, 0.3]}, "same_as": 0}]})";
+               {"label": "5 Hz", "with": {"shear.cyclic.frequency": 5}, "vary": {"shear.cyclic.csr": [0.2, 0.3]}, "same_as": 0},
+               {"label": "more grains", "with": {"grains.count": 320}, "vary": {"shear.cyclic.csr": [0.2, 0.3]}, "same_as": 0},
+               {"label": "constant volume", "with": {"shear.method": "constant_volume", "fluid": null}, "vary": {"shear.cyclic.csr": [0.2]}}]})";
   const Study s = load_study(file);
   REQUIRE(s.curves[1].same_as == 0);
-  // N by ru at each (curve, CSR) for seeds 1-3; at CSR 0.3 the 5 Hz curve has a run that
-  // did not liquefy (undecided).
-  const double n[2][2][3] = {{{8, 10, 12}, {3, 4, 5}}, {{9, 11, 13}, {2, 4, NAN}}};
+  // The shear's settings leave the preparation alone; the grains' count does not.
+  CHECK(specimen_curve(s, 0) == 0);
+  CHECK(specimen_curve(s, 1) == 0);
+  CHECK(specimen_curve(s, 2) == 2);
+  CHECK(specimen_curve(s, 3) == 0);
+  const auto file_of = [&](const std::string& id) {
+    for (const StudyVariant& v : study_variants(s))
+      if (v.id == id) return specimen_file(s, "o", v, true);
+    return std::string("no variant ") + id;
+  };
+  CHECK(file_of("c1v1s2") == "o/specimen_c0_s2.bin");
+  CHECK(file_of("c2v0s1") == "o/specimen_c2_s1.bin");
+  CHECK(file_of("c3v0s3") == "o/specimen_c0_s3.bin");
+  // N by ru at each (curve, CSR) for seeds 1-3: the 5 Hz curve one cycle more on every
+  // seed, so its change is systematic although within the seeds' spread; the third
+  // curve the same counts on other specimens; at CSR 0.3 a 5 Hz run did not liquefy.
+  const double n[3][2][3] = {{{8, 10, 12}, {3, 4, 5}}, {{9, 11, 13}, {2, 4, NAN}}, {{9, 11, 13}, {2, 4, NAN}}};
   std::vector<json> results;
-  for (int c = 0; c < 2; ++c)
+  for (int c = 0; c < 3; ++c)
     for (int i = 0; i < 2; ++i)
       for (int k = 0; k < 3; ++k) {
         const double x = n[c][i][k];
-        results.push_back({{"curve", c}, {"index", i}, {"status", "completed"}, {"cyclic_stress_ratio", i ? 0.3 : 0.2},
-                           {"cycles_completed", 20.0}, {"cycles_to_liquefaction_ru", std::isfinite(x) ? json(x) : json(nullptr)},
-                           {"cycles_to_liquefaction_strain", json(nullptr)}, {"void_ratio_initial", 0.2}});
+        results.push_back({{"curve", c},
+                           {"index", i},
+                           {"seed", k + 1},
+                           {"status", "completed"},
+                           {"cyclic_stress_ratio", i ? 0.3 : 0.2},
+                           {"cycles_completed", 20.0},
+                           {"cycles_to_liquefaction_ru", std::isfinite(x) ? json(x) : json(nullptr)},
+                           {"cycles_to_liquefaction_strain", json(nullptr)},
+                           {"void_ratio_initial", 0.2}});
       }
   const json checks = study_kind(StudyKindName::cyclic).checks(s, results);
   int seen = 0;
+  // Means 11 and 10, each sd 2 over 3 runs: se 2 / sqrt 3 each, combined 2 sqrt(2/3).
+  const double se_means = std::sqrt(2.0 * 4.0 / 3.0);
   for (const json& c : checks) {
     if (!c.contains("other") || c["criterion"] != "cycles_to_liquefaction_ru") continue;
     ++seen;
     INFO(c.dump());
-    CHECK(c["curve"] == "5 Hz");
     CHECK(c["other"] == "10 Hz");
-    if (c["csr"] == 0.2) {
-      // Means 11 and 10, each sd 2 over 3 runs: se 2 / sqrt 3 each, combined 2 sqrt(2/3).
-      const double se = std::sqrt(2.0 * 4.0 / 3.0);
-      CHECK(c["difference"].get<double>() == doctest::Approx(1.0));
-      CHECK(c["difference_se"].get<double>() == doctest::Approx(se));
-      CHECK(c["holds"] == (1.0 <= se));
-    } else {
+    if (c["csr"] == 0.3) {
       CHECK(c["holds"].is_null());
+    } else if (c["curve"] == "5 Hz") {
+      // Seed by seed: differences 1, 1, 1, sd 0: a change, not within the spread.
+      CHECK(c["paired"] == true);
+      CHECK(c["seeds_paired"] == 3);
+      CHECK(c["difference"].get<double>() == doctest::Approx(1.0));
+      CHECK(c["difference_se"].get<double>() == doctest::Approx(0.0));
+      CHECK(c["difference_se_unpaired"].get<double>() == doctest::Approx(se_means));
+      CHECK(c["holds"] == false);
+    } else {
+      CHECK(c["curve"] == "more grains");
+      CHECK(c["paired"] == false);
+      CHECK(c["difference"].get<double>() == doctest::Approx(1.0));
+      CHECK(c["difference_se"].get<double>() == doctest::Approx(se_means));
+      CHECK(c["holds"] == (1.0 <= se_means));
     }
   }
-  CHECK(seen == 2);
+  CHECK(seen == 4);
   // same_as must name an earlier curve.
   std::ofstream(file) << R"({"name": "f", "kind": "cyclic", "base": {"scene": ")" << POREBOX_SOURCE_DIR
                       << R"(/scenes/cyclic/small.json"}, "curves": [{"label": "a", "vary": {"shear.cyclic.csr": [0.2]}, "same_as": 0}]})";

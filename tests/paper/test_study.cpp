@@ -268,9 +268,9 @@ TEST_CASE("study seeds: every variant at every seed - its id, label, parameters 
   CHECK(vs[3].label == "shear.cyclic.csr=0.3 seed=7");
   CHECK(variant_parameters(s, vs[3], true)["seed"] == 7);
   CHECK(variant_parameters(s, vs[3], true)["shear.cyclic.csr"] == 0.3);
-  CHECK(specimen_file("o", vs[0], true) == "o/specimen_c0_s4.bin");
-  CHECK(specimen_file("o", vs[1], true) == specimen_file("o", vs[0], true));  // one specimen per curve and seed
-  CHECK(specimen_file("o", vs[2], true) != specimen_file("o", vs[0], true));
+  CHECK(specimen_file(s, "o", vs[0], true) == "o/specimen_c0_s4.bin");
+  CHECK(specimen_file(s, "o", vs[1], true) == specimen_file(s, "o", vs[0], true));  // one specimen per curve and seed
+  CHECK(specimen_file(s, "o", vs[2], true) != specimen_file(s, "o", vs[0], true));
   // Without seeds: each variant once, at the scene's own seed.
   const Study once = load_study(write(dir + "/o.json", std::string(R"({
     "name": "once", "kind": "cyclic",
