@@ -376,3 +376,29 @@ TEST_CASE("study threshold_strain: ru after the cycles per amplitude over the se
   CHECK(s["checks"][0]["violations"] == (violated ? 1 : 0));
   CHECK(fs::exists(dir + "/run/study.gp"));
 }
+
+// The scenes and studies porebox ships load as they stand (a study with every variant's
+// settings checked, as `porebox study` does before anything runs), from the source
+// directory, where their relative paths point.
+TEST_CASE("every scene and study under scenes/ loads") {
+  const fs::path root = fs::path(POREBOX_SOURCE_DIR) / "scenes";
+  const fs::path here = fs::current_path();
+  fs::current_path(POREBOX_SOURCE_DIR);
+  int scenes = 0, studies = 0;
+  for (const auto& e : fs::recursive_directory_iterator(root)) {
+    if (e.path().extension() != ".json") continue;
+    INFO(e.path().string());
+    std::ifstream in(e.path());
+    const json j = json::parse(in);
+    if (j.contains("curves")) {
+      CHECK_NOTHROW(load_study(e.path().string()));
+      ++studies;
+    } else {
+      CHECK_NOTHROW(load_scene_file(e.path().string()));
+      ++scenes;
+    }
+  }
+  fs::current_path(here);
+  CHECK(scenes >= 30);
+  CHECK(studies >= 8);
+}
