@@ -51,7 +51,8 @@ if(POREBOX_PYTHON)
       "test_simulation.py|python: the live Simulation byte for byte as the command line's, its arrays against the series, callbacks, close and Ctrl-C (pytest)"
       "test_study.py|python: study as the command line's, resumed after SIGKILL and SIGINT to the uninterrupted outputs (pytest)"
       "test_reproduce.py|python: reproduce as the command line's, resumed after SIGKILL, emitted as jobs and collected (pytest)"
-      "test_compare_reports.py|tools/compare_reports: moved means, spread ratios and seeds to decide against hand-made reports (pytest)")
+      "test_compare_reports.py|tools/compare_reports: moved means, spread ratios and seeds to decide against hand-made reports (pytest)"
+      "test_cyclic_first_cycles.py|tools/cyclic_first_cycles: the first cycles' strains and residual ru over the seeds against a hand-made study (pytest)")
   foreach(entry ${_pytest_files})
     string(REPLACE "|" ";" parts "${entry}")
     list(GET parts 0 file)
