@@ -84,46 +84,76 @@ std::string criterion_text(const Study& s, int c, int k) {
   return t.str();
 }
 
-// Of every pair of a curve's variants, the higher CSR liquefies first (a censored count
-// stands for "at least").
-json csr_order_check(const Study& s, const std::vector<json>& results, const Criterion& key, std::size_t c) {
-  int pairs = 0, violations = 0;
-  for (const json& a : results)
-    for (const json& b : results) {
-      if (a["curve"].get<std::size_t>() != c || b["curve"].get<std::size_t>() != c || !done(a) || !done(b)) continue;
-      if (!(csr(a) < csr(b))) continue;
-      bool ca = false, cb = false;
-      const double na = cycles_to(a, key, ca), nb = cycles_to(b, key, cb);
-      if (cb && !ca) {
-        ++pairs, ++violations;  // the higher CSR outlasted a lower one that liquefied
-        continue;
-      }
-      if (cb && ca) continue;  // neither liquefied: no order to check
-      ++pairs;
-      violations += !ca && na < nb;
+// Whether the runs of point `sooner` liquefy no later than those of `later`, decided on
+// the points, N's means over the seeds. Both fully liquefied: against where `sooner`'s
+// mean exceeds `later`'s by more than kSignificance standard errors of the difference,
+// within noise where the difference is within them (one run each, no standard error:
+// against where it exceeds at all). Otherwise on the fractions liquefied: against where
+// `sooner` liquefied the smaller fraction, no pair where the fractions are equal (none
+// liquefied at either: nothing to order).
+struct Order {
+  int pairs = 0, against = 0, within_noise = 0;
+  Order& operator+=(const Order& o) {
+    pairs += o.pairs, against += o.against, within_noise += o.within_noise;
+    return *this;
+  }
+};
+
+Order order_of(const CsrPoint& sooner, const CsrPoint& later) {
+  Order o;
+  if (sooner.runs == 0 || later.runs == 0) return o;
+  if (sooner.liquefied == sooner.runs && later.liquefied == later.runs) {
+    o.pairs = 1;
+    const double d = sooner.n.mean - later.n.mean, se = std::hypot(sooner.n.se, later.n.se);
+    if (!std::isfinite(se)) {
+      o.against = d > 0;
+    } else if (std::fabs(d) <= kSignificance * se) {
+      o.within_noise = 1;
+    } else {
+      o.against = d > 0;
     }
-  return {{"check", "cycles to liquefaction fall as CSR rises"}, {"criterion", key.key()}, {"curve", s.curves[c].label},
-          {"pairs", pairs}, {"violations", violations}, {"holds", pairs > 0 && violations == 0}};
+    return o;
+  }
+  if (sooner.fraction == later.fraction) return o;
+  o.pairs = 1;
+  o.against = sooner.fraction < later.fraction;
+  return o;
+}
+
+json order_json(json check, const Order& o) {
+  check["pairs"] = o.pairs;
+  check["violations"] = o.against;
+  check["within_noise"] = o.within_noise;
+  check["holds"] = o.pairs > 0 && o.against == 0;
+  return check;
+}
+
+// Of every pair of a curve's points, the higher CSR liquefies first.
+json csr_order_check(const Study& s, const std::vector<CsrPoint>& points, const Criterion& key, std::size_t c) {
+  Order o;
+  const std::vector<CsrPoint> mine = of_curve(points, int(c));
+  for (const CsrPoint& low : mine)
+    for (const CsrPoint& high : mine)
+      if (low.csr < high.csr) o += order_of(high, low);
+  return order_json(
+      {{"check", "cycles to liquefaction fall as CSR rises"}, {"criterion", key.key()}, {"curve", s.curves[c].label}},
+      o);
 }
 
 // The denser curve (lower mean e0) needs at least as many cycles at each CSR both ran.
-json density_check(const Study& s, const std::vector<json>& results, const Criterion& key, std::size_t d, std::size_t l,
-                   const std::vector<double>& e0) {
-  int pairs = 0, violations = 0;
-  for (const json& a : results)
-    for (const json& b : results) {
-      if (a["curve"].get<std::size_t>() != d || b["curve"].get<std::size_t>() != l || !done(a) || !done(b)) continue;
-      if (std::fabs(csr(a) - csr(b)) > 1e-12) continue;
-      bool ca = false, cb = false;
-      const double na = cycles_to(a, key, ca), nb = cycles_to(b, key, cb);
-      if (ca && cb) continue;
-      ++pairs;
-      violations += (cb && !ca) || (!ca && !cb && na < nb);
-    }
-  return {{"check", "the denser specimen needs more cycles at the same CSR"}, {"criterion", key.key()},
-          {"denser", s.curves[d].label}, {"looser", s.curves[l].label}, {"e0_denser", e0[d]},
-          {"e0_looser", e0[l]}, {"pairs", pairs}, {"violations", violations},
-          {"holds", pairs > 0 && violations == 0}};
+json density_check(const Study& s, const std::vector<CsrPoint>& points, const Criterion& key, std::size_t d,
+                   std::size_t l, const std::vector<double>& e0) {
+  Order o;
+  for (const CsrPoint& dense : of_curve(points, int(d)))
+    for (const CsrPoint& loose : of_curve(points, int(l)))
+      if (std::fabs(dense.csr - loose.csr) <= 1e-12) o += order_of(loose, dense);
+  return order_json({{"check", "the denser specimen needs more cycles at the same CSR"},
+                     {"criterion", key.key()},
+                     {"denser", s.curves[d].label},
+                     {"looser", s.curves[l].label},
+                     {"e0_denser", e0[d]},
+                     {"e0_looser", e0[l]}},
+                    o);
 }
 
 // Per seed, N of a curve's variants at one CSR by one criterion (the completed ones that
@@ -247,9 +277,11 @@ class CyclicStudy : public StudyKind {
         continue;
       }
       os << "  check: " << c["check"].get<std::string>() << " ("
-         << (c.contains("curve") ? c["curve"].get<std::string>() : c["denser"].get<std::string>() + " vs " + c["looser"].get<std::string>())
+         << (c.contains("curve") ? c["curve"].get<std::string>()
+                                 : c["denser"].get<std::string>() + " vs " + c["looser"].get<std::string>())
          << ", " << c["criterion"].get<std::string>() << "): " << (c["holds"].get<bool>() ? "holds" : "does not hold")
-         << ", " << c["violations"].get<int>() << " of " << c["pairs"].get<int>() << " pairs against it\n";
+         << ", " << c["violations"].get<int>() << " of " << c["pairs"].get<int>() << " pairs of points against it, "
+         << c["within_noise"].get<int>() << " within noise\n";
     }
   }
   void describe(const json& r, std::ostream& os) const override {
@@ -298,7 +330,8 @@ json CyclicStudy::checks(const Study& s, const std::vector<json>& results) const
   const char* e0_key = summary_key(&Summary::void_ratio_initial);
   for (const Criterion& key : kCriteria) {
     for (const json& c : same_as_checks(s, results, key)) checks.push_back(c);
-    for (std::size_t c = 0; c < s.curves.size(); ++c) checks.push_back(csr_order_check(s, results, key, c));
+    const std::vector<CsrPoint> points = points_of(results, key);
+    for (std::size_t c = 0; c < s.curves.size(); ++c) checks.push_back(csr_order_check(s, points, key, c));
     if (s.curves.size() < 2) continue;
     std::vector<double> e0(s.curves.size(), 0.0);
     std::vector<int> count(s.curves.size(), 0);
@@ -310,7 +343,7 @@ json CyclicStudy::checks(const Study& s, const std::vector<json>& results) const
     for (std::size_t c = 0; c < e0.size(); ++c) e0[c] = count[c] ? e0[c] / count[c] : NAN;
     for (std::size_t d = 0; d < s.curves.size(); ++d)
       for (std::size_t l = 0; l < s.curves.size(); ++l)
-        if (e0[d] < e0[l]) checks.push_back(density_check(s, results, key, d, l, e0));
+        if (e0[d] < e0[l]) checks.push_back(density_check(s, points, key, d, l, e0));
   }
   return checks;
 }

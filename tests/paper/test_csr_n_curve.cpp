@@ -45,6 +45,67 @@ TEST_CASE("CSR-N over seeds: points, their censoring and the power law fitted to
   CHECK(std::isnan(fit_csr_n({points[0], points[1], c}).b));
 }
 
+// Over seeds the order checks are decided on the points' means: a pair against where a
+// mean exceeds the other's in the wrong direction by more than 2 standard errors of the
+// difference, within noise where it lies within them, whatever single runs do.
+TEST_CASE("cyclic study over seeds: N falls as CSR rises and the denser lasts longer - decided on the means") {
+  const std::string dir = testing::temp_dir("csr", "order");
+  const std::string file = dir + "/s.json";
+  std::ofstream(file) << R"({"name": "o", "kind": "cyclic", "seeds": 3,
+    "base": {"scene": ")"
+                      << POREBOX_SOURCE_DIR << R"(/scenes/cyclic/small.json"},
+    "curves": [{"label": "dense", "vary": {"shear.cyclic.csr": [0.2, 0.3, 0.4]}},
+               {"label": "loose", "with": {"grains.count": 320}, "vary": {"shear.cyclic.csr": [0.2, 0.3, 0.4]}}]})";
+  const Study s = load_study(file);
+  // Dense: means 10, 11, 3 (each sd 2 or 1 over 3 runs): 0.2 -> 0.3 rises by 1 against
+  // 2 x sqrt(4/3 + 4/3) = 3.27, within noise, though seed by seed every run at 0.3
+  // outlasts its seed's at 0.2; 0.4 falls clearly. Loose: 0.3 -> 0.4 rises by 8
+  // (se sqrt(1/3 + 1/3)): against. The loose NaN at 0.2: one run did not liquefy.
+  const double n[2][3][3] = {{{8, 10, 12}, {9, 11, 13}, {2, 3, 4}}, {{2, 3, NAN}, {1, 2, 3}, {9, 10, 11}}};
+  std::vector<json> results;
+  for (int c = 0; c < 2; ++c)
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 3; ++k) {
+        const double x = n[c][i][k];
+        results.push_back({{"curve", c},
+                           {"index", i},
+                           {"seed", k + 1},
+                           {"status", "completed"},
+                           {"cyclic_stress_ratio", 0.2 + 0.1 * i},
+                           {"cycles_completed", 20.0},
+                           {"cycles_to_liquefaction_ru", std::isfinite(x) ? json(x) : json(nullptr)},
+                           {"cycles_to_liquefaction_strain", json(nullptr)},
+                           {"void_ratio_initial", c ? 0.22 : 0.20}});
+      }
+  const json checks = study_kind(StudyKindName::cyclic).checks(s, results);
+  int seen = 0;
+  for (const json& c : checks) {
+    if (c["criterion"] != "cycles_to_liquefaction_ru") continue;
+    INFO(c.dump());
+    ++seen;
+    if (c["check"] == "cycles to liquefaction fall as CSR rises" && c["curve"] == "dense") {
+      CHECK(c["pairs"] == 3);
+      CHECK(c["within_noise"] == 1);
+      CHECK(c["violations"] == 0);
+      CHECK(c["holds"] == true);
+    } else if (c["check"] == "cycles to liquefaction fall as CSR rises") {
+      // 0.2 (2 of 3 liquefied) before 0.3 (all): the higher CSR liquefied more, for it;
+      // 0.2 before 0.4: the same; 0.3 -> 0.4 up by 8 (se 0.82): against.
+      CHECK(c["pairs"] == 3);
+      CHECK(c["violations"] == 1);
+      CHECK(c["holds"] == false);
+    } else {
+      REQUIRE(c["check"] == "the denser specimen needs more cycles at the same CSR");
+      CHECK(c["denser"] == "dense");
+      // 0.2: the dense all liquefied, the loose not: against (fractions); 0.3: 11 against
+      // 2, for it; 0.4: 3 against 10 (se 0.82): against.
+      CHECK(c["pairs"] == 3);
+      CHECK(c["violations"] == 2);
+    }
+  }
+  CHECK(seen == 3);
+}
+
 // `same_as`: a curve that should equal an earlier one (another frequency at a kept
 // drainage number). Curves prepared alike shear one specimen per seed and are compared
 // seed by seed (the mean per-seed difference against sd / sqrt n); a curve prepared
