@@ -292,6 +292,67 @@ class CyclicStudy : public StudyKind {
   }
 };
 
+// Over seeds: per curve and criterion each point's mean N with its standard error as a
+// horizontal bar (every run liquefied), or its median open (more than half did), each
+// run a small mark (open: did not liquefy, at the cycles it ran), and the fitted
+// CSR = a N^-b over the points it was fitted to.
+std::string seeded_plot(const Study& s, const std::vector<json>& results) {
+  std::ostringstream g, plot;
+  g << "set title "
+    << json("porebox study " + s.name + " over " + std::to_string(s.seeds.size()) +
+            " seeds (bars: mean +- se where every run liquefied; large open: the median where more than half did; "
+            "small: single runs, open where not liquefied)")
+           .dump()
+    << "\n";
+  int block = 0;
+  const auto add = [&](const std::string& item) { plot << (plot.tellp() > 0 ? ", \\\n     " : "plot ") << item; };
+  for (std::size_t c = 0; c < s.curves.size(); ++c)
+    for (int k = 0; k < 2; ++k) {
+      const std::vector<CsrPoint> points = of_curve(points_of(results, kCriteria[k]), int(c));
+      std::ostringstream means, medians, runs, open;
+      double lo = INFINITY, hi = 0;
+      for (const CsrPoint& p : points) {
+        if (std::isfinite(p.n.mean)) {
+          means << std::setprecision(8) << p.n.mean << " " << p.csr << " " << (std::isfinite(p.n.se) ? p.n.se : 0.0)
+                << "\n";
+          lo = std::min(lo, p.n.mean), hi = std::max(hi, p.n.mean);
+        } else if (std::isfinite(p.median)) {
+          medians << std::setprecision(8) << p.median << " " << p.csr << "\n";
+        }
+      }
+      for (const json& r : results) {
+        if (r["curve"].get<std::size_t>() != c || !done(r)) continue;
+        bool censored = false;
+        const double n = cycles_to(r, kCriteria[k], censored), x = csr(r);
+        if (n > 0 && std::isfinite(x)) (censored ? open : runs) << std::setprecision(8) << n << " " << x << "\n";
+      }
+      const std::string id = std::to_string(block++);
+      g << "$m" << id << " << EOD\n"
+        << means.str() << "EOD\n$d" << id << " << EOD\n"
+        << medians.str() << "EOD\n$r" << id << " << EOD\n"
+        << runs.str() << "EOD\n$o" << id << " << EOD\n"
+        << open.str() << "EOD\n";
+      const std::string lc = " lc " + std::to_string(c + 1),
+                        title = s.curves[c].label + ", " + criterion_text(s, int(c), k);
+      if (!means.str().empty())
+        add("$m" + id + " using 1:2:3 with xerrorbars pt " + (k ? "9" : "7") + " ps 1.3" + lc + " title " +
+            json(title + ", mean +- se").dump());
+      if (!medians.str().empty())
+        add("$d" + id + " using 1:2 with points pt " + (k ? "8" : "6") + " ps 1.3" + lc + " notitle");
+      if (!runs.str().empty()) add("$r" + id + " using 1:2 with points pt 1 ps 0.6" + lc + " notitle");
+      if (!open.str().empty()) add("$o" + id + " using 1:2 with points pt 6 ps 0.6" + lc + " notitle");
+      const PowerFit f = fit_csr_n(points);
+      if (std::isfinite(f.b)) {
+        std::ostringstream fit;
+        fit << "[" << std::setprecision(8) << lo << ":" << hi << "] " << f.a << " * x**(-" << f.b << ") with lines dt "
+            << k + 2 << lc << " title "
+            << json("CSR = a N^-b, b = " + fixed_digits(f.b, 2) + " +- " + fixed_digits(f.b_se, 2)).dump();
+        add(fit.str());
+      }
+    }
+  return g.str() + plot.str() + "\n";
+}
+
 // The CSR-N figure: CSR against cycles to liquefaction (log), a line per curve and
 // criterion; variants that did not liquefy drawn open at the cycles they ran.
 std::string CyclicStudy::plot(const Study& s, const std::vector<json>& results) const {
@@ -303,6 +364,7 @@ std::string CyclicStudy::plot(const Study& s, const std::vector<json>& results) 
     << "set title " << json("porebox study " + s.name + " (open symbols: not liquefied within the cycles run)").dump() << "\n";
   std::ostringstream plot;
   int block = 0;
+  if (s.seeds.size() > 1) return g.str() + seeded_plot(s, results);
   for (std::size_t c = 0; c < s.curves.size(); ++c)
     for (int k = 0; k < 2; ++k) {
       std::ostringstream liquefied, not_liquefied;

@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <fstream>
+#include <iomanip>
+#include <sstream>
 #include <vector>
 
 #include "paper/csr_n_curve.h"
@@ -104,6 +106,18 @@ TEST_CASE("cyclic study over seeds: N falls as CSR rises and the denser lasts lo
     }
   }
   CHECK(seen == 3);
+  // The figure over seeds: each fully liquefied point's mean and se as an error bar,
+  // each run a mark, and the fitted power law of the dense curve (3 points).
+  const std::string gp = study_kind(StudyKindName::cyclic).plot(s, results);
+  CHECK(gp.find("with xerrorbars") != std::string::npos);
+  CHECK(gp.find("\n10 0.2 1.1547005\n") != std::string::npos);  // mean 10, se 2 / sqrt 3
+  CHECK(gp.find("\n8 0.2\n") != std::string::npos);             // seed 1's run
+  const PowerFit f = fit_csr_n({csr_point(0, 0.2, {{8, false}, {10, false}, {12, false}}),
+                                csr_point(0, 0.3, {{9, false}, {11, false}, {13, false}}),
+                                csr_point(0, 0.4, {{2, false}, {3, false}, {4, false}})});
+  std::ostringstream b;
+  b << std::setprecision(8) << f.b;
+  CHECK(gp.find("x**(-" + b.str() + ")") != std::string::npos);
 }
 
 // `same_as`: a curve that should equal an earlier one (another frequency at a kept
