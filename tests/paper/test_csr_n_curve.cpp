@@ -17,6 +17,24 @@
 
 using namespace porebox;
 
+namespace {
+
+// A made-up variant's result as a cyclic study reads it: N by ru (NaN: did not liquefy
+// within its 20 cycles), none by strain.
+json run_result(int curve, int index, int seed, double csr, double n_ru, double e0) {
+  return {{"curve", curve},
+          {"index", index},
+          {"seed", seed},
+          {"status", "completed"},
+          {"cyclic_stress_ratio", csr},
+          {"cycles_completed", 20.0},
+          {"cycles_to_liquefaction_ru", std::isfinite(n_ru) ? json(n_ru) : json(nullptr)},
+          {"cycles_to_liquefaction_strain", json(nullptr)},
+          {"void_ratio_initial", e0}};
+}
+
+}  // namespace
+
 TEST_CASE("CSR-N over seeds: points, their censoring and the power law fitted to them") {
   // CSR = 0.4 N^-0.25 at N = 2..32, each point two runs at N (1 -+ d): their mean is N.
   const double a = 0.4, b = 0.25, d = 0.1;
@@ -69,15 +87,7 @@ TEST_CASE("cyclic study over seeds: N falls as CSR rises and the denser lasts lo
     for (int i = 0; i < 3; ++i)
       for (int k = 0; k < 3; ++k) {
         const double x = n[c][i][k];
-        results.push_back({{"curve", c},
-                           {"index", i},
-                           {"seed", k + 1},
-                           {"status", "completed"},
-                           {"cyclic_stress_ratio", 0.2 + 0.1 * i},
-                           {"cycles_completed", 20.0},
-                           {"cycles_to_liquefaction_ru", std::isfinite(x) ? json(x) : json(nullptr)},
-                           {"cycles_to_liquefaction_strain", json(nullptr)},
-                           {"void_ratio_initial", c ? 0.22 : 0.20}});
+        results.push_back(run_result(c, i, k + 1, 0.2 + 0.1 * i, x, c ? 0.22 : 0.20));
       }
   const json checks = study_kind(StudyKindName::cyclic).checks(s, results);
   int seen = 0;
@@ -160,15 +170,7 @@ TEST_CASE(
     for (int i = 0; i < 2; ++i)
       for (int k = 0; k < 3; ++k) {
         const double x = n[c][i][k];
-        results.push_back({{"curve", c},
-                           {"index", i},
-                           {"seed", k + 1},
-                           {"status", "completed"},
-                           {"cyclic_stress_ratio", i ? 0.3 : 0.2},
-                           {"cycles_completed", 20.0},
-                           {"cycles_to_liquefaction_ru", std::isfinite(x) ? json(x) : json(nullptr)},
-                           {"cycles_to_liquefaction_strain", json(nullptr)},
-                           {"void_ratio_initial", 0.2}});
+        results.push_back(run_result(c, i, k + 1, i ? 0.3 : 0.2, x, 0.2));
       }
   const json checks = study_kind(StudyKindName::cyclic).checks(s, results);
   int seen = 0;
