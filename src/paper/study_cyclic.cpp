@@ -1,8 +1,9 @@
 // A cyclic scene swept over CSR (and density, a curve each), over seeds when the study
 // has them: each curve shears a specimen per seed, prepared with the curve's `with`
-// (curves prepared alike share it: specimen_curve); each variant's cycles to liquefaction by five criteria; over the seeds each
-// point's N and each curve's fitted CSR = a N^-b (paper/csr_n_curve.h); the CSR-N
-// figure; and the sweep's own checks.
+// (curves prepared alike share it: specimen_curve); each variant's cycles to
+// liquefaction by five criteria; over the seeds each point's N and each curve's fitted
+// CSR = a N^-b (paper/csr_n_curve.h); the CSR-N figure; and the sweep's own checks,
+// decided on the points.
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
@@ -362,9 +363,9 @@ std::string CyclicStudy::plot(const Study& s, const std::vector<json>& results) 
     << "set logscale x\nset grid\nset key top right font ',9'\n"
     << "set xlabel 'cycles to liquefaction N'\nset ylabel 'cyclic stress ratio CSR = q_amplitude / (2 sigma3)'\n"
     << "set title " << json("porebox study " + s.name + " (open symbols: not liquefied within the cycles run)").dump() << "\n";
+  if (s.seeds.size() > 1) return g.str() + seeded_plot(s, results);
   std::ostringstream plot;
   int block = 0;
-  if (s.seeds.size() > 1) return g.str() + seeded_plot(s, results);
   for (std::size_t c = 0; c < s.curves.size(); ++c)
     for (int k = 0; k < 2; ++k) {
       std::ostringstream liquefied, not_liquefied;
