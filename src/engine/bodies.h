@@ -1,7 +1,7 @@
 #pragma once
 // The engine's per-body data, by slot: what each body is, its hot state (the one
-// cache line the contact pass reads, which Box2D's island writes after each step), its
-// inertia, and this step's total force. Walls are bodies too (kinematic, no mass).
+// cache line the contact pass reads, moved each step by porebox, or for the beads by
+// Box2D's island), its inertia, and this step's total force. Walls are bodies too (kinematic, no mass).
 // A body's slot is where it lies in these arrays and in Box2D's creation order; its id
 // is the number the rest of porebox knows it by, handed out in the order bodies are
 // added. The two differ once the grains are laid out along a space-filling curve
@@ -33,7 +33,7 @@ struct Bodies {
   std::vector<int> slot;  // by id: the body's slot
   std::vector<std::uint8_t> alive;  // 0 once removed
   std::vector<Kind> kind;
-  std::vector<HotState> state;      // x, y, vx, vy written by Box2D's island (patch external-state)
+  std::vector<HotState> state;  // x, y, vx, vy: ours moved by ExternalBodies, the beads' written by Box2D's island
   std::vector<double> density, inertia, inv_inertia;  // kg/m^3, kg m^2, 1/(kg m^2) (0: does not turn)
   std::vector<std::uint8_t> fixed_rotation;           // 1: the body does not turn
   std::vector<Vec2> wall_normal;    // unit, towards the disks it holds (walls only)

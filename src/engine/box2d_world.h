@@ -1,7 +1,7 @@
 #pragma once
 // Engine-private: Box2D's side of DemWorld (the world, its bodies and joints, the
-// force each body's island reads). Only the engine's own sources include it, so no
-// Box2D type reaches the rest of porebox.
+// force each body's island reads, the bodies porebox integrates itself). Only the
+// engine's own sources include it, so no Box2D type reaches the rest of porebox.
 #include <cstddef>
 #include <memory>
 #include <vector>
@@ -9,6 +9,7 @@
 #include "base/parallel.h"
 #include "engine/box2d_build.h"
 #include "engine/dem_world.h"
+#include "engine/box2d_external_bodies.h"
 
 namespace porebox {
 
@@ -23,11 +24,13 @@ struct ThreadsForBox2D : b2ParallelFor {
 };
 
 struct DemWorld::Box2D {
-  ThreadsForBox2D threads;  // before world: it outlives the world's use of it
-  std::unique_ptr<b2World> world;
+  explicit Box2D(const Bodies& bodies) : external(body, bodies) {}
+  ThreadsForBox2D threads;      // before world: it outlives the world's use of it
   std::vector<b2Body*> body;    // by slot; nullptr once removed
   std::vector<b2Vec2> force;    // by slot: applied force of this step, N, read by Box2D's island
   std::vector<b2Joint*> links;  // by link index
+  ExternalBodies external;      // the bodies porebox integrates (patch external-integration); before world too
+  std::unique_ptr<b2World> world;
 
   static int slot_of(b2Fixture* f) { return int(f->GetUserData().pointer) - 1; }
   // The record's bodies' slots, cached in the contact (patch proximity-contacts) on its

@@ -13,14 +13,16 @@
 #include "engine/box2d_world.h"
 #include "engine/fixed_point.h"
 #include "engine/hilbert_curve.h"
+#include "engine/jointless_bodies.h"
 
 namespace porebox {
 
 namespace {
 BodyOrder process_body_order = BodyOrder::along_curve;
+JointlessBodies process_jointless_bodies = JointlessBodies::engine;
 
 // Box2D's world as porebox uses it.
-std::unique_ptr<b2World> make_box2d_world(b2ParallelFor* threads) {
+std::unique_ptr<b2World> make_box2d_world(b2ParallelFor* threads, b2ExternalBodies* external) {
   auto world = std::make_unique<b2World>(b2Vec2(0, 0));
   world->SetAllowSleeping(false);
   world->SetContinuousPhysics(false);  // no time-of-impact sub-steps: contacts are soft
@@ -28,12 +30,15 @@ std::unique_ptr<b2World> make_box2d_world(b2ParallelFor* threads) {
   // proximity-contacts: no manifold, no rigid response) and our spring law evaluates each of them.
   world->SetContactEvaluation(false);
   world->SetParallelFor(threads);
+  world->SetExternalBodies(external);
   return world;
 }
 }  // namespace
 
 void set_body_order(BodyOrder order) { process_body_order = order; }
 BodyOrder body_order() { return process_body_order; }
+void set_jointless_bodies(JointlessBodies who) { process_jointless_bodies = who; }
+JointlessBodies jointless_bodies() { return process_jointless_bodies; }
 
 double critical_time_step(double m_min, double kn_max, double ks_max) {
   double dt = 2.0 * std::sqrt(m_min / kn_max);
@@ -41,9 +46,8 @@ double critical_time_step(double m_min, double kn_max, double ks_max) {
   return dt;
 }
 
-DemWorld::DemWorld(double gx, double gy)
-    : b2_(std::make_unique<Box2D>()), gx_(gx), gy_(gy) {
-  b2_->world = make_box2d_world(&b2_->threads);
+DemWorld::DemWorld(double gx, double gy) : b2_(std::make_unique<Box2D>(bodies_)), gx_(gx), gy_(gy) {
+  b2_->world = make_box2d_world(&b2_->threads, &b2_->external);
 }
 
 DemWorld::~DemWorld() = default;
@@ -87,6 +91,7 @@ int DemWorld::append_body(Kind kind, double x, double y, double radius, double d
   b.wall_half.push_back(half_length);
   kernel_.add_body();
   b2_->body.push_back(nullptr);
+  b2_->external.add_body();
   create_box2d_body(n);
   if (b.state.data() != state_was || b2_->force.data() != force_was) {
     for (int i = 0; i < n; ++i)
@@ -97,7 +102,7 @@ int DemWorld::append_body(Kind kind, double x, double y, double radius, double d
 
 // A disk: dynamic, no rotation (DemWorld integrates it, see the header), its mass set
 // as given (a circle's own mass unless set_mass changed it). A wall: kinematic, a
-// two-sided edge along its tangent.
+// two-sided edge along its tangent. Either has no joints yet, so porebox integrates it.
 void DemWorld::create_box2d_body(int slot) {
   const HotState& st = bodies_.state[slot];
   b2BodyDef def;
@@ -135,6 +140,7 @@ void DemWorld::create_box2d_body(int slot) {
   body->SetLinearVelocity(b2Vec2(st.vx, st.vy));
   b2_->body[slot] = body;
   point_box2d_at_state(slot);
+  b2_->external.set_external(std::size_t(slot), process_jointless_bodies == JointlessBodies::engine);
 }
 
 void DemWorld::remove_body(int id) {
@@ -142,9 +148,17 @@ void DemWorld::remove_body(int id) {
   if (!bodies_.alive[s]) return;
   flush_histories();  // before its contacts go: pairs_ points into them
   pairs_live_ = false;
+  b2_->external.set_external(std::size_t(s), false);
   b2_->world->DestroyBody(b2_->body[s]);  // destroys its contacts and joints too
   b2_->body[s] = nullptr;
   bodies_.alive[s] = 0;
+  // A body its joints were the last of goes to porebox, as the island would have
+  // integrated it among the bodies without joints.
+  for (std::size_t k = 0; k < link_a_.size(); ++k) {
+    for (int other : {link_a_[k] == s ? link_b_[k] : -1, link_b_[k] == s ? link_a_[k] : -1})
+      if (other >= 0 && bodies_.alive[std::size_t(other)] && b2_->body[std::size_t(other)]->GetJointList() == nullptr)
+        b2_->external.set_external(std::size_t(other), process_jointless_bodies == JointlessBodies::engine);
+  }
 }
 
 // The grains' slots, in order, are given to the grains in the order of their cells
@@ -197,7 +211,8 @@ void DemWorld::renumber_along_curve() {
   permute(b.tq);
   permute(b2_->force);
   for (int s = 0; s < n; ++s) b.slot[std::size_t(b.id[std::size_t(s)])] = s;
-  b2_->world = make_box2d_world(&b2_->threads);
+  b2_->world = make_box2d_world(&b2_->threads, &b2_->external);
+  b2_->external.reset(std::size_t(n));
   for (int s = 0; s < n; ++s) {
     create_box2d_body(s);
     kernel_.set_velocity(s, b.state[std::size_t(s)]);
@@ -207,6 +222,8 @@ void DemWorld::renumber_along_curve() {
 int DemWorld::link(int a, int b, double length) {
   a = slot(a);
   b = slot(b);
+  b2_->external.set_external(std::size_t(a), false);  // a joint's bodies are the island's
+  b2_->external.set_external(std::size_t(b), false);
   b2DistanceJointDef def;
   def.Initialize(b2_->body[a], b2_->body[b], b2_->body[a]->GetPosition(), b2_->body[b]->GetPosition());
   def.length = length;
@@ -232,6 +249,7 @@ void DemWorld::set_radius_keep_mass(int id, double radius) {
   // (patch proximity-island: told to, rather than skipping the sync while the body stays put).
   static_cast<b2CircleShape*>(b2_->body[id]->GetFixtureList()->GetShape())->m_radius = radius;
   b2_->body[id]->ResetProxyBox();
+  b2_->external.reread_box(std::size_t(id));
   bodies_.state[id].radius = radius;
 }
 
@@ -241,6 +259,7 @@ void DemWorld::set_mass(int id, double mass, double inertia) {
   md.mass = mass;
   md.center.SetZero();
   md.I = 0;  // Box2D does not turn disks (fixed rotation); the inertia is ours
+  b2_->external.bring_up_to_date(std::size_t(id));  // SetMassData reads the body's transform
   b2_->body[id]->SetMassData(&md);
   bodies_.state[id].mass = mass;
   bodies_.inertia[id] = inertia;
@@ -271,6 +290,7 @@ void DemWorld::set_velocity(int id, double vx, double vy, double w) {
 void DemWorld::set_position(int id, double x, double y, double angle) {
   id = slot(id);
   b2_->body[id]->SetTransform(b2Vec2(x, y), 0.0);  // Box2D's angle stays 0 (ours is in state_)
+  b2_->external.reread_box(std::size_t(id));       // SetTransform dropped it
   bodies_.state[id].x = x;
   bodies_.state[id].y = y;
   bodies_.state[id].angle = angle;
@@ -354,15 +374,29 @@ void DemWorld::begin_step() {
 void DemWorld::integrate(double dt) {
   ++steps_;
   integrator_.gather_link_reactions(bodies_, link_a_, link_b_, link_force_);
-  std::vector<b2Vec2>& force = b2_->force;
-  integrator_.damp_and_rotate(bodies_, kernel_, dt, [&force](int i, double fx, double fy) {
-    force[i] = b2Vec2(fx, fy);  // Box2D's island reads it (patch external-state)
+  Box2D& w = *b2_;
+  // Ours are translated as they are damped, and their fixed-point velocity for the next
+  // contact pass taken there; the island's, after the step.
+  integrator_.damp_and_rotate(bodies_, kernel_, dt, [&w, this, dt](int i, double fx, double fy) {
+    if (w.external.external(std::size_t(i))) {
+      w.external.translate(std::size_t(i), bodies_.state[std::size_t(i)], fx, fy, dt);
+      kernel_.set_velocity(i, bodies_.state[std::size_t(i)]);
+    } else {
+      w.force[std::size_t(i)] = b2Vec2(fx, fy);  // Box2D's island reads it (patch external-state)
+    }
   });
+  for (std::size_t i = 0; i < bodies_.kind.size(); ++i)
+    if (bodies_.kind[i] == Kind::wall && bodies_.alive[i] && w.external.external(i)) {
+      w.external.translate_kinematic(i, bodies_.state[i], dt);
+      kernel_.set_velocity(int(i), bodies_.state[i]);
+    }
   // Box2D's contacts are proximity records, so iterations only serve the membrane's joints.
-  b2_->world->Step(dt, link_velocity_iterations_, link_position_iterations_);  // writes bodies_.state (patch external-state)
+  // The island writes its bodies' state into bodies_.state (patch external-state); the
+  // step moves the broad-phase proxies of ours that left their boxes (external-integration).
+  w.world->Step(dt, link_velocity_iterations_, link_position_iterations_);
   parallel_chunks(std::size_t(size()), kBodiesPerChunk, [this](int, std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i)
-      if (bodies_.alive[i]) kernel_.set_velocity(int(i), bodies_.state[i]);
+      if (bodies_.alive[i] && !b2_->external.external(i)) kernel_.set_velocity(int(i), bodies_.state[i]);
   });
   if (!b2_->links.empty()) {
     link_force_.resize(b2_->links.size());

@@ -1,19 +1,21 @@
 #pragma once
 // The granular engine on Box2D: disks (grains, membrane beads) and walls as Box2D
 // bodies, Box2D's broad phase finding the pairs, its rigid contact response off, our
-// spring law applied as forces, Box2D integrating them (and solving the membrane's
-// distance joints).
+// spring law applied as forces. porebox integrates the bodies without joints (grains,
+// walls); Box2D's island integrates the membrane's beads and solves their distance
+// joints.
 //
 // One time step reads like its phases (sim/step.h runs them):
 //   begin_step()               clear force accumulators, add gravity
 //   find_pairs()               Box2D's broad phase
 //   compute_contact_forces()   spring law on the current positions (all pairs)
 //   add_force(...)             external loads: membrane pressure, fluid, servo
-//   integrate()                local damping on each body's total force, b2World::Step
+//   integrate()                local damping on each body's total force, the bodies
+//                              without joints moved, b2World::Step (the beads, links)
 // DemWorld is the Box2D adapter and composes three parts of its own: Bodies (the
 // per-body arrays, engine/bodies.h), ContactKernel (the spring law and the fixed-point
 // sums, engine/contact_kernel.h) and Integrator (damping and rotation,
-// engine/integrator.h). Box2D itself stays behind this header (engine/box2d_world.h,
+// engine/integrator.h), and ExternalBodies on Box2D's side (engine/box2d_external_bodies.h). Box2D itself stays behind this header (engine/box2d_world.h,
 // included by the engine's sources only). Its sources: dem_world.cpp (building, state,
 // the step's ends), contact_pass.cpp (the walk over Box2D's proximity records).
 #include <cstddef>

@@ -1,8 +1,9 @@
 #pragma once
-// Local damping on each body's total force and the disks' rotation, before Box2D
-// integrates translation and solves the membrane's links. A disk's rotation, which no
-// Box2D shape sees (circles centred on their bodies), is integrated here with Box2D's
-// own scheme, so Box2D does not evaluate sin and cos of every body's angle twice a step.
+// Local damping on each body's total force and the disks' rotation, before the
+// translation (engine/box2d_external_bodies.h; Box2D's island for the jointed beads,
+// whose links it solves). A disk's rotation, which no Box2D shape sees (circles centred
+// on their bodies), is integrated here with Box2D's own scheme, so Box2D does not
+// evaluate sin and cos of every body's angle twice a step.
 // A bead's total force includes its links' tension, which Box2D solves inside its step;
 // damping sees it through the links' reactions of the previous step.
 #include <cmath>

@@ -33,7 +33,9 @@ inline bool same_record(const ContactRecord& x, const ContactRecord& y) {
          x.sliding == y.sliding;
 }
 
-inline Snapshot run_busy_world(int thread_count, BodyOrder order, int steps) {
+// remove_bead_at: before that step the chain's second bead is removed, so that the first
+// loses its one joint (-1: none removed).
+inline Snapshot run_busy_world(int thread_count, BodyOrder order, int steps, int remove_bead_at = -1) {
   set_threads(thread_count);
   const BodyOrder order_was = body_order();
   set_body_order(order);
@@ -67,6 +69,10 @@ inline Snapshot run_busy_world(int thread_count, BodyOrder order, int steps) {
   for (int k = 0; k + 1 < 60; ++k) w.link(beads[std::size_t(k)], beads[std::size_t(k) + 1], 2.0e-3);
   w.refresh_pairs();
   for (int s = 0; s < steps; ++s) {
+    if (s == remove_bead_at) {
+      w.remove_body(beads[1]);
+      beads.erase(beads.begin() + 1);
+    }
     w.set_recording(s + 1 == steps);
     w.begin_step();
     w.find_pairs();
@@ -76,6 +82,7 @@ inline Snapshot run_busy_world(int thread_count, BodyOrder order, int steps) {
   }
   Snapshot out;
   for (int id = 0; id < w.size(); ++id) {
+    if (!w.alive(id)) continue;
     const Vec2 p = w.position(id), v = w.velocity(id);
     for (double x : {p.x, p.y, v.x, v.y, w.spin(id), w.angle(id), w.force_x(id), w.force_y(id), w.torque(id)})
       out.add(x);
