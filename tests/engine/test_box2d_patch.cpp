@@ -179,7 +179,7 @@ struct Ring {
 };
 }  // namespace
 
-TEST_CASE("patch 12: leaving slack links out of the velocity iterations changes no bit") {
+TEST_CASE("patch 12: leaving slack links out of the velocity iterations and solving the rest as rows changes no bit") {
   Ring left_out(false), stock(true);
   for (int s = 0; s < 500; ++s) {
     for (Ring* r : {&left_out, &stock}) {
