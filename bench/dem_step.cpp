@@ -33,7 +33,7 @@
 
 #include "base/parallel.h"
 #include "base/random.h"
-#include "engine/body_order.h"
+#include "engine/cost_settings.h"
 #include "sim/time_step.h"
 #include "sim/fluid_coupling.h"
 #include "sim/membrane_load.h"

@@ -9,11 +9,10 @@
 #include <stdexcept>
 
 #include "base/parallel.h"
-#include "engine/body_order.h"
+#include "engine/cost_settings.h"
 #include "engine/box2d_world.h"
 #include "engine/fixed_point.h"
 #include "engine/hilbert_curve.h"
-#include "engine/jointless_bodies.h"
 
 namespace porebox {
 

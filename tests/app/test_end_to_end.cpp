@@ -13,7 +13,7 @@
 #include <set>
 #include <sstream>
 
-#include "engine/body_order.h"
+#include "engine/cost_settings.h"
 #include "specimen/servo.h"
 #include "support/temp_files.h"
 #include "app/cli.h"
@@ -221,7 +221,7 @@ TEST_CASE("determinism inside one process: a second run of the same scene gives 
 }
 
 // The whole run (generation, consolidation, the coupled shear) on grains laid out as
-// they were made and along the curve: every output the same (engine/body_order.h).
+// they were made and along the curve: every output the same (engine/cost_settings.h).
 TEST_CASE("body order: a fresh run with the grains along the curve gives the as-built run's outputs byte for byte (preparation - series - summary - frames - VTK files)" *
           doctest::test_suite("slow")) {
   auto run = [](BodyOrder order, const std::string& tag) {

@@ -5,7 +5,7 @@
 // through a bead whose last joint goes when its neighbour is removed.
 #include <doctest/doctest.h>
 
-#include "engine/jointless_bodies.h"
+#include "engine/cost_settings.h"
 #include "support/busy_world.h"
 
 using namespace porebox;

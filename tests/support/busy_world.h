@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "base/parallel.h"
-#include "engine/body_order.h"
+#include "engine/cost_settings.h"
 #include "engine/dem_world.h"
 
 namespace porebox::testing {
