@@ -301,10 +301,10 @@ std::string seeded_plot(const Study& s, const std::vector<json>& results) {
   std::ostringstream g, plot;
   g << "set title "
     << json("porebox study " + s.name + " over " + std::to_string(s.seeds.size()) +
-            " seeds (bars: mean +- se where every run liquefied; large open: the median where more than half did; "
-            "small: single runs, open where not liquefied)")
+            " seeds\nbars: mean +- se where every run liquefied; large open: the median where more than half did; "
+            "small: single runs, open where not liquefied")
            .dump()
-    << "\n";
+    << " font ',9'\n";
   int block = 0;
   const auto add = [&](const std::string& item) { plot << (plot.tellp() > 0 ? ", \\\n     " : "plot ") << item; };
   for (std::size_t c = 0; c < s.curves.size(); ++c)
