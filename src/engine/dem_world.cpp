@@ -19,6 +19,7 @@ namespace porebox {
 namespace {
 BodyOrder process_body_order = BodyOrder::along_curve;
 JointlessBodies process_jointless_bodies = JointlessBodies::engine;
+bool porebox_integrates_jointless() { return process_jointless_bodies == JointlessBodies::engine; }
 
 // Box2D's world as porebox uses it.
 std::unique_ptr<b2World> make_box2d_world(b2ParallelFor* threads, b2ExternalBodies* external) {
@@ -101,7 +102,8 @@ int DemWorld::append_body(Kind kind, double x, double y, double radius, double d
 
 // A disk: dynamic, no rotation (DemWorld integrates it, see the header), its mass set
 // as given (a circle's own mass unless set_mass changed it). A wall: kinematic, a
-// two-sided edge along its tangent. Either has no joints yet, so porebox integrates it.
+// two-sided edge along its tangent. Either has no joints yet: porebox integrates it
+// (unless the process asks Box2D's island to, engine/cost_settings.h).
 void DemWorld::create_box2d_body(int slot) {
   const HotState& st = bodies_.state[slot];
   b2BodyDef def;
@@ -139,7 +141,7 @@ void DemWorld::create_box2d_body(int slot) {
   body->SetLinearVelocity(b2Vec2(st.vx, st.vy));
   b2_->body[slot] = body;
   point_box2d_at_state(slot);
-  b2_->external.set_external(std::size_t(slot), process_jointless_bodies == JointlessBodies::engine);
+  b2_->external.set_external(std::size_t(slot), porebox_integrates_jointless());
 }
 
 void DemWorld::remove_body(int id) {
@@ -156,7 +158,7 @@ void DemWorld::remove_body(int id) {
   for (std::size_t k = 0; k < link_a_.size(); ++k) {
     for (int other : {link_a_[k] == s ? link_b_[k] : -1, link_b_[k] == s ? link_a_[k] : -1})
       if (other >= 0 && bodies_.alive[std::size_t(other)] && b2_->body[std::size_t(other)]->GetJointList() == nullptr)
-        b2_->external.set_external(std::size_t(other), process_jointless_bodies == JointlessBodies::engine);
+        b2_->external.set_external(std::size_t(other), porebox_integrates_jointless());
   }
 }
 

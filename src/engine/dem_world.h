@@ -221,8 +221,9 @@ class DemWorld {
   void evaluate_pairs(std::size_t begin, std::size_t end, double dt, int lane);  // a share of pairs_, in a lane
   void rebuild_pairs();      // pairs_ from Box2D's list
   void append_new_pairs();   // the contacts Box2D created since (the head of its list)
-  // Box2D reads each body's force from Box2D::force and writes its solved position and
-  // velocity into bodies_.state (patch external-state); both arrays move when they grow.
+  // Box2D's island reads the force of each body it integrates from Box2D::force and writes
+  // its solved position and velocity into bodies_.state (patch external-state); both
+  // arrays move when they grow.
   void point_box2d_at_state(int id);
 
   std::unique_ptr<Box2D> b2_;
