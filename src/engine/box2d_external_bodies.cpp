@@ -8,6 +8,7 @@ void ExternalBodies::set_external(std::size_t slot, bool on) {
   if (!on) bring_up_to_date(slot);
   b->SetExternallyIntegrated(on);
   external_[slot] = on;
+  lists_.valid = false;
   moved_[slot] = 0;
   reread_box(slot);
 }
@@ -21,6 +22,20 @@ void ExternalBodies::bring_up_to_date(std::size_t slot) {
 void ExternalBodies::reread_box(std::size_t slot) {
   Box& b = box_[slot];
   b.valid = body_[slot]->GetProxyBox(&b.lower, &b.upper);
+}
+
+const ExternalBodies::Lists& ExternalBodies::lists() {
+  if (!lists_.valid) {
+    lists_.island.clear();
+    lists_.walls.clear();
+    for (std::size_t s = 0; s < external_.size(); ++s) {
+      if (body_[s] == nullptr) continue;  // removed
+      if (!external_[s]) lists_.island.push_back(s);
+      else if (bodies_.kind[s] == Kind::wall) lists_.walls.push_back(s);
+    }
+    lists_.valid = true;
+  }
+  return lists_;
 }
 
 void ExternalBodies::MoveProxies() {

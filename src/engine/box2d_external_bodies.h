@@ -20,20 +20,18 @@ class ExternalBodies : public b2ExternalBodies {
  public:
   ExternalBodies(const std::vector<b2Body*>& body, const Bodies& bodies) : body_(body), bodies_(bodies) {}
 
-  void add_body() {
-    external_.push_back(0);
-    moved_.push_back(0);
-    from_.push_back(b2Vec2(0, 0));
-    box_.push_back(Box());
-  }
+  void add_body() { resize(external_.size() + 1); }
   // n bodies, none handed over yet (a world made again).
   void reset(std::size_t n) {
-    external_.assign(n, 0);
-    moved_.assign(n, 0);
-    from_.assign(n, b2Vec2(0, 0));
-    box_.assign(n, Box());
+    resize(0);
+    resize(n);
   }
   bool external(std::size_t slot) const { return external_[slot] != 0; }
+  // The slots the step treats apart, kept while no body changes hands: the bodies Box2D's
+  // island integrates, and our walls (moved without damping).
+  const std::vector<std::size_t>& island_slots() { return lists().island; }
+  const std::vector<std::size_t>& wall_slots() { return lists().walls; }
+  void body_removed() { lists_.valid = false; }  // after its b2Body is gone
   // Hands the body in `slot` to porebox (on) or back to the island (off: its record is
   // brought up to date first). Only a body without joints is handed over.
   void set_external(std::size_t slot, bool on);
@@ -67,6 +65,18 @@ class ExternalBodies : public b2ExternalBodies {
   void MoveProxies() override;
 
  private:
+  struct Lists {
+    std::vector<std::size_t> island, walls;
+    bool valid = false;
+  };
+  void resize(std::size_t n) {
+    external_.resize(n, 0);
+    moved_.resize(n, 0);
+    from_.resize(n, b2Vec2(0, 0));
+    box_.resize(n, Box());
+    lists_.valid = false;
+  }
+  const Lists& lists();
   struct Box {
     b2Vec2 lower, upper;     // the origins for which a sync would change nothing, m
     std::uint8_t valid = 0;  // 0: none kept (the next move syncs)
@@ -93,6 +103,7 @@ class ExternalBodies : public b2ExternalBodies {
   std::vector<std::uint8_t> moved_;     // by slot: left its kept box in this step
   std::vector<b2Vec2> from_;            // by slot: where a moved body was before this step, m
   std::vector<Box> box_;                // by slot: Box2D's kept proxy box, as last read
+  Lists lists_;
 };
 
 }  // namespace porebox

@@ -152,6 +152,7 @@ void DemWorld::remove_body(int id) {
   b2_->external.set_external(std::size_t(s), false);
   b2_->world->DestroyBody(b2_->body[s]);  // destroys its contacts and joints too
   b2_->body[s] = nullptr;
+  b2_->external.body_removed();
   bodies_.alive[s] = 0;
   // A body its joints were the last of goes to porebox, as the island would have
   // integrated it among the bodies without joints.
@@ -386,18 +387,17 @@ void DemWorld::integrate(double dt) {
       w.force[std::size_t(i)] = b2Vec2(fx, fy);  // Box2D's island reads it (patch external-state)
     }
   });
-  for (std::size_t i = 0; i < bodies_.kind.size(); ++i)
-    if (bodies_.kind[i] == Kind::wall && bodies_.alive[i] && w.external.external(i)) {
-      w.external.translate_kinematic(i, bodies_.state[i], dt);
-      kernel_.set_velocity(int(i), bodies_.state[i]);
-    }
+  for (std::size_t i : w.external.wall_slots()) {
+    w.external.translate_kinematic(i, bodies_.state[i], dt);
+    kernel_.set_velocity(int(i), bodies_.state[i]);
+  }
   // Box2D's contacts are proximity records, so iterations only serve the membrane's joints.
   // The island writes its bodies' state into bodies_.state (patch external-state); the
   // step moves the broad-phase proxies of ours that left their boxes (external-integration).
   w.world->Step(dt, link_velocity_iterations_, link_position_iterations_);
-  parallel_chunks(std::size_t(size()), kBodiesPerChunk, [this](int, std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i)
-      if (bodies_.alive[i] && !b2_->external.external(i)) kernel_.set_velocity(int(i), bodies_.state[i]);
+  const std::vector<std::size_t>& island = w.external.island_slots();
+  parallel_chunks(island.size(), kBodiesPerChunk, [&](int, std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) kernel_.set_velocity(int(island[k]), bodies_.state[island[k]]);
   });
   if (!b2_->links.empty()) {
     link_force_.resize(b2_->links.size());
