@@ -33,7 +33,12 @@ inline double grain_fluid_time_step(double density, double B, double dx, double 
 // 1/2, cv = k B / gamma_w): they then no longer hold the pressure as a spring, the
 // grains feel only the last step's increment, a force on their last displacement. For
 // m x'' = -k (x_n - x_(n-1)) the explicit step is stable for dt^2 k / m <= 2, against
-// 4 for the spring: both fluid bounds shrink by sqrt(2).
+// 4 for the spring: both fluid bounds shrink by sqrt(2). That holds for the increment
+// added after the flow (eq 15). Taken as the flow solve's source (fluid.increment =
+// in_solve), a cell's response to its last displacement is du / (1 + theta lambda),
+// lambda = dt B T / V its drainage in a step, and for one bead on one cell the step's
+// amplification stays within 1 up to the undrained spring's limit at every lambda
+// (docs/stability.md): the bounds stay the spring's.
 // k: permeability, m/s; unit_weight gamma_w, N/m^3.
 inline bool drains_within_step(double k, double B, double unit_weight, double dt, double dx, double dy) {
   const double cv = k * B / unit_weight;

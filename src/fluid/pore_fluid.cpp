@@ -95,10 +95,18 @@ void PoreFluid::step(const std::vector<Point>& bead_centres, double bead_radius,
     n1_[c] = n2_[c];
   }
   first_ = false;
-  flow_ = solver_.solve(cells_, u_, dt, params_.alpha, params_.solver, params_.iterations, u_star_);
+  // The increment after the flow (eq 15), or as the theta scheme's source: a cell that
+  // drains within a step then passes on what its drainage leaves of du, not du itself,
+  // and the grains' and beads' bound is the undrained spring's (docs/stability.md).
+  const bool in_solve = params_.increment == PressureIncrement::in_solve;
+  flow_ = solver_.solve(cells_, u_, dt, params_.alpha, params_.solver, params_.iterations, u_star_,
+                        in_solve ? &du_ : nullptr);
   ubar_.resize(n);
   for (int c = 0; c < n; ++c) ubar_[c] = (1.0 - params_.alpha) * u_[c] + params_.alpha * u_star_[c];  // eq (14)
-  for (int c = 0; c < n; ++c) u_[c] = u_star_[c] + du_[c];  // eq (15)
+  if (in_solve)
+    u_ = u_star_;
+  else
+    for (int c = 0; c < n; ++c) u_[c] = u_star_[c] + du_[c];  // eq (15)
   for (int c = 0; c < n; ++c)
     if (!std::isfinite(u_[c]))
       throw SolverDiverged("pore pressure not finite in cell " + std::to_string(c) + " (row " + std::to_string(c / grid_.nx()) +

@@ -4,7 +4,8 @@
 //   mechanics   eqs (3)-(6): eps_v = (n1 - n2) / (1 - n2), 1/B = n_av/Bw + (1 - n_av)/Bp,
 //               du = eps_v B; eq (13): k = k0 (e / e0)^2 per cell
 //   flow        eqs (7)-(14): u* from the implicit theta scheme (pressure_solver.h)
-//   total       eq (15): u(t + dt) = u* + du
+//   total       eq (15): u(t + dt) = u* + du; or, fluid.increment = in_solve, du the
+//               flow solve's source and u(t + dt) = u*
 //   forces      buoyancy and drag on the grains (coupling_forces.h); the membrane beads
 //               read the pressure of their cell (pressure_at) to push outwards.
 // Built only when the scene declares `fluid`.

@@ -147,18 +147,26 @@ double PressureSolver::inflow(const FlowCells& c, const std::vector<double>& p) 
   return boundary;
 }
 
-int PressureSolver::solve_cg(const FlowCells& c, const std::vector<double>& u, double dt, double alpha,
-                             std::vector<double>& u_star) {
+void PressureSolver::right_side(const FlowCells& c, const std::vector<double>& u, const std::vector<double>* source,
+                                double dt, double alpha) {
   const int n = c.nx * c.ny;
-  const std::vector<double>& flux = flux_;
-  assemble_values(c, dt, alpha);
   inflow(c, u);
   rhs_.resize(n);
-  for (int i = 0; i < n; ++i) rhs_[i] = c.volume[i] / (c.modulus[i] * dt) * u[i] + (1.0 - alpha) * flux[i];
+  for (int i = 0; i < n; ++i) {
+    const double start = source ? u[i] + (*source)[i] : u[i];
+    rhs_[i] = c.volume[i] / (c.modulus[i] * dt) * start + (1.0 - alpha) * flux_[i];
+  }
+}
+
+int PressureSolver::solve_cg(const FlowCells& c, const std::vector<double>& u, const std::vector<double>* source,
+                             double dt, double alpha, std::vector<double>& u_star) {
+  const int n = c.nx * c.ny;
+  assemble_values(c, dt, alpha);
+  right_side(c, u, source, dt, alpha);
   cg_.setTolerance(1e-10);
   cg_.compute(matrix_);
   Eigen::VectorXd guess(n);
-  for (int i = 0; i < n; ++i) guess[i] = u[i];
+  for (int i = 0; i < n; ++i) guess[i] = u_star[i];  // u (+ du)
   x_ = cg_.solveWithGuess(rhs_, guess);
   if (cg_.info() != Eigen::Success)
     throw SolverDiverged("pore pressure: conjugate gradients did not converge in " + std::to_string(cg_.iterations()) +
@@ -167,10 +175,9 @@ int PressureSolver::solve_cg(const FlowCells& c, const std::vector<double>& u, d
   return int(cg_.iterations());
 }
 
-void PressureSolver::solve_direct(const FlowCells& c, const std::vector<double>& u, double dt, double alpha,
-                                  std::vector<double>& u_star) {
+void PressureSolver::solve_direct(const FlowCells& c, const std::vector<double>& u, const std::vector<double>* source,
+                                  double dt, double alpha, std::vector<double>& u_star) {
   const int n = c.nx * c.ny;
-  const std::vector<double>& flux = flux_;
   assemble_values(c, dt, alpha);
   const double* v = matrix_.valuePtr();
   const std::size_t nnz = std::size_t(matrix_.nonZeros());
@@ -178,9 +185,7 @@ void PressureSolver::solve_direct(const FlowCells& c, const std::vector<double>&
     if (pending_factors_.size() == nnz) factorise(pending_factors_.data());
     pending_factors_.clear();
   }
-  inflow(c, u);
-  rhs_.resize(n);
-  for (int i = 0; i < n; ++i) rhs_[i] = c.volume[i] / (c.modulus[i] * dt) * u[i] + (1.0 - alpha) * flux[i];
+  right_side(c, u, source, dt, alpha);
   ++direct_solves_;
   bool solved = false;
   if (factored_values_.size() == nnz) {
@@ -210,30 +215,33 @@ void PressureSolver::solve_direct(const FlowCells& c, const std::vector<double>&
 }
 
 FlowResult PressureSolver::solve(const FlowCells& c, const std::vector<double>& u, double dt, double alpha,
-                                 SolverMethod method, int iterations, std::vector<double>& u_star) {
+                                 SolverMethod method, int iterations, std::vector<double>& u_star,
+                                 const std::vector<double>* source) {
   const int n = c.nx * c.ny;
   FlowResult result;
-  u_star.assign(u.begin(), u.end());
+  auto start = [&](int i) { return source ? u[i] + (*source)[i] : u[i]; };
+  u_star.resize(n);
+  for (int i = 0; i < n; ++i) u_star[i] = start(i);
   flux_.resize(n);
   std::vector<double>& ubar = ubar_;
   ubar.resize(n);
   if (method == SolverMethod::cg) {
-    result.iterations = solve_cg(c, u, dt, alpha, u_star);
+    result.iterations = solve_cg(c, u, source, dt, alpha, u_star);
   } else if (method == SolverMethod::direct) {
-    solve_direct(c, u, dt, alpha, u_star);
+    solve_direct(c, u, source, dt, alpha, u_star);
     result.iterations = 1;
   } else {
-    // Paper: iterate (7)-(14) `iterations` times from u* = u.
+    // Paper: iterate (7)-(14) `iterations` times from u* = u (+ du).
     for (int m = 0; m < iterations; ++m) {
       for (int i = 0; i < n; ++i) ubar[i] = (1.0 - alpha) * u[i] + alpha * u_star[i];
       inflow(c, ubar);
-      for (int i = 0; i < n; ++i) u_star[i] = u[i] + c.modulus[i] * dt / c.volume[i] * flux_[i];
+      for (int i = 0; i < n; ++i) u_star[i] = start(i) + c.modulus[i] * dt / c.volume[i] * flux_[i];
     }
     result.iterations = iterations;
   }
   for (int i = 0; i < n; ++i) {
     ubar[i] = (1.0 - alpha) * u[i] + alpha * u_star[i];
-    result.storage += c.volume[i] * (u_star[i] - u[i]) / c.modulus[i];
+    result.storage += c.volume[i] * (u_star[i] - start(i)) / c.modulus[i];
   }
   result.boundary_inflow = dt * inflow(c, ubar);
   return result;

@@ -10,7 +10,9 @@
 // T_bi the conductance to a drained side at u_b = 0 (half a cell away). That is the
 // symmetric positive definite system
 //   [D + alpha (L + T_b)] u* = D u - (1 - alpha) (L + T_b) u,   D = diag(V / (B dt)),
-// L the graph Laplacian of the T_ij. "direct": Eigen's sparse Cholesky (LDLT), whose
+// L the graph Laplacian of the T_ij. With a source du (the step's increment of eq 6
+// taken into the solve, fluid.increment = in_solve), the storage term is
+// (V_i / (B_i dt)) (u*_i - u_i - du_i) and D (u + du) stands for D u on the right. "direct": Eigen's sparse Cholesky (LDLT), whose
 // symbolic analysis is kept while the grid size stays; the matrix's values are written
 // in place into the fixed 5-point pattern. The numeric factors are kept while the
 // conductivities and volumes drift: the system is solved by iterative refinement on
@@ -53,7 +55,7 @@ struct FlowCells {
 
 struct FlowResult {
   int iterations = 0;             // fixed point: iterations done; direct: 1
-  double storage = 0;             // sum V (u* - u) / B: fluid volume taken in by the cells, m^2
+  double storage = 0;             // sum V (u* - u - du) / B: fluid volume taken in by the cells, m^2
   double boundary_inflow = 0;     // dt x flux in through drained sides, m^2
 };
 
@@ -62,9 +64,10 @@ class PressureSolver {
   static constexpr double kRefineTolerance = 1e-12;  // max |b - A x| / max |b|, -
   static constexpr int kMaxRefinements = 4;          // refinement passes before refactorising, -
 
-  // u: pressures at the start of the step (Pa); returns u* in `u_star`.
-  FlowResult solve(const FlowCells& cells, const std::vector<double>& u, double dt, double alpha,
-                   SolverMethod method, int iterations, std::vector<double>& u_star);
+  // u: pressures at the start of the step (Pa); returns u* in `u_star`. source: the
+  // increment du (Pa) per cell that the step's volume change adds, or null.
+  FlowResult solve(const FlowCells& cells, const std::vector<double>& u, double dt, double alpha, SolverMethod method,
+                   int iterations, std::vector<double>& u_star, const std::vector<double>* source = nullptr);
 
   // The matrix the kept factors belong to (empty: none), for a checkpoint: a resumed
   // run factorises the same values again, and its refinements then match the
@@ -76,9 +79,12 @@ class PressureSolver {
 
  private:
   double inflow(const FlowCells& c, const std::vector<double>& p);  // into flux_; returns the drained sides'
-  int solve_cg(const FlowCells& c, const std::vector<double>& u, double dt, double alpha, std::vector<double>& u_star);
-  void solve_direct(const FlowCells& c, const std::vector<double>& u, double dt, double alpha,
-                    std::vector<double>& u_star);
+  void right_side(const FlowCells& c, const std::vector<double>& u, const std::vector<double>* source, double dt,
+                  double alpha);  // into rhs_
+  int solve_cg(const FlowCells& c, const std::vector<double>& u, const std::vector<double>* source, double dt,
+               double alpha, std::vector<double>& u_star);
+  void solve_direct(const FlowCells& c, const std::vector<double>& u, const std::vector<double>* source, double dt,
+                    double alpha, std::vector<double>& u_star);
   void build_pattern(const FlowCells& c);
   void assemble_values(const FlowCells& c, double dt, double alpha);
   void factorise(const double* values);

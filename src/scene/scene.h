@@ -341,6 +341,9 @@ inline constexpr Named<FlowBoundary> kFlowBoundaries[] = {{FlowBoundary::no_flow
                                                           {FlowBoundary::drained, "drained"}};
 enum class DragLaw { ergun, seepage };
 inline constexpr Named<DragLaw> kDragLaws[] = {{DragLaw::ergun, "ergun"}, {DragLaw::seepage, "seepage"}};
+enum class PressureIncrement { after_solve, in_solve };
+inline constexpr Named<PressureIncrement> kPressureIncrements[] = {{PressureIncrement::after_solve, "after_solve"},
+                                                                   {PressureIncrement::in_solve, "in_solve"}};
 
 struct Fluid {
   int cells_x = 3;                       // grid columns, -
@@ -355,6 +358,7 @@ struct Fluid {
   SolverMethod solver = SolverMethod::direct;  // Eigen LDLT, conjugate gradients, the paper's fixed point
   int iterations = 3;                    // fixed-point iterations per step, -
   CellStrain strain = CellStrain::pore_volume;  // per-cell volumetric strain
+  PressureIncrement increment = PressureIncrement::after_solve;  // where du = B eps_v (eq 6) enters
   FlowBoundary left = FlowBoundary::no_flow, right = FlowBoundary::no_flow;
   FlowBoundary bottom = FlowBoundary::no_flow, top = FlowBoundary::no_flow;
   bool buoyancy = true;                  // eqs (18), (19)
@@ -381,6 +385,10 @@ struct Fluid {
     enum_choice(v, "strain", strain, kCellStrains,
              "cell volumetric strain: pore_volume = -d(n V)/V, conserving the specimen's pore volume as grains "
              "cross cells (default); paper_eq3 = (n1 - n2)/(1 - n2) as eq (3), which is not");
+    enum_choice(v, "increment", increment, kPressureIncrements,
+                "where the step's pressure increment du = B eps_v (eq 6) enters: after_solve adds it to the solved "
+                "pressure (eq 15, the paper's); in_solve makes it the theta scheme's source, so that a cell which "
+                "drains within a step keeps only what its drainage leaves of it (docs/stability.md)");
     for (auto side : {std::pair<const char*, FlowBoundary*>{"left", &left}, {"right", &right},
                       {"bottom", &bottom}, {"top", &top}})
       enum_choice(v, side.first, *side.second, kFlowBoundaries,

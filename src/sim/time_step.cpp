@@ -59,7 +59,8 @@ StableTimeSteps stable_time_steps(const Scene& scene) {
   if (scene.membrane) out.fluid = bead_fluid_time_step(m_bead, scene.membrane->contact.kn, B, spacing, dx);
   out.grains_fluid = grain_fluid_time_step(g.density, B, dx, dy, 0.5 * g.diameter_max);
   const double k = permeability_used(scene);
-  if (drains_within_step(k, B, f.unit_weight, std::min(out.fluid, out.grains_fluid), dx, dy)) {
+  if (f.increment == PressureIncrement::after_solve &&
+      drains_within_step(k, B, f.unit_weight, std::min(out.fluid, out.grains_fluid), dx, dy)) {
     out.fluid /= std::sqrt(2.0);
     out.grains_fluid /= std::sqrt(2.0);
   }

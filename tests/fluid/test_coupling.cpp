@@ -162,16 +162,22 @@ TEST_CASE("Skempton-type undrained loading: du = d(sigma3) B / (B + K_skel) with
   const double K = ds / drained_strain;  // skeleton bulk modulus, measured drained
   Fluid fluid;
   fluid.water_bulk_modulus = 1e7;  // so that B ~ K and the split is a real test
-  double undrained_strain, u;
-  load_isotropically(&fluid, ds, undrained_strain, u);
   const double n = void_ratio(build(small_specimen(), small_scene(), 0.5, small_dt())) /
                    (1 + void_ratio(build(small_specimen(), small_scene(), 0.5, small_dt())));
   const double B = 1.0 / (n / fluid.water_bulk_modulus + (1 - n) / 35e9);  // eq (4)
-  INFO("K_skel = " << K << " Pa, B = " << B << " Pa, du = " << u << " Pa, strains " << drained_strain << ", "
-                   << undrained_strain);
-  MESSAGE("K_skel = " << K << " Pa, B = " << B << " Pa, du = " << u << " Pa, expected " << ds * B / (B + K));
-  CHECK(u == doctest::Approx(ds * B / (B + K)).epsilon(0.02));
-  CHECK(undrained_strain < drained_strain);
+  // Either place of the increment: the closed cells hold it whether it is added after
+  // the flow solve or taken in it as a source.
+  for (const Named<PressureIncrement>& inc : kPressureIncrements) {
+    fluid.increment = inc.value;
+    double undrained_strain, u;
+    load_isotropically(&fluid, ds, undrained_strain, u);
+    INFO(std::string(inc.name) << ": K_skel = " << K << " Pa, B = " << B << " Pa, du = " << u << " Pa, strains "
+                               << drained_strain << ", " << undrained_strain);
+    MESSAGE(std::string(inc.name) << ": K_skel = " << K << " Pa, B = " << B << " Pa, du = " << u << " Pa, expected "
+                                  << ds * B / (B + K));
+    CHECK(u == doctest::Approx(ds * B / (B + K)).epsilon(0.02));
+    CHECK(undrained_strain < drained_strain);
+  }
 }
 
 namespace {

@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <string>
 
 #include "fluid/pressure_solver.h"
 #include "paper/verification_cases.h"
@@ -104,6 +105,52 @@ TEST_CASE("closed cells: the fluid taken in sums to zero (mass balance) for both
     CHECK(std::fabs(r.storage) / pore < 1e-12);
     CHECK(r.boundary_inflow == 0.0);
   }
+}
+
+// A column drained at its top under a uniform, steady increment du a step (a skeleton
+// contracting at a constant rate): cv u'' = -du/dt, u'(0) = 0, u(H) = 0 gives
+// u(z) = (du/dt) (H^2 - z^2) / (2 cv). The cell-centred differences are exact for a
+// parabola but the drained face, half a cell from the last centre, takes the flux
+// (u_top - 0) / (dy/2): conservation then lifts the whole discrete profile by
+// (du/dt) dy^2 / (8 cv). With du as the flow solve's source that is the steady state at
+// any alpha and step; added after the solve (eq 15), each step's last increment is not
+// drained yet, and the reported pressure carries alpha du more.
+TEST_CASE(
+    "increment as the solve's source: a steady contraction reaches the Darcy steady state - added after it alpha du "
+    "above") {
+  const int ny = 24;
+  const double H = 0.2, du = 50.0;
+  Column c = column(ny, H);
+  const double dy = c.cells.dy, dt = 20 * dy * dy / c.cv;  // a cell drains 20 times over in a step
+  std::vector<double> exact(ny);
+  for (int i = 0; i < ny; ++i) {
+    const double z = (i + 0.5) * dy;
+    exact[i] = du / dt * ((H * H - z * z) / (2 * c.cv) + dy * dy / (8 * c.cv));
+  }
+  const std::vector<double> source(ny, du);
+  for (const Named<SolverMethod>& m : {kSolverMethods[0], kSolverMethods[1]})
+    for (double alpha : {0.6, 1.0})
+      for (bool in_solve : {true, false}) {
+        PressureSolver s;
+        std::vector<double> u(ny, 0.0), next;
+        double balance = 0;
+        for (int step = 0; step < 3000; ++step) {
+          const FlowResult r = s.solve(c.cells, u, dt, alpha, m.value, 0, next, in_solve ? &source : nullptr);
+          balance = std::max(balance, std::fabs(r.storage - r.boundary_inflow));
+          if (!in_solve)
+            for (double& v : next) v += du;  // eq (15)
+          u = next;
+        }
+        double worst = 0;
+        for (int i = 0; i < ny; ++i)
+          worst = std::max(worst, std::fabs(u[i] - exact[i] - (in_solve ? 0.0 : alpha * du)) / exact[0]);
+        INFO(std::string(m.name) << ", alpha " << alpha << std::string(in_solve ? ", in the solve" : ", after it")
+                                 << ": max error " << worst << " of u(0) = " << exact[0] << " Pa");
+        CHECK(worst < 1e-10);  // round-off of 3000 steps; cg's residual is 1e-10 of the right side
+        // The solve's own balance: what the cells took in by flow is what came in by the
+        // drained side, against the fluid volume one step's increment displaces.
+        CHECK(balance < 1e-9 * du * H * c.cells.dx / 1e8);
+      }
 }
 
 TEST_CASE("fixed-point iteration converges to the direct solution where it is stable") {

@@ -98,6 +98,17 @@ TEST_CASE("extreme: permeability 1 m/s completes (drained-cell bound on dt - dra
   completes(r);
   CHECK(r.summary["dt_limited_by"] == "fluid coupling (membrane beads)");
 }
+TEST_CASE(
+    "extreme: permeability 1 m/s with the increment in the flow solve completes at the undrained bound (sqrt 2 above)" *
+    doctest::test_suite("slow")) {
+  const Outcome after = run_extreme("permeability_1");
+  const Outcome in = run_extreme("permeability_1_in_solve");
+  completes(in);
+  // The cells drain within a step in both; only the increment added after the solve
+  // leaves the grains a force on their last displacement (fluid/fluid_time_steps.h).
+  CHECK(in.summary["dt_s"].get<double>() ==
+        doctest::Approx(std::sqrt(2.0) * after.summary["dt_s"].get<double>()).epsilon(1e-12));
+}
 TEST_CASE("extreme: one pore cell completes" * doctest::test_suite("slow")) { completes(run_extreme("cells_1x1")); }
 TEST_CASE("extreme: 64 x 128 cells (smaller than the grains) complete at the grains' fluid-coupling time step" * doctest::test_suite("slow")) {
   const Outcome r = run_extreme("cells_64x128");
