@@ -188,10 +188,11 @@ class ReproduceResult:
 
 
 def study(file, out=None, jobs=0, force=False, progress=False, emit_jobs=False, collect=None, variant=None,
-          resume=False):
+          resume=False, checkpoint_every=0):
     """Runs the study in ``file`` as ``porebox study`` does (its options by the same
     names: ``collect`` a directory, ``variant`` an id, ``resume`` to continue a study
-    stopped in ``out``; out defaults to runs/study_<name>). Returns a StudyResult; a refused study file raises SceneError,
+    stopped in ``out``, ``checkpoint_every`` the steps between a variant's checkpoints,
+    0 for the command line's default; out defaults to runs/study_<name>). Returns a StudyResult; a refused study file raises SceneError,
     an output directory in use RunError, Ctrl-C KeyboardInterrupt."""
     file = os.fspath(file)
     if out is None:
@@ -201,7 +202,7 @@ def study(file, out=None, jobs=0, force=False, progress=False, emit_jobs=False, 
         out = os.path.join("runs", "study_" + data["name"])
     args = ["study", file, "--out", os.fspath(out)] + _options(
         jobs=jobs, force=force, progress=progress, emit_jobs=emit_jobs, collect=collect, variant=variant,
-        resume=resume)
+        resume=resume, checkpoint_every=checkpoint_every)
     code, said, errors = _porebox.verb(args, bool(progress))
     if code == 2:
         error = SceneError if file in errors and "--out" not in errors else RunError
@@ -211,18 +212,20 @@ def study(file, out=None, jobs=0, force=False, progress=False, emit_jobs=False, 
 
 
 def reproduce(out=None, scenes=None, jobs=0, seeds=1, quick=False, force=False, progress=False, report_only=False,
-              grains=0, resume=False):
+              grains=0, resume=False, checkpoint_every=0):
     """Runs Table 6 as ``porebox reproduce`` does (its options by the same names;
     ``scenes`` the directory of the nine test<N>_*.json, default scenes/paper;
     ``grains`` test 1's grain count; ``resume`` to continue a reproduce stopped in
-    ``out``; out defaults to runs/reproduce, runs/reproduce_quick or
+    ``out``; ``checkpoint_every`` the steps between a test's checkpoints, 0 for the
+    command line's default; out defaults to runs/reproduce, runs/reproduce_quick or
     runs/reproduce_g<grains>). Returns a ReproduceResult; refused options raise
     RunError, Ctrl-C KeyboardInterrupt."""
     default = "reproduce_quick" if quick else f"reproduce_g{grains}" if grains else "reproduce"
     out = os.fspath(out) if out is not None else os.path.join("runs", default)
     args = ["reproduce", "--out", out] + _options(jobs=jobs, seeds=seeds if seeds != 1 else 0, quick=quick,
                                                    force=force, progress=progress, report_only=report_only,
-                                                   scenes=scenes, grains=grains, resume=resume)
+                                                   scenes=scenes, grains=grains, resume=resume,
+                                                   checkpoint_every=checkpoint_every)
     code, said, errors = _porebox.verb(args, bool(progress))
     if code == 2:
         raise RunError(errors.strip() or "porebox reproduce: refused")

@@ -34,7 +34,7 @@ struct Args {
   int threads = 0;  // 0: the default (base/parallel.h: default_threads)
   int seeds = 1;  // reproduce: realisations per test
   int grains = 0;  // reproduce: test 1's grains (0: the scenes' own)
-  long long checkpoint_every = 0;
+  long long checkpoint_every = 0;  // 0: none (run, resume), kBatchCheckpointEvery (study, reproduce)
 };
 
 // Returns an error message, or "" when the arguments parse.
@@ -53,15 +53,16 @@ std::string parse(const std::vector<std::string>& a, Args& r) {
     else if (s.rfind("--out=", 0) == 0) r.out = s.substr(6);
     else if (s == "--quiet") r.quiet = true;
     else if (s == "--force") r.force = true;
-    else if (s == "--checkpoint-every" && (r.command == "run" || r.command == "resume")) {
+    else if (s == "--checkpoint-every" &&
+             (r.command == "run" || r.command == "resume" || r.command == "study" || r.command == "reproduce")) {
       const std::string v = value("--checkpoint-every");
       char* end = nullptr;
       const long long n = std::strtoll(v.c_str(), &end, 10);
       if (v.empty() || *end || n < 1)
         throw std::string("--checkpoint-every needs a whole number of steps >= 1, found \"") + v + "\"";
       r.checkpoint_every = n;
-    }
-    else if (s == "--quick" && r.command == "reproduce") r.quick = true;
+    } else if (s == "--quick" && r.command == "reproduce")
+      r.quick = true;
     else if (s == "--report-only" && r.command == "reproduce") r.report_only = true;
     else if (s == "--scenes" && r.command == "reproduce") r.scenes = value("--scenes");
     else if (s == "--seeds" && r.command == "reproduce") {
@@ -162,6 +163,7 @@ int reproduce_verb(const Args& a, std::ostream& out, std::ostream& err) {
   o.jobs = a.jobs;
   o.threads = a.threads;
   o.seeds = a.seeds;
+  if (a.checkpoint_every > 0) o.checkpoint_every = a.checkpoint_every;
   o.force = a.force;
   o.progress = !a.quiet && isatty(STDERR_FILENO);
   return reproduce(o, out, err);
@@ -194,6 +196,7 @@ int study_verb(const Args& a, std::ostream& out, std::ostream& err) {
   o.resume = a.resume;
   o.jobs = a.jobs;
   o.threads = a.threads;
+  if (a.checkpoint_every > 0) o.checkpoint_every = a.checkpoint_every;
   o.progress = !a.quiet && isatty(STDERR_FILENO);
   return run_study(o, out, err);
 }
@@ -292,7 +295,9 @@ const Verb kVerbs[] = {
      "validate a scene and print it fully resolved; the time step chosen and the\n"
      "stable step of each mechanism go to stderr",
      check_verb},
-    {"reproduce", "reproduce [--out DIR] [--jobs N] [--threads N] [--seeds N] [--quick | --grains N] [--scenes DIR] [--quiet] [--force | --resume] [--report-only | --emit-jobs | --collect DIR]",
+    {"reproduce",
+     "reproduce [--out DIR] [--jobs N] [--threads N] [--seeds N] [--quick | --grains N] [--scenes DIR] [--quiet] "
+     "[--force | --resume] [--checkpoint-every N] [--report-only | --emit-jobs | --collect DIR]",
      "Table 6: prepares the specimens once, runs the nine tests of --scenes DIR\n"
      "(default scenes/paper: the paper's system; scenes/consistent: ours)\n"
      "N at a time (default: the cores), each on --threads threads (default: the\n"
@@ -303,7 +308,9 @@ const Verb kVerbs[] = {
      "the perimeter, the pore grid's cells of the scenes' size in grains;\n"
      "--report-only: rebuild plots and report from the runs in DIR;\n"
      "--resume: continue a reproduce stopped in DIR with the same options: the tests\n"
-     "that completed are kept, those stopped by a signal resume, the rest run;\n"
+     "that completed are kept, those stopped with a checkpoint resume from it, the\n"
+     "rest run; each test checkpoints every --checkpoint-every N steps while\n"
+     "shearing (default 100000) and when a signal stops it;\n"
      "--emit-jobs: DIR/jobs.txt, one self-contained command per test (GNU parallel,\n"
      "a Slurm array; with --resume only those still needed), then --collect DIR\n"
      "with the same options writes the report, naming the tests missing;\n"
@@ -311,7 +318,9 @@ const Verb kVerbs[] = {
      "the report and plots of their means, each observation decided on them\n"
      "against their standard errors",
      reproduce_verb},
-    {"study", "study STUDY [--out DIR] [--jobs N] [--threads N] [--quiet] [--force | --resume] [--emit-jobs | --collect DIR | --variant ID]",
+    {"study",
+     "study STUDY [--out DIR] [--jobs N] [--threads N] [--quiet] [--force | --resume] [--checkpoint-every N] "
+     "[--emit-jobs | --collect DIR | --variant ID]",
      "run a study's variants N at a time (each on --threads threads; default: the\n"
      "cores shared between the jobs) and write DIR/study.csv, study.json and\n"
      "study.png: each variant's error (against the closed form, or its curve's\n"
@@ -320,8 +329,10 @@ const Verb kVerbs[] = {
      "parallel, a Slurm array), then --collect DIR builds the outputs from them\n"
      "(naming the variants still missing);\n"
      "--resume: continue a study stopped in DIR (killed, Ctrl-C, lost jobs): the\n"
-     "variants whose results stand are kept, the rest run (from their checkpoints\n"
-     "when stopped by a signal); with --emit-jobs, only their commands;\n"
+     "variants whose results stand are kept, the rest run (from their checkpoints:\n"
+     "each scene variant checkpoints every --checkpoint-every N steps while\n"
+     "shearing, default 100000, and when a signal stops it); with --emit-jobs, only\n"
+     "their commands;\n"
      "--variant ID: run one variant (what jobs.txt holds)",
      study_verb},
     {"keys", "keys", "list every scene key with its type, default, unit and meaning (Markdown)", keys_verb},

@@ -186,7 +186,7 @@ Left left_by(const Job& j) {
 
 // Each test's command: its run, or resuming, the rest of it (none when it completed).
 // Returns the tests kept.
-int describe_runs(std::vector<Job>& jobs, const std::string& self, bool resume) {
+int describe_runs(std::vector<Job>& jobs, const std::string& self, bool resume, long long checkpoint_every) {
   int kept = 0;
   for (Job& j : jobs) {
     PoolJob& r = j.run;
@@ -198,9 +198,17 @@ int describe_runs(std::vector<Job>& jobs, const std::string& self, bool resume) 
       r.argv.clear();
       ++kept;
     } else if (left == Left::checkpoint) {
-      r.argv = {self, "resume", dir, "--quiet"};
+      r.argv = {self, "resume", dir, "--quiet", "--checkpoint-every", std::to_string(checkpoint_every)};
     } else {
-      r.argv = {self, "run", j.scene_file, "--out", dir, "--force", "--quiet"};
+      r.argv = {self,
+                "run",
+                j.scene_file,
+                "--out",
+                dir,
+                "--force",
+                "--quiet",
+                "--checkpoint-every",
+                std::to_string(checkpoint_every)};
       for (const auto& s : j.sets) r.argv.insert(r.argv.end(), {"--set", s});
     }
     r.series_csv = dir + "/series.csv";
@@ -420,7 +428,7 @@ int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err)
       << ", " << parallel << " at a time\n";
 
   // 2. The preparations, of the specimens the tests to run need.
-  const int kept = describe_runs(jobs, self, opt.resume);
+  const int kept = describe_runs(jobs, self, opt.resume, opt.checkpoint_every);
   if (opt.resume) out << "porebox reproduce: --resume: " << kept << " of " << jobs.size() << " tests kept\n";
   if (opt.emit_jobs) return emit_jobs(jobs, dir, out);
   std::map<std::string, Job*> first_of;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "scene/scene.h"
+#include "sim/run.h"
 
 namespace porebox {
 
@@ -28,6 +29,7 @@ struct ReproduceOptions {
   // (new specimens) in out_dir/seed<k>/, and the report counts each observation's
   // verdict over the N (verdicts near a threshold flip between realisations).
   int seeds = 1;
+  long long checkpoint_every = kBatchCheckpointEvery;  // steps between each test's shear checkpoints
   // Grains of test 1 (0: the scenes' own); the others keep their counts' ratio to its,
   // the membrane's beads follow the perimeter and the pore grid keeps cells of the
   // scenes' size in grains (grain_scaling). Not with quick.

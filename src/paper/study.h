@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "scene/scene_fields.h"
+#include "sim/run.h"
 
 namespace porebox {
 
@@ -52,6 +53,8 @@ struct Study {
   // The realisations each variant runs at (the scene's `seed`, its specimen's packing);
   // empty: once, at the scene's own seed. Kinds that run scenes only.
   std::vector<std::int64_t> seeds;
+  // Steps between a scene variant's shear checkpoints: the command line's, not the file's.
+  long long checkpoint_every = kBatchCheckpointEvery;
 };
 
 struct StudyVariant {
@@ -82,6 +85,7 @@ struct StudyOptions {
   // Threads of each run (base/parallel.h); 0: the cores shared between the jobs (all of
   // them for the specimens prepared here and for a --variant run).
   int threads = 0;
+  long long checkpoint_every = kBatchCheckpointEvery;  // steps between a scene variant's shear checkpoints
   bool progress = false;
 };
 

@@ -123,6 +123,7 @@ Summary run_variant_scene(const LoadedScene& scene, const Study& s, const StudyV
   ro.scene_file = study_scene_path(s);
   ro.out_dir = dir;
   ro.force = true;
+  ro.checkpoint_every = s.checkpoint_every;
   // A run of this scene stopped there (a study interrupted) goes on from its checkpoint;
   // one the resume refuses (another build) runs again.
   int code = kExitBadInput;

@@ -12,6 +12,7 @@
 #include "app/cli.h"
 #include "app/resources.h"
 #include "scene/scene_load.h"
+#include "sim/run.h"
 
 using namespace porebox;
 namespace fs = std::filesystem;
@@ -240,4 +241,7 @@ TEST_CASE("every verb answers --help and help VERB with its usage and exit 0") {
   CHECK(all.code == 0);
   for (const char* verb : {"run", "resume", "check", "reproduce", "study", "keys"})
     CHECK(all.out.find(std::string("  ") + verb) != std::string::npos);
+  // The batch verbs' help states the checkpoint interval their runs get by default.
+  for (const char* verb : {"reproduce", "study"})
+    CHECK(cli({verb, "--help"}).out.find("default " + std::to_string(kBatchCheckpointEvery)) != std::string::npos);
 }

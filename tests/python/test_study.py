@@ -80,30 +80,30 @@ def study_outputs(out):
 @pytest.mark.parametrize("how", [signal.SIGKILL, signal.SIGINT])
 def test_a_study_stopped_part_way_resumes_to_the_uninterrupted_outputs(tmp_path, shears, how):
     """Stopped once the first variant's result is written and the second is shearing:
-    SIGKILL (nothing saved by the run) or SIGINT (the shearing variant checkpoints)."""
+    SIGKILL (the shearing variant's last periodic checkpoint stays) or SIGINT (it
+    checkpoints as it stops); either way it goes on from there, not from the start."""
     file, whole = shears
     stopped = tmp_path / "stopped"
-    study = subprocess.Popen([BINARY, "study", str(file), "--out", str(stopped), "--jobs", "1", "--quiet"],
+    study = subprocess.Popen([BINARY, "study", str(file), "--out", str(stopped), "--jobs", "1", "--quiet",
+                              "--checkpoint-every", "200"],
                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
-    second = stopped / "variants" / "c0v1" / "series.csv"
+    checkpoint = stopped / "variants" / "c0v1" / "checkpoint.pbox"  # the second variant 200 steps into its shear
     deadline = time.time() + 300
-    while not (second.exists() and second.stat().st_size > 1500) and time.time() < deadline and study.poll() is None:
-        time.sleep(0.02)
+    while not checkpoint.exists() and time.time() < deadline and study.poll() is None:
+        time.sleep(0.005)
     assert study.poll() is None, "the study ended before it could be stopped"
     os.killpg(study.pid, how)
     study.wait()
     assert (stopped / "variants" / "c0v0" / "result.json").exists()
     assert not (stopped / "variants" / "c0v3" / "result.json").exists()
-    if how == signal.SIGINT:
-        assert (stopped / "variants" / "c0v1" / "checkpoint.pbox").exists()
+    assert checkpoint.exists()
     resumed = subprocess.run([BINARY, "study", str(file), "--out", str(stopped), "--resume", "--quiet"],
                              capture_output=True, text=True)
     assert resumed.returncode == 0, resumed.stderr
     assert "1 of 4 variants kept" in resumed.stdout or "2 of 4 variants kept" in resumed.stdout
     assert study_outputs(stopped) == study_outputs(whole)
-    if how == signal.SIGINT:  # continued from its checkpoint, not run again
-        with open(stopped / "variants" / "c0v1" / "summary.json", encoding="utf-8") as f:
-            assert json.load(f)["resumed_from_step"] > 0
+    with open(stopped / "variants" / "c0v1" / "summary.json", encoding="utf-8") as f:
+        assert json.load(f)["resumed_from_step"] > 0  # continued from its checkpoint, not run again
     for v in VARIANTS:
         name = f"variants/{v}/series.csv"
         assert (stopped / name).read_bytes() == (whole / name).read_bytes(), name
