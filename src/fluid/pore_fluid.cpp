@@ -56,6 +56,23 @@ void PoreFluid::step(const std::vector<Point>& bead_centres, double bead_radius,
     }
   }
   merge_small_cells();
+  const double pore_volume = cell_increments();
+  first_ = false;
+  solve_flow(dt);
+  balance_ = std::fabs(flow_.storage - flow_.boundary_inflow) / pore_volume;
+  max_balance_ = std::max(max_balance_, balance_);
+  pressure_gradient(grid_, u_, gx_, gy_);
+  pressure_gradient(grid_, ubar_, flow_gx_, flow_gy_);
+  fx_.assign(grains.size(), 0.0);
+  fy_.assign(grains.size(), 0.0);
+  grain_coupling_forces(grid_, gx_, gy_, flow_gx_, flow_gy_, cells_.conductivity, coupling_, fx_, fy_, &per_area_);
+}
+
+// Eqs (3)-(6) and (13) per cell: the increment du, the mixture modulus and the
+// conductivity, from this step's and the last step's pore volumes; returns the
+// specimen's pore volume, m^2.
+double PoreFluid::cell_increments() {
+  const int n = grid_.cells();
   // Group sums (a group is a cell, or a cell with the small edge cells merged into it).
   std::fill(g_vol_.begin(), g_vol_.end(), 0.0);
   std::fill(g_pore1_.begin(), g_pore1_.end(), 0.0);
@@ -94,7 +111,12 @@ void PoreFluid::step(const std::vector<Point>& bead_centres, double bead_radius,
     pore1_[c] = pore2_[c];
     n1_[c] = n2_[c];
   }
-  first_ = false;
+  return pore_volume;
+}
+
+// Eqs (7)-(15): the flow solve and the new pressure.
+void PoreFluid::solve_flow(double dt) {
+  const int n = grid_.cells();
   // The increment after the flow (eq 15), or as the theta scheme's source: a cell that
   // drains within a step then passes on what its drainage leaves of du, not du itself,
   // and the grains' and beads' bound is the undrained spring's (docs/stability.md).
@@ -112,13 +134,6 @@ void PoreFluid::step(const std::vector<Point>& bead_centres, double bead_radius,
       throw SolverDiverged("pore pressure not finite in cell " + std::to_string(c) + " (row " + std::to_string(c / grid_.nx()) +
                            ", column " + std::to_string(c % grid_.nx()) + ")" +
                            (params_.solver == SolverMethod::fixed_point ? ": the fixed-point iteration diverged (use solver \"direct\")" : ""));
-  balance_ = std::fabs(flow_.storage - flow_.boundary_inflow) / pore_volume;
-  max_balance_ = std::max(max_balance_, balance_);
-  pressure_gradient(grid_, u_, gx_, gy_);
-  pressure_gradient(grid_, ubar_, flow_gx_, flow_gy_);
-  fx_.assign(grains.size(), 0.0);
-  fy_.assign(grains.size(), 0.0);
-  grain_coupling_forces(grid_, gx_, gy_, flow_gx_, flow_gy_, cells_.conductivity, coupling_, fx_, fy_, &per_area_);
 }
 
 // Cut cells: a cell with less than half its area inside the specimen (at the bulging

@@ -85,6 +85,8 @@ class PoreFluid {
   std::vector<double> ubar_, flow_gx_, flow_gy_;
   // Cut-cell groups (merge_small_cells) and the per-cell and per-group sums of a step.
   void merge_small_cells();
+  double cell_increments();
+  void solve_flow(double dt);
   std::vector<int> root_, order_, group_size_;
   std::vector<double> n2_, vol_, pore2_, g_vol_, g_pore1_, g_pore2_, g_n1v_;  // theta-weighted pressure of the flow solve and its gradient
   FlowResult flow_;
