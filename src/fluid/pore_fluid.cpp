@@ -131,9 +131,11 @@ void PoreFluid::solve_flow(double dt) {
     for (int c = 0; c < n; ++c) u_[c] = u_star_[c] + du_[c];  // eq (15)
   for (int c = 0; c < n; ++c)
     if (!std::isfinite(u_[c]))
-      throw SolverDiverged("pore pressure not finite in cell " + std::to_string(c) + " (row " + std::to_string(c / grid_.nx()) +
-                           ", column " + std::to_string(c % grid_.nx()) + ")" +
-                           (params_.solver == SolverMethod::fixed_point ? ": the fixed-point iteration diverged (use solver \"direct\")" : ""));
+      throw SolverDiverged("pore pressure not finite in cell " + std::to_string(c) + " (row " +
+                           std::to_string(c / grid_.nx()) + ", column " + std::to_string(c % grid_.nx()) + ")" +
+                           (params_.solver == SolverMethod::fixed_point
+                                ? ": the fixed-point iteration diverged (use solver \"direct\")"
+                                : ""));
 }
 
 // Cut cells: a cell with less than half its area inside the specimen (at the bulging
