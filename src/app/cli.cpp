@@ -61,8 +61,8 @@ std::string parse(const std::vector<std::string>& a, Args& r) {
       if (v.empty() || *end || n < 1)
         throw std::string("--checkpoint-every needs a whole number of steps >= 1, found \"") + v + "\"";
       r.checkpoint_every = n;
-    } else if (s == "--quick" && r.command == "reproduce")
-      r.quick = true;
+    }
+    else if (s == "--quick" && r.command == "reproduce") r.quick = true;
     else if (s == "--report-only" && r.command == "reproduce") r.report_only = true;
     else if (s == "--scenes" && r.command == "reproduce") r.scenes = value("--scenes");
     else if (s == "--seeds" && r.command == "reproduce") {

@@ -187,6 +187,7 @@ Left left_by(const Job& j) {
 // Each test's command: its run, or resuming, the rest of it (none when it completed).
 // Returns the tests kept.
 int describe_runs(std::vector<Job>& jobs, const std::string& self, bool resume, long long checkpoint_every) {
+  const std::string every = std::to_string(checkpoint_every);
   int kept = 0;
   for (Job& j : jobs) {
     PoolJob& r = j.run;
@@ -198,17 +199,9 @@ int describe_runs(std::vector<Job>& jobs, const std::string& self, bool resume, 
       r.argv.clear();
       ++kept;
     } else if (left == Left::checkpoint) {
-      r.argv = {self, "resume", dir, "--quiet", "--checkpoint-every", std::to_string(checkpoint_every)};
+      r.argv = {self, "resume", dir, "--quiet", "--checkpoint-every", every};
     } else {
-      r.argv = {self,
-                "run",
-                j.scene_file,
-                "--out",
-                dir,
-                "--force",
-                "--quiet",
-                "--checkpoint-every",
-                std::to_string(checkpoint_every)};
+      r.argv = {self, "run", j.scene_file, "--out", dir, "--force", "--quiet", "--checkpoint-every", every};
       for (const auto& s : j.sets) r.argv.insert(r.argv.end(), {"--set", s});
     }
     r.series_csv = dir + "/series.csv";
