@@ -147,22 +147,19 @@ double PressureSolver::inflow(const FlowCells& c, const std::vector<double>& p) 
   return boundary;
 }
 
-void PressureSolver::right_side(const FlowCells& c, const std::vector<double>& u, const std::vector<double>* source,
+void PressureSolver::right_side(const FlowCells& c, const std::vector<double>& u, const std::vector<double>& start,
                                 double dt, double alpha) {
   const int n = c.nx * c.ny;
   inflow(c, u);
   rhs_.resize(n);
-  for (int i = 0; i < n; ++i) {
-    const double start = source ? u[i] + (*source)[i] : u[i];
-    rhs_[i] = c.volume[i] / (c.modulus[i] * dt) * start + (1.0 - alpha) * flux_[i];
-  }
+  for (int i = 0; i < n; ++i) rhs_[i] = c.volume[i] / (c.modulus[i] * dt) * start[i] + (1.0 - alpha) * flux_[i];
 }
 
-int PressureSolver::solve_cg(const FlowCells& c, const std::vector<double>& u, const std::vector<double>* source,
-                             double dt, double alpha, std::vector<double>& u_star) {
+int PressureSolver::solve_cg(const FlowCells& c, const std::vector<double>& u, double dt, double alpha,
+                             std::vector<double>& u_star) {
   const int n = c.nx * c.ny;
   assemble_values(c, dt, alpha);
-  right_side(c, u, source, dt, alpha);
+  right_side(c, u, u_star, dt, alpha);
   cg_.setTolerance(1e-10);
   cg_.compute(matrix_);
   Eigen::VectorXd guess(n);
@@ -175,8 +172,8 @@ int PressureSolver::solve_cg(const FlowCells& c, const std::vector<double>& u, c
   return int(cg_.iterations());
 }
 
-void PressureSolver::solve_direct(const FlowCells& c, const std::vector<double>& u, const std::vector<double>* source,
-                                  double dt, double alpha, std::vector<double>& u_star) {
+void PressureSolver::solve_direct(const FlowCells& c, const std::vector<double>& u, double dt, double alpha,
+                                  std::vector<double>& u_star) {
   const int n = c.nx * c.ny;
   assemble_values(c, dt, alpha);
   const double* v = matrix_.valuePtr();
@@ -185,7 +182,7 @@ void PressureSolver::solve_direct(const FlowCells& c, const std::vector<double>&
     if (pending_factors_.size() == nnz) factorise(pending_factors_.data());
     pending_factors_.clear();
   }
-  right_side(c, u, source, dt, alpha);
+  right_side(c, u, u_star, dt, alpha);
   ++direct_solves_;
   bool solved = false;
   if (factored_values_.size() == nnz) {
@@ -219,29 +216,32 @@ FlowResult PressureSolver::solve(const FlowCells& c, const std::vector<double>& 
                                  const std::vector<double>* source) {
   const int n = c.nx * c.ny;
   FlowResult result;
-  auto start = [&](int i) { return source ? u[i] + (*source)[i] : u[i]; };
-  u_star.resize(n);
-  for (int i = 0; i < n; ++i) u_star[i] = start(i);
+  // The storage term's start, u (+ du): what u* holds on entry to each method.
+  std::vector<double>& start = start_;
+  start.assign(u.begin(), u.end());
+  if (source)
+    for (int i = 0; i < n; ++i) start[i] += (*source)[i];
+  u_star = start;
   flux_.resize(n);
   std::vector<double>& ubar = ubar_;
   ubar.resize(n);
   if (method == SolverMethod::cg) {
-    result.iterations = solve_cg(c, u, source, dt, alpha, u_star);
+    result.iterations = solve_cg(c, u, dt, alpha, u_star);
   } else if (method == SolverMethod::direct) {
-    solve_direct(c, u, source, dt, alpha, u_star);
+    solve_direct(c, u, dt, alpha, u_star);
     result.iterations = 1;
   } else {
     // Paper: iterate (7)-(14) `iterations` times from u* = u (+ du).
     for (int m = 0; m < iterations; ++m) {
       for (int i = 0; i < n; ++i) ubar[i] = (1.0 - alpha) * u[i] + alpha * u_star[i];
       inflow(c, ubar);
-      for (int i = 0; i < n; ++i) u_star[i] = start(i) + c.modulus[i] * dt / c.volume[i] * flux_[i];
+      for (int i = 0; i < n; ++i) u_star[i] = start[i] + c.modulus[i] * dt / c.volume[i] * flux_[i];
     }
     result.iterations = iterations;
   }
   for (int i = 0; i < n; ++i) {
     ubar[i] = (1.0 - alpha) * u[i] + alpha * u_star[i];
-    result.storage += c.volume[i] * (u_star[i] - start(i)) / c.modulus[i];
+    result.storage += c.volume[i] * (u_star[i] - start[i]) / c.modulus[i];
   }
   result.boundary_inflow = dt * inflow(c, ubar);
   return result;

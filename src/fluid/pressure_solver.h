@@ -79,12 +79,12 @@ class PressureSolver {
 
  private:
   double inflow(const FlowCells& c, const std::vector<double>& p);  // into flux_; returns the drained sides'
-  void right_side(const FlowCells& c, const std::vector<double>& u, const std::vector<double>* source, double dt,
+  // u_star holds the storage term's start, u (+ du), on entry to these three.
+  void right_side(const FlowCells& c, const std::vector<double>& u, const std::vector<double>& start, double dt,
                   double alpha);  // into rhs_
-  int solve_cg(const FlowCells& c, const std::vector<double>& u, const std::vector<double>* source, double dt,
-               double alpha, std::vector<double>& u_star);
-  void solve_direct(const FlowCells& c, const std::vector<double>& u, const std::vector<double>* source, double dt,
-                    double alpha, std::vector<double>& u_star);
+  int solve_cg(const FlowCells& c, const std::vector<double>& u, double dt, double alpha, std::vector<double>& u_star);
+  void solve_direct(const FlowCells& c, const std::vector<double>& u, double dt, double alpha,
+                    std::vector<double>& u_star);
   void build_pattern(const FlowCells& c);
   void assemble_values(const FlowCells& c, double dt, double alpha);
   void factorise(const double* values);
@@ -97,7 +97,7 @@ class PressureSolver {
   std::vector<double> factored_values_;   // the matrix ldlt_ holds the factors of
   std::vector<double> pending_factors_;   // restored from a checkpoint, factorised at the next solve
   long long factorisations_ = 0, direct_solves_ = 0;
-  std::vector<double> flux_, ubar_;
+  std::vector<double> flux_, ubar_, start_;
   Eigen::VectorXd rhs_, x_, r_, dx_;
 };
 
