@@ -547,9 +547,9 @@ int run_study(const StudyOptions& opt, std::ostream& out, std::ostream& err) {
   const std::string cwd = fs::current_path().string();
   const std::string abs_dir = fs::absolute(dir).string(), abs_file = fs::absolute(opt.file).string();
   auto argv_of = [&](const StudyVariant& v) {
-    const std::string every = std::to_string(opt.checkpoint_every);
-    return std::vector<std::string>{self, "study", abs_file, "--variant", v.id, "--out", abs_dir, "--quiet",
-                                    "--checkpoint-every", every};
+    std::vector<std::string> a{self, "study", abs_file, "--variant", v.id, "--out", abs_dir, "--quiet"};
+    a.insert(a.end(), {"--checkpoint-every", std::to_string(opt.checkpoint_every)});
+    return a;
   };
 
   if (opt.emit_jobs) return emit_jobs(opt, s, to_run, dir, cwd, abs_dir, argv_of, out);
