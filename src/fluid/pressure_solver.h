@@ -12,8 +12,8 @@
 //   [D + alpha (L + T_b)] u* = D u - (1 - alpha) (L + T_b) u,   D = diag(V / (B dt)),
 // L the graph Laplacian of the T_ij. With a source du (the step's increment of eq 6
 // taken into the solve, fluid.increment = in_solve), the storage term is
-// (V_i / (B_i dt)) (u*_i - u_i - du_i) and D (u + du) stands for D u on the right. "direct": Eigen's sparse Cholesky (LDLT), whose
-// symbolic analysis is kept while the grid size stays; the matrix's values are written
+// (V_i / (B_i dt)) (u*_i - u_i - du_i) and D (u + du) stands for D u on the right.
+// "direct": Eigen's sparse Cholesky (LDLT), whose symbolic analysis is kept while the grid size stays; the matrix's values are written
 // in place into the fixed 5-point pattern. The numeric factors are kept while the
 // conductivities and volumes drift: the system is solved by iterative refinement on
 // the last factors, x += F^-1 (b - A x), which contracts the error by about the
@@ -79,7 +79,8 @@ class PressureSolver {
 
  private:
   double inflow(const FlowCells& c, const std::vector<double>& p);  // into flux_; returns the drained sides'
-  // u_star holds the storage term's start, u (+ du), on entry to these three.
+  // The storage term's start, u (+ du), is `start` here and what u_star holds on entry
+  // to solve_cg and solve_direct.
   void right_side(const FlowCells& c, const std::vector<double>& u, const std::vector<double>& start, double dt,
                   double alpha);  // into rhs_
   int solve_cg(const FlowCells& c, const std::vector<double>& u, double dt, double alpha, std::vector<double>& u_star);
