@@ -13,8 +13,9 @@
 // L the graph Laplacian of the T_ij. With a source du (the step's increment of eq 6
 // taken into the solve, fluid.increment = in_solve), the storage term is
 // (V_i / (B_i dt)) (u*_i - u_i - du_i) and D (u + du) stands for D u on the right.
-// "direct": Eigen's sparse Cholesky (LDLT), whose symbolic analysis is kept while the grid size stays; the matrix's values are written
-// in place into the fixed 5-point pattern. The numeric factors are kept while the
+// "direct": Eigen's sparse Cholesky (LDLT), whose symbolic analysis is kept while the
+// grid size stays; the matrix's values are written in place into the fixed 5-point
+// pattern. The numeric factors are kept while the
 // conductivities and volumes drift: the system is solved by iterative refinement on
 // the last factors, x += F^-1 (b - A x), which contracts the error by about the
 // matrix's relative change per pass (~1e-4 a step in shear), until the residual is
