@@ -99,6 +99,7 @@ struct Generation {
   double pressure = 20e3;           // Pa, wall stress the box closes to
   double target_void_ratio = 0;     // -, 0 = none; else the friction is tuned toward it
   double target_tolerance = 0.003;  // -, accepted |e - target|
+  double target_first_friction = 0;  // -, the search's first trial; 0 = the range's ends, 0 then 1
   double growth_time = 0.01;        // s of simulated time to grow radii
   double settle_unbalanced = 1e-2;  // settled when mean unbalanced / mean contact force below this, -
   double max_time = 0.5;            // s of simulated time before giving up (unset: scaled_max_time)
@@ -114,6 +115,9 @@ struct Generation {
     v.number("target_void_ratio", target_void_ratio, "-", nonnegative(),
              "void ratio to tune the generation friction toward; 0 = none");
     v.number("target_tolerance", target_tolerance, "-", positive(), "accepted |e - target_void_ratio|");
+    v.number(
+        "target_first_friction", target_first_friction, "-", between(0, 1),
+        "the tuning's first trial (a friction that reached the target on other seeds); 0 = from the ends, 0 then 1");
     v.number("growth_time", growth_time, "s", positive(), "simulated time over which radii grow");
     v.number("settle_unbalanced", settle_unbalanced, "-", positive(),
              "settled when mean unbalanced force / mean contact force is below this");

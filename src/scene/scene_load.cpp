@@ -122,6 +122,9 @@ void check_scene(const Scene& s, const std::string& file) {
            "a void ratio below generation.initial_void_ratio (" + format_number(gen.initial_void_ratio) +
                "): the box only closes in",
            format_number(gen.target_void_ratio));
+  } else if (gen.target_first_friction > 0) {
+    fail("/generation/target_first_friction", "generation.target_void_ratio set too (it starts that search)",
+         format_number(gen.target_first_friction) + " without a target");
   }
   if (s.consolidation && !(s.walls && s.membrane))
     fail("/consolidation", "walls and membrane declared too (consolidation loads them)", "no " +

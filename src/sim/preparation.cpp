@@ -13,6 +13,7 @@
 #include "scene/scene_load.h"
 #include "specimen/servo.h"
 #include "sim/membrane_load.h"
+#include "sim/friction_search.h"
 #include "sim/preparation_parts.h"
 #include "sim/step.h"
 #include "sim/time_step.h"
@@ -368,13 +369,8 @@ SpecimenState prepare_specimen(const Scene& scene, double dt, double generation_
 SpecimenState prepare(const Scene& scene, double dt, const StageIO& io, std::string* tuning) {
   const Generation& gen = scene.generation;
   if (gen.target_void_ratio <= 0) return prepare_specimen(scene, dt, gen.friction, io);
-  // Void ratio grows with the generation friction: a bracketing search on [0, 1], each
-  // trial at the friction the bracket's two void ratios interpolate to (regula falsi),
-  // kept within its middle 80% so that a noisy e(friction) cannot stall it at one end.
-  // Each trial is a whole preparation; bisection took 7-8 to reach the paper's loose
-  // and medium void ratios, interpolation about half as many.
-  const double target = gen.target_void_ratio, tol = gen.target_tolerance;
-  auto trial = [&](double friction) {
+  const FrictionSearch search{gen.target_void_ratio, gen.target_tolerance, gen.target_first_friction};
+  return search_friction(search, [&](double friction) {
     SpecimenState s = prepare_specimen(scene, dt, friction, io);
     if (tuning) {
       std::ostringstream line;
@@ -382,29 +378,7 @@ SpecimenState prepare(const Scene& scene, double dt, const StageIO& io, std::str
       *tuning += line.str();
     }
     return s;
-  };
-  SpecimenState lo = trial(0.0);
-  if (lo.void_ratio >= target - tol) return lo;  // the densest this generation gets
-  SpecimenState hi = trial(1.0);
-  if (hi.void_ratio <= target + tol) return hi;  // the loosest
-  double f_lo = 0.0, f_hi = 1.0, e_lo = lo.void_ratio, e_hi = hi.void_ratio;
-  SpecimenState best = std::fabs(lo.void_ratio - target) < std::fabs(hi.void_ratio - target) ? lo : hi;
-  for (int it = 0; it < 8; ++it) {
-    const double span = f_hi - f_lo;
-    double f = e_hi > e_lo ? f_lo + (target - e_lo) / (e_hi - e_lo) * span : f_lo + 0.5 * span;
-    f = std::clamp(f, f_lo + 0.1 * span, f_hi - 0.1 * span);
-    SpecimenState s = trial(f);
-    if (std::fabs(s.void_ratio - target) < std::fabs(best.void_ratio - target)) best = s;
-    if (std::fabs(s.void_ratio - target) <= tol) break;
-    if (s.void_ratio < target) {
-      f_lo = f;
-      e_lo = s.void_ratio;
-    } else {
-      f_hi = f;
-      e_hi = s.void_ratio;
-    }
-  }
-  return best;
+  });
 }
 
 }  // namespace porebox

@@ -9,7 +9,7 @@
 //               equilibrium: |sigma1 - sigma3| / sigma3 < stress_tolerance and mean
 //               unbalanced / mean contact force < consolidation.unbalanced.
 // With generation.target_void_ratio the generation friction is tuned toward the void
-// ratio after consolidation: a bracketing search on [0, 1] by regula falsi (prepare).
+// ratio after consolidation (sim/friction_search.h).
 #include <iosfwd>
 #include <string>
 

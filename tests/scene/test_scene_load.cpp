@@ -116,6 +116,14 @@ TEST_CASE("a target void ratio no packing of disks can reach") {
         std::string::npos);
 }
 
+TEST_CASE("a first friction for the tuning without a target to tune toward") {
+  CHECK(rejection(R"({"generation": {"target_first_friction": 0.05}})") ==
+        "s.json: at /generation/target_first_friction: expected generation.target_void_ratio set too (it starts "
+        "that search), found 0.05 without a target");
+  CHECK(rejection(R"({"generation": {"target_void_ratio": 0.22, "target_first_friction": 1.5}})")
+            .rfind("s.json: at /generation/target_first_friction: expected a number in [0, 1]", 0) == 0);
+}
+
 TEST_CASE("malformed JSON names the file and the place") {
   const auto msg = rejection("{\"grains\": {\"count\": 12,}}");
   CHECK(msg.rfind("s.json: at /: expected valid JSON, found parse error at line 1, column 25", 0) == 0);
