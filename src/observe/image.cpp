@@ -67,8 +67,8 @@ Rgb Image::pixel(int x, int y) const {
   return {p[0], p[1], p[2]};
 }
 
-template <class F>
-void Image::fill(double x0, double y0, double x1, double y1, Rgb c, double alpha, F inside) {
+template <class F, class E>
+void Image::fill(double x0, double y0, double x1, double y1, Rgb c, double alpha, F inside, E near_edge) {
   const int ix0 = std::max(0, int(std::floor(x0))), iy0 = std::max(0, int(std::floor(y0)));
   const int ix1 = std::min(w_ - 1, int(std::ceil(x1))), iy1 = std::min(h_ - 1, int(std::ceil(y1)));
   for (int y = iy0; y <= iy1; ++y)
@@ -79,6 +79,8 @@ void Image::fill(double x0, double y0, double x1, double y1, Rgb c, double alpha
       double cover;
       if (a && b && d && e) {
         cover = 1.0;
+      } else if (!(a || b || d || e) && !near_edge(x, y)) {
+        continue;  // wholly outside: blending 0 would leave the pixel as it is
       } else {
         int n = 0;
         for (int sy = 0; sy < 4; ++sy)
@@ -134,14 +136,32 @@ void Image::polygon(const std::vector<double>& xy, Rgb c, double alpha) {
     y0 = std::min(y0, xy[2 * i + 1]);
     y1 = std::max(y1, xy[2 * i + 1]);
   }
-  fill(x0, y0, x1, y1, c, alpha, [&](double x, double y) {
+  auto inside = [&](double x, double y) {
     bool in = false;
     for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
       const double xi = xy[2 * i], yi = xy[2 * i + 1], xj = xy[2 * j], yj = xy[2 * j + 1];
       if ((yi > y) != (yj > y) && x < (xj - xi) * (y - yi) / (yj - yi) + xi) in = !in;
     }
     return in;
-  });
+  };
+  // An edge near the pixel (x, y): the segment meets the pixel's square grown by a
+  // hundredth of a pixel (their boxes overlap, and the square's corners are not all on
+  // one side of its line). With no edge near and the corners out, the pixel is wholly
+  // outside, further from every edge than the rounding of `inside`.
+  auto near_edge = [&](int px, int py) {
+    const double m = 0.01, bx0 = px - m, bx1 = px + 1 + m, by0 = py - m, by1 = py + 1 + m;
+    for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+      const double xi = xy[2 * i], yi = xy[2 * i + 1], xj = xy[2 * j], yj = xy[2 * j + 1];
+      if (std::max(xi, xj) < bx0 || std::min(xi, xj) > bx1 || std::max(yi, yj) < by0 || std::min(yi, yj) > by1)
+        continue;
+      auto side = [&](double cx, double cy) { return (xj - xi) * (cy - yi) - (yj - yi) * (cx - xi); };
+      const double s0 = side(bx0, by0), s1 = side(bx1, by0), s2 = side(bx0, by1), s3 = side(bx1, by1);
+      if ((s0 > 0 && s1 > 0 && s2 > 0 && s3 > 0) || (s0 < 0 && s1 < 0 && s2 < 0 && s3 < 0)) continue;
+      return true;
+    }
+    return false;
+  };
+  fill(x0, y0, x1, y1, c, alpha, inside, near_edge);
 }
 
 double Image::text_width(const std::string& s, double scale) {

@@ -42,8 +42,15 @@ class Image {
  private:
   void blend(int x, int y, Rgb c, double a);
   // Covers pixels of the box with `inside(x, y)` coverage (supersampled on edges).
+  // `near_edge(x, y)`, false only where the shape's edge surely misses the pixel at
+  // (x, y), lets a pixel with all four corners out skip its samples (they would all be
+  // out).
+  template <class F, class E>
+  void fill(double x0, double y0, double x1, double y1, Rgb c, double alpha, F inside, E near_edge);
   template <class F>
-  void fill(double x0, double y0, double x1, double y1, Rgb c, double alpha, F inside);
+  void fill(double x0, double y0, double x1, double y1, Rgb c, double alpha, F inside) {
+    fill(x0, y0, x1, y1, c, alpha, inside, [](int, int) { return true; });
+  }
 
   int w_, h_;
   std::vector<double> px_;  // linear rgb, row-major

@@ -117,6 +117,59 @@ TEST_CASE("image: a disk covers pi r^2 pixels, a line w L, text draws ink, PNG w
   std::filesystem::remove(path);
 }
 
+// A 4 x 4 sampled pixel misjudges at most the area within a sample spacing (1/4 pixel)
+// of the edge, so the ink of a polygon is its area (shoelace) within perimeter / 4.
+TEST_CASE("image: a polygon's ink is its area within a quarter pixel of its outline and none lies far outside") {
+  auto check = [](const std::vector<double>& xy) {
+    Image img(400, 400, {1, 1, 1});
+    img.polygon(xy, {0, 0, 0});
+    const std::size_t n = xy.size() / 2;
+    double area = 0, perimeter = 0;
+    for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+      area += xy[2 * j] * xy[2 * i + 1] - xy[2 * i] * xy[2 * j + 1];
+      perimeter += std::hypot(xy[2 * i] - xy[2 * j], xy[2 * i + 1] - xy[2 * j + 1]);
+    }
+    area = std::fabs(area) / 2;
+    double ink = 0, far_ink = 0;
+    for (int y = 0; y < img.height(); ++y)
+      for (int x = 0; x < img.width(); ++x) {
+        const double v = 1.0 - img.pixel(x, y).r;
+        ink += v;
+        // Beyond the polygon's box by more than a pixel: nothing may be drawn.
+        double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+        for (std::size_t i = 0; i < n; ++i) {
+          x0 = std::min(x0, xy[2 * i]);
+          x1 = std::max(x1, xy[2 * i]);
+          y0 = std::min(y0, xy[2 * i + 1]);
+          y1 = std::max(y1, xy[2 * i + 1]);
+        }
+        if (x + 1 < x0 - 1 || x > x1 + 1 || y + 1 < y0 - 1 || y > y1 + 1) far_ink += v;
+      }
+    CHECK(std::fabs(ink - area) <= perimeter / 4);
+    CHECK(far_ink == 0.0);
+  };
+  // A rose's wedge: 10 degrees at radius 150, its arc in four chords (render_rose.cpp).
+  std::vector<double> wedge{200.3, 200.7};
+  for (int s = 0; s <= 4; ++s) {
+    const double t = 0.3 + (10 * kPi / 180) * s / 4.0;
+    wedge.push_back(200.3 + 150 * std::cos(t));
+    wedge.push_back(200.7 - 150 * std::sin(t));
+  }
+  check(wedge);
+  check({10.2, 10.1, 390.5, 30.3, 20.7, 385.9});               // a large triangle
+  check({50, 50, 350, 50, 350, 350, 200.5, 120.25, 50, 350});  // concave
+  check({100.1, 100.1, 300.2, 101.3, 100.4, 102.6});           // a sliver 2.5 px thick
+  // Thinner than a pixel (0.4 px at its wide end): most of its pixels have all four
+  // corners outside and only their samples see it. Sampling a slanted edge is unbiased
+  // over its 360 pixels, so the ink is the area (72 px) within a quarter of it.
+  Image thin(400, 400, {1, 1, 1});
+  thin.polygon({20.1, 100.3, 380.2, 140.6, 380.2, 141.0}, {0, 0, 0});
+  double ink = 0;
+  for (int y = 0; y < thin.height(); ++y)
+    for (int x = 0; x < thin.width(); ++x) ink += 1.0 - thin.pixel(x, y).r;
+  CHECK(ink == doctest::Approx(0.5 * (380.2 - 20.1) * 0.4).epsilon(0.25));
+}
+
 TEST_CASE("plots without gnuplot: the script is written and the message says how to get the PNG") {
   const std::string dir = (std::filesystem::temp_directory_path() / "porebox_test_plots").string();
   std::filesystem::remove_all(dir);

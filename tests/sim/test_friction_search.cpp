@@ -31,7 +31,7 @@ struct Packing {
 
 }  // namespace
 
-TEST_CASE("friction search: from the ends, the first trials are 0 and 1 and the result is within the tolerance") {
+TEST_CASE("friction search: from the ends the first trials are 0 and 1 and the result is within the tolerance") {
   for (const double target : {0.205, 0.212, 0.218, 0.235, 0.245}) {
     Packing p;
     const Trial t = search_friction(FrictionSearch{target, 0.002, 0}, std::ref(p));
@@ -44,7 +44,8 @@ TEST_CASE("friction search: from the ends, the first trials are 0 and 1 and the 
   }
 }
 
-TEST_CASE("friction search: a first trial near the answer takes fewer trials than the ends, within the tolerance") {
+TEST_CASE(
+    "friction search: a first trial near the answer takes fewer trials than the ends and ends within the tolerance") {
   for (const double target : {0.212, 0.218, 0.235}) {
     Packing ends, near;
     search_friction(FrictionSearch{target, 0.002, 0}, std::ref(ends));
@@ -76,7 +77,7 @@ TEST_CASE("friction search: a target beyond either end stops at that end") {
   CHECK(dense_first.tried == std::vector<double>{0.2, 0.1, 0.0});
 }
 
-TEST_CASE("friction search: a noisy e(friction) still ends, at the trial nearest the target") {
+TEST_CASE("friction search: a noisy e(friction) still ends at the trial nearest the target") {
   Packing p;
   p.noise = 0.003;  // beyond the tolerance: e(f) is not monotone on the scale of the search
   const Trial t = search_friction(FrictionSearch{0.218, 0.001, 0.05}, std::ref(p));
