@@ -404,9 +404,13 @@ json CyclicStudy::checks(const Study& s, const std::vector<json>& results) const
         ++count[r["curve"].get<std::size_t>()];
       }
     for (std::size_t c = 0; c < e0.size(); ++c) e0[c] = count[c] ? e0[c] / count[c] : NAN;
+    // Only curves on different specimens differ in density: curves that shear one
+    // specimen per seed have the same e0 once all their runs are in, and any difference
+    // before (some seeds missing) is not a density.
     for (std::size_t d = 0; d < s.curves.size(); ++d)
       for (std::size_t l = 0; l < s.curves.size(); ++l)
-        if (e0[d] < e0[l]) checks.push_back(density_check(s, points, key, d, l, e0));
+        if (e0[d] < e0[l] && specimen_curve(s, int(d)) != specimen_curve(s, int(l)))
+          checks.push_back(density_check(s, points, key, d, l, e0));
   }
   return checks;
 }

@@ -159,6 +159,24 @@ TEST_CASE(
     return std::string("no variant ") + id;
   };
   CHECK(file_of("c1v1s2") == "o/specimen_c0_s2.bin");
+  {
+    // Curves on one specimen are not compared for density, even when their mean e0
+    // differ because a seed is missing from one (seeds' e0 0.20, 0.21, 0.22; the 5 Hz
+    // curve without seed 3); curves on other specimens are.
+    std::vector<json> partial;
+    for (int c = 0; c < 3; ++c)
+      for (int k = 1; k <= (c == 1 ? 2 : 3); ++k)
+        partial.push_back(run_result(c, 0, k, 0.2, 5.0 + c, c == 2 ? 0.25 : 0.19 + 0.01 * k));
+    int density = 0;
+    for (const json& c : study_kind(StudyKindName::cyclic).checks(s, partial))
+      if (c["check"] == "the denser specimen needs more cycles at the same CSR" &&
+          c["criterion"] == "cycles_to_liquefaction_ru") {
+        INFO(c.dump());
+        CHECK(c["looser"] == "more grains");
+        ++density;
+      }
+    CHECK(density == 2);  // 10 Hz and 5 Hz, each against the other specimen
+  }
   CHECK(file_of("c2v0s1") == "o/specimen_c2_s1.bin");
   CHECK(file_of("c3v0s3") == "o/specimen_c0_s3.bin");
   // N by ru at each (curve, CSR) for seeds 1-3: the 5 Hz curve one cycle more on every
