@@ -5,7 +5,7 @@
 // spends as few trials as it can: it brackets the target and then interpolates within
 // the bracket (regula falsi with the Illinois step), each trial kept within the bracket's
 // middle 80% so that a noisy e(friction) cannot stall it at one end. From the range's
-// ends the paper's medium and loose void ratios took 5-8 trials; a first trial near the
+// ends the paper's medium and loose void ratios took 4-10 trials; a first trial near the
 // answer (`first`, a friction measured on other seeds) skips the ends.
 #include <algorithm>
 #include <cmath>
