@@ -180,13 +180,14 @@ std::vector<std::pair<std::int64_t, double>> n_by_seed(const std::vector<json>& 
 // otherwise the two means' combined standard error, sqrt(se_a^2 + se_b^2). A point
 // with a run that did not liquefy, or with one run (no standard error), is listed
 // undecided.
-json same_as_checks(const Study& s, const std::vector<json>& results, const Criterion& key) {
+json same_as_checks(const Study& s, const std::vector<json>& results, const Criterion& key,
+                    const std::vector<int>& specimen) {
   json checks = json::array();
   const std::vector<CsrPoint> points = points_of(results, key);
   for (std::size_t c = 0; c < s.curves.size(); ++c) {
     const int d = s.curves[c].same_as;
     if (d < 0) continue;
-    const bool paired = specimen_curve(s, int(c)) == specimen_curve(s, d);
+    const bool paired = specimen[c] == specimen[std::size_t(d)];
     for (const CsrPoint& p : of_curve(points, int(c)))
       for (const CsrPoint& q : of_curve(points, d)) {
         if (std::fabs(p.csr - q.csr) > 1e-12) continue;
@@ -391,8 +392,10 @@ std::string CyclicStudy::plot(const Study& s, const std::vector<json>& results) 
 json CyclicStudy::checks(const Study& s, const std::vector<json>& results) const {
   json checks = json::array();
   const char* e0_key = summary_key(&Summary::void_ratio_initial);
+  std::vector<int> specimen;  // each curve's specimen_curve (each a scene resolved per curve before it)
+  for (std::size_t c = 0; c < s.curves.size(); ++c) specimen.push_back(specimen_curve(s, int(c)));
   for (const Criterion& key : kCriteria) {
-    for (const json& c : same_as_checks(s, results, key)) checks.push_back(c);
+    for (const json& c : same_as_checks(s, results, key, specimen)) checks.push_back(c);
     const std::vector<CsrPoint> points = points_of(results, key);
     for (std::size_t c = 0; c < s.curves.size(); ++c) checks.push_back(csr_order_check(s, points, key, c));
     if (s.curves.size() < 2) continue;
@@ -409,8 +412,7 @@ json CyclicStudy::checks(const Study& s, const std::vector<json>& results) const
     // before (some seeds missing) is not a density.
     for (std::size_t d = 0; d < s.curves.size(); ++d)
       for (std::size_t l = 0; l < s.curves.size(); ++l)
-        if (e0[d] < e0[l] && specimen_curve(s, int(d)) != specimen_curve(s, int(l)))
-          checks.push_back(density_check(s, points, key, d, l, e0));
+        if (e0[d] < e0[l] && specimen[d] != specimen[l]) checks.push_back(density_check(s, points, key, d, l, e0));
   }
   return checks;
 }
