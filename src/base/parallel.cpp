@@ -144,37 +144,53 @@ int chunk_count(std::size_t n, std::size_t min_chunk) {
   return int(std::min<std::size_t>(std::size_t(threads()), by_size));
 }
 
-int parallel_chunks(std::size_t n, std::size_t min_chunk, ChunkFn fn) {
-  const int chunks = chunk_count(n, min_chunk);
-  auto bounds = [n, chunks](int k) { return n * std::size_t(k) / std::size_t(chunks); };
+namespace {
+
+// Set while this thread runs a job of a pass: a pass started from inside one (Box2D's
+// island inside the step's jobs) runs on this thread, as does one started while another
+// thread's pass holds the pool.
+thread_local bool inside_pass = false;
+
+// one(0) .. one(count - 1) on the pool, each job claimed once in that order, or one
+// after another here when the pool is taken; an exception in a job is rethrown here
+// after every job has ended.
+void run_pass(int count, const std::function<void(int)>& one) {
   std::unique_lock<std::mutex> busy(pool_busy, std::defer_lock);
-  if (chunks <= 1 || !busy.try_lock()) {
-    for (int k = 0; k < chunks; ++k) fn(k, bounds(k), bounds(k + 1));
-    return chunks;
+  if (count <= 1 || inside_pass || !busy.try_lock()) {
+    for (int k = 0; k < count; ++k) one(k);
+    return;
   }
   if (!pool || pool->size() != threads()) {
     pool.reset();
     pool = std::make_unique<Pool>(threads());
   }
-  struct Pass {
-    ChunkFn fn;
-    std::size_t n;
-    int chunks;
-    std::exception_ptr failure;
-    std::mutex failure_lock;
-    void operator()(int k) {
-      try {
-        fn(k, n * std::size_t(k) / std::size_t(chunks), n * std::size_t(k + 1) / std::size_t(chunks));
-      } catch (...) {
-        std::lock_guard<std::mutex> l(failure_lock);
-        if (!failure) failure = std::current_exception();
-      }
+  std::exception_ptr failure;
+  std::mutex failure_lock;
+  const std::function<void(int)> job = [&](int k) {
+    inside_pass = true;
+    try {
+      one(k);
+    } catch (...) {
+      std::lock_guard<std::mutex> l(failure_lock);
+      if (!failure) failure = std::current_exception();
     }
-  } pass{fn, n, chunks, nullptr, {}};
-  const std::function<void(int)> job = [&pass](int k) { pass(k); };
-  pool->run(chunks, job);
-  if (pass.failure) std::rethrow_exception(pass.failure);
+    inside_pass = false;
+  };
+  pool->run(count, job);
+  if (failure) std::rethrow_exception(failure);
+}
+
+}  // namespace
+
+int parallel_chunks(std::size_t n, std::size_t min_chunk, ChunkFn fn) {
+  const int chunks = chunk_count(n, min_chunk);
+  auto bounds = [n, chunks](int k) { return n * std::size_t(k) / std::size_t(chunks); };
+  run_pass(chunks, [&](int k) { fn(k, bounds(k), bounds(k + 1)); });
   return chunks;
+}
+
+void parallel_jobs(int jobs, ChunkFn fn) {
+  run_pass(jobs, [&](int k) { fn(k, std::size_t(k), std::size_t(k) + 1); });
 }
 
 }  // namespace porebox

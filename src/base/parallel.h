@@ -43,13 +43,22 @@ class ChunkFn {
 
 // fn over [0, n) in chunks of at least `min_chunk` items, at most threads() of them,
 // run side by side; returns the number of chunks (0 when n = 0). Chunk k is
-// [n k / c, n (k + 1) / c). fn must not throw into the pool: an exception in a chunk is
-// rethrown here after every chunk has ended. A pass started while another is running
-// (two runs in one process) runs its chunks one after another on its own thread.
+// [n k / c, n (k + 1) / c). An exception in a chunk is rethrown here after every chunk
+// has ended. A pass started while another is running (two runs in one process) or from
+// inside a chunk runs its chunks one after another on its own thread.
 int parallel_chunks(std::size_t n, std::size_t min_chunk, ChunkFn fn);
 template <class F>
 int parallel_chunks(std::size_t n, std::size_t min_chunk, F&& fn) {
   return parallel_chunks(n, min_chunk, ChunkFn(fn));
+}
+
+// fn(k, k, k + 1) for k in [0, jobs), the jobs claimed in that order by the threads as
+// they come free: jobs of unequal cost (a long one first, then chunks of a range that
+// fill the other threads and the first when it is done). On one thread: in that order.
+void parallel_jobs(int jobs, ChunkFn fn);
+template <class F>
+void parallel_jobs(int jobs, F&& fn) {
+  parallel_jobs(jobs, ChunkFn(fn));
 }
 
 // The number of chunks parallel_chunks(n, min_chunk, ...) would use.

@@ -31,6 +31,7 @@ std::unique_ptr<b2World> make_box2d_world(b2ParallelFor* threads, b2ExternalBodi
   world->SetContactEvaluation(false);
   world->SetParallelFor(threads);
   world->SetExternalBodies(external);
+  world->SetDeferredSync(true);  // DemWorld::integrate finishes each step (patch deferred-sync)
   return world;
 }
 }  // namespace
@@ -306,7 +307,10 @@ void DemWorld::set_wall_velocity(int id, double vx, double vy) {
   kernel_.set_velocity(id, bodies_.state[id]);
 }
 
-void DemWorld::refresh_pairs() { b2_->world->Step(0.0, 0, 0); }
+void DemWorld::refresh_pairs() {
+  b2_->world->Step(0.0, 0, 0);
+  b2_->world->FinishStep();
+}
 
 // Patch external-state: the island adds b2_->force[id] to the body's applied force and
 // copies the solved position and velocity into bodies_.state[id].x, y, vx, vy (HotState's
@@ -377,25 +381,37 @@ void DemWorld::integrate(double dt) {
   ++steps_;
   integrator_.gather_link_reactions(bodies_, link_a_, link_b_, link_force_);
   Box2D& w = *b2_;
-  // Ours are translated as they are damped, and their fixed-point velocity for the next
-  // contact pass taken there; the island's, after the step.
-  integrator_.damp_and_rotate(bodies_, kernel_, dt, [&w, this, dt](int i, double fx, double fy) {
-    if (w.external.external(std::size_t(i))) {
-      w.external.translate(std::size_t(i), bodies_.state[std::size_t(i)], fx, fy, dt);
-      kernel_.set_velocity(i, bodies_.state[std::size_t(i)]);
-    } else {
-      w.force[std::size_t(i)] = b2Vec2(fx, fy);  // Box2D's island reads it (patch external-state)
+  integrator_.begin_step(bodies_);
+  // The island's bodies first: Box2D's island reads their damped forces (patch external-state).
+  const std::vector<std::size_t>& island = w.external.island_slots();
+  auto to_island = [&w](int i, double fx, double fy) { w.force[std::size_t(i)] = b2Vec2(fx, fy); };
+  for (std::size_t i : island) integrator_.damp_and_rotate(bodies_, kernel_, dt, i, to_island);
+  // Then, side by side: the island in Box2D's step (job 0: the membrane's links; Box2D's
+  // contacts are proximity records, so iterations only serve the joints), and ours damped
+  // and translated in chunks (their fixed-point velocity for the next contact pass taken
+  // there). The step leaves the broad phase to FinishStep (patch deferred-sync), which
+  // moves ours and then the island's proxies, in the order of a step made alone.
+  auto translate = [&w, this, dt](int i, double fx, double fy) {
+    w.external.translate(std::size_t(i), bodies_.state[std::size_t(i)], fx, fy, dt);
+    kernel_.set_velocity(i, bodies_.state[std::size_t(i)]);
+  };
+  const std::size_t n = bodies_.state.size();
+  const int chunks = 2 * chunk_count(n, kBodiesPerDampingJob);  // more than threads: they finish unevenly
+  parallel_jobs(1 + chunks, [&](int job, std::size_t, std::size_t) {
+    if (job == 0) {
+      w.world->Step(dt, link_velocity_iterations_, link_position_iterations_);
+      return;
     }
+    const std::size_t k = std::size_t(job - 1);
+    for (std::size_t i = n * k / chunks, end = n * (k + 1) / chunks; i < end; ++i)
+      if (w.external.external(i)) integrator_.damp_and_rotate(bodies_, kernel_, dt, i, translate);
   });
   for (std::size_t i : w.external.wall_slots()) {
     w.external.translate_kinematic(i, bodies_.state[i], dt);
     kernel_.set_velocity(int(i), bodies_.state[i]);
   }
-  // Box2D's contacts are proximity records, so iterations only serve the membrane's joints.
-  // The island writes its bodies' state into bodies_.state (patch external-state); the
-  // step moves the broad-phase proxies of ours that left their boxes (external-integration).
-  w.world->Step(dt, link_velocity_iterations_, link_position_iterations_);
-  const std::vector<std::size_t>& island = w.external.island_slots();
+  w.world->FinishStep();
+  integrator_.end_step(bodies_, dt);
   parallel_chunks(island.size(), kBodiesPerChunk, [&](int, std::size_t begin, std::size_t end) {
     for (std::size_t k = begin; k < end; ++k) kernel_.set_velocity(int(island[k]), bodies_.state[island[k]]);
   });

@@ -237,6 +237,7 @@ class DemWorld {
   int link_velocity_iterations_ = 8, link_position_iterations_ = 3;
   long long steps_ = 0;  // integrate() calls
   static constexpr std::size_t kBodiesPerChunk = 4096;  // the least a thread takes of a pass over bodies
+  static constexpr std::size_t kBodiesPerDampingJob = 256;  // the least a damping job takes (about 5 us)
   static constexpr int kProximityTestEvery = 64;  // steps between AABB tests of pairs apart
   unsigned proximity_pass_ = 0;
   // Box2D's proximity records as a contiguous array, oldest first, so that evaluating

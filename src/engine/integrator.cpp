@@ -1,5 +1,7 @@
 #include "engine/integrator.h"
 
+#include <cmath>
+
 namespace porebox {
 
 void Integrator::gather_link_reactions(const Bodies& bodies, const std::vector<int>& link_a,
@@ -16,6 +18,15 @@ void Integrator::gather_link_reactions(const Bodies& bodies, const std::vector<i
     jx_[link_a[k]] -= f.x;
     jy_[link_a[k]] -= f.y;
   }
+}
+
+void Integrator::end_step(const Bodies& b, double dt) {
+  double power = 0;  // summed in id order: the same for any layout of the bodies
+  for (int i : b.slot)
+    if (b.alive[i] && b.kind[i] != Kind::wall) power += power_[i];
+  for (int i : b.slot)  // moving walls: their contact force times their velocity
+    if (b.alive[i] && b.kind[i] == Kind::wall) power += std::fabs(b.fx[i] * b.state[i].vx + b.fy[i] * b.state[i].vy);
+  work_in_ += power * dt;
 }
 
 }  // namespace porebox

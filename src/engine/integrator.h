@@ -10,7 +10,6 @@
 #include <cstddef>
 #include <vector>
 
-#include "base/parallel.h"
 #include "engine/bodies.h"
 #include "engine/contact_kernel.h"
 #include "engine/contact_law.h"
@@ -33,63 +32,56 @@ class Integrator {
   void gather_link_reactions(const Bodies& bodies, const std::vector<int>& link_a, const std::vector<int>& link_b,
                              const std::vector<Vec2>& link_force);
 
-  // Damping and rotation of every moving body; apply(id, fx, fy) hands each one's damped
-  // force to the integration of its translation.
+  // A step's damping and rotation, body by body: begin_step, then damp_and_rotate once
+  // for each slot (in any order, on any thread: it reads and writes that body only), then
+  // end_step. apply(slot, fx, fy) hands the body's damped force to the integration of its
+  // translation. Walls and removed bodies are left alone.
+  void begin_step(const Bodies& b) { power_.resize(b.state.size()); }
   template <class Apply>
-  void damp_and_rotate(Bodies& b, const ContactKernel& k, double dt, Apply apply);
+  void damp_and_rotate(Bodies& b, const ContactKernel& k, double dt, std::size_t i, Apply& apply);
+  // The work of the step's non-contact forces, summed in id order.
+  void end_step(const Bodies& b, double dt);
 
  private:
   double alpha_ = 0.0;
   bool damp_relative_ = false;
   double work_in_ = 0.0;
   std::vector<double> jx_, jy_;  // the links' reactions on each body in the last step, N
-  std::vector<double> power_;     // each body's |power| of the non-contact forces this step, W/m
-  static constexpr std::size_t kBodiesPerChunk = 512;  // the least a thread takes (about 10 us of work)
+  std::vector<double> power_;    // each body's |power| of the non-contact forces this step, W/m
 };
 
 template <class Apply>
-void Integrator::damp_and_rotate(Bodies& b, const ContactKernel& k, double dt, Apply apply) {
+void Integrator::damp_and_rotate(Bodies& b, const ContactKernel& k, double dt, std::size_t i, Apply& apply) {
   using fixed_point::unfixed;
-  const bool joints = !jx_.empty();
-  power_.resize(b.state.size());
-  // damp_relative_: the mean velocity of each grain with the bodies it touches (walls
-  // included) is (own + the neighbours' sum) / (1 + contacts), summed in fixed point by
-  // the contact pass (so the order of the contact list does not matter).
-  parallel_chunks(b.state.size(), kBodiesPerChunk, [&](int, std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) {
-      if (!b.alive[i] || b.kind[i] == Kind::wall) continue;
-      HotState& st = b.state[i];
-      double fx = b.fx[i], fy = b.fy[i], tq = b.tq[i];
-      const ContactKernel::FixedForce& q = k.sums(int(i));
-      if (alpha_ > 0) {
-        Vec2 v(st.vx, st.vy);
-        if (damp_relative_ && b.kind[i] == Kind::grain) {
-          const double inv_n = 1.0 / (1.0 + double(q.count));
-          v.x -= unfixed(k.velocity(int(i)).x + q.vx) * inv_n;
-          v.y -= unfixed(k.velocity(int(i)).y + q.vy) * inv_n;
-        }
-        // Damping -alpha |F_total| sign(v) with F_total = ours + the links' (last step).
-        const double tx = joints ? fx + jx_[i] : fx, ty = joints ? fy + jy_[i] : fy;
-        fx += locally_damped(tx, v.x, alpha_) - tx;
-        fy += locally_damped(ty, v.y, alpha_) - ty;
-        tq = locally_damped(tq, st.w, alpha_);
-      }
-      // |P| of the non-contact forces, W per metre; summed in id order below.
-      power_[i] = std::fabs((fx - unfixed(q.x)) * st.vx + (fy - unfixed(q.y)) * st.vy) +
-                  std::fabs((tq - unfixed(q.torque)) * st.w);
-      apply(int(i), fx, fy);
-      // Rotation, as Box2D would integrate it (symplectic Euler, b2Island::Solve):
-      // w += dt tq / I, then angle += dt w.
-      if (!b.fixed_rotation[i]) st.w += dt * b.inv_inertia[i] * tq;
-      st.angle += dt * st.w;
+  if (!b.alive[i] || b.kind[i] == Kind::wall) return;
+  HotState& st = b.state[i];
+  double fx = b.fx[i], fy = b.fy[i], tq = b.tq[i];
+  const ContactKernel::FixedForce& q = k.sums(int(i));
+  if (alpha_ > 0) {
+    Vec2 v(st.vx, st.vy);
+    // damp_relative_: the mean velocity of the grain with the bodies it touches (walls
+    // included) is (own + the neighbours' sum) / (1 + contacts), summed in fixed point by
+    // the contact pass (so the order of the contact list does not matter).
+    if (damp_relative_ && b.kind[i] == Kind::grain) {
+      const double inv_n = 1.0 / (1.0 + double(q.count));
+      v.x -= unfixed(k.velocity(int(i)).x + q.vx) * inv_n;
+      v.y -= unfixed(k.velocity(int(i)).y + q.vy) * inv_n;
     }
-  });
-  double power = 0;  // summed in id order: the same for any layout of the bodies
-  for (int i : b.slot)
-    if (b.alive[i] && b.kind[i] != Kind::wall) power += power_[i];
-  for (int i : b.slot)  // moving walls: their contact force times their velocity
-    if (b.alive[i] && b.kind[i] == Kind::wall) power += std::fabs(b.fx[i] * b.state[i].vx + b.fy[i] * b.state[i].vy);
-  work_in_ += power * dt;
+    // Damping -alpha |F_total| sign(v) with F_total = ours + the links' (last step).
+    const bool joints = !jx_.empty();
+    const double tx = joints ? fx + jx_[i] : fx, ty = joints ? fy + jy_[i] : fy;
+    fx += locally_damped(tx, v.x, alpha_) - tx;
+    fy += locally_damped(ty, v.y, alpha_) - ty;
+    tq = locally_damped(tq, st.w, alpha_);
+  }
+  // |P| of the non-contact forces, W per metre; summed in id order by end_step.
+  power_[i] =
+      std::fabs((fx - unfixed(q.x)) * st.vx + (fy - unfixed(q.y)) * st.vy) + std::fabs((tq - unfixed(q.torque)) * st.w);
+  apply(int(i), fx, fy);
+  // Rotation, as Box2D would integrate it (symplectic Euler, b2Island::Solve):
+  // w += dt tq / I, then angle += dt w.
+  if (!b.fixed_rotation[i]) st.w += dt * b.inv_inertia[i] * tq;
+  st.angle += dt * st.w;
 }
 
 }  // namespace porebox

@@ -1,10 +1,12 @@
 // The phases' thread pool: a range split into contiguous chunks that cover it once, in
 // order of their index, whatever the thread count; exceptions come back to the caller;
-// two passes at once (two runs in one process) both complete.
+// two passes at once (two runs in one process) both complete; jobs of unequal cost are
+// shared out as threads come free, and a pass inside a job stays on its thread.
 #include <doctest/doctest.h>
 
 #include <atomic>
 #include <cstddef>
+#include <mutex>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -88,6 +90,61 @@ TEST_CASE("parallel_chunks: passes started from two threads at once both cover t
   many_passes();
   other.join();
   CHECK(total == 2L * 200 * 5000);
+}
+
+TEST_CASE("parallel_jobs: every job once, claimed in order; a long first job leaves the rest to the others") {
+  ThreadsKept kept;
+  for (int t = 1; t <= 3; ++t) {
+    set_threads(t);
+    std::vector<std::atomic<int>> hits(9);
+    std::vector<int> order;  // the jobs in the order they start
+    std::mutex order_lock;
+    std::atomic<bool> first_done{false};
+    std::atomic<int> later_before_first{0};
+    parallel_jobs(9, [&](int k, std::size_t b, std::size_t e) {
+      CHECK(b == std::size_t(k));
+      CHECK(e == std::size_t(k) + 1);
+      {
+        std::lock_guard<std::mutex> l(order_lock);
+        order.push_back(k);
+      }
+      if (k == 0) {
+        // On several threads, wait until another thread has run a later job: it
+        // cannot be this one, which is busy, so jobs are shared out as threads free.
+        for (int spin = 0; t > 1 && later_before_first == 0 && spin < 20000000; ++spin) std::this_thread::yield();
+        first_done = true;
+      } else if (!first_done) {
+        ++later_before_first;
+      }
+      hits[std::size_t(k)].fetch_add(1);
+    });
+    int wrong = 0;
+    for (auto& h : hits) wrong += h.load() != 1;
+    CHECK(wrong == 0);
+    REQUIRE(order.size() == 9);
+    if (t == 1) {
+      for (int k = 0; k < 9; ++k) CHECK(order[std::size_t(k)] == k);  // one thread: in order
+    } else {
+      CHECK(order[0] == 0);  // claimed in order: job 0 starts first
+      CHECK(later_before_first > 0);
+    }
+  }
+}
+
+TEST_CASE("parallel_chunks: a pass started inside a job runs there, whole, on that thread") {
+  ThreadsKept kept;
+  set_threads(2);
+  std::atomic<long> total{0};
+  std::atomic<int> off_thread{0};
+  parallel_jobs(4, [&](int, std::size_t, std::size_t) {
+    const std::thread::id me = std::this_thread::get_id();
+    parallel_chunks(10000, 10, [&](int, std::size_t b, std::size_t e) {
+      off_thread += std::this_thread::get_id() != me;
+      total += long(e - b);
+    });
+  });
+  CHECK(total == 4L * 10000);
+  CHECK(off_thread == 0);
 }
 
 TEST_CASE("default_threads: the cores shared between jobs, at least 1") {

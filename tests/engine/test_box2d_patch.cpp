@@ -1,7 +1,10 @@
-// The Box2D patches: double precision and millimetre length units (third_party_patches/).
+// The Box2D patches (third_party_patches/), each named as in its diff.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "engine/box2d_build.h"
@@ -68,13 +71,13 @@ TEST_CASE("Box2D length units are millimetre-sized: broad-phase margin is a frac
   CHECK(world.GetContactCount() == 0);
 }
 
-// Patch 11: in proximity mode a disk that stays inside its kept box skips its
+// Patch proximity-island: in proximity mode a disk that stays inside its kept box skips its
 // broad-phase sync. The tree must then hold exactly the fat box stock Box2D gives it.
 // One disk in each of two worlds, the same motion: fast (the fat box stretched by the
 // predicted displacement), stopped (stock shrinks a box grown too large), slow back and
 // forth, and a radius changed in place. World A steps in proximity mode (SolveProximity,
 // the kept box), world B the stock way; a world's only proxy is its tree's node 0.
-TEST_CASE("patch 11: a disk that skips its broad-phase sync leaves the tree as stock Box2D does") {
+TEST_CASE("patch proximity-island: a disk that skips its broad-phase sync leaves the tree as stock Box2D does") {
   b2World a(b2Vec2(0, 0)), b(b2Vec2(0, 0));
   a.SetContactEvaluation(false);
   b2Body* body[2];
@@ -123,7 +126,7 @@ TEST_CASE("patch 11: a disk that skips its broad-phase sync leaves the tree as s
   CHECK(body[0]->GetPosition() == body[1]->GetPosition());
 }
 
-// Patch 12: the velocity iterations leave out tension-only links that cannot tauten
+// Patches tension-only-links and tension-rows: the velocity iterations leave out tension-only links that cannot tauten
 // within the step. Exact: a ring of beads, half its links slack by 0.1 mm, the others
 // taut and pulled, is stepped in two worlds; in one a weld joint between two far-off
 // disks makes the island ineligible, so every link is iterated the stock way. The
@@ -179,7 +182,9 @@ struct Ring {
 };
 }  // namespace
 
-TEST_CASE("patch 12: leaving slack links out of the velocity iterations and solving the rest as rows changes no bit") {
+TEST_CASE(
+    "patches tension-only-links and tension-rows: leaving slack links out of the velocity iterations and solving the "
+    "rest as rows changes no bit") {
   Ring left_out(false), stock(true);
   for (int s = 0; s < 500; ++s) {
     for (Ring* r : {&left_out, &stock}) {
@@ -204,7 +209,7 @@ TEST_CASE("patch 12: leaving slack links out of the velocity iterations and solv
   CHECK(taut > 0);  // some links did pull (the test exercises both kinds)
 }
 
-TEST_CASE("patch 12: a slack link closing its gap within the step is still solved") {
+TEST_CASE("patch tension-only-links: a slack link closing its gap within the step is still solved") {
   // Two beads 10 um short of their link's length, parting at 20 m/s: the link goes
   // taut in 0.5 us, within the 2 us step, and must hold them.
   b2World world(b2Vec2(0, 0));
@@ -234,10 +239,10 @@ TEST_CASE("patch 12: a slack link closing its gap within the step is still solve
   CHECK(bead[1]->GetLinearVelocity().x - bead[0]->GetLinearVelocity().x <= 1e-5 / 2e-6 + 1e-9);
 }
 
-// Patch 13: the counters that tell DemWorld its array of proximity records is still
+// Patch proximity-contacts: the counters that tell DemWorld its array of proximity records is still
 // Box2D's list. New contacts are counted and put at the head of the list; destroying
 // one, or flagging one for filtering, is an edit.
-TEST_CASE("patch 13: contacts created go to the list's head and are counted, destructions are edits") {
+TEST_CASE("patch proximity-contacts: contacts created go to the list's head and are counted, destructions are edits") {
   b2World world(b2Vec2(0, 0));
   world.SetContactEvaluation(false);
   auto disk = [&](double x) { return millimetre_disk(world, x); };
@@ -262,10 +267,11 @@ TEST_CASE("patch 13: contacts created go to the list's head and are counted, des
   CHECK(world.GetContactListEdits() == edits + 2);
 }
 
-// Patch 15: SolveProximity reuses the island it gathered. Whatever changes who is in
+// Patch proximity-island: SolveProximity reuses the island it gathered. Whatever changes who is in
 // it (a body created, destroyed, put to sleep, woken, disabled) must reach the next
 // step: a disk in the island moves v dt, one out of it does not move.
-TEST_CASE("patch 15: the kept island follows bodies created, destroyed, put to sleep, woken and disabled") {
+TEST_CASE(
+    "patch proximity-island: the kept island follows bodies created, destroyed, put to sleep, woken and disabled") {
   b2World world(b2Vec2(0, 0));
   world.SetContactEvaluation(false);
   world.SetAllowSleeping(false);
@@ -318,11 +324,12 @@ TEST_CASE("patch 15: the kept island follows bodies created, destroyed, put to s
   CHECK(c->GetLinearVelocity().x == doctest::Approx(d->GetLinearVelocity().x));  // they move as one
 }
 
-// Patch 16: a force kept outside the body and a mirror of its state. Two worlds, one
+// Patch external-state: a force kept outside the body and a mirror of its state. Two worlds, one
 // disk each, the same force: applied with ApplyForceToCenter in one, held outside in
 // the other; the motion must be bit for bit the same and the mirror must read what
 // GetPosition and GetLinearVelocity return.
-TEST_CASE("patch 16: an external force moves a body as ApplyForceToCenter does, and the mirror follows it") {
+TEST_CASE(
+    "patch external-state: an external force moves a body as ApplyForceToCenter does, and the mirror follows it") {
   b2World stock(b2Vec2(0, 0)), external(b2Vec2(0, 0));
   b2CircleShape circle;
   circle.m_radius = 1e-3;
@@ -358,12 +365,12 @@ TEST_CASE("patch 16: an external force moves a body as ApplyForceToCenter does, 
   CHECK(b->GetLinearVelocity().y < 0);  // the force did act
 }
 
-// Patch 17: with no sleeping, a body without joints is integrated and copied back in
+// Patch external-state: with no sleeping, a body without joints is integrated and copied back in
 // the island's first loop. Against the same world with sleeping allowed (which keeps
 // stock Box2D's loops; no body may sleep, so nothing else differs): free disks under
 // forces and a chain of disks held by distance joints, every position and velocity bit
 // for bit the same after every step.
-TEST_CASE("patch 17: bodies without joints integrated in one pass move exactly as in Box2D's loops") {
+TEST_CASE("patch external-state: bodies without joints integrated in one pass move exactly as in Box2D's loops") {
   b2World split(b2Vec2(0, -9.81)), stock(b2Vec2(0, -9.81));
   std::vector<b2Body*> a, b;
   for (b2World* world : {&split, &stock}) {
@@ -409,4 +416,128 @@ TEST_CASE("patch 17: bodies without joints integrated in one pass move exactly a
   }
   CHECK(b[0]->GetPosition().y < -1e-3);  // gravity and the forces did act
   CHECK(b[0]->IsAwake());
+}
+
+// Patch deferred-sync: a Step that leaves the broad phase to FinishStep gives the tree
+// and the pairs of a plain Step. Two worlds of a chain of linked disks (the island's
+// constrained bodies, synced in its copy back), free disks in the island (synced in its
+// first loop) and disks the application integrates (moved in MoveProxies), all
+// crossing one another's boxes: one world steps plainly, the other deferred, the
+// application moving its disks between Step and FinishStep.
+namespace {
+struct Moved : b2ExternalBodies {
+  std::vector<b2Body*> bodies;  // in creation order
+  std::vector<b2Vec2> from, to, velocity;
+  void MoveProxies() override {
+    for (std::size_t k = bodies.size(); k-- > 0;) bodies[k]->MoveExternal(from[k], to[k], velocity[k]);
+  }
+};
+struct Crowd {
+  b2World world{b2Vec2(0, 0)};
+  Moved moved;
+  std::vector<b2Body*> all;  // in creation order
+  explicit Crowd(bool deferred) {
+    world.SetContactEvaluation(false);
+    world.SetAllowSleeping(false);
+    world.SetExternalBodies(&moved);
+    world.SetDeferredSync(deferred);
+    b2CircleShape circle;
+    circle.m_radius = 1e-3;
+    for (int i = 0; i < 24; ++i) {
+      b2BodyDef def;
+      def.type = b2_dynamicBody;
+      def.fixedRotation = true;
+      def.position.Set(2.5e-3 * (i % 8), 4e-3 * (i / 8));
+      // rows 0 and 2 drift towards each other through row 1
+      def.linearVelocity.Set(0.2 * std::sin(1.3 * i), i / 8 == 0 ? 0.3 : i / 8 == 2 ? -0.3 : 0.0);
+      b2Body* b = world.CreateBody(&def);
+      b->CreateFixture(&circle, 2500.0);
+      b->GetUserData().pointer = uintptr_t(i + 1);
+      all.push_back(b);
+    }
+    for (int i = 8; i + 1 < 16; ++i) {  // row 1: a chain
+      b2DistanceJointDef jd;
+      jd.Initialize(all[i], all[i + 1], all[i]->GetPosition(), all[i + 1]->GetPosition());
+      world.CreateJoint(&jd);
+    }
+    for (int i = 16; i < 24; ++i) {  // row 2: the application's
+      all[i]->SetExternallyIntegrated(true);
+      moved.bodies.push_back(all[i]);
+    }
+    moved.from.resize(8);
+    moved.to.resize(8);
+    moved.velocity.resize(8);
+  }
+  // The application's disks: c += h v from where Box2D last saw them (no force).
+  void move_ours(double h) {
+    for (std::size_t k = 0; k < 8; ++k) {
+      b2Body* b = moved.bodies[k];
+      moved.from[k] = b->GetPosition();
+      moved.velocity[k] = b->GetLinearVelocity();
+      moved.to[k] = moved.from[k] + h * moved.velocity[k];
+    }
+  }
+  // The box the fixture's last sync gave its proxy.
+  b2AABB box(int i) { return all[std::size_t(i)]->GetFixtureList()->GetAABB(0); }
+  std::vector<std::pair<int, int>> pairs() {
+    std::vector<std::pair<int, int>> p;
+    for (b2Contact* c = world.GetContactList(); c; c = c->GetNext())
+      p.emplace_back(int(c->GetFixtureA()->GetBody()->GetUserData().pointer),
+                     int(c->GetFixtureB()->GetBody()->GetUserData().pointer));
+    return p;
+  }
+  // The disks in the order a query walks the tree: the same only for the same tree.
+  std::vector<int> tree_order() {
+    struct Walk : b2QueryCallback {
+      std::vector<int> order;
+      bool ReportFixture(b2Fixture* f) override {
+        order.push_back(int(f->GetBody()->GetUserData().pointer));
+        return true;
+      }
+    } walk;
+    b2AABB everything;
+    everything.lowerBound.Set(-1, -1);
+    everything.upperBound.Set(1, 1);
+    world.QueryAABB(&walk, everything);
+    return walk.order;
+  }
+};
+}  // namespace
+
+TEST_CASE("patch deferred-sync: Step then FinishStep leaves the tree and the pairs of a plain Step") {
+  Crowd plain(false), deferred(true);
+  const double h = 1e-4;
+  int moved_late = 0, moved_in_step = 0, most_pairs = 0;
+  std::vector<b2AABB> last(24), before(24);
+  for (int i = 0; i < 24; ++i) last[std::size_t(i)] = deferred.box(i);
+  for (int s = 0; s < 150; ++s) {
+    plain.move_ours(h);
+    plain.world.Step(h, 8, 3);
+    deferred.world.Step(h, 8, 3);
+    for (int i = 0; i < 24; ++i) {
+      before[std::size_t(i)] = deferred.box(i);
+      moved_in_step += !(before[std::size_t(i)].lowerBound == last[std::size_t(i)].lowerBound &&
+                         before[std::size_t(i)].upperBound == last[std::size_t(i)].upperBound);
+    }
+    deferred.move_ours(h);  // as porebox does: its own disks while (or after) the island runs
+    deferred.world.FinishStep();
+    for (int i = 0; i < 24; ++i) {
+      INFO("step " << s << " body " << i);
+      const b2AABB a = plain.box(i), b = deferred.box(i), was = before[std::size_t(i)];
+      REQUIRE(a.lowerBound == b.lowerBound);
+      REQUIRE(a.upperBound == b.upperBound);
+      REQUIRE(plain.all[std::size_t(i)]->GetPosition() == deferred.all[std::size_t(i)]->GetPosition());
+      moved_late += !(was.lowerBound == b.lowerBound && was.upperBound == b.upperBound);
+      last[std::size_t(i)] = b;
+    }
+    const auto p = plain.pairs();
+    REQUIRE(p == deferred.pairs());  // the same pairs in the same order
+    REQUIRE(plain.tree_order() == deferred.tree_order());
+    most_pairs = std::max(most_pairs, int(p.size()));
+  }
+  CHECK(moved_late > 100);      // proxies did move,
+  CHECK(moved_in_step == 0);    // and only in FinishStep
+  CHECK(most_pairs > 5);        // the rows did cross
+  deferred.world.FinishStep();  // nothing pending: changes nothing
+  for (int i = 0; i < 24; ++i) CHECK(deferred.box(i).lowerBound == plain.box(i).lowerBound);
 }
