@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <exception>
+#include <functional>
 #include <stdexcept>
 
 #include "base/parallel.h"
@@ -73,8 +75,9 @@ void DemWorld::find_pairs() { b2_->world->FindPendingContacts(); }
 // pairs_; on the others it evaluates pairs_, a contiguous array in the list's order: no
 // virtual call and no pointer chase per contact (patch proximity-contacts tells when
 // the array is still the list). Both ways evaluate the same pairs in the same order.
-void DemWorld::compute_contact_forces(double dt) {
+void DemWorld::compute_contact_forces(double dt, const std::function<void()>& beside) {
   kernel_.start(steps_);
+  std::exception_ptr failed;  // from `beside`: rethrown once the pass is whole
   if (proximity_pass_ % kProximityTestEvery == 0 || b2_->world->GetContactListEdits() != pairs_edits_ || !pairs_live_) {
     flush_histories();  // the walk evaluates the contacts' own copies
     struct Pass : b2ProximityCallback {
@@ -89,19 +92,38 @@ void DemWorld::compute_contact_forces(double dt) {
     b2_->world->UpdateProximity(&pass);
     rebuild_pairs();
     kernel_.join(1, bodies_);
+    try {
+      if (beside) beside();  // after the walk, which is one thread's
+    } catch (...) {
+      failed = std::current_exception();
+    }
   } else {
     append_new_pairs();
     // Split into contiguous shares of the list's order, each evaluated in a lane of its
-    // own (exact sums, records joined in order): the same bits on any number of threads.
+    // own (exact sums, records joined in order): the same bits for any number of lanes.
+    // With work beside, job 0 is that work and the lanes are twice the threads, so the
+    // thread back from it takes the lanes still left.
     constexpr std::size_t kPairsPerChunk = 1024;
     const std::size_t n = pairs_.size();
-    kernel_.open_lanes(chunk_count(n, kPairsPerChunk));
-    const int lanes = parallel_chunks(n, kPairsPerChunk, [this, n, dt](int lane, std::size_t begin, std::size_t end) {
-      evaluate_pairs(n - end, n - begin, dt, lane);
-    });
+    const int lanes = std::max(1, chunk_count(n, kPairsPerChunk) * (beside && threads() > 1 ? 2 : 1));
+    const int first = beside ? 1 : 0;
+    kernel_.open_lanes(lanes);
+    try {
+      parallel_jobs(first + lanes, [&](int job, std::size_t, std::size_t) {
+        if (job < first) {
+          beside();
+          return;
+        }
+        const std::size_t lane = std::size_t(job - first);
+        evaluate_pairs(n - n * (lane + 1) / std::size_t(lanes), n - n * lane / std::size_t(lanes), dt, int(lane));
+      });
+    } catch (...) {
+      failed = std::current_exception();
+    }
     kernel_.join(lanes, bodies_);
   }
   ++proximity_pass_;
+  if (failed) std::rethrow_exception(failed);
 }
 
 // pairs_[begin, end) from the end, as the list runs. The pairs' bodies a few pairs ahead

@@ -8,7 +8,8 @@
 // One time step reads like its phases (sim/step.h runs them):
 //   begin_step()               clear force accumulators, add gravity
 //   find_pairs()               Box2D's broad phase
-//   compute_contact_forces()   spring law on the current positions (all pairs)
+//   compute_contact_forces()   spring law on the current positions (all pairs), and
+//                              beside it, on another thread, work that only reads them
 //   add_force(...)             external loads: membrane pressure, fluid, servo
 //   integrate()                local damping on each body's total force, the bodies
 //                              without joints moved, b2World::Step (the beads, links)
@@ -113,7 +114,11 @@ class DemWorld {
   void begin_step();
   // Box2D's broad phase: the pairs whose fattened boxes overlap after the last move.
   void find_pairs();
-  void compute_contact_forces(double dt);  // after find_pairs()
+  // After find_pairs(). `beside`, when given, runs meanwhile on another thread: work
+  // that reads the bodies' positions and velocities and writes nothing of the world
+  // (the step's fluid overlay), so it costs the step only what the pairs' lanes do not
+  // hide. An exception from it comes back here once the pass has ended.
+  void compute_contact_forces(double dt, const std::function<void()>& beside = nullptr);
   void add_force(int id, double fx, double fy) {
     const int s = bodies_.slot[id];
     bodies_.fx[s] += fx;

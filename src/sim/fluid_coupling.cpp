@@ -12,8 +12,8 @@ double median_diameter(const Assembly& a) {
   return d.empty() ? 0.0 : d[d.size() / 2];
 }
 
-void FluidCoupling::step(Assembly& a, const std::vector<Vec2>& inner) {
-  DemWorld& w = *a.world;
+void FluidCoupling::step(const Assembly& a, const std::vector<Vec2>& inner) {
+  const DemWorld& w = *a.world;
   grains.resize(a.grains.size());
   for (std::size_t g = 0; g < a.grains.size(); ++g) {
     const int id = a.grains[g];
@@ -33,7 +33,6 @@ void FluidCoupling::step(Assembly& a, const std::vector<Vec2>& inner) {
   }
   const double y0 = w.position(a.bottom).y, y1 = w.position(a.top).y;
   fluid->step(boundary, rb, x0, y0, x1, y1, grains, a.dt);
-  for (std::size_t g = 0; g < a.grains.size(); ++g) w.add_force(a.grains[g], fluid->grain_fx()[g], fluid->grain_fy()[g]);
   // With the seepage drag the pressure is taken where it acts, at the boundary (the
   // beads' inner points), extended by the cell's gradient: the fluid's forces on the
   // solid then cancel. With the paper's Ergun drag, the bead's cell value (the paper's).
@@ -43,6 +42,11 @@ void FluidCoupling::step(Assembly& a, const std::vector<Vec2>& inner) {
   } else {
     for (std::size_t i = 0; i < nb; ++i) bead_pore_pressure[i] = fluid->pressure_at(boundary[i].x, boundary[i].y);
   }
+}
+
+void FluidCoupling::add_to_grains(Assembly& a) const {
+  for (std::size_t g = 0; g < a.grains.size(); ++g)
+    a.world->add_force(a.grains[g], fluid->grain_fx()[g], fluid->grain_fy()[g]);
 }
 
 FluidCoupling::Forces FluidCoupling::forces_on_solid(const Assembly& a, const std::vector<Vec2>& inner,

@@ -18,8 +18,11 @@ struct FluidCoupling {
   std::vector<double> bead_pore_pressure;  // Pa, u next to each bead this step
 
   // Grid over the bead disks: laterally the ring's extent, vertically the walls.
-  // `inner`: this step's inner points of the membrane (membrane.h).
-  void step(Assembly& a, const std::vector<Vec2>& inner);
+  // `inner`: this step's inner points of the membrane (membrane.h). Reads the world's
+  // positions and velocities only (it may run beside the contact pass).
+  void step(const Assembly& a, const std::vector<Vec2>& inner);
+  // The step's buoyancy and drag added to the grains' forces.
+  void add_to_grains(Assembly& a) const;
 
   // The fluid's forces on the solid in the last step, N per metre: summed over the
   // grains (buoyancy and drag), and the pore pressure's push on the membrane: the part

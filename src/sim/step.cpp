@@ -1,6 +1,7 @@
 #include "sim/step.h"
 
 #include <chrono>
+#include <functional>
 #include <sstream>
 
 #include "base/interrupt.h"
@@ -22,6 +23,14 @@ class PhaseTimer {
     times_->*slot += std::chrono::duration<double>(now - t_).count();
     t_ = now;
   }
+  // A lap two phases shared: `part` seconds of it to `part_slot`, the rest to `slot`.
+  void lap_shared(double StepTimes::*slot, double StepTimes::*part_slot, double part) {
+    if (!times_) return;
+    times_->*part_slot += part;
+    times_->*slot -= part;
+    lap(slot);
+  }
+  bool timing() const { return times_ != nullptr; }
 
  private:
   StepTimes* times_;
@@ -33,7 +42,8 @@ void run_hook(const Stage& s, StepContext& ctx, Part::Hook hook, void (Part::*ca
     if (p->hooks() & hook) (p->*call)(ctx);
 }
 
-// Phase 3: a pressure solve that diverged is an unstable run, named like a guard trip.
+// Phase 3 (beside the contact pass): a pressure solve that diverged is an unstable
+// run, named like a guard trip.
 void fluid_forces(const Stage& s, StepContext& ctx) {
   try {
     s.fluid->step(ctx.a, ctx.m.boundary);
@@ -77,10 +87,15 @@ bool step(const Stage& s, StepContext& ctx, bool record) {
   w.begin_step();
   w.find_pairs();                                                     // 1. pairs
   timer.lap(&StepTimes::pairs);
-  w.compute_contact_forces(a.dt);                                     // 2. contact forces
-  timer.lap(&StepTimes::contact_forces);
-  if (s.fluid) fluid_forces(s, ctx);                                  // 3. fluid forces
-  timer.lap(&StepTimes::fluid_forces);
+  double fluid_seconds = 0;  // the overlay's own time, on its thread
+  auto fluid_beside = [&] {
+    const Clock::time_point t0 = timer.timing() ? Clock::now() : Clock::time_point();
+    fluid_forces(s, ctx);
+    if (timer.timing()) fluid_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  };
+  w.compute_contact_forces(a.dt, s.fluid ? fluid_beside : std::function<void()>());  // 2. contact forces,
+  if (s.fluid) s.fluid->add_to_grains(a);                                            // 3. fluid forces beside
+  timer.lap_shared(&StepTimes::contact_forces, &StepTimes::fluid_forces, fluid_seconds);
   run_hook(s, ctx, Part::boundary, &Part::on_boundary);               // 4. boundary loads
   timer.lap(&StepTimes::boundary_loads);
   run_hook(s, ctx, Part::observe, &Part::on_observe);                 //    observe

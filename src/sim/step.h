@@ -8,7 +8,10 @@
 //   1. pairs           Box2D's broad phase: pairs whose fattened boxes overlap
 //   2. contact forces  the spring law on this step's positions, every pair
 //   3. fluid forces    cells <- grains, pressure solve, buoyancy, drag, the pore
-//                      pressure at each bead (only when the stage has a pore fluid)
+//                      pressure at each bead (only when the stage has a pore fluid):
+//                      computed beside the contact pass, on another thread (both only
+//                      read the positions), and added to the grains after the contacts'
+//                      forces, so each body's sum is made in this order
 //   4. boundary loads  parts: the cell pressure (less u) on the membrane, the area
 //                      servo, the end caps
 //      observe         parts: read this step's forces at this step's positions
@@ -25,7 +28,9 @@
 namespace porebox {
 
 // Wall time spent in each phase, s (filled when Stage::times is set). Damping and
-// integration are one entry: the engine does both in one pass over the bodies.
+// integration are one entry: the engine does both in one pass over the bodies. The
+// fluid forces are the overlay's own time on its thread; the contact forces the rest
+// of the pass they share (on one thread, the contact pass's own time).
 struct StepTimes {
   double measure = 0, motion = 0, pairs = 0, contact_forces = 0, fluid_forces = 0, boundary_loads = 0,
          observe = 0, damping_and_integration = 0, guards = 0;

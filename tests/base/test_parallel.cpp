@@ -92,7 +92,7 @@ TEST_CASE("parallel_chunks: passes started from two threads at once both cover t
   CHECK(total == 2L * 200 * 5000);
 }
 
-TEST_CASE("parallel_jobs: every job once, claimed in order; a long first job leaves the rest to the others") {
+TEST_CASE("parallel_jobs: every job once and claimed in order - a long first job leaves the rest to the others") {
   ThreadsKept kept;
   for (int t = 1; t <= 3; ++t) {
     set_threads(t);
@@ -131,7 +131,7 @@ TEST_CASE("parallel_jobs: every job once, claimed in order; a long first job lea
   }
 }
 
-TEST_CASE("parallel_chunks: a pass started inside a job runs there, whole, on that thread") {
+TEST_CASE("parallel_chunks: a pass started inside a job runs whole on that thread") {
   ThreadsKept kept;
   set_threads(2);
   std::atomic<long> total{0};

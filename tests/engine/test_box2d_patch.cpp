@@ -242,7 +242,8 @@ TEST_CASE("patch tension-only-links: a slack link closing its gap within the ste
 // Patch proximity-contacts: the counters that tell DemWorld its array of proximity records is still
 // Box2D's list. New contacts are counted and put at the head of the list; destroying
 // one, or flagging one for filtering, is an edit.
-TEST_CASE("patch proximity-contacts: contacts created go to the list's head and are counted, destructions are edits") {
+TEST_CASE(
+    "patch proximity-contacts: contacts created go to the list's head and are counted and destructions are edits") {
   b2World world(b2Vec2(0, 0));
   world.SetContactEvaluation(false);
   auto disk = [&](double x) { return millimetre_disk(world, x); };
