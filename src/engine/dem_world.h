@@ -12,7 +12,8 @@
 //                              beside it, on another thread, work that only reads them
 //   add_force(...)             external loads: membrane pressure, fluid, servo
 //   integrate()                local damping on each body's total force, the bodies
-//                              without joints moved, b2World::Step (the beads, links)
+//                              without joints moved, and beside them b2World::Step
+//                              (the beads, links); then the broad phase (FinishStep)
 // DemWorld is the Box2D adapter and composes three parts of its own: Bodies (the
 // per-body arrays, engine/bodies.h), ContactKernel (the spring law and the fixed-point
 // sums, engine/contact_kernel.h) and Integrator (damping and rotation,
