@@ -125,7 +125,7 @@ json order_json(json check, const Order& o) {
   check["pairs"] = o.pairs;
   check["violations"] = o.against;
   check["within_noise"] = o.within_noise;
-  check["holds"] = o.pairs > 0 && o.against == 0;
+  check["holds"] = o.pairs > 0 ? json(o.against == 0) : json(nullptr);  // no pair: undecided
   return check;
 }
 
@@ -281,9 +281,14 @@ class CyclicStudy : public StudyKind {
       os << "  check: " << c["check"].get<std::string>() << " ("
          << (c.contains("curve") ? c["curve"].get<std::string>()
                                  : c["denser"].get<std::string>() + " vs " + c["looser"].get<std::string>())
-         << ", " << c["criterion"].get<std::string>() << "): " << (c["holds"].get<bool>() ? "holds" : "does not hold")
-         << ", " << c["violations"].get<int>() << " of " << c["pairs"].get<int>() << " pairs of points against it, "
-         << c["within_noise"].get<int>() << " within noise\n";
+         << ", " << c["criterion"].get<std::string>() << "): ";
+      if (c["holds"].is_null()) {
+        os << "undecided (no pair of points to compare)\n";
+        continue;
+      }
+      os << (c["holds"].get<bool>() ? "holds" : "does not hold") << ", " << c["violations"].get<int>() << " of "
+         << c["pairs"].get<int>() << " pairs of points against it, " << c["within_noise"].get<int>()
+         << " within noise\n";
     }
   }
   void describe(const json& r, std::ostream& os) const override {

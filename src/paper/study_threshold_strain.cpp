@@ -94,10 +94,14 @@ class ThresholdStrainStudy : public StudyKind {
   json checks(const Study& s, const std::vector<json>& results) const override;
   void add_to_study(const Study& s, const std::vector<json>& results, json& j) const override;
   void print_checks(const json& checks, std::ostream& os) const override {
-    for (const json& c : checks)
-      os << "  check: " << c["check"].get<std::string>() << " (" << c["curve"].get<std::string>()
-         << "): " << (c["holds"].get<bool>() ? "holds" : "does not hold") << ", " << c["violations"].get<int>() << " of "
-         << c["pairs"].get<int>() << " pairs against it\n";
+    for (const json& c : checks) {
+      os << "  check: " << c["check"].get<std::string>() << " (" << c["curve"].get<std::string>() << "): ";
+      if (c["holds"].is_null())
+        os << "undecided (no pair of amplitudes to compare)\n";
+      else
+        os << (c["holds"].get<bool>() ? "holds" : "does not hold") << ", " << c["violations"].get<int>() << " of "
+           << c["pairs"].get<int>() << " pairs against it\n";
+    }
   }
   void describe(const json& r, std::ostream& os) const override {
     const double ru = number_or_nan(r, kRuLastCycle);
@@ -148,8 +152,11 @@ json ThresholdStrainStudy::checks(const Study& s, const std::vector<json>& resul
         const double se = std::hypot(std::isfinite(a.se()) ? a.se() : 0.0, std::isfinite(b.se()) ? b.se() : 0.0);
         violations += b.mean() < a.mean() - 2 * se;
       }
-    checks.push_back({{"check", "excess pore pressure grows with the strain amplitude"}, {"curve", s.curves[c].label},
-                      {"pairs", pairs}, {"violations", violations}, {"holds", pairs > 0 && violations == 0}});
+    checks.push_back({{"check", "excess pore pressure grows with the strain amplitude"},
+                      {"curve", s.curves[c].label},
+                      {"pairs", pairs},
+                      {"violations", violations},
+                      {"holds", pairs > 0 ? json(violations == 0) : json(nullptr)}});  // no pair: undecided
   }
   return checks;
 }

@@ -232,7 +232,10 @@ TEST_CASE("study cyclic: a specimen per curve - cycles to liquefaction per CSR -
     }
     CHECK(c["pairs"].get<int>() == pairs);
     CHECK(c["violations"].get<int>() == violations);
-    CHECK(c["holds"].get<bool>() == (pairs > 0 && violations == 0));
+    if (pairs == 0)
+      CHECK(c["holds"].is_null());
+    else
+      CHECK(c["holds"].get<bool>() == (violations == 0));
   }
   // Over the seeds (here one): each point of each criterion is its variant's own count
   // (liquefied) or censored; two CSRs a curve are too few for a power law.
