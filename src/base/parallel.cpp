@@ -164,20 +164,23 @@ void run_pass(int count, const std::function<void(int)>& one) {
     pool.reset();
     pool = std::make_unique<Pool>(threads());
   }
-  std::exception_ptr failure;
-  std::mutex failure_lock;
-  const std::function<void(int)> job = [&](int k) {
-    inside_pass = true;
-    try {
-      one(k);
-    } catch (...) {
-      std::lock_guard<std::mutex> l(failure_lock);
-      if (!failure) failure = std::current_exception();
+  struct Pass {
+    const std::function<void(int)>& one;
+    std::exception_ptr failure;
+    std::mutex failure_lock;
+    void operator()(int k) {
+      inside_pass = true;
+      try {
+        one(k);
+      } catch (...) {
+        std::lock_guard<std::mutex> l(failure_lock);
+        if (!failure) failure = std::current_exception();
+      }
+      inside_pass = false;
     }
-    inside_pass = false;
-  };
-  pool->run(count, job);
-  if (failure) std::rethrow_exception(failure);
+  } pass{one, nullptr, {}};
+  pool->run(count, std::ref(pass));  // a reference: no allocation per pass
+  if (pass.failure) std::rethrow_exception(pass.failure);
 }
 
 }  // namespace

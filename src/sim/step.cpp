@@ -93,8 +93,9 @@ bool step(const Stage& s, StepContext& ctx, bool record) {
     fluid_forces(s, ctx);
     if (timer.timing()) fluid_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   };
-  w.compute_contact_forces(a.dt, s.fluid ? fluid_beside : std::function<void()>());  // 2. contact forces,
-  if (s.fluid) s.fluid->add_to_grains(a);                                            // 3. fluid forces beside
+  const std::function<void()> beside = s.fluid ? std::function<void()>(std::ref(fluid_beside)) : nullptr;
+  w.compute_contact_forces(a.dt, beside);  // 2. contact forces, 3. fluid
+  if (s.fluid) s.fluid->add_to_grains(a);  //    forces beside them
   timer.lap_shared(&StepTimes::contact_forces, &StepTimes::fluid_forces, fluid_seconds);
   run_hook(s, ctx, Part::boundary, &Part::on_boundary);               // 4. boundary loads
   timer.lap(&StepTimes::boundary_loads);
