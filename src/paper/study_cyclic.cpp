@@ -89,9 +89,11 @@ std::string criterion_text(const Study& s, int c, int k) {
 // the points, N's means over the seeds. Both fully liquefied: against where `sooner`'s
 // mean exceeds `later`'s by more than kSignificance standard errors of the difference,
 // within noise where the difference is within them (one run each, no standard error:
-// against where it exceeds at all). Otherwise on the fractions liquefied: against where
-// `sooner` liquefied the smaller fraction, no pair where the fractions are equal (none
-// liquefied at either: nothing to order).
+// against where it exceeds at all). Otherwise on the fractions liquefied, with the same
+// margin on the binomial standard error of their difference, sqrt(p (1 - p) / runs) per
+// point (2 of 5 against 3 of 5 is within it): against where `sooner` liquefied the
+// smaller fraction by more, no pair where the fractions are equal (none liquefied at
+// either: nothing to order).
 struct Order {
   int pairs = 0, against = 0, within_noise = 0;
   Order& operator+=(const Order& o) {
@@ -117,7 +119,13 @@ Order order_of(const CsrPoint& sooner, const CsrPoint& later) {
   }
   if (sooner.fraction == later.fraction) return o;
   o.pairs = 1;
-  o.against = sooner.fraction < later.fraction;
+  const auto binomial_variance = [](const CsrPoint& p) { return p.fraction * (1 - p.fraction) / p.runs; };
+  const double d = later.fraction - sooner.fraction,
+               se = std::sqrt(binomial_variance(sooner) + binomial_variance(later));
+  if (std::fabs(d) <= kSignificance * se)
+    o.within_noise = 1;
+  else
+    o.against = d > 0;
   return o;
 }
 

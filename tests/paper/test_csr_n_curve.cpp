@@ -81,14 +81,16 @@ TEST_CASE("cyclic study over seeds: N falls as CSR rises and the denser lasts lo
   // 2 x sqrt(4/3 + 4/3) = 3.27, within noise, though seed by seed every run at 0.3
   // outlasts its seed's at 0.2; 0.4 falls clearly. Loose: 0.3 -> 0.4 rises by 8
   // (se sqrt(1/3 + 1/3)): against. The loose NaN at 0.2: one run did not liquefy.
-  const double n[2][3][3] = {{{8, 10, 12}, {9, 11, 13}, {2, 3, 4}}, {{2, 3, NAN}, {1, 2, 3}, {9, 10, 11}}};
-  std::vector<json> results;
-  for (int c = 0; c < 2; ++c)
-    for (int i = 0; i < 3; ++i)
-      for (int k = 0; k < 3; ++k) {
-        const double x = n[c][i][k];
-        results.push_back(run_result(c, i, k + 1, 0.2 + 0.1 * i, x, c ? 0.22 : 0.20));
-      }
+  double n[2][3][3] = {{{8, 10, 12}, {9, 11, 13}, {2, 3, 4}}, {{2, 3, NAN}, {1, 2, 3}, {9, 10, 11}}};
+  const auto results_of = [&n] {
+    std::vector<json> results;
+    for (int c = 0; c < 2; ++c)
+      for (int i = 0; i < 3; ++i)
+        for (int k = 0; k < 3; ++k)
+          results.push_back(run_result(c, i, k + 1, 0.2 + 0.1 * i, n[c][i][k], c ? 0.22 : 0.20));
+    return results;
+  };
+  const std::vector<json> results = results_of();
   const json checks = study_kind(StudyKindName::cyclic).checks(s, results);
   int seen = 0;
   for (const json& c : checks) {
@@ -101,21 +103,39 @@ TEST_CASE("cyclic study over seeds: N falls as CSR rises and the denser lasts lo
       CHECK(c["violations"] == 0);
       CHECK(c["holds"] == true);
     } else if (c["check"] == "cycles to liquefaction fall as CSR rises") {
-      // 0.2 (2 of 3 liquefied) before 0.3 (all): the higher CSR liquefied more, for it;
-      // 0.2 before 0.4: the same; 0.3 -> 0.4 up by 8 (se 0.82): against.
+      // 0.2 (2 of 3 liquefied) against 0.3 and 0.4 (all): fractions 2/3 and 1 differ by
+      // 1/3, within 2 x sqrt((2/3)(1/3)/3) = 0.54, within noise; 0.3 -> 0.4 up by 8
+      // (se 0.82): against.
       CHECK(c["pairs"] == 3);
+      CHECK(c["within_noise"] == 2);
       CHECK(c["violations"] == 1);
       CHECK(c["holds"] == false);
     } else {
       REQUIRE(c["check"] == "the denser specimen needs more cycles at the same CSR");
       CHECK(c["denser"] == "dense");
-      // 0.2: the dense all liquefied, the loose not: against (fractions); 0.3: 11 against
-      // 2, for it; 0.4: 3 against 10 (se 0.82): against.
+      // 0.2: the dense all liquefied, the loose 2 of 3: within noise (fractions, as
+      // above); 0.3: 11 against 2, for it; 0.4: 3 against 10 (se 0.82): against.
       CHECK(c["pairs"] == 3);
-      CHECK(c["violations"] == 2);
+      CHECK(c["within_noise"] == 1);
+      CHECK(c["violations"] == 1);
     }
   }
   CHECK(seen == 3);
+  // The loose 0.2 liquefied once in 3: 1/3 against 1 differs by 2/3, beyond 2 x 0.27,
+  // so the fractions decide: for the order of CSR (0.3 and 0.4 liquefied more), and
+  // against the density at 0.2 (the loose point liquefied less than the dense one).
+  n[1][0][0] = NAN;
+  for (const json& c : study_kind(StudyKindName::cyclic).checks(s, results_of())) {
+    if (c["criterion"] != "cycles_to_liquefaction_ru") continue;
+    INFO(c.dump());
+    if (c["check"] == "the denser specimen needs more cycles at the same CSR") {
+      CHECK(c["within_noise"] == 0);
+      CHECK(c["violations"] == 2);
+    } else if (c["curve"] == "loose") {
+      CHECK(c["within_noise"] == 0);
+      CHECK(c["violations"] == 1);
+    }
+  }
   // The figure over seeds: each fully liquefied point's mean and se as an error bar,
   // each run a mark, and the fitted power law of the dense curve (3 points).
   const std::string gp = study_kind(StudyKindName::cyclic).plot(s, results);
