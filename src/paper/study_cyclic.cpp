@@ -375,8 +375,11 @@ std::string CyclicStudy::plot(const Study& s, const std::vector<json>& results) 
   g << "# porebox study " << s.name << ": cyclic stress ratio against cycles to liquefaction.\n"
     << "set terminal pngcairo noenhanced size 1000,700 font ',10'\nset output 'study.png'\n"
     << "set logscale x\nset grid\nset key top right font ',9'\n"
+    // A margin above and below the CSRs run, so the end points are not drawn on the frame.
+    << "set offsets 0, 0, graph 0.05, graph 0.05\n"
     << "set xlabel 'cycles to liquefaction N'\nset ylabel 'cyclic stress ratio CSR = q_amplitude / (2 sigma3)'\n"
-    << "set title " << json("porebox study " + s.name + " (open symbols: not liquefied within the cycles run)").dump() << "\n";
+    << "set title " << json("porebox study " + s.name + " (open symbols: not liquefied within the cycles run)").dump()
+    << "\n";
   if (s.seeds.size() > 1) return g.str() + seeded_plot(s, results);
   std::ostringstream plot;
   int block = 0;
