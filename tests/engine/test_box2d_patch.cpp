@@ -126,11 +126,13 @@ TEST_CASE("patch proximity-island: a disk that skips its broad-phase sync leaves
   CHECK(body[0]->GetPosition() == body[1]->GetPosition());
 }
 
-// Patches tension-only-links and tension-rows: the velocity iterations leave out tension-only links that cannot tauten
-// within the step. Exact: a ring of beads, half its links slack by 0.1 mm, the others
-// taut and pulled, is stepped in two worlds; in one a weld joint between two far-off
-// disks makes the island ineligible, so every link is iterated the stock way. The
-// ring's beads must end at the same positions and velocities, bit for bit.
+// Patches tension-only-links, tension-rows and island-passes: the velocity iterations leave out
+// tension-only links that cannot tauten within the step, solve the rest as rows, and the
+// position iterations run on rows. Exact: a ring of beads, half its links slack by 0.1 mm, the
+// others taut and pulled (stretched past their length, so the position iterations correct
+// them), is stepped in two worlds; in one a weld joint between two far-off disks makes the
+// island ineligible, so every link is iterated the stock way. The ring's beads must end at
+// the same positions and velocities, bit for bit.
 namespace {
 struct Ring {
   b2World world{b2Vec2(0, 0)};
@@ -183,8 +185,8 @@ struct Ring {
 }  // namespace
 
 TEST_CASE(
-    "patches tension-only-links and tension-rows: leaving slack links out of the velocity iterations and solving the "
-    "rest as rows changes no bit") {
+    "patches tension-only-links, tension-rows and island-passes: leaving slack links out of the velocity iterations "
+    "and solving the rest and the positions as rows changes no bit") {
   Ring left_out(false), stock(true);
   for (int s = 0; s < 500; ++s) {
     for (Ring* r : {&left_out, &stock}) {
