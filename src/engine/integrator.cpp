@@ -6,9 +6,20 @@ namespace porebox {
 
 void Integrator::gather_link_reactions(const Bodies& bodies, const std::vector<int>& link_a,
                                        const std::vector<int>& link_b, const std::vector<Vec2>& link_force) {
-  if (link_a.empty() || alpha_ <= 0) return;
-  jx_.assign(bodies.kind.size(), 0.0);
-  jy_.assign(bodies.kind.size(), 0.0);
+  if (alpha_ <= 0) return;
+  if (link_a.empty()) {
+    jx_.clear(), jy_.clear(), ends_.clear();
+    return;
+  }
+  // Only the bodies the last step's links ended on carry a reaction: zero those, not every
+  // body (at 36,000 links among 183,000 bodies the full clear was a pass over 2.9 MB a step).
+  if (jx_.size() != bodies.kind.size()) {
+    jx_.assign(bodies.kind.size(), 0.0);
+    jy_.assign(bodies.kind.size(), 0.0);
+  } else {
+    for (int i : ends_) jx_[i] = jy_[i] = 0.0;
+  }
+  ends_.clear();
   if (link_force.size() != link_a.size()) return;  // no reactions yet (a new link)
   for (std::size_t k = 0; k < link_a.size(); ++k) {
     if (!bodies.alive[link_a[k]] || !bodies.alive[link_b[k]]) continue;
@@ -17,6 +28,8 @@ void Integrator::gather_link_reactions(const Bodies& bodies, const std::vector<i
     jy_[link_b[k]] += f.y;
     jx_[link_a[k]] -= f.x;
     jy_[link_a[k]] -= f.y;
+    ends_.push_back(link_a[k]);
+    ends_.push_back(link_b[k]);
   }
 }
 

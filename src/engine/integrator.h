@@ -47,6 +47,7 @@ class Integrator {
   bool damp_relative_ = false;
   double work_in_ = 0.0;
   std::vector<double> jx_, jy_;  // the links' reactions on each body in the last step, N
+  std::vector<int> ends_;        // the slots jx_ and jy_ may be non-zero at (the links' ends)
   std::vector<double> power_;    // each body's |power| of the non-contact forces this step, W/m
 };
 
