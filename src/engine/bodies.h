@@ -18,8 +18,9 @@ enum class Kind : std::uint8_t { grain = 0, bead = 1, wall = 2 };
 constexpr int kKinds = 3;
 inline const char* kind_name(Kind k) { return k == Kind::grain ? "grain" : k == Kind::bead ? "bead" : "wall"; }
 
-// What the contact pass reads of a body: one cache line.
-struct HotState {
+// What the contact pass reads of a body: one cache line, aligned to one (a vector's
+// storage is only 16-byte aligned: unaligned, every record would straddle two lines).
+struct alignas(64) HotState {
   double x = 0, y = 0;    // position, m
   double vx = 0, vy = 0;  // velocity, m/s
   double w = 0;           // angular velocity, rad/s (integrated by porebox, not Box2D)

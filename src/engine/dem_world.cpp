@@ -385,7 +385,7 @@ void DemWorld::integrate(double dt) {
   // The island's bodies first: Box2D's island reads their damped forces (patch external-state).
   const std::vector<std::size_t>& island = w.external.island_slots();
   auto to_island = [&w](int i, double fx, double fy) { w.force[std::size_t(i)] = b2Vec2(fx, fy); };
-  for (std::size_t i : island) integrator_.damp_and_rotate(bodies_, kernel_, dt, i, to_island);
+  for (std::size_t i : island) integrator_.damp_and_rotate(bodies_, kernel_, dt, i, to_island, true);
   // Then, side by side: the island in Box2D's step (job 0: the membrane's links; Box2D's
   // contacts are proximity records, so iterations only serve the joints), and ours damped
   // and translated in chunks (their fixed-point velocity for the next contact pass taken
@@ -404,7 +404,7 @@ void DemWorld::integrate(double dt) {
     }
     const std::size_t k = std::size_t(job - 1);
     for (std::size_t i = n * k / chunks, end = n * (k + 1) / chunks; i < end; ++i)
-      if (w.external.external(i)) integrator_.damp_and_rotate(bodies_, kernel_, dt, i, translate);
+      if (w.external.external(i)) integrator_.damp_and_rotate(bodies_, kernel_, dt, i, translate, false);
   });
   for (std::size_t i : w.external.wall_slots()) {
     w.external.translate_kinematic(i, bodies_.state[i], dt);

@@ -35,10 +35,12 @@ class Integrator {
   // A step's damping and rotation, body by body: begin_step, then damp_and_rotate once
   // for each slot (in any order, on any thread: it reads and writes that body only), then
   // end_step. apply(slot, fx, fy) hands the body's damped force to the integration of its
-  // translation. Walls and removed bodies are left alone.
+  // translation. `linked`: the body may have links (false for the bodies porebox
+  // integrates, which have none: their reaction is read as 0 without loading it). Walls
+  // and removed bodies are left alone.
   void begin_step(const Bodies& b) { power_.resize(b.state.size()); }
   template <class Apply>
-  void damp_and_rotate(Bodies& b, const ContactKernel& k, double dt, std::size_t i, Apply& apply);
+  void damp_and_rotate(Bodies& b, const ContactKernel& k, double dt, std::size_t i, Apply& apply, bool linked);
   // The work of the step's non-contact forces, summed in id order.
   void end_step(const Bodies& b, double dt);
 
@@ -52,7 +54,8 @@ class Integrator {
 };
 
 template <class Apply>
-void Integrator::damp_and_rotate(Bodies& b, const ContactKernel& k, double dt, std::size_t i, Apply& apply) {
+void Integrator::damp_and_rotate(Bodies& b, const ContactKernel& k, double dt, std::size_t i, Apply& apply,
+                                 bool linked) {
   using fixed_point::unfixed;
   if (!b.alive[i] || b.kind[i] == Kind::wall) return;
   HotState& st = b.state[i];
@@ -70,7 +73,8 @@ void Integrator::damp_and_rotate(Bodies& b, const ContactKernel& k, double dt, s
     }
     // Damping -alpha |F_total| sign(v) with F_total = ours + the links' (last step).
     const bool joints = !jx_.empty();
-    const double tx = joints ? fx + jx_[i] : fx, ty = joints ? fy + jy_[i] : fy;
+    const double jx = linked ? jx_[i] : 0.0, jy = linked ? jy_[i] : 0.0;  // exactly jx_[i] then
+    const double tx = joints ? fx + jx : fx, ty = joints ? fy + jy : fy;
     fx += locally_damped(tx, v.x, alpha_) - tx;
     fy += locally_damped(ty, v.y, alpha_) - ty;
     tq = locally_damped(tq, st.w, alpha_);
