@@ -360,8 +360,6 @@ void DemWorld::set_solver_state(const SolverState& s) {
   for (std::size_t k = 0; k < s.link_forces.size() / 2; ++k) link_force_.push_back(Vec2(s.link_forces[2 * k], s.link_forces[2 * k + 1]));
 }
 
-
-
 void DemWorld::begin_step() {
   Bodies& b = bodies_;
   kernel_.clear(b.kind.size());

@@ -150,7 +150,7 @@ json ThresholdStrainStudy::checks(const Study& s, const std::vector<json>& resul
         if (a.curve != int(c) || b.curve != int(c) || !(a.amplitude < b.amplitude)) continue;
         ++pairs;
         const double se = std::hypot(std::isfinite(a.se()) ? a.se() : 0.0, std::isfinite(b.se()) ? b.se() : 0.0);
-        violations += b.mean() < a.mean() - 2 * se;
+        violations += b.mean() < a.mean() - kSignificance * se;
       }
     checks.push_back({{"check", "excess pore pressure grows with the strain amplitude"},
                       {"curve", s.curves[c].label},
