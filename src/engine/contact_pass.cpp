@@ -7,6 +7,7 @@
 #include <exception>
 #include <functional>
 #include <stdexcept>
+#include <utility>
 
 #include "base/parallel.h"
 #include "engine/box2d_world.h"
@@ -123,6 +124,7 @@ void DemWorld::compute_contact_forces(double dt, const std::function<void()>& be
     kernel_.join(lanes, bodies_);
   }
   ++proximity_pass_;
+  ++record_generation_;  // after the join: a measure asking during the pass sorts again after it
   if (failed) std::rethrow_exception(failed);
 }
 
@@ -146,12 +148,20 @@ void DemWorld::evaluate_pairs(std::size_t begin, std::size_t end, double dt, int
   }
 }
 
-std::vector<ContactRecord> DemWorld::contacts_in_pair_order() const {
-  std::vector<ContactRecord> c = kernel_.records();
-  std::sort(c.begin(), c.end(), [](const ContactRecord& x, const ContactRecord& y) {
-    return x.a != y.a ? x.a < y.a : x.b < y.b;
-  });
-  return c;
+// The records' keys (a, b, place) sorted, then the records gathered: sorting the
+// 72-byte records themselves moved each one some log n times. Keys are unique, so the
+// order is the one a sort of the records by (a, b) gives.
+const std::vector<ContactRecord>& DemWorld::contacts_in_pair_order() const {
+  const std::vector<ContactRecord>& records = kernel_.records();
+  if (sorted_generation_ == record_generation_) return sorted_records_;
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keys(records.size());
+  for (std::size_t k = 0; k < records.size(); ++k)
+    keys[k] = {(std::uint64_t(std::uint32_t(records[k].a)) << 32) | std::uint32_t(records[k].b), std::uint32_t(k)};
+  std::sort(keys.begin(), keys.end());
+  sorted_records_.resize(records.size());
+  for (std::size_t k = 0; k < keys.size(); ++k) sorted_records_[k] = records[keys[k].second];
+  sorted_generation_ = record_generation_;
+  return sorted_records_;
 }
 
 double DemWorld::elastic_energy() const {

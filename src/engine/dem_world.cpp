@@ -363,6 +363,7 @@ void DemWorld::set_solver_state(const SolverState& s) {
 void DemWorld::begin_step() {
   Bodies& b = bodies_;
   kernel_.clear(b.kind.size());
+  ++record_generation_;
   const bool gravity = gx_ != 0.0 || gy_ != 0.0;
   parallel_chunks(b.kind.size(), kBodiesPerChunk, [&](int, std::size_t begin, std::size_t end) {
     kernel_.clear_sums(begin, end);

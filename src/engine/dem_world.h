@@ -150,7 +150,8 @@ class DemWorld {
   // phase's history and the bodies' layout): for counts and maxima. Sums that reach the outputs use
   // contacts_in_pair_order(), so they are the same in a run resumed from a checkpoint.
   const std::vector<ContactRecord>& contacts() const { return kernel_.records(); }
-  std::vector<ContactRecord> contacts_in_pair_order() const;  // sorted by (a, b)
+  // Sorted by (a, b); made once for a pass's records, however many measures ask.
+  const std::vector<ContactRecord>& contacts_in_pair_order() const;
   // Whether the contact passes record their touching pairs (contacts(), elastic_energy(),
   // unbalanced_ratio() read the records; on by default). Writing records costs a pass
   // over memory, so a loop that reads them on some steps only turns it off for the
@@ -246,6 +247,9 @@ class DemWorld {
   static constexpr std::size_t kBodiesPerDampingJob = 256;  // the least a damping job takes (about 5 us)
   static constexpr int kProximityTestEvery = 64;  // steps between AABB tests of pairs apart
   unsigned proximity_pass_ = 0;
+  unsigned long long record_generation_ = 0;  // counts the edits of the contact records
+  mutable unsigned long long sorted_generation_ = ~0ull;
+  mutable std::vector<ContactRecord> sorted_records_;  // contacts_in_pair_order() of sorted_generation_
   // Box2D's proximity records as a contiguous array, oldest first, so that evaluating
   // it from the end follows Box2D's list (newest first). Valid while Box2D has made no
   // edit of its list since it was built (patch proximity-contacts); contacts created

@@ -113,7 +113,7 @@ std::string with_lines(VtkXml& x, const std::vector<double>& points, const std::
 }
 
 std::string contacts_file(const DemWorld& w, double time, double strain, long long step) {
-  const std::vector<ContactRecord> c = w.contacts_in_pair_order();
+  const std::vector<ContactRecord>& c = w.contacts_in_pair_order();
   const std::size_t n = c.size();
   std::vector<double> points(6 * n), fn(n), fs(n), overlap(n), normal(3 * n);
   std::vector<std::uint8_t> sliding(n);
