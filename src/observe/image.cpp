@@ -1,10 +1,15 @@
 #include "observe/image.h"
 
 #include "base/output_files.h"
+#include "base/parallel.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #include <stb_image_write.h>
@@ -29,6 +34,11 @@ double dist_to_segment(double px, double py, double x0, double y0, double x1, do
   const double ex = px - (x0 + t * dx), ey = py - (y0 + t * dy);
   return std::sqrt(ex * ex + ey * ey);
 }
+
+// The rows [band_begin, band_end) this thread draws: all of them, or one band of
+// draw_in_bands.
+thread_local int band_begin = 0;
+thread_local int band_end = std::numeric_limits<int>::max();
 
 }  // namespace
 
@@ -67,28 +77,55 @@ Rgb Image::pixel(int x, int y) const {
   return {p[0], p[1], p[2]};
 }
 
+// Each row's corners are tested once and shared by the pixels on either side of them
+// (the same points: x + 1.0 of one pixel is (x + 1) + 0.0 of the next). A pixel's result
+// depends only on its own corners, samples and earlier value, so a large box is split
+// into bands of rows over the threads (the same pixels for any split).
 template <class F, class E>
 void Image::fill(double x0, double y0, double x1, double y1, Rgb c, double alpha, F inside, E near_edge) {
-  const int ix0 = std::max(0, int(std::floor(x0))), iy0 = std::max(0, int(std::floor(y0)));
-  const int ix1 = std::min(w_ - 1, int(std::ceil(x1))), iy1 = std::min(h_ - 1, int(std::ceil(y1)));
-  for (int y = iy0; y <= iy1; ++y)
-    for (int x = ix0; x <= ix1; ++x) {
-      // Corners decide: all in or all out -> no sampling.
-      const bool a = inside(x + 0.0, y + 0.0), b = inside(x + 1.0, y + 0.0), d = inside(x + 0.0, y + 1.0),
-                 e = inside(x + 1.0, y + 1.0);
-      double cover;
-      if (a && b && d && e) {
-        cover = 1.0;
-      } else if (!(a || b || d || e) && !near_edge(x, y)) {
-        continue;  // wholly outside: blending 0 would leave the pixel as it is
-      } else {
-        int n = 0;
-        for (int sy = 0; sy < 4; ++sy)
-          for (int sx = 0; sx < 4; ++sx) n += inside(x + (sx + 0.5) / 4.0, y + (sy + 0.5) / 4.0);
-        cover = n / 16.0;
+  const int ix0 = std::max(0, int(std::floor(x0))), ix1 = std::min(w_ - 1, int(std::ceil(x1)));
+  int iy0 = std::max(0, int(std::floor(y0))), iy1 = std::min(h_ - 1, int(std::ceil(y1)));
+  if (ix1 < ix0 || iy1 < iy0) return;
+  iy0 = std::max(iy0, band_begin);
+  iy1 = std::min(iy1, band_end - 1);
+  if (iy1 < iy0) return;
+  const std::size_t columns = std::size_t(ix1 - ix0 + 1);
+  auto rows = [&](std::size_t begin, std::size_t end) {
+    std::vector<char> top(columns + 1), bottom(columns + 1);
+    auto corners = [&](std::vector<char>& row, int y) {
+      for (std::size_t k = 0; k <= columns; ++k) row[k] = inside(double(ix0 + int(k)), y + 0.0);
+    };
+    corners(top, iy0 + int(begin));
+    for (int y = iy0 + int(begin), y_end = iy0 + int(end); y < y_end; ++y) {
+      corners(bottom, y + 1);
+      for (std::size_t k = 0; k < columns; ++k) {
+        const int x = ix0 + int(k);
+        // Corners decide: all in or all out -> no sampling.
+        const bool a = top[k], b = top[k + 1], d = bottom[k], e = bottom[k + 1];
+        double cover;
+        if (a && b && d && e) {
+          cover = 1.0;
+        } else if (!(a || b || d || e) && !near_edge(x, y)) {
+          continue;  // wholly outside: blending 0 would leave the pixel as it is
+        } else {
+          int n = 0;
+          for (int sy = 0; sy < 4; ++sy)
+            for (int sx = 0; sx < 4; ++sx) n += inside(x + (sx + 0.5) / 4.0, y + (sy + 0.5) / 4.0);
+          cover = n / 16.0;
+        }
+        blend(x, y, c, alpha * cover);
       }
-      blend(x, y, c, alpha * cover);
+      std::swap(top, bottom);
     }
+  };
+  const std::size_t height = std::size_t(iy1 - iy0 + 1);
+  constexpr std::size_t kPixelsPerBand = 4096;  // below this a pass costs more than it shares
+  if (height * columns < 2 * kPixelsPerBand) {
+    rows(0, height);
+    return;
+  }
+  parallel_chunks(height, std::max<std::size_t>(1, kPixelsPerBand / columns),
+                  [&](int, std::size_t begin, std::size_t end) { rows(begin, end); });
 }
 
 void Image::disk(double cx, double cy, double r, Rgb c, double alpha) {
@@ -164,6 +201,30 @@ void Image::polygon(const std::vector<double>& xy, Rgb c, double alpha) {
   fill(x0, y0, x1, y1, c, alpha, inside, near_edge);
 }
 
+void Image::draw_in_bands(const std::function<void(Image&)>& draw) {
+  // Bands of at least 32 rows, four a thread (shapes crowd some bands more than others);
+  // on one thread, one call.
+  constexpr int kRowsPerBand = 32;
+  const int bands = threads() > 1 ? std::max(1, std::min(4 * threads(), h_ / kRowsPerBand)) : 1;
+  if (bands == 1) {
+    draw(*this);
+    return;
+  }
+  parallel_jobs(bands, [&](int k, std::size_t, std::size_t) {
+    band_begin = int(std::int64_t(h_) * k / bands);
+    band_end = int(std::int64_t(h_) * (k + 1) / bands);
+    try {
+      draw(*this);
+    } catch (...) {
+      band_begin = 0;
+      band_end = std::numeric_limits<int>::max();
+      throw;
+    }
+    band_begin = 0;
+    band_end = std::numeric_limits<int>::max();
+  });
+}
+
 double Image::text_width(const std::string& s, double scale) {
   return scale * stb_easy_font_width(const_cast<char*>(s.c_str()));
 }
@@ -182,8 +243,10 @@ void Image::text(double x, double y, const std::string& s, double scale, Rgb c) 
 
 void Image::save_png(const std::string& path) const {
   std::vector<unsigned char> bytes(px_.size());
-  for (std::size_t i = 0; i < px_.size(); ++i)
-    bytes[i] = static_cast<unsigned char>(std::lround(255.0 * std::clamp(px_[i], 0.0, 1.0)));
+  parallel_chunks(px_.size(), std::size_t(1) << 18, [&](int, std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+      bytes[i] = static_cast<unsigned char>(std::lround(255.0 * std::clamp(px_[i], 0.0, 1.0)));
+  });
   std::string png;
   auto sink = [](void* ctx, void* data, int size) {
     static_cast<std::string*>(ctx)->append(static_cast<const char*>(data), std::size_t(size));

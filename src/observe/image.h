@@ -4,6 +4,7 @@
 // (stb_image_write). Coordinates are pixels, y down; shapes are antialiased by
 // 4x4 supersampling of their coverage at the edge pixels.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,12 @@ class Image {
   // Text with its top-left corner at (x, y); `scale` multiplies stb_easy_font's ~7 px glyphs.
   void text(double x, double y, const std::string& s, double scale, Rgb c);
   static double text_width(const std::string& s, double scale);
+
+  // draw(*this) once per band of rows, the bands side by side on porebox's threads, each
+  // call writing only its band's rows: the pixels of one call (a pixel depends only on
+  // the shapes over it, in their order), in less time for a picture of many shapes.
+  // `draw` must only draw (what it computes besides, it computes once per band).
+  void draw_in_bands(const std::function<void(Image&)>& draw);
 
   Rgb pixel(int x, int y) const;
   // Writes a PNG; throws std::runtime_error naming the path when it cannot.

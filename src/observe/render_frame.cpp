@@ -126,12 +126,16 @@ void draw_bodies(Image& img, const View& v, const Assembly& a, const std::vector
   }
 }
 
-// The pore grid over the bodies, translucent; returns its colour scale.
-ColourScale draw_pore_grid(Image& img, const View& v, const PoreFluid& fluid) {
-  const PoreGrid& g = fluid.grid();
+// The pore grid's colour scale: symmetric about 0, to the largest |u|.
+ColourScale pore_scale(const PoreFluid& fluid) {
   double m = 1e-9;
   for (double u : fluid.pressure()) m = std::max(m, std::fabs(u) / 1e3);
-  const ColourScale us{"cell pressure (kPa)", -m, m, true};
+  return {"cell pressure (kPa)", -m, m, true};
+}
+
+// The pore grid over the bodies, translucent.
+void draw_pore_grid(Image& img, const View& v, const PoreFluid& fluid, const ColourScale& us) {
+  const PoreGrid& g = fluid.grid();
   for (int j = 0; j < g.ny(); ++j)
     for (int i = 0; i < g.nx(); ++i) {
       const double cx0 = g.x0() + i * g.dx(), cy0 = g.y0() + j * g.dy();
@@ -140,7 +144,6 @@ ColourScale draw_pore_grid(Image& img, const View& v, const PoreFluid& fluid) {
       img.line(v.px(cx0), v.py(cy0), v.px(cx0 + g.dx()), v.py(cy0), 1.0, {0.3, 0.3, 0.3}, 0.5);
       img.line(v.px(cx0), v.py(cy0), v.px(cx0), v.py(cy0 + g.dy()), 1.0, {0.3, 0.3, 0.3}, 0.5);
     }
-  return us;
 }
 
 // Contact forces: from centre to centre (to the contact point on a wall), width ~ force.
@@ -198,17 +201,19 @@ Image render_frame(const FrameInput& in, const Frames& p) {
   ColourScale cs;
   const std::vector<double> value = grain_field(in, p, cs);
   const bool coloured = p.field != FrameField::none;
-  draw_bodies(img, v, a, value, coloured, cs);
   const bool grid = p.pressure_grid && in.fluid;
-  ColourScale us;
-  if (grid) us = draw_pore_grid(img, v, *in.fluid);
-  if (p.force_network) draw_forces(img, v, a);
-  if (p.displacement_vectors) draw_displacements(img, v, a, *in.reference, p.vector_scale);
-  // Colour bars and caption.
-  const double bar_x = p.width - View::bar_w + 20, bar_h = 0.38 * v.draw_h;
-  if (coloured) colour_bar(img, bar_x, View::margin + 40, bar_h, cs);
-  if (grid) colour_bar(img, bar_x, View::margin + 40 + bar_h + 70, bar_h, us);
-  draw_caption(img, v, in, p, coloured, cs);
+  const ColourScale us = grid ? pore_scale(*in.fluid) : ColourScale();
+  img.draw_in_bands([&](Image& band) {
+    draw_bodies(band, v, a, value, coloured, cs);
+    if (grid) draw_pore_grid(band, v, *in.fluid, us);
+    if (p.force_network) draw_forces(band, v, a);
+    if (p.displacement_vectors) draw_displacements(band, v, a, *in.reference, p.vector_scale);
+    // Colour bars and caption.
+    const double bar_x = p.width - View::bar_w + 20, bar_h = 0.38 * v.draw_h;
+    if (coloured) colour_bar(band, bar_x, View::margin + 40, bar_h, cs);
+    if (grid) colour_bar(band, bar_x, View::margin + 40 + bar_h + 70, bar_h, us);
+    draw_caption(band, v, in, p, coloured, cs);
+  });
   return img;
 }
 

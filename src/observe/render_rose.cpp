@@ -54,17 +54,19 @@ Image render_rose(const Fabric& f, const std::string& caption) {
     frac[i] /= outer;
     force[i] = fmax > 0 ? force[i] / fmax : 0.0;
   }
-  rose(img, 300, 360, radius, frac, {0.20, 0.40, 0.70}, "contact normal orientation",
-       "outer ring " + fixed_digits(100 * outer, 0) + "% of contacts");
-  rose(img, 900, 360, radius, force, {0.75, 0.30, 0.15}, "mean normal force / max", "outer ring 1");
-  img.text(40, 20, caption, 2.0, {0, 0, 0});
-  img.text(60, 640,
-           "a = " + fixed_digits(f.orientation.a, 3) + ", major direction " + fixed_digits(f.orientation.direction_deg, 1) +
-               " deg; " + std::to_string(f.contacts) + " grain-grain contacts",
-           1.6, {0.1, 0.1, 0.1});
-  img.text(660, 640,
-           "a_f = " + fixed_digits(f.force.a, 3) + ", major direction " + fixed_digits(f.force.direction_deg, 1) + " deg", 1.6,
-           {0.1, 0.1, 0.1});
+  const std::string ring = "outer ring " + fixed_digits(100 * outer, 0) + "% of contacts";
+  const std::string left = "a = " + fixed_digits(f.orientation.a, 3) + ", major direction " +
+                           fixed_digits(f.orientation.direction_deg, 1) + " deg; " + std::to_string(f.contacts) +
+                           " grain-grain contacts";
+  const std::string right =
+      "a_f = " + fixed_digits(f.force.a, 3) + ", major direction " + fixed_digits(f.force.direction_deg, 1) + " deg";
+  img.draw_in_bands([&](Image& band) {
+    rose(band, 300, 360, radius, frac, {0.20, 0.40, 0.70}, "contact normal orientation", ring);
+    rose(band, 900, 360, radius, force, {0.75, 0.30, 0.15}, "mean normal force / max", "outer ring 1");
+    band.text(40, 20, caption, 2.0, {0, 0, 0});
+    band.text(60, 640, left, 1.6, {0.1, 0.1, 0.1});
+    band.text(660, 640, right, 1.6, {0.1, 0.1, 0.1});
+  });
   return img;
 }
 

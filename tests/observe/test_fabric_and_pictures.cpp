@@ -11,6 +11,7 @@
 #include "observe/local_strain.h"
 #include "observe/plot_scripts.h"
 #include "base/constants.h"
+#include "base/parallel.h"
 
 using namespace porebox;
 
@@ -168,6 +169,47 @@ TEST_CASE("image: a polygon's ink is its area within a quarter pixel of its outl
   for (int y = 0; y < thin.height(); ++y)
     for (int x = 0; x < thin.width(); ++x) ink += 1.0 - thin.pixel(x, y).r;
   CHECK(ink == doctest::Approx(0.5 * (380.2 - 20.1) * 0.4).epsilon(0.25));
+}
+
+// Many shapes of every kind over a picture (the large ones' rows split over the threads
+// inside one call; the whole drawing in bands with draw_in_bands): on 2 and 3 threads the
+// pixels of the drawing made on one thread, bit for bit.
+TEST_CASE("image: drawn on 2 and 3 threads, in bands and in large shapes' rows, the pixels of one thread") {
+  auto draw = [](Image& img) {
+    for (int k = 0; k < 300; ++k) {
+      const double x = 7.3 + 2.9 * (k % 97), y = 5.1 + 1.7 * (k % 113);
+      img.disk(x, y, 3.0 + (k % 7), {0.1 * (k % 10), 0.5, 0.9}, 0.8);
+      img.ring(x, y, 3.0 + (k % 7), 1.2, {0.2, 0.2, 0.2}, 0.6);
+      img.line(x, y, x + 11.5, y + 3.25 * (k % 5 - 2), 1.0 + 0.3 * (k % 4), {0.9, 0.1, 0.1}, 0.85);
+    }
+    img.arrow(10, 190, 250, 20, 2.0, {0, 0, 0});
+    img.rect(20.5, 30.25, 280.75, 170.5, {0.3, 0.6, 0.3}, 0.35);  // large: its rows split
+    img.ring(150.2, 100.6, 90.0, 1.0, {0.7, 0.7, 0.7});           // large too
+    img.polygon({150.3, 100.7, 290.1, 60.2, 260.4, 190.9, 120.8, 180.1}, {0.75, 0.3, 0.15}, 0.9);
+    img.text(12, 4, "porebox 1.0: a frame", 1.6, {0, 0, 0});
+  };
+  struct ThreadsKept {
+    int before = threads();
+    ~ThreadsKept() { set_threads(before); }
+  } kept;
+  set_threads(1);
+  Image one(300, 200, {1, 1, 1});
+  one.draw_in_bands(draw);
+  for (int t : {2, 3}) {
+    set_threads(t);
+    Image bands(300, 200, {1, 1, 1}), whole(300, 200, {1, 1, 1});
+    bands.draw_in_bands(draw);
+    draw(whole);
+    int differ_bands = 0, differ_whole = 0;
+    for (int y = 0; y < one.height(); ++y)
+      for (int x = 0; x < one.width(); ++x) {
+        const Rgb a = one.pixel(x, y), b = bands.pixel(x, y), c = whole.pixel(x, y);
+        differ_bands += a.r != b.r || a.g != b.g || a.b != b.b;
+        differ_whole += a.r != c.r || a.g != c.g || a.b != c.b;
+      }
+    CHECK(differ_bands == 0);
+    CHECK(differ_whole == 0);
+  }
 }
 
 TEST_CASE("plots without gnuplot: the script is written and the message says how to get the PNG") {
