@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "base/parallel.h"
 #include "engine/fixed_point.h"
@@ -33,8 +37,24 @@ void ContactKernel::clear(std::size_t bodies) {
   lanes_[0].records.clear();
 }
 
+// With a second thread, streaming stores (past the caches): the lines the other core's
+// damping read would otherwise be taken back from it one by one before each store (the
+// clear at 1.5k particles on two threads 10.3 -> 2.2 us a step). On one thread plain
+// stores, which leave the lines in cache for the pass that adds to them (0.7 against
+// 4.0 us at 1.5k; at 183k the two within noise).
 void ContactKernel::clear_sums(std::size_t begin, std::size_t end) {
-  std::fill(lanes_[0].q.begin() + std::ptrdiff_t(begin), lanes_[0].q.begin() + std::ptrdiff_t(end), FixedForce());
+  FixedForce* q = lanes_[0].q.data();
+#if defined(__SSE2__)
+  static_assert(sizeof(FixedForce) % sizeof(__m128i) == 0, "the sums are cleared in 16-byte stores");
+  if (threads() > 1 && reinterpret_cast<std::uintptr_t>(q) % sizeof(__m128i) == 0) {
+    const __m128i zero = _mm_setzero_si128();
+    for (__m128i *p = reinterpret_cast<__m128i*>(q + begin), *e = reinterpret_cast<__m128i*>(q + end); p < e; ++p)
+      _mm_stream_si128(p, zero);
+    _mm_sfence();  // the stores seen by every thread before the pass that adds to them
+    return;
+  }
+#endif
+  std::fill(q + begin, q + end, FixedForce());
 }
 
 void ContactKernel::open_lanes(int lanes) {
