@@ -378,27 +378,40 @@ void DemWorld::begin_step() {
 
 void DemWorld::integrate(double dt) {
   ++steps_;
-  integrator_.gather_link_reactions(bodies_, link_a_, link_b_, link_force_);
   Box2D& w = *b2_;
   integrator_.begin_step(bodies_);
-  // The island's bodies first: Box2D's island reads their damped forces (patch external-state).
+  // Side by side: the membrane's island (job 0) and ours damped and translated in chunks
+  // (their fixed-point velocity for the next contact pass taken there). Job 0 damps the
+  // island's bodies with the links' last reactions (Box2D's island reads their damped
+  // forces, patch external-state), steps the island (Box2D's contacts are proximity
+  // records, so iterations only serve the joints), then takes its bodies' fixed-point
+  // velocities and the links' new reactions: all of it reads and writes the island's
+  // bodies and links only. The step leaves the broad phase to FinishStep (patch
+  // deferred-sync), which moves ours and then the island's proxies, in the order of a
+  // step made alone.
   const std::vector<std::size_t>& island = w.external.island_slots();
   auto to_island = [&w](int i, double fx, double fy) { w.force[std::size_t(i)] = b2Vec2(fx, fy); };
-  for (std::size_t i : island) integrator_.damp_and_rotate(bodies_, kernel_, dt, i, to_island, true);
-  // Then, side by side: the island in Box2D's step (job 0: the membrane's links; Box2D's
-  // contacts are proximity records, so iterations only serve the joints), and ours damped
-  // and translated in chunks (their fixed-point velocity for the next contact pass taken
-  // there). The step leaves the broad phase to FinishStep (patch deferred-sync), which
-  // moves ours and then the island's proxies, in the order of a step made alone.
   auto translate = [&w, this, dt](int i, double fx, double fy) {
     w.external.translate(std::size_t(i), bodies_.state[std::size_t(i)], fx, fy, dt);
     kernel_.set_velocity(i, bodies_.state[std::size_t(i)]);
+  };
+  auto step_island = [&] {
+    integrator_.gather_link_reactions(bodies_, link_a_, link_b_, link_force_);
+    for (std::size_t i : island) integrator_.damp_and_rotate(bodies_, kernel_, dt, i, to_island, true);
+    w.world->Step(dt, link_velocity_iterations_, link_position_iterations_);
+    for (std::size_t i : island) kernel_.set_velocity(int(i), bodies_.state[i]);
+    if (b2_->links.empty()) return;
+    link_force_.resize(b2_->links.size());
+    for (std::size_t k = 0; k < b2_->links.size(); ++k)
+      link_force_[k] = bodies_.alive[link_a_[k]] && bodies_.alive[link_b_[k]]
+                           ? from_b2(b2_->links[k]->GetReactionForce(1.0 / dt))
+                           : Vec2(0, 0);
   };
   const std::size_t n = bodies_.state.size();
   const int chunks = 2 * chunk_count(n, kBodiesPerDampingJob);  // more than threads: they finish unevenly
   parallel_jobs(1 + chunks, [&](int job, std::size_t, std::size_t) {
     if (job == 0) {
-      w.world->Step(dt, link_velocity_iterations_, link_position_iterations_);
+      step_island();
       return;
     }
     const std::size_t k = std::size_t(job - 1);
@@ -411,16 +424,6 @@ void DemWorld::integrate(double dt) {
   }
   w.world->FinishStep();
   integrator_.end_step(bodies_, dt);
-  parallel_chunks(island.size(), kBodiesPerChunk, [&](int, std::size_t begin, std::size_t end) {
-    for (std::size_t k = begin; k < end; ++k) kernel_.set_velocity(int(island[k]), bodies_.state[island[k]]);
-  });
-  if (!b2_->links.empty()) {
-    link_force_.resize(b2_->links.size());
-    for (std::size_t k = 0; k < b2_->links.size(); ++k)
-      link_force_[k] = bodies_.alive[link_a_[k]] && bodies_.alive[link_b_[k]]
-                           ? from_b2(b2_->links[k]->GetReactionForce(1.0 / dt))
-                           : Vec2(0, 0);
-  }
 }
 
 const char* engine_version() { return kBox2DVersion; }

@@ -98,6 +98,7 @@ TEST_CASE("parallel_jobs: every job once and claimed in order - a long first job
     set_threads(t);
     std::vector<std::atomic<int>> hits(9);
     std::vector<int> order;  // the jobs in the order they start
+    std::vector<std::thread::id> by;  // and the thread that ran each
     std::mutex order_lock;
     std::atomic<bool> first_done{false};
     std::atomic<int> later_before_first{0};
@@ -107,6 +108,7 @@ TEST_CASE("parallel_jobs: every job once and claimed in order - a long first job
       {
         std::lock_guard<std::mutex> l(order_lock);
         order.push_back(k);
+        by.push_back(std::this_thread::get_id());
       }
       if (k == 0) {
         // On several threads, wait until another thread has run a later job: it
@@ -125,7 +127,12 @@ TEST_CASE("parallel_jobs: every job once and claimed in order - a long first job
     if (t == 1) {
       for (int k = 0; k < 9; ++k) CHECK(order[std::size_t(k)] == k);  // one thread: in order
     } else {
-      CHECK(order[0] == 0);  // claimed in order: job 0 starts first
+      // Claimed in order: each thread's jobs rise (which thread logs its start first is
+      // the scheduler's choice, so the log's order across threads is not checked).
+      int falling = 0;
+      for (std::size_t i = 0; i < order.size(); ++i)
+        for (std::size_t j = i + 1; j < order.size(); ++j) falling += by[i] == by[j] && order[j] < order[i];
+      CHECK(falling == 0);
       CHECK(later_before_first > 0);
     }
   }
