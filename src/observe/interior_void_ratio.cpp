@@ -46,18 +46,17 @@ std::vector<Rect> interior_region(const std::vector<Vec2>& boundary, double y0, 
 
 double solid_area_in(const std::vector<Rect>& strips, const std::vector<Disk>& disks) {
   if (strips.empty()) return 0;
-  // Strips are of one height from the lowest: a disk meets the ones its y-extent spans.
+  // Strips are of one height from the lowest, in order: a disk meets the ones its
+  // y-extent spans, the first found by bisection (the strips below it are skipped).
   const double y0 = strips.front().y0, h = strips.front().y1 - strips.front().y0;
+  auto index = [&](const Rect& s) { return (s.y0 - y0) / h; };
   double solid = 0;
   for (const Disk& d : disks) {
     const double from = (d.y - d.r - y0) / h, to = (d.y + d.r - y0) / h;
     if (to < 0) continue;
-    for (const Rect& s : strips) {
-      const double k = (s.y0 - y0) / h;
-      if (k + 1 < from) continue;
-      if (k > to) break;
-      solid += disk_rectangle_area(d.x, d.y, d.r, s.x0, s.y0, s.x1, s.y1);
-    }
+    auto first = std::partition_point(strips.begin(), strips.end(), [&](const Rect& s) { return index(s) + 1 < from; });
+    for (auto s = first; s != strips.end() && !(index(*s) > to); ++s)
+      solid += disk_rectangle_area(d.x, d.y, d.r, s->x0, s->y0, s->x1, s->y1);
   }
   return solid;
 }
