@@ -210,18 +210,14 @@ void Image::draw_in_bands(const std::function<void(Image&)>& draw) {
     draw(*this);
     return;
   }
+  // The thread's band, set for one call and back to every row after it (also when it throws).
+  struct Band {
+    Band(int begin, int end) { band_begin = begin, band_end = end; }
+    ~Band() { band_begin = 0, band_end = std::numeric_limits<int>::max(); }
+  };
   parallel_jobs(bands, [&](int k, std::size_t, std::size_t) {
-    band_begin = int(std::int64_t(h_) * k / bands);
-    band_end = int(std::int64_t(h_) * (k + 1) / bands);
-    try {
-      draw(*this);
-    } catch (...) {
-      band_begin = 0;
-      band_end = std::numeric_limits<int>::max();
-      throw;
-    }
-    band_begin = 0;
-    band_end = std::numeric_limits<int>::max();
+    const Band band(int(std::int64_t(h_) * k / bands), int(std::int64_t(h_) * (k + 1) / bands));
+    draw(*this);
   });
 }
 
