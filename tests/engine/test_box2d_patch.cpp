@@ -544,3 +544,78 @@ TEST_CASE("patch deferred-sync: Step then FinishStep leaves the tree and the pai
   deferred.world.FinishStep();  // nothing pending: changes nothing
   for (int i = 0; i < 24; ++i) CHECK(deferred.box(i).lowerBound == plain.box(i).lowerBound);
 }
+
+// Patch island-components: a kept island of several rings is solved ring by ring, each as an
+// island of its own. Exact: two rings stepped in one world end bit for bit where each ends
+// stepped in a world of its own. The rings' links are taut and stretched by different amounts
+// (one within Box2D's slop, one past it), so their position iterations stop at different
+// counts: solved as one island, the first ring would be corrected until the second is.
+namespace {
+struct StretchedRing {
+  std::vector<b2Body*> beads;
+  // n beads round (cx, 0), every link shorter than its beads' distance by `stretch`, m.
+  StretchedRing(b2World& world, double cx, int n, double stretch) {
+    const double radius = 0.02, pi = 3.14159265358979323846;
+    b2CircleShape circle;
+    circle.m_radius = 0.9e-3;
+    for (int k = 0; k < n; ++k) {
+      b2BodyDef def;
+      def.type = b2_dynamicBody;
+      def.fixedRotation = true;
+      const double a = 2 * pi * k / n;
+      def.position.Set(cx + radius * std::cos(a), radius * std::sin(a));
+      beads.push_back(world.CreateBody(&def));
+      beads.back()->CreateFixture(&circle, 2500.0);
+    }
+    for (int k = 0; k < n; ++k) {
+      b2Body* a = beads[std::size_t(k)];
+      b2Body* b = beads[std::size_t((k + 1) % n)];
+      b2DistanceJointDef jd;
+      jd.Initialize(a, b, a->GetPosition(), b->GetPosition());
+      jd.maxLength = (b->GetPosition() - a->GetPosition()).Length() - stretch;
+      jd.minLength = b2_linearSlop;
+      jd.stiffness = 0;
+      jd.damping = 0;
+      world.CreateJoint(&jd);
+    }
+  }
+  void pull(double cx) const {  // outward, on every bead, more on some: the links stay taut
+    for (std::size_t k = 0; k < beads.size(); ++k) {
+      const b2Vec2 d = beads[k]->GetPosition() - b2Vec2(cx, 0);
+      beads[k]->ApplyForceToCenter((5.0 + 3.0 * std::sin(3.0 * double(k))) / d.Length() * d, false);
+    }
+  }
+};
+b2World* proximity_world(b2World& w) {
+  w.SetContactEvaluation(false);
+  w.SetAllowSleeping(false);  // the island is kept
+  return &w;
+}
+}  // namespace
+
+TEST_CASE("patch island-components: rings in one world move bit for bit as each does in a world of its own") {
+  b2World both(b2Vec2(0, 0)), alone_a(b2Vec2(0, 0)), alone_b(b2Vec2(0, 0));
+  for (b2World* w : {&both, &alone_a, &alone_b}) proximity_world(*w);
+  const double xa = 0.0, xb = 0.1;
+  const StretchedRing a(both, xa, 40, 2e-6), b(both, xb, 30, 40e-6);
+  const StretchedRing a1(alone_a, xa, 40, 2e-6), b1(alone_b, xb, 30, 40e-6);
+  for (int s = 0; s < 200; ++s) {
+    for (const StretchedRing* r : {&a, &a1}) r->pull(xa);
+    for (const StretchedRing* r : {&b, &b1}) r->pull(xb);
+    for (b2World* w : {&both, &alone_a, &alone_b}) w->Step(2e-6, 8, 3);
+    for (const auto& [in_both, alone] : {std::make_pair(&a, &a1), std::make_pair(&b, &b1)}) {
+      for (std::size_t k = 0; k < alone->beads.size(); ++k) {
+        INFO("step " << s << " bead " << k);
+        REQUIRE(in_both->beads[k]->GetPosition() == alone->beads[k]->GetPosition());
+        REQUIRE(in_both->beads[k]->GetLinearVelocity() == alone->beads[k]->GetLinearVelocity());
+      }
+    }
+  }
+  // The links held: each ring's beads stay within a link's stretch of their length.
+  double worst = 0;
+  for (b2Joint* j = both.GetJointList(); j; j = j->GetNext()) {
+    const b2DistanceJoint* d = static_cast<const b2DistanceJoint*>(j);
+    worst = std::max(worst, (j->GetBodyB()->GetPosition() - j->GetBodyA()->GetPosition()).Length() - d->GetMaxLength());
+  }
+  CHECK(worst < 40e-6);
+}
