@@ -619,3 +619,51 @@ TEST_CASE("patch island-components: rings in one world move bit for bit as each 
   }
   CHECK(worst < 40e-6);
 }
+
+// Patch contact-proxy-ids: each contact's kept proxy ids name its own fixtures' proxies,
+// through bodies disabled and enabled again (their proxies made anew), destroyed and made
+// (their ids given to others), and moved; and UpdateProximity, testing the boxes through
+// them, destroys exactly the pairs whose fat boxes parted.
+TEST_CASE("patch contact-proxy-ids: a contact's proxy ids are its fixtures' and the walk destroys parted pairs") {
+  b2World world(b2Vec2(0, 0));
+  world.SetContactEvaluation(false);
+  std::vector<b2Body*> disks;
+  for (int k = 0; k < 12; ++k) disks.push_back(millimetre_disk(world, 1.95e-3 * k));  // a row, each near the next
+  struct KeepNone : b2ProximityCallback {
+    bool Evaluate(b2Contact*) override { return false; }  // every pair to the box test
+  } walk;
+  const b2BroadPhase& bp = world.GetContactManager().m_broadPhase;
+  auto names_its_fixtures = [&] {
+    int wrong = 0, n = 0;
+    for (b2Contact* c = world.GetContactList(); c; c = c->GetNext(), ++n) {
+      const b2FixtureProxy* a = static_cast<const b2FixtureProxy*>(bp.GetUserData(c->GetProxyIdA()));
+      const b2FixtureProxy* b = static_cast<const b2FixtureProxy*>(bp.GetUserData(c->GetProxyIdB()));
+      wrong += !(a->fixture == c->GetFixtureA() && a->childIndex == c->GetChildIndexA() &&
+                 b->fixture == c->GetFixtureB() && b->childIndex == c->GetChildIndexB());
+    }
+    CHECK(n > 0);
+    return wrong;
+  };
+  world.Step(1e-6, 1, 1);
+  CHECK(names_its_fixtures() == 0);
+  disks[3]->SetEnabled(false);  // its proxies go, with its contacts
+  world.DestroyBody(disks[7]);
+  disks[7] = millimetre_disk(world, 1.95e-3 * 7);  // takes a freed proxy id
+  disks[3]->SetEnabled(true);                      // a new proxy, a new id
+  world.Step(1e-6, 1, 1);
+  CHECK(names_its_fixtures() == 0);
+  // Pull disk 11 away from the row: its pair with disk 10 parts; the others stay.
+  disks[11]->SetTransform(b2Vec2(0.05, 0), 0);
+  world.Step(1e-6, 1, 1);
+  int fat_overlaps = 0, contacts = 0;
+  for (b2Contact* c = world.GetContactList(); c; c = c->GetNext())
+    fat_overlaps += bp.TestOverlap(c->GetProxyIdA(), c->GetProxyIdB());
+  world.UpdateProximity(&walk);
+  for (b2Contact* c = world.GetContactList(); c; c = c->GetNext(), ++contacts) {
+    CHECK(c->GetFixtureA()->GetBody() != disks[11]);
+    CHECK(c->GetFixtureB()->GetBody() != disks[11]);
+  }
+  CHECK(contacts == fat_overlaps);  // every pair still overlapping kept, no other
+  CHECK(contacts >= 10);
+  CHECK(names_its_fixtures() == 0);
+}
