@@ -23,13 +23,6 @@ void ContactKernel::set_law(Kind a, Kind b, const PairLaw& law) {
 
 void ContactKernel::add_body() {
   for (Lane& l : lanes_) l.q.push_back(FixedForce());
-  fixed_v_.push_back(FixedVelocity());
-}
-
-void ContactKernel::set_velocity(int slot, const HotState& s) {
-  bool overflow = false;  // |v| beyond 1e9 m/s: the energy and overlap guards stop such a run
-  fixed_v_[slot].x = fixed(s.vx, overflow);
-  fixed_v_[slot].y = fixed(s.vy, overflow);
 }
 
 void ContactKernel::clear(std::size_t bodies) {
@@ -120,9 +113,10 @@ void ContactKernel::record_contact(Lane& l, int a, int b, Vec2 n, Vec2 point, co
 }
 
 // A touching pair into the lane's sums: the force (qx, qy) on b and its reaction on a,
-// the torques -ta on a and -tb on b, each one's count, and each one's neighbour's velocity.
-inline void ContactKernel::add_pair(Lane& l, int a, int b, std::int64_t qx, std::int64_t qy, std::int64_t ta,
-                                    std::int64_t tb) {
+// the torques -ta on a and -tb on b, each one's count, and each one's neighbour's velocity
+// (A's and B's hot states, already in cache).
+inline void ContactKernel::add_pair(Lane& l, int a, int b, const HotState& A, const HotState& B, std::int64_t qx,
+                                    std::int64_t qy, std::int64_t ta, std::int64_t tb) {
   FixedForce& qa = l.q[std::size_t(a)];
   FixedForce& qb = l.q[std::size_t(b)];
   qb.x += qx;
@@ -132,10 +126,11 @@ inline void ContactKernel::add_pair(Lane& l, int a, int b, std::int64_t qx, std:
   qa.torque -= ta;
   qb.torque -= tb;
   if (damp_relative_) {
-    qa.vx += fixed_v_[b].x;
-    qa.vy += fixed_v_[b].y;
-    qb.vx += fixed_v_[a].x;
-    qb.vy += fixed_v_[a].y;
+    const FixedVelocity va = fixed_velocity(A), vb = fixed_velocity(B);
+    qa.vx += vb.x;
+    qa.vy += vb.y;
+    qb.vx += va.x;
+    qb.vy += va.y;
   }
   ++qa.count;
   ++qb.count;
@@ -165,7 +160,7 @@ bool ContactKernel::disk_contact(double& shear, int a, int b, const Bodies& bodi
   const ContactForce f = contact_force(laws_[int(bodies.kind[a])][int(bodies.kind[b])], overlap, -dot(rel, n),
                                        dot(rel, t), ma * mb / (ma + mb), dt, shear);
   const Vec2 F = f.fn * n + f.fs * t;  // on b
-  add_pair(l, a, b, fixed(F.x, l.overflow), fixed(F.y, l.overflow), fixed(la * f.fs, l.overflow),
+  add_pair(l, a, b, A, B, fixed(F.x, l.overflow), fixed(F.y, l.overflow), fixed(la * f.fs, l.overflow),
            fixed(lb * f.fs, l.overflow));
   const Vec2 point(A.x + la * n.x, A.y + la * n.y);
   if (recorded_) record_contact(l, bodies.id[a], bodies.id[b], n, point, f, overlap);
@@ -194,7 +189,8 @@ bool ContactKernel::wall_contact(double& shear, int w, int b, const Bodies& bodi
   const ContactForce f = contact_force(laws_[int(Kind::wall)][int(bodies.kind[b])], overlap, -dot(rel, n),
                                        dot(rel, t), B.mass, dt, shear);
   const Vec2 F = f.fn * n + f.fs * t;
-  add_pair(l, w, b, fixed(F.x, l.overflow), fixed(F.y, l.overflow), 0, fixed(lb * f.fs, l.overflow));  // the wall carries the reaction
+  add_pair(l, w, b, W, B, fixed(F.x, l.overflow), fixed(F.y, l.overflow), 0,
+           fixed(lb * f.fs, l.overflow));  // the wall carries the reaction
   const Vec2 point(B.x - lb * n.x, B.y - lb * n.y);
   if (recorded_) record_contact(l, bodies.id[w], bodies.id[b], n, point, f, overlap);
   if (overlap > l.deepest.ratio * rb) note_deepest(l, overlap / rb, bodies.id[w], bodies.id[b], point.x, point.y);

@@ -11,6 +11,7 @@
 
 #include "engine/bodies.h"
 #include "engine/contact_law.h"
+#include "engine/fixed_point.h"
 
 namespace porebox {
 
@@ -51,15 +52,20 @@ class ContactKernel {
     }
   };
   struct FixedVelocity {
-    std::int64_t x = 0, y = 0;  // the body's velocity in fixed point, refreshed after each step
+    std::int64_t x = 0, y = 0;  // a body's velocity in fixed point
   };
+  // Taken from the hot state where it is read, so it is always the state's; |v| beyond 1e9
+  // m/s reads 0 (the energy and overlap guards stop such a run).
+  static FixedVelocity fixed_velocity(const HotState& s) {
+    bool overflow = false;
+    return {fixed_point::fixed(s.vx, overflow), fixed_point::fixed(s.vy, overflow)};
+  }
 
   void set_law(Kind a, Kind b, const PairLaw& law);
   const PairLaw& law(Kind a, Kind b) const { return laws_[int(a)][int(b)]; }
   void set_damping_relative_to_neighbours(bool on) { damp_relative_ = on; }
 
-  void add_body();                              // a new body: no contacts yet
-  void set_velocity(int slot, const HotState& s);  // its velocity in fixed point
+  void add_body();  // a new body: no contacts yet
   // A new pass over `bodies` bodies: records cleared; then clear_sums() over every
   // range of bodies clears their sums and counts (split over threads by the caller).
   void clear(std::size_t bodies);
@@ -93,7 +99,6 @@ class ContactKernel {
 
   // What the pass found, by slot.
   const FixedForce& sums(int slot) const { return lanes_[0].q[std::size_t(slot)]; }
-  const FixedVelocity& velocity(int slot) const { return fixed_v_[slot]; }
   int contact_count(int slot) const { return int(sums(slot).count); }
   const std::vector<ContactRecord>& records() const;  // throws if the pass made none
   void set_recording(bool on) { record_next_ = on; }
@@ -105,14 +110,14 @@ class ContactKernel {
  private:
   bool disk_contact(double& shear, int a, int b, const Bodies& bodies, double dt, Lane& l);
   bool wall_contact(double& shear, int wall, int disk, const Bodies& bodies, double dt, Lane& l);
-  void add_pair(Lane& l, int a, int b, std::int64_t qx, std::int64_t qy, std::int64_t ta, std::int64_t tb);
+  void add_pair(Lane& l, int a, int b, const HotState& A, const HotState& B, std::int64_t qx, std::int64_t qy,
+                std::int64_t ta, std::int64_t tb);
   void record_contact(Lane& l, int a, int b, Vec2 n, Vec2 point, const ContactForce& f, double overlap);
   void note_deepest(Lane& l, double ratio, int a, int b, double x, double y) { l.deepest = {ratio, a, b, x, y, step_}; }
 
   PairLaw laws_[kKinds][kKinds];
   bool damp_relative_ = false;
   std::vector<Lane> lanes_ = std::vector<Lane>(1);
-  std::vector<FixedVelocity> fixed_v_;
   long long step_ = 0;
   bool record_next_ = true, recorded_ = true;
 };

@@ -216,10 +216,7 @@ void DemWorld::renumber_along_curve() {
   for (int s = 0; s < n; ++s) b.slot[std::size_t(b.id[std::size_t(s)])] = s;
   b2_->world = make_box2d_world(&b2_->threads, &b2_->external);
   b2_->external.reset(std::size_t(n));
-  for (int s = 0; s < n; ++s) {
-    create_box2d_body(s);
-    kernel_.set_velocity(s, b.state[std::size_t(s)]);
-  }
+  for (int s = 0; s < n; ++s) create_box2d_body(s);
 }
 
 int DemWorld::link(int a, int b, double length) {
@@ -286,7 +283,6 @@ void DemWorld::set_velocity(int id, double vx, double vy, double w) {
   b2_->body[id]->SetLinearVelocity(b2Vec2(vx, vy));
   bodies_.state[id].vx = vx;
   bodies_.state[id].vy = vy;
-  kernel_.set_velocity(id, bodies_.state[id]);
   if (!bodies_.fixed_rotation[id] && bodies_.kind[id] != Kind::wall) bodies_.state[id].w = w;
 }
 
@@ -304,7 +300,6 @@ void DemWorld::set_wall_velocity(int id, double vx, double vy) {
   b2_->body[id]->SetLinearVelocity(b2Vec2(vx, vy));
   bodies_.state[id].vx = vx;
   bodies_.state[id].vy = vy;
-  kernel_.set_velocity(id, bodies_.state[id]);
 }
 
 void DemWorld::refresh_pairs() {
@@ -380,26 +375,22 @@ void DemWorld::integrate(double dt) {
   ++steps_;
   Box2D& w = *b2_;
   integrator_.begin_step(bodies_);
-  // Side by side: the membrane's island (job 0) and ours damped and translated in chunks
-  // (their fixed-point velocity for the next contact pass taken there). Job 0 damps the
-  // island's bodies with the links' last reactions (Box2D's island reads their damped
-  // forces, patch external-state), steps the island (Box2D's contacts are proximity
-  // records, so iterations only serve the joints), then takes its bodies' fixed-point
-  // velocities and the links' new reactions: all of it reads and writes the island's
-  // bodies and links only. The step leaves the broad phase to FinishStep (patch
+  // Side by side: the membrane's island (job 0) and ours damped and translated in chunks.
+  // Job 0 damps the island's bodies with the links' last reactions (Box2D's island reads
+  // their damped forces, patch external-state), steps the island (Box2D's contacts are
+  // proximity records, so iterations only serve the joints), then takes the links' new
+  // reactions: all of it reads and writes the island's bodies and links only. The step leaves the broad phase to FinishStep (patch
   // deferred-sync), which moves ours and then the island's proxies, in the order of a
   // step made alone.
   const std::vector<std::size_t>& island = w.external.island_slots();
   auto to_island = [&w](int i, double fx, double fy) { w.force[std::size_t(i)] = b2Vec2(fx, fy); };
   auto translate = [&w, this, dt](int i, double fx, double fy) {
     w.external.translate(std::size_t(i), bodies_.state[std::size_t(i)], fx, fy, dt);
-    kernel_.set_velocity(i, bodies_.state[std::size_t(i)]);
   };
   auto step_island = [&] {
     integrator_.gather_link_reactions(bodies_, link_a_, link_b_, link_force_);
     for (std::size_t i : island) integrator_.damp_and_rotate(bodies_, kernel_, dt, i, to_island, true);
     w.world->Step(dt, link_velocity_iterations_, link_position_iterations_);
-    for (std::size_t i : island) kernel_.set_velocity(int(i), bodies_.state[i]);
     if (b2_->links.empty()) return;
     link_force_.resize(b2_->links.size());
     for (std::size_t k = 0; k < b2_->links.size(); ++k)
@@ -418,10 +409,7 @@ void DemWorld::integrate(double dt) {
     for (std::size_t i = n * k / chunks, end = n * (k + 1) / chunks; i < end; ++i)
       if (w.external.external(i)) integrator_.damp_and_rotate(bodies_, kernel_, dt, i, translate, false);
   });
-  for (std::size_t i : w.external.wall_slots()) {
-    w.external.translate_kinematic(i, bodies_.state[i], dt);
-    kernel_.set_velocity(int(i), bodies_.state[i]);
-  }
+  for (std::size_t i : w.external.wall_slots()) w.external.translate_kinematic(i, bodies_.state[i], dt);
   w.world->FinishStep();
   integrator_.end_step(bodies_, dt);
 }

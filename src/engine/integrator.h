@@ -68,8 +68,9 @@ void Integrator::damp_and_rotate(Bodies& b, const ContactKernel& k, double dt, s
     // the contact pass (so the order of the contact list does not matter).
     if (damp_relative_ && b.kind[i] == Kind::grain) {
       const double inv_n = 1.0 / (1.0 + double(q.count));
-      v.x -= unfixed(k.velocity(int(i)).x + q.vx) * inv_n;
-      v.y -= unfixed(k.velocity(int(i)).y + q.vy) * inv_n;
+      const ContactKernel::FixedVelocity own = ContactKernel::fixed_velocity(st);
+      v.x -= unfixed(own.x + q.vx) * inv_n;
+      v.y -= unfixed(own.y + q.vy) * inv_n;
     }
     // Damping -alpha |F_total| sign(v) with F_total = ours + the links' (last step).
     const bool joints = !jx_.empty();
