@@ -410,8 +410,14 @@ void DemWorld::integrate(double dt) {
       if (w.external.external(i)) integrator_.damp_and_rotate(bodies_, kernel_, dt, i, translate, false);
   });
   for (std::size_t i : w.external.wall_slots()) w.external.translate_kinematic(i, bodies_.state[i], dt);
-  w.world->FinishStep();
-  integrator_.end_step(bodies_, dt);
+  // Box2D's broad phase beside the step's work sum: FinishStep reads porebox's moved
+  // bodies and writes only Box2D's records, end_step reads porebox's power and forces.
+  parallel_jobs(2, [&](int job, std::size_t, std::size_t) {
+    if (job == 0)
+      w.world->FinishStep();
+    else
+      integrator_.end_step(bodies_, dt);
+  });
 }
 
 const char* engine_version() { return kBox2DVersion; }
