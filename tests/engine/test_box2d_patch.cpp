@@ -41,6 +41,23 @@ b2Body* millimetre_disk(b2World& world, double x, b2Vec2 v = b2Vec2(0, 0)) {
   return b;
 }
 
+// Bead k of n on a ring of radius 20 mm round (cx, 0): a disk of radius 0.9 mm that
+// does not turn, moving at v.
+b2Body* ring_bead(b2World& world, double cx, int k, int n, b2Vec2 v = b2Vec2(0, 0)) {
+  const double radius = 0.02, pi = 3.14159265358979323846;
+  const double a = 2 * pi * k / n;
+  b2BodyDef def;
+  def.type = b2_dynamicBody;
+  def.fixedRotation = true;
+  def.position.Set(cx + radius * std::cos(a), radius * std::sin(a));
+  def.linearVelocity = v;
+  b2Body* b = world.CreateBody(&def);
+  b2CircleShape circle;
+  circle.m_radius = 0.9e-3;
+  b->CreateFixture(&circle, 2500.0);
+  return b;
+}
+
 }  // namespace
 
 TEST_CASE("Box2D is built in double precision: a 2 nm step at 0.1 m is resolved") {
@@ -140,20 +157,11 @@ struct Ring {
   explicit Ring(bool with_weld) {
     world.SetContactEvaluation(false);
     const int n = 40;
-    const double radius = 0.02, pi = 3.14159265358979323846;
-    b2CircleShape circle;
-    circle.m_radius = 0.9e-3;
+    const double pi = 3.14159265358979323846;
     for (int k = 0; k < n; ++k) {
-      b2BodyDef def;
-      def.type = b2_dynamicBody;
-      def.fixedRotation = true;
-      const double a = 2 * pi * k / n;
-      def.position.Set(radius * std::cos(a), radius * std::sin(a));
       // outward on even beads, inward on odd: links pull and go slack
-      const double v = (k % 2 ? -0.3 : 0.5) * (1 + 0.1 * std::sin(7.0 * k));
-      def.linearVelocity.Set(v * std::cos(a), v * std::sin(a));
-      beads.push_back(world.CreateBody(&def));
-      beads.back()->CreateFixture(&circle, 2500.0);
+      const double v = (k % 2 ? -0.3 : 0.5) * (1 + 0.1 * std::sin(7.0 * k)), a = 2 * pi * k / n;
+      beads.push_back(ring_bead(world, 0.0, k, n, b2Vec2(v * std::cos(a), v * std::sin(a))));
     }
     for (int k = 0; k < n; ++k) {
       b2Body* a = beads[k];
@@ -168,6 +176,8 @@ struct Ring {
       world.CreateJoint(&jd);
     }
     if (with_weld) {
+      b2CircleShape circle;
+      circle.m_radius = 0.9e-3;
       b2Body* far[2];
       for (int k = 0; k < 2; ++k) {
         b2BodyDef def;
@@ -555,18 +565,7 @@ struct StretchedRing {
   std::vector<b2Body*> beads;
   // n beads round (cx, 0), every link shorter than its beads' distance by `stretch`, m.
   StretchedRing(b2World& world, double cx, int n, double stretch) {
-    const double radius = 0.02, pi = 3.14159265358979323846;
-    b2CircleShape circle;
-    circle.m_radius = 0.9e-3;
-    for (int k = 0; k < n; ++k) {
-      b2BodyDef def;
-      def.type = b2_dynamicBody;
-      def.fixedRotation = true;
-      const double a = 2 * pi * k / n;
-      def.position.Set(cx + radius * std::cos(a), radius * std::sin(a));
-      beads.push_back(world.CreateBody(&def));
-      beads.back()->CreateFixture(&circle, 2500.0);
-    }
+    for (int k = 0; k < n; ++k) beads.push_back(ring_bead(world, cx, k, n));
     for (int k = 0; k < n; ++k) {
       b2Body* a = beads[std::size_t(k)];
       b2Body* b = beads[std::size_t((k + 1) % n)];
