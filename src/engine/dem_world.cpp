@@ -379,9 +379,9 @@ void DemWorld::integrate(double dt) {
   // Job 0 damps the island's bodies with the links' last reactions (Box2D's island reads
   // their damped forces, patch external-state), steps the island (Box2D's contacts are
   // proximity records, so iterations only serve the joints), then takes the links' new
-  // reactions: all of it reads and writes the island's bodies and links only. The step leaves the broad phase to FinishStep (patch
-  // deferred-sync), which moves ours and then the island's proxies, in the order of a
-  // step made alone.
+  // reactions: all of it reads and writes the island's bodies and links only. The step
+  // leaves the broad phase to FinishStep (patch deferred-sync), which moves ours and then
+  // the island's proxies, in the order of a step made alone.
   const std::vector<std::size_t>& island = w.external.island_slots();
   auto to_island = [&w](int i, double fx, double fy) { w.force[std::size_t(i)] = b2Vec2(fx, fy); };
   auto translate = [&w, this, dt](int i, double fx, double fy) {

@@ -585,10 +585,9 @@ struct StretchedRing {
     }
   }
 };
-b2World* proximity_world(b2World& w) {
+void proximity_world(b2World& w) {
   w.SetContactEvaluation(false);
   w.SetAllowSleeping(false);  // the island is kept
-  return &w;
 }
 }  // namespace
 
