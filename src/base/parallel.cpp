@@ -30,13 +30,19 @@ inline void cpu_relax() {
 // passes and the wake-up (tens of us) is lost in the step.
 constexpr std::chrono::microseconds kSpin(200);
 
+thread_local int this_slot = 0;  // pass_slot()
+
 // Workers 1..n-1; the caller of run() is the n-th thread. Chunks are claimed under a
 // lock (a pass has as many chunks as threads), so which thread runs a chunk does not
 // matter and a worker late to one pass can only take chunks of the pass then running.
 class Pool {
  public:
   explicit Pool(int n) : n_(n) {
-    for (int t = 1; t < n_; ++t) workers_.emplace_back([this] { work(); });
+    for (int t = 1; t < n_; ++t)
+      workers_.emplace_back([this, t] {
+        this_slot = t;
+        work();
+      });
   }
   ~Pool() {
     {
@@ -137,6 +143,8 @@ int default_threads(int jobs) {
   }
   return std::max(1, hardware_threads() / std::max(1, jobs));
 }
+
+int pass_slot() { return this_slot; }
 
 int chunk_count(std::size_t n, std::size_t min_chunk) {
   if (n == 0) return 0;

@@ -64,4 +64,10 @@ void parallel_jobs(int jobs, F&& fn) {
 // The number of chunks parallel_chunks(n, min_chunk, ...) would use.
 int chunk_count(std::size_t n, std::size_t min_chunk);
 
+// The slot of the thread running this code in the pool: 0 for a pass's caller (and any
+// thread outside the pool), k for the pool's worker k. Two jobs of one pass side by side
+// never share a slot; a pass run one job after another keeps its thread's. Below the
+// threads() a pass on the pool began with.
+int pass_slot();
+
 }  // namespace porebox

@@ -22,11 +22,11 @@ void ContactKernel::set_law(Kind a, Kind b, const PairLaw& law) {
 }
 
 void ContactKernel::add_body() {
-  for (Lane& l : lanes_) l.q.push_back(FixedForce());
+  for (std::vector<FixedForce>& q : sums_) q.push_back(FixedForce());
 }
 
 void ContactKernel::clear(std::size_t bodies) {
-  lanes_[0].q.resize(bodies);
+  sums_[0].resize(bodies);
   lanes_[0].records.clear();
 }
 
@@ -36,7 +36,7 @@ void ContactKernel::clear(std::size_t bodies) {
 // stores, which leave the lines in cache for the pass that adds to them (0.7 against
 // 4.0 us at 1.5k; at 183k the two within noise).
 void ContactKernel::clear_sums(std::size_t begin, std::size_t end) {
-  FixedForce* q = lanes_[0].q.data();
+  FixedForce* q = sums_[0].data();
 #if defined(__SSE2__)
   static_assert(sizeof(FixedForce) % sizeof(__m128i) == 0, "the sums are cleared in 16-byte stores");
   if (threads() > 1 && reinterpret_cast<std::uintptr_t>(q) % sizeof(__m128i) == 0) {
@@ -50,42 +50,53 @@ void ContactKernel::clear_sums(std::size_t begin, std::size_t end) {
   std::fill(q + begin, q + end, FixedForce());
 }
 
-void ContactKernel::open_lanes(int lanes) {
+void ContactKernel::open_lanes(int lanes, int threads) {
   if (int(lanes_.size()) < lanes) lanes_.resize(std::size_t(lanes));
   for (std::size_t t = 1; t < std::size_t(lanes); ++t) {
     Lane& l = lanes_[t];
-    l.q.resize(lanes_[0].q.size());  // zero: join() leaves every lane's sums cleared
     l.deepest = lanes_[0].deepest;
     l.overflow = false;
   }
+  if (int(sums_.size()) < threads) sums_.resize(std::size_t(threads));
+  for (std::vector<FixedForce>& q : sums_) q.resize(sums_[0].size());  // zero: join() leaves them cleared
+  open_threads_ = std::max(1, threads);
+}
+
+ContactKernel::Lane& ContactKernel::lane(int k, int slot) {
+  if (slot >= open_threads_)
+    throw std::logic_error("ContactKernel: a lane evaluated on a thread slot the pass did not open");
+  Lane& l = lanes_[std::size_t(k)];
+  l.q = sums_[std::size_t(slot)].data();
+  return l;
 }
 
 // The lanes are contiguous shares of the pass's order, so lane 0's records followed by
 // lane 1's are the records of the pass on one thread; the deepest overlap is the first
 // largest one (a lane's running maximum starts from the pass's).
 void ContactKernel::join(int lanes, Bodies& bodies) {
-  Lane& main = lanes_[0];
+  std::vector<FixedForce>& main = sums_[0];
   constexpr std::size_t kBodiesPerChunk = 4096;
-  parallel_chunks(main.q.size(), kBodiesPerChunk, [&](int, std::size_t begin, std::size_t end) {
-    for (std::size_t t = 1; t < std::size_t(lanes); ++t) {
-      std::vector<FixedForce>& q = lanes_[t].q;
+  parallel_chunks(main.size(), kBodiesPerChunk, [&](int, std::size_t begin, std::size_t end) {
+    for (std::size_t t = 1; t < std::size_t(open_threads_); ++t) {
+      std::vector<FixedForce>& q = sums_[t];
       for (std::size_t i = begin; i < end; ++i) {
-        main.q[i] += q[i];
+        main[i] += q[i];
         q[i] = FixedForce();
       }
     }
     for (std::size_t i = begin; i < end; ++i) {
-      bodies.fx[i] += unfixed(main.q[i].x);
-      bodies.fy[i] += unfixed(main.q[i].y);
-      bodies.tq[i] += unfixed(main.q[i].torque);
+      bodies.fx[i] += unfixed(main[i].x);
+      bodies.fy[i] += unfixed(main[i].y);
+      bodies.tq[i] += unfixed(main[i].torque);
     }
   });
+  Lane& first = lanes_[0];
   for (std::size_t t = 1; t < std::size_t(lanes); ++t) {
     Lane& l = lanes_[t];
-    if (recorded_) main.records.insert(main.records.end(), l.records.begin(), l.records.end());
+    if (recorded_) first.records.insert(first.records.end(), l.records.begin(), l.records.end());
     l.records.clear();
-    if (l.deepest.ratio > main.deepest.ratio) main.deepest = l.deepest;
-    main.overflow = main.overflow || l.overflow;
+    if (l.deepest.ratio > first.deepest.ratio) first.deepest = l.deepest;
+    first.overflow = first.overflow || l.overflow;
   }
 }
 

@@ -75,30 +75,37 @@ class ContactKernel {
   void start(long long step) {
     recorded_ = record_next_;
     step_ = step;
+    open_threads_ = 1;
+    lanes_[0].q = sums_[0].data();
   }
-  // A pass split into `lanes` shares evaluated side by side, each with sums, records
-  // and a deepest overlap of its own (lane 0 is the pass's own); join() adds them up.
+  // A pass split into `lanes` shares evaluated side by side, each with records and a
+  // deepest overlap of its own (lane 0 is the pass's own), its forces added to the sums
+  // of the thread evaluating it (pass_slot(), base/parallel.h): a thread that takes
+  // several shares adds them to one array, so the join reads one array per thread, not
+  // per share (each of them 73 kB at 1.5k particles, from the other core's cache).
   struct Lane {
-    std::vector<FixedForce> q;             // by slot (engine/bodies.h)
+    FixedForce* q = nullptr;               // the sums it adds to, by body slot (engine/bodies.h)
     std::vector<ContactRecord> records;    // this share's touching pairs, in its order
     DeepestOverlap deepest;
     bool overflow = false;                 // a force beyond the fixed-point range
   };
-  void open_lanes(int lanes);
-  Lane& lane(int k) { return lanes_[std::size_t(k)]; }
+  // `lanes` shares evaluated on at most `threads` threads.
+  void open_lanes(int lanes, int threads);
+  // Lane k, adding to the sums of thread slot `slot`.
+  Lane& lane(int k, int slot);
   // The law on one pair of slots (the wall first, else the smaller id first), in lane
   // `l`; true if touching. Records and the deepest overlap name the bodies by id.
   bool evaluate(double& shear, int a, int b, const Bodies& bodies, double dt, Lane& l) {
     return bodies.kind[a] == Kind::wall ? bodies.kind[b] != Kind::wall && wall_contact(shear, a, b, bodies, dt, l)
                                         : disk_contact(shear, a, b, bodies, dt, l);
   }
-  // The lanes' sums into lane 0 (exact: integers), their records after lane 0's in
-  // lane order (the order of a pass on one thread), the deepest of them; then this
-  // pass's sums into each body's force.
+  // The threads' sums into slot 0's (exact: integers), the lanes' records after lane
+  // 0's in lane order (the order of a pass on one thread), the deepest of them; then
+  // this pass's sums into each body's force.
   void join(int lanes, Bodies& bodies);
 
-  // What the pass found, by slot.
-  const FixedForce& sums(int slot) const { return lanes_[0].q[std::size_t(slot)]; }
+  // What the pass found, by body slot.
+  const FixedForce& sums(int slot) const { return sums_[0][std::size_t(slot)]; }
   int contact_count(int slot) const { return int(sums(slot).count); }
   const std::vector<ContactRecord>& records() const;  // throws if the pass made none
   void set_recording(bool on) { record_next_ = on; }
@@ -118,6 +125,8 @@ class ContactKernel {
   PairLaw laws_[kKinds][kKinds];
   bool damp_relative_ = false;
   std::vector<Lane> lanes_ = std::vector<Lane>(1);
+  std::vector<std::vector<FixedForce>> sums_ = std::vector<std::vector<FixedForce>>(1);  // by thread slot
+  int open_threads_ = 1;                                                                 // the slots this pass adds to
   long long step_ = 0;
   bool record_next_ = true, recorded_ = true;
 };

@@ -101,14 +101,15 @@ void DemWorld::compute_contact_forces(double dt, const std::function<void()>& be
   } else {
     append_new_pairs();
     // Split into contiguous shares of the list's order, each evaluated in a lane of its
-    // own (exact sums, records joined in order): the same bits for any number of lanes.
+    // own (records joined in order) adding to its thread's exact sums: the same bits for
+    // any number of lanes and threads.
     // With work beside, job 0 is that work and the lanes are twice the threads, so the
     // thread back from it takes the lanes still left.
     constexpr std::size_t kPairsPerChunk = 1024;
     const std::size_t n = pairs_.size();
     const int lanes = std::max(1, chunk_count(n, kPairsPerChunk) * (beside && threads() > 1 ? 2 : 1));
     const int first = beside ? 1 : 0;
-    kernel_.open_lanes(lanes);
+    kernel_.open_lanes(lanes, threads());
     try {
       parallel_jobs(first + lanes, [&](int job, std::size_t, std::size_t) {
         if (job < first) {
@@ -133,8 +134,8 @@ void DemWorld::compute_contact_forces(double dt, const std::function<void()>& be
 void DemWorld::evaluate_pairs(std::size_t begin, std::size_t end, double dt, int lane) {
   constexpr std::size_t ahead = 8;
   const HotState* state = bodies_.state.data();
-  ContactKernel::Lane& l = kernel_.lane(lane);
-  const ContactKernel::FixedForce* sums = l.q.data();
+  ContactKernel::Lane& l = kernel_.lane(lane, pass_slot());
+  const ContactKernel::FixedForce* sums = l.q;
   for (std::size_t k = end; k-- > begin;) {
     if (k >= begin + ahead) {
       const Pair& next = pairs_[k - ahead];
