@@ -1,14 +1,17 @@
 // The phases' thread pool: a range split into contiguous chunks that cover it once, in
 // order of their index, whatever the thread count; exceptions come back to the caller;
 // two passes at once (two runs in one process) both complete; jobs of unequal cost are
-// shared out as threads come free, and a pass inside a job stays on its thread.
+// shared out as threads come free, and a pass inside a job stays on its thread; each
+// thread of a pass has a slot of its own.
 #include <doctest/doctest.h>
 
 #include <atomic>
+#include <chrono>
 #include <cstddef>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "base/parallel.h"
@@ -152,6 +155,35 @@ TEST_CASE("parallel_chunks: a pass started inside a job runs whole on that threa
   });
   CHECK(total == 4L * 10000);
   CHECK(off_thread == 0);
+}
+
+TEST_CASE(
+    "pass_slot: one slot per thread of a pass, below its thread count, the caller's 0, kept by a pass inside a job") {
+  ThreadsKept kept;
+  for (int t = 1; t <= 3; ++t) {
+    set_threads(t);
+    std::mutex lock;
+    std::vector<std::pair<std::thread::id, int>> seen;  // (thread, slot) of each job and of a pass inside it
+    parallel_jobs(12, [&](int, std::size_t, std::size_t) {
+      const int outer = pass_slot();
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));  // so every thread takes some
+      int inner = -1;
+      parallel_chunks(100, 10, [&](int, std::size_t, std::size_t) { inner = pass_slot(); });
+      std::lock_guard<std::mutex> l(lock);
+      seen.emplace_back(std::this_thread::get_id(), outer);
+      CHECK(inner == outer);
+    });
+    REQUIRE(seen.size() == 12);
+    // A thread keeps one slot; two threads never share one (so two jobs side by side
+    // add to different sums).
+    int wrong = 0;
+    for (const auto& a : seen) {
+      wrong += a.second < 0 || a.second >= t;
+      for (const auto& b : seen) wrong += (a.first == b.first) != (a.second == b.second);
+    }
+    CHECK(wrong == 0);
+  }
+  CHECK(pass_slot() == 0);  // the caller's, outside any pass
 }
 
 TEST_CASE("default_threads: the cores shared between jobs, at least 1") {
