@@ -62,6 +62,9 @@ target_compile_options(bench_pressure_solve PRIVATE ${POREBOX_WARNINGS})
 add_executable(bench_dem EXCLUDE_FROM_ALL bench/dem_step.cpp)
 target_link_libraries(bench_dem PRIVATE porebox_all)
 target_compile_options(bench_dem PRIVATE ${POREBOX_WARNINGS})
+add_executable(bench_cross_core EXCLUDE_FROM_ALL bench/cross_core.cpp)
+target_link_libraries(bench_cross_core PRIVATE porebox_all)
+target_compile_options(bench_cross_core PRIVATE ${POREBOX_WARNINGS})
 
 # libFuzzer targets (tests/fuzz/run configures a clang build with them).
 if(POREBOX_FUZZ)
