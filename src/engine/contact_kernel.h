@@ -93,6 +93,8 @@ class ContactKernel {
   void open_lanes(int lanes, int threads);
   // Lane k, adding to the sums of thread slot `slot`.
   Lane& lane(int k, int slot);
+  // Lane 0 adding to slot 0's sums, as start() left it: a pass on the caller's thread.
+  Lane& own_lane() { return lanes_[0]; }
   // The law on one pair of slots (the wall first, else the smaller id first), in lane
   // `l`; true if touching. Records and the deepest overlap name the bodies by id.
   bool evaluate(double& shear, int a, int b, const Bodies& bodies, double dt, Lane& l) {

@@ -219,7 +219,7 @@ class DemWorld {
     double* home = nullptr;  // where Box2D's contact keeps it
   };
   // The contact law on one pair; true if touching.
-  bool evaluate(Pair& p, double dt) { return kernel_.evaluate(p.shear, p.a, p.b, bodies_, dt, kernel_.lane(0, 0)); }
+  bool evaluate(Pair& p, double dt) { return kernel_.evaluate(p.shear, p.a, p.b, bodies_, dt, kernel_.own_lane()); }
   // pairs_' histories into Box2D's contacts (pairs_ stays live: both agree after).
   // Only while no contact was destroyed since pairs_ was built: every path that
   // destroys contacts outside the list walk (remove_body) flushes first.
