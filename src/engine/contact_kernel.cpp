@@ -109,7 +109,8 @@ const std::vector<ContactRecord>& ContactKernel::records() const {
 // Written field by field into the vector's own storage: a record built on the stack
 // and copied in stalls the store-to-load forwarding (its bool is a narrow store read
 // back as part of a wide copy).
-void ContactKernel::record_contact(Lane& l, int a, int b, Vec2 n, Vec2 point, const ContactForce& f, double overlap) {
+void ContactKernel::record_contact(Lane& l, int a, int b, Vec2 n, Vec2 point, const ContactForce& f, double overlap,
+                                   const RollingMoment& m) {
   ContactRecord& r = l.records.emplace_back();
   r.a = a;
   r.b = b;
@@ -120,7 +121,29 @@ void ContactKernel::record_contact(Lane& l, int a, int b, Vec2 n, Vec2 point, co
   r.fn = f.fn;
   r.fs = f.fs;
   r.overlap = overlap;
+  r.moment = m.moment;
   r.sliding = f.sliding;
+  r.rolling_at_cap = m.at_cap;
+}
+
+// The moment on b is +M and on a -M: a couple, so the pair's torques stay equal and
+// opposite in fixed point. The relative spin and the pair's rolling inertia come from
+// the bodies that turn (a wall's w is 0 and a bead's too while beads do not rotate;
+// their inverse inertia is 0, so they add nothing to 1 / I).
+RollingMoment ContactKernel::roll(const PairLaw& law, const ContactForce& f, SpringHistory& h, int a, int b,
+                                  double r_eff, const Bodies& bodies, double dt, Lane& l, std::int64_t& ta,
+                                  std::int64_t& tb) {
+  double inertia = 0;
+  if (law.rolling_damping > 0) {
+    const double inv = bodies.inv_inertia[std::size_t(a)] + bodies.inv_inertia[std::size_t(b)];
+    inertia = inv > 0 ? 1.0 / inv : 0.0;
+  }
+  const RollingMoment m =
+      rolling_moment(law, f.fn, bodies.state[b].w - bodies.state[a].w, r_eff, inertia, dt, h.rolling);
+  const std::int64_t q = fixed(m.moment, l.overflow);
+  ta += q;
+  tb -= q;
+  return m;
 }
 
 // A touching pair into the lane's sums: the force (qx, qy) on b and its reaction on a,
@@ -149,14 +172,14 @@ inline void ContactKernel::add_pair(Lane& l, int a, int b, const HotState& A, co
 
 // Disk-disk contact on the current positions. n from A to B, lever arms to the
 // middle of the overlap, l = r - delta/2.
-bool ContactKernel::disk_contact(double& shear, int a, int b, const Bodies& bodies, double dt, Lane& l) {
+bool ContactKernel::disk_contact(SpringHistory& h, int a, int b, const Bodies& bodies, double dt, Lane& l) {
   const HotState& A = bodies.state[a];
   const HotState& B = bodies.state[b];
   const double dx = B.x - A.x, dy = B.y - A.y;
   const double ra = A.radius, rb = B.radius;
   const double dist2 = dx * dx + dy * dy, reach = ra + rb;
   if (dist2 >= reach * reach || dist2 == 0.0) {
-    shear = 0.0;  // apart: history dropped
+    h = SpringHistory();  // apart: history dropped
     return false;
   }
   const double dist = std::sqrt(dist2);
@@ -168,13 +191,15 @@ bool ContactKernel::disk_contact(double& shear, int a, int b, const Bodies& bodi
   const Vec2 ub(B.vx + B.w * lb * n.y, B.vy - B.w * lb * n.x);
   const Vec2 rel = ub - ua;
   const double ma = A.mass, mb = B.mass;
-  const ContactForce f = contact_force(laws_[int(bodies.kind[a])][int(bodies.kind[b])], overlap, -dot(rel, n),
-                                       dot(rel, t), ma * mb / (ma + mb), dt, shear);
+  const PairLaw& law = laws_[int(bodies.kind[a])][int(bodies.kind[b])];
+  const ContactForce f = contact_force(law, overlap, -dot(rel, n), dot(rel, t), ma * mb / (ma + mb), dt, h.shear);
   const Vec2 F = f.fn * n + f.fs * t;  // on b
-  add_pair(l, a, b, A, B, fixed(F.x, l.overflow), fixed(F.y, l.overflow), fixed(la * f.fs, l.overflow),
-           fixed(lb * f.fs, l.overflow));
+  std::int64_t ta = fixed(la * f.fs, l.overflow), tb = fixed(lb * f.fs, l.overflow);
+  RollingMoment m;
+  if (law.rolling_friction > 0) m = roll(law, f, h, a, b, ra * rb / reach, bodies, dt, l, ta, tb);
+  add_pair(l, a, b, A, B, fixed(F.x, l.overflow), fixed(F.y, l.overflow), ta, tb);
   const Vec2 point(A.x + la * n.x, A.y + la * n.y);
-  if (recorded_) record_contact(l, bodies.id[a], bodies.id[b], n, point, f, overlap);
+  if (recorded_) record_contact(l, bodies.id[a], bodies.id[b], n, point, f, overlap, m);
   const double r_min = std::min(ra, rb);
   if (overlap > l.deepest.ratio * r_min) note_deepest(l, overlap / r_min, bodies.id[a], bodies.id[b], point.x, point.y);  // (divides on a new maximum only)
   return true;
@@ -182,7 +207,7 @@ bool ContactKernel::disk_contact(double& shear, int a, int b, const Bodies& bodi
 
 // Disk-wall contact: the wall is a line through its body position with a fixed
 // normal pointing at the disks it holds.
-bool ContactKernel::wall_contact(double& shear, int w, int b, const Bodies& bodies, double dt, Lane& l) {
+bool ContactKernel::wall_contact(SpringHistory& h, int w, int b, const Bodies& bodies, double dt, Lane& l) {
   const HotState& W = bodies.state[w];
   const HotState& B = bodies.state[b];
   const Vec2 n = bodies.wall_normal[w], t(-n.y, n.x);
@@ -190,20 +215,22 @@ bool ContactKernel::wall_contact(double& shear, int w, int b, const Bodies& bodi
   const double rb = B.radius;
   const double dist = dot(d, n);
   if (dist >= rb || dist <= -rb || std::fabs(dot(d, t)) > bodies.wall_half[w]) {
-    shear = 0.0;
+    h = SpringHistory();
     return false;
   }
   const double overlap = rb - dist;
   const double lb = rb - 0.5 * overlap;
   const Vec2 ub(B.vx + B.w * lb * n.y, B.vy - B.w * lb * n.x);
   const Vec2 rel = ub - Vec2(W.vx, W.vy);
-  const ContactForce f = contact_force(laws_[int(Kind::wall)][int(bodies.kind[b])], overlap, -dot(rel, n),
-                                       dot(rel, t), B.mass, dt, shear);
+  const PairLaw& law = laws_[int(Kind::wall)][int(bodies.kind[b])];
+  const ContactForce f = contact_force(law, overlap, -dot(rel, n), dot(rel, t), B.mass, dt, h.shear);
   const Vec2 F = f.fn * n + f.fs * t;
-  add_pair(l, w, b, W, B, fixed(F.x, l.overflow), fixed(F.y, l.overflow), 0,
-           fixed(lb * f.fs, l.overflow));  // the wall carries the reaction
+  std::int64_t ta = 0, tb = fixed(lb * f.fs, l.overflow);  // the wall carries the reaction
+  RollingMoment m;
+  if (law.rolling_friction > 0) m = roll(law, f, h, w, b, rb, bodies, dt, l, ta, tb);
+  add_pair(l, w, b, W, B, fixed(F.x, l.overflow), fixed(F.y, l.overflow), ta, tb);
   const Vec2 point(B.x - lb * n.x, B.y - lb * n.y);
-  if (recorded_) record_contact(l, bodies.id[w], bodies.id[b], n, point, f, overlap);
+  if (recorded_) record_contact(l, bodies.id[w], bodies.id[b], n, point, f, overlap, m);
   if (overlap > l.deepest.ratio * rb) note_deepest(l, overlap / rb, bodies.id[w], bodies.id[b], point.x, point.y);
   return true;
 }

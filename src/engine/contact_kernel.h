@@ -22,7 +22,9 @@ struct ContactRecord {
   double cx = 0, cy = 0;   // contact point, m
   double fn = 0, fs = 0;   // normal and tangential force on b, N
   double overlap = 0;      // m
+  double moment = 0;       // rolling resistance's moment on b (a takes -moment), N m
   bool sliding = false;
+  bool rolling_at_cap = false;  // |moment| was capped at mu_r R* fn
 };
 
 // The deepest overlap since the last reset, and where it was.
@@ -97,9 +99,9 @@ class ContactKernel {
   Lane& own_lane() { return lanes_[0]; }
   // The law on one pair of slots (the wall first, else the smaller id first), in lane
   // `l`; true if touching. Records and the deepest overlap name the bodies by id.
-  bool evaluate(double& shear, int a, int b, const Bodies& bodies, double dt, Lane& l) {
-    return bodies.kind[a] == Kind::wall ? bodies.kind[b] != Kind::wall && wall_contact(shear, a, b, bodies, dt, l)
-                                        : disk_contact(shear, a, b, bodies, dt, l);
+  bool evaluate(SpringHistory& h, int a, int b, const Bodies& bodies, double dt, Lane& l) {
+    return bodies.kind[a] == Kind::wall ? bodies.kind[b] != Kind::wall && wall_contact(h, a, b, bodies, dt, l)
+                                        : disk_contact(h, a, b, bodies, dt, l);
   }
   // The threads' sums into slot 0's (exact: integers), the lanes' records after lane
   // 0's in lane order (the order of a pass on one thread), the deepest of them; then
@@ -117,11 +119,16 @@ class ContactKernel {
   void reset_deepest() { lanes_[0].deepest = DeepestOverlap(); }
 
  private:
-  bool disk_contact(double& shear, int a, int b, const Bodies& bodies, double dt, Lane& l);
-  bool wall_contact(double& shear, int wall, int disk, const Bodies& bodies, double dt, Lane& l);
+  bool disk_contact(SpringHistory& h, int a, int b, const Bodies& bodies, double dt, Lane& l);
+  bool wall_contact(SpringHistory& h, int wall, int disk, const Bodies& bodies, double dt, Lane& l);
+  // The pair's rolling moment (law.rolling_friction > 0 only), its torques added to
+  // (ta, tb), the torques the pair's forces take off a and b in fixed point.
+  RollingMoment roll(const PairLaw& law, const ContactForce& f, SpringHistory& h, int a, int b, double r_eff,
+                     const Bodies& bodies, double dt, Lane& l, std::int64_t& ta, std::int64_t& tb);
   void add_pair(Lane& l, int a, int b, const HotState& A, const HotState& B, std::int64_t qx, std::int64_t qy,
                 std::int64_t ta, std::int64_t tb);
-  void record_contact(Lane& l, int a, int b, Vec2 n, Vec2 point, const ContactForce& f, double overlap);
+  void record_contact(Lane& l, int a, int b, Vec2 n, Vec2 point, const ContactForce& f, double overlap,
+                      const RollingMoment& m);
   void note_deepest(Lane& l, double ratio, int a, int b, double x, double y) { l.deepest = {ratio, a, b, x, y, step_}; }
 
   PairLaw laws_[kKinds][kKinds];

@@ -27,19 +27,23 @@ DemWorld::Pair DemWorld::Box2D::pair_of(b2Contact* c, const Bodies& bodies) {
     u.index[0] = a + 1;
     u.index[1] = b + 1;
   }
-  return {u.index[0] - 1, u.index[1] - 1, u.value[0], &u.value[0]};
+  return {u.index[0] - 1, u.index[1] - 1, {u.value[0], u.value[1]}, &u.value[0]};
 }
 
 void DemWorld::flush_histories() const {
   if (!pairs_live_) return;
   if (b2_->world->GetContactListEdits() != pairs_edits_)
     throw std::logic_error("DemWorld: Box2D destroyed contacts while their histories were held in pairs_");
-  for (const Pair& p : pairs_) *p.home = p.shear;
+  for (const Pair& p : pairs_) {
+    p.home[0] = p.spring.shear;
+    p.home[1] = p.spring.rolling;
+  }
 }
 
 bool DemWorld::evaluate_contact(Pair p, double dt) {
   const bool touching = evaluate(p, dt);
-  *p.home = p.shear;
+  p.home[0] = p.spring.shear;
+  p.home[1] = p.spring.rolling;
   // A pair that does not touch is kept without Box2D's AABB test except every
   // kProximityTestEvery steps: the test reads two fixtures and two tree nodes, four
   // cache misses on a large specimen, and a pair kept a few steps after its boxes
@@ -145,7 +149,7 @@ void DemWorld::evaluate_pairs(std::size_t begin, std::size_t end, double dt, int
       __builtin_prefetch(sums + next.b, 1);
     }
     Pair& p = pairs_[k];
-    kernel_.evaluate(p.shear, p.a, p.b, bodies_, dt, l);
+    kernel_.evaluate(p.spring, p.a, p.b, bodies_, dt, l);
   }
 }
 
@@ -171,6 +175,11 @@ double DemWorld::elastic_energy() const {
     const PairLaw& l = kernel_.law(bodies_.kind[c.a], bodies_.kind[c.b]);
     if (l.kn > 0) e += 0.5 * c.fn * c.fn / l.kn;
     if (l.ks > 0) e += 0.5 * c.fs * c.fs / l.ks;
+    if (l.rolling_friction > 0 && l.rolling_stiffness > 0) {
+      const double ra = radius(c.a), rb = radius(c.b);  // a wall's radius is 0: R* is the disk's
+      const double r_eff = ra > 0 ? ra * rb / (ra + rb) : rb;
+      e += 0.5 * c.moment * c.moment / (l.rolling_stiffness * r_eff * r_eff);
+    }
   }
   return e;
 }
@@ -200,17 +209,21 @@ std::vector<DemWorld::History> DemWorld::histories() const {
   std::vector<History> out;
   for (b2Contact* c = b2_->world->GetContactList(); c; c = c->GetNext()) {
     const int a = bodies_.id[Box2D::slot_of(c->GetFixtureA())], b = bodies_.id[Box2D::slot_of(c->GetFixtureB())];
-    out.push_back({std::min(a, b), std::max(a, b), c->GetUserData().value[0]});
+    const b2ContactUserData& u = c->GetUserData();
+    out.push_back({std::min(a, b), std::max(a, b), {u.value[0], u.value[1]}});
   }
   return out;
 }
 
-void DemWorld::restore_histories(const std::function<double(int, int)>& shear_of) {
+void DemWorld::restore_histories(const std::function<SpringHistory(int, int)>& history_of) {
   flush_histories();
   pairs_live_ = false;  // the contacts' values are the ones now: pairs_ is rebuilt from them
-  for (b2Contact* c = b2_->world->GetContactList(); c; c = c->GetNext())
-    c->GetUserData().value[0] =
-        shear_of(bodies_.id[Box2D::slot_of(c->GetFixtureA())], bodies_.id[Box2D::slot_of(c->GetFixtureB())]);
+  for (b2Contact* c = b2_->world->GetContactList(); c; c = c->GetNext()) {
+    const SpringHistory h =
+        history_of(bodies_.id[Box2D::slot_of(c->GetFixtureA())], bodies_.id[Box2D::slot_of(c->GetFixtureB())]);
+    c->GetUserData().value[0] = h.shear;
+    c->GetUserData().value[1] = h.rolling;
+  }
 }
 
 }  // namespace porebox

@@ -47,6 +47,12 @@ double critical_time_step(double m_min, double kn_max, double ks_max) {
   return dt;
 }
 
+double rolling_time_step(double m_min, double ks_max, double k_roll_max) {
+  const double tr = 3.0 * ks_max + 2.0 * k_roll_max;
+  const double lambda = (tr + std::sqrt(tr * tr - 8.0 * ks_max * k_roll_max)) / (2.0 * m_min);
+  return 2.0 / std::sqrt(lambda);
+}
+
 DemWorld::DemWorld(double gx, double gy) : b2_(std::make_unique<Box2D>(bodies_)), gx_(gx), gy_(gy) {
   b2_->world = make_box2d_world(&b2_->threads, &b2_->external);
 }

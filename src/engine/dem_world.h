@@ -97,7 +97,7 @@ class DemWorld {
 
   // --- energy (the run guard's blow-up check) --------------------------------------
   // Kinetic energy of every moving body and the elastic energy of the contact springs
-  // (fn^2 / 2kn + fs^2 / 2ks), J per metre of thickness.
+  // (fn^2 / 2kn + fs^2 / 2ks + M^2 / 2k_r), J per metre of thickness.
   double kinetic_energy() const;
   double elastic_energy() const;
   // Running sum of |power| of every force that is not a contact between bodies (walls
@@ -171,12 +171,12 @@ class DemWorld {
   void reset_max_overlap() { kernel_.reset_deepest(); }
   long long steps() const { return steps_; }  // integrate() calls since the world was built
 
-  // Contact histories (tangential spring force) by body pair, a < b.
-  struct History { int a, b; double shear; };
+  // Contact histories (tangential spring force, rolling moment) by body pair, a < b.
+  struct History { int a, b; SpringHistory spring; };
   std::vector<History> histories() const;
-  // Set every existing contact's history from `shear_of(a, b)` (a, b as Box2D's
+  // Set every existing contact's history from `history_of(a, b)` (a, b as Box2D's
   // contact holds them).
-  void restore_histories(const std::function<double(int, int)>& shear_of);
+  void restore_histories(const std::function<SpringHistory(int, int)>& history_of);
   int link_count() const { return int(link_a_.size()); }
   // A link's reaction in the last step, on its second body, N (zero before a step).
   Vec2 link_force(int k) const { return k < int(link_force_.size()) ? link_force_[k] : Vec2(0, 0); }
@@ -215,11 +215,11 @@ class DemWorld {
   // cache, and the contiguous array is not.
   struct Pair {
     int a = 0, b = 0;
-    double shear = 0;        // the tangential spring force, N
-    double* home = nullptr;  // where Box2D's contact keeps it
+    SpringHistory spring;    // the tangential force and the rolling moment
+    double* home = nullptr;  // where Box2D's contact keeps them: home[0] the force, home[1] the moment
   };
   // The contact law on one pair; true if touching.
-  bool evaluate(Pair& p, double dt) { return kernel_.evaluate(p.shear, p.a, p.b, bodies_, dt, kernel_.own_lane()); }
+  bool evaluate(Pair& p, double dt) { return kernel_.evaluate(p.spring, p.a, p.b, bodies_, dt, kernel_.own_lane()); }
   // pairs_' histories into Box2D's contacts (pairs_ stays live: both agree after).
   // Only while no contact was destroyed since pairs_ was built: every path that
   // destroys contacts outside the list walk (remove_body) flushes first.
@@ -269,5 +269,12 @@ int engine_real_bytes();
 // Translational: 2 sqrt(m / kn). Tangential with rotation: a disk's contact point
 // has effective mass m/3 (1/m + r^2/I = 3/m for I = m r^2/2): 2 sqrt(m / (3 ks)).
 double critical_time_step(double m_min, double kn_max, double ks_max);
+// The same disk with a rolling spring k_r = k_roll r^2 against a body that does not
+// turn (R* = r, the stiffest rolling spring a disk of radius r meets): the tangential
+// spring and the rolling spring share the rotation, and the mode of (x, r theta) with
+// M = diag(m, m/2) and K = [[ks, ks], [ks, ks + k_roll]] has
+//   lambda_max = ((3 ks + 2 k_roll) + sqrt((3 ks + 2 k_roll)^2 - 8 ks k_roll)) / (2 m),
+// the step 2 / sqrt(lambda_max) (2 sqrt(m / (3 ks)) at k_roll = 0).
+double rolling_time_step(double m_min, double ks_max, double k_roll_max);
 
 }  // namespace porebox

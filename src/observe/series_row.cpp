@@ -10,6 +10,7 @@ SeriesRow series_layout(const Scene& scene) {
     r.cells_y = scene.fluid->cells_y;
   }
   r.cyclic = scene.shear && scene.shear->cyclic;
+  r.mobilisation = scene.output.contact_mobilisation;
   return r;
 }
 
@@ -21,7 +22,7 @@ std::vector<std::string> series_columns(const Scene& scene) {
 
 std::vector<OutputKey> series_keys() {
   SeriesRow r;
-  r.fluid = r.cyclic = true;
+  r.fluid = r.cyclic = r.mobilisation = true;
   r.cells_x = r.cells_y = 1;
   std::vector<OutputKey> keys;
   r.fields([&](std::string name, double, const char* unit, const char* meaning) {

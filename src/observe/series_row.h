@@ -43,6 +43,10 @@ struct SeriesRow {
   double double_amplitude_strain = 0;  // -, max - min axial strain in this cycle so far
   double end_cap_pressure = 0;        // Pa, the end caps' pull (<= 0)
   double sigma3_eff0 = 0;             // Pa, for the cells' ru
+  // With output.contact_mobilisation (after the cyclic columns):
+  bool mobilisation = false;
+  double sliding_fraction = 0;        // -, grain-grain contacts with |Fs| at mu Fn
+  double rolling_cap_fraction = 0;    // -, grain-grain contacts with |M| at mu_r R* Fn
 
   // f(column name, value, unit, meaning) for every column, in order: the header, the
   // rows and docs/outputs.md from one list.
@@ -77,6 +81,10 @@ struct SeriesRow {
     f("sin_phi_contacts", sin_phi_contacts, "-", "(syy - sxx) / (syy + sxx) of the grains' contact stress: the skeleton's own");
     if (fluid) fluid_fields(f);
     if (cyclic) cyclic_fields(f);
+    if (mobilisation) {
+      f("sliding_fraction", sliding_fraction, "-", "with output.contact_mobilisation: the share of grain-grain contacts sliding (|Fs| = mu Fn)");
+      f("rolling_cap_fraction", rolling_cap_fraction, "-", "with output.contact_mobilisation: the share of grain-grain contacts whose rolling moment is at its cap (|M| = mu_r R* Fn)");
+    }
   }
   template <class F>
   void fluid_fields(F&& f) const {
@@ -123,7 +131,7 @@ struct SeriesRow {
 // series_column(&SeriesRow::deviator) is "deviator_Pa".
 inline std::string series_column(double SeriesRow::*field) {
   SeriesRow r;
-  r.fluid = r.cyclic = true;
+  r.fluid = r.cyclic = r.mobilisation = true;
   std::string name;
   r.fields([&](const std::string& n, const double& v, const char*, const char*) {
     if (&v == &(r.*field)) name = n;

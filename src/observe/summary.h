@@ -58,6 +58,7 @@ struct Summary {
   Opt<std::vector<double>> critical_state_window;  // [from, to] axial strain
   Opt<double> sin_phi_critical, sin_phi_contacts_critical, mean_effective_stress_critical_Pa, deviator_critical_Pa;
   Opt<double> void_ratio_critical, void_ratio_interior_critical;
+  Opt<double> sliding_fraction_critical, rolling_cap_fraction_critical;  // -, with output.contact_mobilisation
   Opt<double> void_ratio_band_final, void_ratio_outside_band_final, band_area_fraction_final;  // observe/shear_band.h
   // Undrained (observe/undrained_response.h) and dilatancy (observe/dilatancy.h).
   Opt<double> brittleness_index, phase_transformation_strain, deviator_min_after_peak_Pa;
@@ -165,6 +166,8 @@ struct Summary {
     v("deviator_critical_Pa", s.deviator_critical_Pa, "Pa", "mean q over critical_state_window");
     v("void_ratio_critical", s.void_ratio_critical, "-", "mean specimen void ratio over critical_state_window");
     v("void_ratio_interior_critical", s.void_ratio_interior_critical, "-", "mean void_ratio_interior over critical_state_window");
+    v("sliding_fraction_critical", s.sliding_fraction_critical, "-", "with output.contact_mobilisation: mean sliding_fraction over critical_state_window");
+    v("rolling_cap_fraction_critical", s.rolling_cap_fraction_critical, "-", "with output.contact_mobilisation: mean rolling_cap_fraction over critical_state_window");
     v("void_ratio_band_final", s.void_ratio_band_final, "-", "monotonic: void ratio in the shear band at the end (the interior's more strained cells, observe/shear_band.h)");
     v("void_ratio_outside_band_final", s.void_ratio_outside_band_final, "-", "monotonic: void ratio of the interior outside the band at the end");
     v("band_area_fraction_final", s.band_area_fraction_final, "-", "monotonic: the band's share of the interior's area at the end");

@@ -14,17 +14,30 @@
 
 namespace porebox {
 
-// Linear spring contact with a Coulomb slider (Fig. 2).
+// Linear spring contact with a Coulomb slider (Fig. 2), and rolling resistance at the
+// contact (engine/contact_law.h: rolling_moment; docs/model.md), off by default.
 struct ContactMaterial {
   double kn = 1e8;        // normal stiffness, N/m
   double ks = 1e8;        // shear stiffness, N/m
   double friction = 0.5;  // Coulomb coefficient mu, -
+  double rolling_friction = 0;   // mu_r: |M| <= mu_r R* Fn, -
+  double rolling_stiffness = 0;  // k_roll: k_r = k_roll R*^2, N/m; 0 = ks
+  double rolling_damping = 0;    // fraction of critical on the pair's rolling inertia, -
 
   template <class V>
   void fields(V& v) {
     v.number("kn", kn, "N/m", positive(), "normal contact stiffness");
     v.number("ks", ks, "N/m", nonnegative(), "shear contact stiffness");
     v.number("friction", friction, "-", nonnegative(), "Coulomb friction coefficient mu (|Fs| <= mu Fn)");
+    v.number_if_used("rolling_friction", rolling_friction, "-", nonnegative(),
+                     "rolling resistance mu_r: a moment against the pair's relative rotation, |M| <= mu_r R* Fn "
+                     "(R* = RA RB / (RA + RB)); 0 = none");
+    v.number_if_used("rolling_stiffness", rolling_stiffness, "N/m", nonnegative(),
+                     "the rolling spring k_r = rolling_stiffness R*^2 (N m/rad); 0 = ks (PFC's rrlinear, "
+                     "LIGGGHTS's epsd2)");
+    v.number_if_used("rolling_damping", rolling_damping, "-", between(0, 1),
+                     "viscous rolling damping, fraction of critical on the pair's rolling inertia, while the "
+                     "moment is below its cap");
   }
 };
 
@@ -96,6 +109,7 @@ struct Generation {
   double initial_void_ratio = 0.35; // void ratio of the loose box at full radii, -
   double shrink = 1.6;              // radii divided by this at random placement, -
   double friction = 0.1;            // grain friction while generating, -
+  double rolling_friction = 0;      // grain rolling resistance mu_r while generating, -
   double pressure = 20e3;           // Pa, wall stress the box closes to
   double target_void_ratio = 0;     // -, 0 = none; else the friction is tuned toward it
   double target_tolerance = 0.003;  // -, accepted |e - target|
@@ -111,6 +125,9 @@ struct Generation {
              "void ratio of the loose generation box at full radii (sets its size)");
     v.number("shrink", shrink, "-", at_least(1), "radii divided by this at random placement");
     v.number("friction", friction, "-", nonnegative(), "grain friction during generation");
+    v.number_if_used("rolling_friction", rolling_friction, "-", nonnegative(),
+                     "grain rolling resistance mu_r during generation (with grains.contact's rolling stiffness "
+                     "and damping)");
     v.number("pressure", pressure, "Pa", positive(), "stress the box walls close to");
     v.number("target_void_ratio", target_void_ratio, "-", nonnegative(),
              "void ratio to tune the generation friction toward; 0 = none");
@@ -182,6 +199,7 @@ struct Membrane {
 struct Consolidation {
   double sigma3 = 100e3;             // Pa, isotropic confining stress
   double friction = 0.5;             // grain friction while consolidating, -
+  double rolling_friction = 0;       // grain rolling resistance mu_r while consolidating, -
   double stress_tolerance = 0.01;    // relative error of wall and membrane stress, -
   double unbalanced = 1e-4;          // mean unbalanced / mean contact force, -
   double max_time = 1.0;             // s of simulated time before giving up
@@ -192,6 +210,9 @@ struct Consolidation {
     v.number("friction", friction, "-", nonnegative(),
              "grain friction while consolidating (the test's own, grains.contact.friction, is set for shear, "
              "so tests of different friction share one specimen)");
+    v.number_if_used("rolling_friction", rolling_friction, "-", nonnegative(),
+                     "grain rolling resistance mu_r while consolidating (grains.contact.rolling_friction is the "
+                     "shear's)");
     v.number("stress_tolerance", stress_tolerance, "-", above_up_to(0, 1),
              "equilibrium: wall stresses within this relative error of sigma3");
     v.number("unbalanced", unbalanced, "-", positive(),
@@ -413,6 +434,7 @@ struct Output {
   int series_every_steps = 1000;         // -, a series row at least every this many steps
   std::vector<double> fabric_strains{0.0, 0.01, 0.061, 0.10};  // -, axial strains of the fabric roses (Figs. 12-14)
   bool plots = true;                     // write plots.gp and run gnuplot on it
+  bool contact_mobilisation = false;     // series and summary get the shares of contacts at their caps
 
   template <class V>
   void fields(V& v) {
@@ -425,6 +447,9 @@ struct Output {
     v.flag("plots", plots,
            "write plots.gp next to series.csv and run gnuplot on it (curves.png); without gnuplot the script is "
            "still written");
+    v.flag_if_used("contact_mobilisation", contact_mobilisation,
+                   "series.csv and summary.json get the shares of grain-grain contacts sliding (|Fs| at mu Fn) "
+                   "and at the rolling cap (|M| at mu_r R* Fn)");
   }
 };
 

@@ -6,7 +6,10 @@
 // and the visitors here walk that list to
 //   - read a JSON object strictly (JsonReader: wrong type, out of range, unknown key
 //     -> SceneError naming file, JSON path, what was expected and what was found),
-//   - write the resolved scene back out (JsonWriter: every key, defaults included),
+//   - write the resolved scene back out (JsonWriter: every key, defaults included,
+//     except a feature's keys that are zero or false while it is off: `number_if_used`,
+//     `flag_if_used`, so a
+//     scene that does not use the feature resolves to the same text as before it existed),
 //   - document every key (DocWriter: `porebox keys`, docs/scene-keys.md).
 // So the JSON maps onto the structs one to one and the three can never drift apart.
 #include <cmath>
@@ -97,9 +100,13 @@ class JsonReader {
   JsonReader(const json& object, std::string path, const std::string& file);
 
   void number(const char* key, double& value, const char* unit, Range range, const char* help);
+  void number_if_used(const char* key, double& value, const char* unit, Range range, const char* help) {
+    number(key, value, unit, range, help);
+  }
   void integer(const char* key, std::int64_t& value, Range range, const char* help);
   void integer(const char* key, int& value, Range range, const char* help);
   void flag(const char* key, bool& value, const char* help);
+  void flag_if_used(const char* key, bool& value, const char* help) { flag(key, value, help); }
   void text(const char* key, std::string& value, const char* help);
   void choice(const char* key, std::string& value, std::vector<std::string> options, const char* help);
   void numbers(const char* key, std::vector<double>& value, const char* unit, Range each,
@@ -150,9 +157,15 @@ class JsonWriter {
  public:
   explicit JsonWriter(json& out) : out_(out) {}
   void number(const char* key, double& v, const char*, Range, const char*) { out_[key] = v; }
+  void number_if_used(const char* key, double& v, const char*, Range, const char*) {
+    if (v != 0.0) out_[key] = v;
+  }
   template <class I>
   void integer(const char* key, I& v, Range, const char*) { out_[key] = v; }
   void flag(const char* key, bool& v, const char*) { out_[key] = v; }
+  void flag_if_used(const char* key, bool& v, const char*) {
+    if (v) out_[key] = v;
+  }
   void text(const char* key, std::string& v, const char*) { out_[key] = v; }
   void choice(const char* key, std::string& v, std::vector<std::string>, const char*) { out_[key] = v; }
   void numbers(const char* key, std::vector<double>& v, const char*, Range, std::size_t, std::size_t,
@@ -183,11 +196,15 @@ class DocWriter {
  public:
   DocWriter(std::vector<KeyDoc>& rows, std::string prefix) : rows_(rows), prefix_(std::move(prefix)) {}
   void number(const char* key, double& v, const char* unit, Range r, const char* help);
+  void number_if_used(const char* key, double& v, const char* unit, Range r, const char* help) {
+    number(key, v, unit, r, help);
+  }
   template <class I>
   void integer(const char* key, I& v, Range r, const char* help) {
     add(key, "integer", std::to_string(v), "", r.text(), help);
   }
   void flag(const char* key, bool& v, const char* help) { add(key, "bool", v ? "true" : "false", "", "", help); }
+  void flag_if_used(const char* key, bool& v, const char* help) { flag(key, v, help); }
   void text(const char* key, std::string& v, const char* help) { add(key, "string", "\"" + v + "\"", "", "", help); }
   void choice(const char* key, std::string& v, std::vector<std::string> options, const char* help);
   void numbers(const char* key, std::vector<double>& v, const char* unit, Range each, std::size_t, std::size_t,

@@ -157,7 +157,8 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
   const Checkpoint* resumed = opt.resume;
   // A resumed run rebuilds the world from the checkpoint's bodies (same bodies, links
   // and order as the original) and puts back what Box2D carries between steps.
-  Assembly a = build(resumed ? resumed->bodies : specimen, scene, scene.grains.contact.friction, dt);
+  Assembly a = build(resumed ? resumed->bodies : specimen, scene,
+                     {scene.grains.contact.friction, scene.grains.contact.rolling_friction}, dt);
   DemWorld& w = *a.world;
   const ShearStart start = resumed ? resumed->start : shear_start(a, *scene.shear);
   if (resumed) {

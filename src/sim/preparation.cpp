@@ -160,7 +160,8 @@ std::vector<std::string> preparation_columns() {
 
 std::string preparation_key(const Scene& scene) {
   Scene s = scene;
-  s.grains.contact.friction = 0;  // the test's own friction is set for shear
+  s.grains.contact.friction = 0;  // the test's own friction and rolling friction are set for shear
+  s.grains.contact.rolling_friction = 0;
   json full = resolved_json(s);
   json key = json::object();
   // Bumped whenever preparation or the specimen's definition changes, so specimen
@@ -192,7 +193,7 @@ std::vector<double> generate_box(const Scene& scene, double dt, double generatio
   a.dt = generation_time_step(scene, dt);
   a.world = std::make_unique<DemWorld>(scene.gravity[0], scene.gravity[1]);
   DemWorld& w = *a.world;
-  configure_laws(w, scene, generation_friction);
+  configure_laws(w, scene, {generation_friction, gen.rolling_friction});
   for (std::size_t k = 0; k < radii.size(); ++k) {
     const int id = w.add_disk(Kind::grain, pos[k].x, pos[k].y, radii[k] / gen.shrink, scene.grains.density);
     const double m = scene.grains.density * kPi * radii[k] * radii[k];
@@ -287,7 +288,7 @@ void enclose(const Scene& scene, double dt, Assembly& a) {
   const double wall_half = 0.5 * scene.walls->length_factor * (x1 - x0);
   a.bottom = w.add_wall(0.5 * (x0 + x1), y0 - 2 * rb, 0, 1, wall_half);
   a.top = w.add_wall(0.5 * (x0 + x1), y1 + 2 * rb, 0, -1, wall_half);
-  configure_laws(w, scene, scene.consolidation->friction);
+  configure_laws(w, scene, {scene.consolidation->friction, scene.consolidation->rolling_friction});
   w.refresh_pairs();
 }
 

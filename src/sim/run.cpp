@@ -79,7 +79,7 @@ namespace {
 void record_time_steps(const Scene& scene, double dt, Summary& summary) {
   summary.dt_s = dt;
   const StableTimeSteps stable = stable_time_steps(scene);
-  summary.dt_critical_contact_s = stable.contact;
+  summary.dt_critical_contact_s = stable.springs();
   if (std::isfinite(stable.fluid)) summary.dt_stable_fluid_s = stable.fluid;
   if (std::isfinite(stable.grains_fluid)) summary.dt_stable_grains_fluid_s = stable.grains_fluid;
   if (std::isfinite(stable.fixed_point)) summary.dt_stable_fixed_point_s = stable.fixed_point;

@@ -79,6 +79,11 @@ SeriesRow SeriesRecorder::row(const StepContext& ctx) const {
   double lw_xy = 0;
   love_weber_stress(a, r.sigma_xx_grains, r.sigma_yy_grains, lw_xy);
   r.sin_phi_contacts = (r.sigma_yy_grains - r.sigma_xx_grains) / (r.sigma_yy_grains + r.sigma_xx_grains);
+  if (r.mobilisation) {
+    const ContactMobilisation m = contact_mobilisation(w);
+    r.sliding_fraction = m.sliding;
+    r.rolling_cap_fraction = m.rolling_cap;
+  }
   if (fluid) {
     r.fluid_balance_error = fluid->balance_error();
     r.cell_pressure = fluid->pressure();
@@ -121,6 +126,10 @@ void SeriesRecorder::keep(const StepContext& ctx, const SeriesRow& r) {
   s_.p.push_back(0.5 * (r.sigma1_eff + r.sigma3_eff));
   s_.p_contacts.push_back(0.5 * (r.sigma_xx_grains + r.sigma_yy_grains));
   s_.e_interior.push_back(r.void_ratio_interior);
+  if (r.mobilisation) {
+    s_.sliding.push_back(r.sliding_fraction);
+    s_.rolling_cap.push_back(r.rolling_cap_fraction);
+  }
   if (s_.strain.size() == 1) s_.e_interior0 = r.void_ratio_interior;
   s_.last_row_step = ctx.a.steps;
   if (cyclic_) {
@@ -234,6 +243,10 @@ void SeriesRecorder::summarise_state(Summary& summary, double sigma3) const {
   summary.deviator_critical_Pa = mean(s_.deviator);
   summary.void_ratio_critical = mean(s_.e);
   summary.void_ratio_interior_critical = mean(s_.e_interior);
+  if (scene_.output.contact_mobilisation) {
+    summary.sliding_fraction_critical = mean(s_.sliding);
+    summary.rolling_cap_fraction_critical = mean(s_.rolling_cap);
+  }
   if (pore_pressure_) {
     const UndrainedResponse u = undrained_response(path, sigma3);
     summary.brittleness_index = u.brittleness_index;

@@ -53,6 +53,7 @@ class SeriesRecorder : public Part {
     double e_interior0 = NAN;      // -, the interior region's void ratio at the first row
     std::vector<double> strain, sin_phi, sin_phi_contacts, deviator, e;  // the curves so far
     std::vector<double> p, p_contacts, e_interior;  // Pa: p', the grains' mean stress; -
+    std::vector<double> sliding, rolling_cap;       // -, with output.contact_mobilisation
     template <class V>
     void fields(V& v) {
       v("next_row", next_row);
@@ -72,6 +73,8 @@ class SeriesRecorder : public Part {
       v("p", p);
       v("p_contacts", p_contacts);
       v("e_interior", e_interior);
+      v("sliding", sliding);
+      v("rolling_cap", rolling_cap);
     }
   };
   bool due(const StepContext& ctx) const;

@@ -14,19 +14,40 @@
 namespace porebox {
 
 const char* StableTimeSteps::limited_by(double safety) const {
-  const double c = safety * contact;
-  if (c <= fluid_limit()) return "contact springs";
+  const double c = safety * springs();
+  if (c <= fluid_limit()) return rolling < contact ? "rolling springs" : "contact springs";
   if (fluid <= grains_fluid && fluid <= fixed_point) return "fluid coupling (membrane beads)";
   return grains_fluid <= fixed_point ? "fluid coupling (grains)" : "fixed-point convergence";
 }
 
 std::string StableTimeSteps::each() const {
   std::string s = "contact springs on the lightest disk " + format_number(contact) + " s";
+  if (std::isfinite(rolling)) s += ", rolling springs on the lightest disk " + format_number(rolling) + " s";
   if (std::isfinite(fluid)) s += ", membrane beads on the pore fluid " + format_number(fluid) + " s";
   if (std::isfinite(grains_fluid)) s += ", grains on the pore fluid " + format_number(grains_fluid) + " s";
   if (std::isfinite(fixed_point)) s += ", fixed-point convergence " + format_number(fixed_point) + " s";
   return s;
 }
+
+namespace {
+
+// The stiffest rolling spring of any contact law with rolling resistance in any stage,
+// N/m (k_r = k_roll R*^2; 0 = ks), 0 when none has it.
+double max_rolling_stiffness(const Scene& scene) {
+  double k = 0;
+  auto add = [&](const ContactMaterial& m, bool on) {
+    if (on) k = std::max(k, m.rolling_stiffness > 0 ? m.rolling_stiffness : m.ks);
+  };
+  const ContactMaterial& g = scene.grains.contact;
+  add(g, g.rolling_friction > 0 || scene.generation.rolling_friction > 0 ||
+             (scene.consolidation && scene.consolidation->rolling_friction > 0));
+  const ContactMaterial wall = scene.walls ? scene.walls->contact : Walls{}.contact;
+  add(wall, wall.rolling_friction > 0);
+  if (scene.membrane) add(scene.membrane->contact, scene.membrane->contact.rolling_friction > 0);
+  return k;
+}
+
+}  // namespace
 
 StableTimeSteps stable_time_steps(const Scene& scene) {
   StableTimeSteps out;
@@ -52,6 +73,8 @@ StableTimeSteps stable_time_steps(const Scene& scene) {
     ks = std::max(ks, scene.membrane->contact.ks);
   }
   out.contact = critical_time_step(m_min, kn, ks);
+  const double k_roll = max_rolling_stiffness(scene);
+  if (k_roll > 0) out.rolling = rolling_time_step(m_min, ks, k_roll);
   if (!scene.fluid) return out;
   const Fluid& f = *scene.fluid;
   const double B = mixture_modulus(0.1, f.water_bulk_modulus, g.bulk_modulus);  // the stiffest cells, n = 0.1
@@ -80,7 +103,7 @@ double choose_time_step(const Scene& scene, const std::string& file) {
   }
   // The safety factor covers a contact spring's neighbours; the fluid bound already
   // carries its own factor.
-  return std::min(scene.time.safety * st.contact, st.fluid_limit());
+  return std::min(scene.time.safety * st.springs(), st.fluid_limit());
 }
 
 double generation_time_step(const Scene& scene, double dt) {
@@ -88,7 +111,7 @@ double generation_time_step(const Scene& scene, double dt) {
   Scene box = scene;
   box.membrane.reset();
   box.fluid.reset();
-  return std::max(dt, scene.time.safety * stable_time_steps(box).contact);
+  return std::max(dt, scene.time.safety * stable_time_steps(box).springs());
 }
 
 }  // namespace porebox

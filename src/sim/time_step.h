@@ -14,11 +14,13 @@ namespace porebox {
 // it); the others already carry their own factors.
 struct StableTimeSteps {
   double contact = 0;              // 2 sqrt(m_min / kn_max), 2 sqrt(m_min / (3 ks_max))
+  double rolling = INFINITY;       // the rolling spring with the tangential one (engine: rolling_time_step)
   double fluid = INFINITY;         // a membrane bead on the pore fluid of its cell
   double grains_fluid = INFINITY;  // a grain on the pressure increment of the cells it straddles
   double fixed_point = INFINITY;   // the paper's fixed-point iteration converging (bound < 1)
   double fluid_limit() const { return std::min({fluid, grains_fluid, fixed_point}); }
-  double limit() const { return std::min(contact, fluid_limit()); }
+  double springs() const { return std::min(contact, rolling); }  // the contact springs' bound, s
+  double limit() const { return std::min(springs(), fluid_limit()); }
   const char* limited_by(double safety = 1.0) const;
   // Each bound in words: "contact springs on the lightest disk 1.7e-06 s, ...".
   std::string each() const;

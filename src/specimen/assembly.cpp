@@ -11,13 +11,17 @@ namespace porebox {
 
 namespace {
 
-PairLaw pair_law(const ContactMaterial& m, double dashpot) { return {m.kn, m.ks, m.friction, dashpot}; }
+PairLaw pair_law(const ContactMaterial& m, double dashpot) {
+  return {m.kn, m.ks, m.friction, dashpot, m.rolling_friction, m.rolling_stiffness > 0 ? m.rolling_stiffness : m.ks,
+          m.rolling_damping};
+}
 }  // namespace
 
-void configure_laws(DemWorld& world, const Scene& scene, double grain_friction) {
+void configure_laws(DemWorld& world, const Scene& scene, GrainFriction grain) {
   const double beta = scene.damping.normal_viscous;
   ContactMaterial g = scene.grains.contact;
-  g.friction = grain_friction;
+  g.friction = grain.sliding;
+  g.rolling_friction = grain.rolling;
   world.set_law(Kind::grain, Kind::grain, pair_law(g, beta));
   // The generation box uses the wall law too; without a `walls` component, Table 4's.
   const ContactMaterial wall = scene.walls ? scene.walls->contact : Walls{}.contact;
@@ -68,8 +72,8 @@ SpecimenState capture(const Assembly& a) {
   s.top = a.top >= 0 ? index[a.top] : -1;
   // Contact histories in a canonical order (by body pair), not Box2D's list order.
   for (const auto& h : w.histories()) {
-    if (h.shear == 0.0 || index[h.a] < 0 || index[h.b] < 0) continue;
-    s.history.push_back({index[h.a], index[h.b], h.shear});
+    if ((h.spring.shear == 0.0 && h.spring.rolling == 0.0) || index[h.a] < 0 || index[h.b] < 0) continue;
+    s.history.push_back({index[h.a], index[h.b], h.spring.shear, h.spring.rolling});
   }
   std::sort(s.history.begin(), s.history.end(), [](const ContactHistory& x, const ContactHistory& y) {
     return x.a != y.a ? x.a < y.a : x.b < y.b;
@@ -77,11 +81,11 @@ SpecimenState capture(const Assembly& a) {
   return s;
 }
 
-Assembly build(const SpecimenState& s, const Scene& scene, double grain_friction, double dt) {
+Assembly build(const SpecimenState& s, const Scene& scene, GrainFriction grain, double dt) {
   Assembly a;
   a.world = std::make_unique<DemWorld>(scene.gravity[0], scene.gravity[1]);
   DemWorld& w = *a.world;
-  configure_laws(w, scene, grain_friction);
+  configure_laws(w, scene, grain);
   for (const BodyState& b : s.bodies) {
     int id;
     if (b.kind == Kind::wall) {
@@ -107,11 +111,11 @@ Assembly build(const SpecimenState& s, const Scene& scene, double grain_friction
   a.top = s.top;
   a.dt = dt;
   w.refresh_pairs();
-  std::map<std::pair<int, int>, double> saved;
-  for (const auto& h : s.history) saved[{h.a, h.b}] = h.shear;
+  std::map<std::pair<int, int>, SpringHistory> saved;
+  for (const auto& h : s.history) saved[{h.a, h.b}] = {h.shear, h.rolling};
   w.restore_histories([&](int i, int j) {
     auto it = saved.find({std::min(i, j), std::max(i, j)});
-    return it == saved.end() ? 0.0 : it->second;
+    return it == saved.end() ? SpringHistory() : it->second;
   });
   return a;
 }

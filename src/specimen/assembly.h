@@ -36,6 +36,7 @@ struct BodyState {
 struct ContactHistory {
   int a = 0, b = 0;    // body indices in SpecimenState::bodies
   double shear = 0;    // tangential spring force, N
+  double rolling = 0;  // rolling spring's moment on b, N m
 };
 
 struct SpecimenState {
@@ -52,10 +53,17 @@ struct SpecimenState {
   std::string preparation_key;     // resolved preparation settings it was made from
 };
 
-// Contact laws of every pair of kinds from the scene; grains get `grain_friction`.
-void configure_laws(DemWorld& world, const Scene& scene, double grain_friction);
+// The grain-grain friction of a stage: the preparation's stages set their own, the
+// shear the grains' contact law's.
+struct GrainFriction {
+  double sliding = 0;  // Coulomb mu, -
+  double rolling = 0;  // rolling mu_r, -
+};
+
+// Contact laws of every pair of kinds from the scene; grains get `grain`'s friction.
+void configure_laws(DemWorld& world, const Scene& scene, GrainFriction grain);
 
 SpecimenState capture(const Assembly& a);
-Assembly build(const SpecimenState& s, const Scene& scene, double grain_friction, double dt);
+Assembly build(const SpecimenState& s, const Scene& scene, GrainFriction grain, double dt);
 
 }  // namespace porebox

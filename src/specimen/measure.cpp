@@ -97,6 +97,22 @@ double coordination_number(const Assembly& a) {
   return grains ? double(ends) / double(grains) : 0.0;
 }
 
+ContactMobilisation contact_mobilisation(const DemWorld& w) {
+  long long n = 0, sliding = 0, rolling = 0;
+  for (const ContactRecord& c : w.contacts()) {
+    if (w.kind(c.a) != Kind::grain || w.kind(c.b) != Kind::grain) continue;
+    ++n;
+    sliding += c.sliding;
+    rolling += c.rolling_at_cap;
+  }
+  ContactMobilisation m;
+  if (n > 0) {
+    m.sliding = double(sliding) / double(n);
+    m.rolling_cap = double(rolling) / double(n);
+  }
+  return m;
+}
+
 double bulge_ratio(const Assembly& a) {
   const DemWorld& w = *a.world;
   const double y0 = w.position(a.bottom).y, H = w.position(a.top).y - y0;

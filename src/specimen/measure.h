@@ -42,6 +42,12 @@ void love_weber_stress(const Assembly& a, double& sxx, double& syy, double& sxy)
 // Mechanical coordination: 2 * grain-grain contacts + grain-boundary contacts, per
 // grain with at least two contacts (rattlers excluded), -.
 double coordination_number(const Assembly& a);
+// The mobilisation of the grain-grain contacts: the shares of those touching that slide
+// (|Fs| at mu Fn) and whose rolling moment is at its cap (|M| at mu_r R* Fn), -.
+struct ContactMobilisation {
+  double sliding = 0, rolling_cap = 0;
+};
+ContactMobilisation contact_mobilisation(const DemWorld& w);
 // Width of the membrane in the middle fifth of the height over the mean width in the
 // fifths next to the walls' bands (10-30% and 70-90% of the height), from the beads'
 // extent: > 1 when the specimen bulges, -.

@@ -1,5 +1,6 @@
 #include "specimen/specimen_file.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -46,6 +47,12 @@ std::string encode_specimen_payload(const SpecimenState& s) {
   }
   for (double v : {s.void_ratio, s.sigma3, s.generation_friction, s.generation_void_ratio}) w.put<double>(v);
   w.str(s.preparation_key);
+  // The rolling moments after the last field, only when a contact carries one: a
+  // specimen of smooth disks is the same bytes as before rolling resistance existed.
+  const bool rolling = std::any_of(s.history.begin(), s.history.end(),
+                                   [](const ContactHistory& h) { return h.rolling != 0.0; });
+  if (rolling)
+    for (const auto& h : s.history) w.put<double>(h.rolling);
   return w.bytes();
 }
 
@@ -100,6 +107,9 @@ SpecimenState decode_specimen_payload(BinaryReader& r) {
   }
   for (double* v : {&s.void_ratio, &s.sigma3, &s.generation_friction, &s.generation_void_ratio}) *v = r.get<double>();
   s.preparation_key = r.str();
+  if (!r.at_end())
+    for (auto& h : s.history)
+      if (!std::isfinite(h.rolling = r.get<double>())) r.fail("a non-finite rolling moment");
   for (int i : s.grains)
     if (i < 0 || s.bodies[i].kind != Kind::grain) r.fail("a grain index that is not a grain");
   for (int i : s.beads)

@@ -1,6 +1,7 @@
 #pragma once
 // Prepared specimens on disk: the state-file container (binary_file.h) with magic
-// "PBOXSPEC" around the SpecimenState. Written atomically (temp file, fsync,
+// "PBOXSPEC" around the SpecimenState (the contacts' rolling moments after its last
+// field, only when one is not zero). Written atomically (temp file, fsync,
 // rename). Checkpoints (checkpoint.h) hold a SpecimenState in the same encoding.
 #include <stdexcept>
 #include <string>

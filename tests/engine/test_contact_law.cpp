@@ -191,7 +191,7 @@ TEST_CASE("contact histories held by the contact pass: read, kept across a remov
   };
   auto shear_of = [&](int disk) -> double {
     for (const DemWorld::History& h : w.histories())
-      if (h.a == disk || h.b == disk) return h.shear;
+      if (h.a == disk || h.b == disk) return h.spring.shear;
     return NAN;
   };
   run(20000);
@@ -204,7 +204,7 @@ TEST_CASE("contact histories held by the contact pass: read, kept across a remov
   CHECK(w.position(d).x == doctest::Approx(T / 1e8).epsilon(0.01));
   run(100);  // through a list walk (every 64th pass) and back
   CHECK(std::fabs(shear_of(d)) == doctest::Approx(T).epsilon(0.01));
-  w.restore_histories([](int, int) { return 0.0; });
+  w.restore_histories([](int, int) { return SpringHistory(); });
   CHECK(shear_of(d) == 0.0);
   run(1);  // the pass starts from the restored value: one step's increment, not T
   CHECK(std::fabs(shear_of(d)) < 0.01 * T);

@@ -136,7 +136,7 @@ namespace {
 void load_isotropically(const Fluid* fluid, double ds, double& strain, double& u) {
   const Scene& scene = small_scene();
   const double dt = small_dt();
-  Assembly a = build(small_specimen(), scene, 0.5, dt);
+  Assembly a = build(small_specimen(), scene, {0.5, 0}, dt);
   FluidCoupling coupling;
   const double A0 = specimen_area(a), p0 = small_specimen().sigma3;
   if (fluid) coupling.fluid = std::make_unique<PoreFluid>(*fluid, 35e9, median_diameter(a), void_ratio(a));
@@ -162,8 +162,8 @@ TEST_CASE("Skempton-type undrained loading: du = d(sigma3) B / (B + K_skel) with
   const double K = ds / drained_strain;  // skeleton bulk modulus, measured drained
   Fluid fluid;
   fluid.water_bulk_modulus = 1e7;  // so that B ~ K and the split is a real test
-  const double n = void_ratio(build(small_specimen(), small_scene(), 0.5, small_dt())) /
-                   (1 + void_ratio(build(small_specimen(), small_scene(), 0.5, small_dt())));
+  const double n = void_ratio(build(small_specimen(), small_scene(), {0.5, 0}, small_dt())) /
+                   (1 + void_ratio(build(small_specimen(), small_scene(), {0.5, 0}, small_dt())));
   const double B = 1.0 / (n / fluid.water_bulk_modulus + (1 - n) / 35e9);  // eq (4)
   // Either place of the increment: the closed cells hold it whether it is added after
   // the flow solve or taken in it as a source.
@@ -209,7 +209,7 @@ TEST_CASE("pore volume balance over a coupled shear: the cells' pore volumes add
   fluid.permeability = 1e-2;  // drains: the pore volume changes as the specimen is sheared
   scene.fluid = fluid;
   const double dt = choose_time_step(scene, "small.json");  // the bound of cells that drain within a step
-  Assembly a = build(small_specimen(), scene, 0.5, dt);
+  Assembly a = build(small_specimen(), scene, {0.5, 0}, dt);
   FluidCoupling coupling;
   coupling.fluid = std::make_unique<PoreFluid>(fluid, 35e9, median_diameter(a), void_ratio(a));
   a.world->set_wall_velocity(a.top, 0, -0.05);

@@ -118,6 +118,27 @@ TEST_CASE("resume after SIGKILL (coupled - with fluid): series - summary and fab
   fs::remove_all(d);
 }
 
+// Rolling resistance in every stage: the contacts' moments are history as the
+// tangential forces are, carried by the specimen and the checkpoint.
+TEST_CASE("resume after SIGKILL with rolling resistance: series and summary equal the uninterrupted run's" * doctest::test_suite("slow")) {
+  const std::string d = testing::temp_dir("ck", "rolling");
+  const std::string scene = "scenes/default.json";
+  const std::vector<std::string> rolling{"--set", "grains.contact.rolling_friction=0.3", "--set",
+                                         "generation.rolling_friction=0.3", "--set",
+                                         "consolidation.rolling_friction=0.3"};
+  REQUIRE(cli(run_args(scene, d + "/whole", rolling)) == 0);
+  std::vector<std::string> killed = rolling;
+  killed.insert(killed.end(), {"--checkpoint-every", "400"});
+  const int code = run_and_signal(run_args(scene, d + "/killed", killed), d + "/killed/series.csv", 30, SIGKILL,
+                                  d + "/log");
+  REQUIRE(code == 128 + SIGKILL);
+  REQUIRE(fs::exists(d + "/killed/checkpoint.pbox"));
+  REQUIRE(cli({"resume", d + "/killed", "--quiet"}) == 0);
+  CHECK(slurp(d + "/killed/series.csv") == slurp(d + "/whole/series.csv"));
+  CHECK(comparable_summary(d + "/killed") == comparable_summary(d + "/whole"));
+  fs::remove_all(d);
+}
+
 TEST_CASE("resume after SIGKILL (cyclic - coupled): series and summary equal the uninterrupted run's - liquefaction included" * doctest::test_suite("slow")) {
   const std::string d = testing::temp_dir("ck", "killcyclic");
   const std::vector<std::string> small{"--quiet", "--set", "grains.count=120", "--set", "membrane.beads=80", "--set",

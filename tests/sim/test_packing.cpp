@@ -19,7 +19,7 @@ using namespace porebox::testing;
 TEST_CASE("isotropic compression of a small packing: Love-Weber stress = boundary stress within 2%") {
   const Scene& scene = small_scene();
   const SpecimenState& spec = small_specimen();
-  Assembly a = build(spec, scene, scene.consolidation->friction, small_dt());
+  Assembly a = build(spec, scene, {scene.consolidation->friction, 0}, small_dt());
   // One step of contact forces on the prepared positions.
   a.world->begin_step();
   a.world->find_pairs();
@@ -41,7 +41,7 @@ TEST_CASE("a prepared specimen is consolidated, and its void ratio is the measur
   CHECK(spec.sigma3 == 100e3);
   CHECK(spec.void_ratio > kHexagonalVoidRatio);
   CHECK(spec.void_ratio < 0.4);
-  Assembly a = build(spec, small_scene(), 0.5, 1e-6);
+  Assembly a = build(spec, small_scene(), {0.5, 0}, 1e-6);
   CHECK(void_ratio(a) == doctest::Approx(spec.void_ratio).epsilon(1e-12));
   CHECK(a.ring.beads.size() == 80);
   CHECK(a.grains.size() == 150);
@@ -77,8 +77,8 @@ TEST_CASE("the shear stage starts from the specimen bit for bit, prepared now or
   // same contact histories restored.
   const Scene& scene = small_scene();
   const SpecimenState& spec = small_specimen();
-  Assembly a = build(spec, scene, 0.5, 1e-6);
-  Assembly b = build(decode_specimen(encode_specimen(spec), "x"), scene, 0.5, 1e-6);
+  Assembly a = build(spec, scene, {0.5, 0}, 1e-6);
+  Assembly b = build(decode_specimen(encode_specimen(spec), "x"), scene, {0.5, 0}, 1e-6);
   MembraneLoad membrane;
   Stage stage;
   stage.name = "test";

@@ -30,17 +30,22 @@ inline bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a)
 inline bool same_record(const ContactRecord& x, const ContactRecord& y) {
   return x.a == y.a && x.b == y.b && same_bits(x.nx, y.nx) && same_bits(x.ny, y.ny) && same_bits(x.fn, y.fn) &&
          same_bits(x.fs, y.fs) && same_bits(x.cx, y.cx) && same_bits(x.cy, y.cy) && same_bits(x.overlap, y.overlap) &&
-         x.sliding == y.sliding;
+         same_bits(x.moment, y.moment) && x.sliding == y.sliding && x.rolling_at_cap == y.rolling_at_cap;
 }
 
 // remove_bead_at: before that step the chain's second bead is removed, so that the first
-// loses its one joint (-1: none removed).
-inline Snapshot run_busy_world(int thread_count, BodyOrder order, int steps, int remove_bead_at = -1) {
+// loses its one joint (-1: none removed). rolling_friction: every law's mu_r (with a
+// rolling spring of ks and a rolling dashpot of 0.3 of critical).
+inline Snapshot run_busy_world(int thread_count, BodyOrder order, int steps, int remove_bead_at = -1,
+                               double rolling_friction = 0) {
   set_threads(thread_count);
   const BodyOrder order_was = body_order();
   set_body_order(order);
   DemWorld w(0.0, -9.81);
   PairLaw law;
+  law.rolling_friction = rolling_friction;
+  law.rolling_stiffness = law.ks;
+  law.rolling_damping = 0.3;
   for (Kind a : {Kind::grain, Kind::bead, Kind::wall})
     for (Kind b : {Kind::grain, Kind::bead, Kind::wall}) w.set_law(a, b, law);
   w.set_local_damping(0.7);
@@ -100,7 +105,8 @@ inline Snapshot run_busy_world(int thread_count, BodyOrder order, int steps, int
   for (const DemWorld::History& e : h) {
     out.add(double(e.a));
     out.add(double(e.b));
-    out.add(e.shear);
+    out.add(e.spring.shear);
+    out.add(e.spring.rolling);
   }
   out.contacts = w.contacts();
   out.by_pair = w.contacts_in_pair_order();
