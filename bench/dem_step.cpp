@@ -69,7 +69,7 @@ class RingsLoad : public Part {
 };
 
 CaseTime run_case(const Scene& scene, const SpecimenState& spec, double dt, int steps, bool shear, const Fluid* fluid) {
-  Assembly a = build(spec, scene, scene.grains.contact.friction, dt);
+  Assembly a = build(spec, scene, shear_friction(scene), dt);
   DemWorld& w = *a.world;
   if (shear) w.set_wall_velocity(a.top, 0, -0.5 * specimen_height(a));
   w.set_damping_relative_to_neighbours(shear && scene.damping.shear_frame == ShearFrame::neighbours);  // as biaxial_test
@@ -100,7 +100,7 @@ CaseTime run_case(const Scene& scene, const SpecimenState& spec, double dt, int 
 }
 
 void layout_drift(const Scene& scene, const SpecimenState& spec, double dt) {
-  Assembly a = build(spec, scene, scene.grains.contact.friction, dt);
+  Assembly a = build(spec, scene, shear_friction(scene), dt);
   DemWorld& w = *a.world;
   const double h0 = specimen_height(a), rate = 0.5;  // 1/s, the bench's shear rate
   w.set_wall_velocity(a.top, 0, -rate * h0);
@@ -144,7 +144,7 @@ void layout_drift(const Scene& scene, const SpecimenState& spec, double dt) {
 // their bond_coeff lines); unlike porebox's tension-only links they also push.
 void export_lammps(const SpecimenState& spec, const std::vector<std::vector<int>>& rings, const Scene& scene,
                    const std::string& path) {
-  Assembly a = build(spec, scene, scene.grains.contact.friction, 2e-6);
+  Assembly a = build(spec, scene, shear_friction(scene), 2e-6);
   DemWorld& w = *a.world;
   w.begin_step();
   for (const auto& beads : rings) {
@@ -296,7 +296,7 @@ void scaling(const SpecimenState& spec, const Scene& scene, double dt, int steps
   for (int r = 0; r < repeats; ++r) {
     for (std::size_t size = 0; size < copies.size(); ++size) {
       const Tiled& t = tiles[size];
-      Assembly a = build(t.state, scene, scene.grains.contact.friction, dt);
+      Assembly a = build(t.state, scene, shear_friction(scene), dt);
       DemWorld& w = *a.world;
       std::vector<MembraneRing> rings;
       for (const auto& beads : t.rings) {
@@ -350,7 +350,7 @@ void scaling(const SpecimenState& spec, const Scene& scene, double dt, int steps
 // radius, x0, y0, x1, y1 (the grid's bounds as FluidCoupling::step lays them), the bead
 // centres (x, y) and the grains (x, y, vx, vy, r).
 void write_overlay_state(const SpecimenState& spec, const Scene& scene, double dt, int steps, const std::string& path) {
-  Assembly a = build(spec, scene, scene.grains.contact.friction, dt);
+  Assembly a = build(spec, scene, shear_friction(scene), dt);
   DemWorld& w = *a.world;
   w.set_wall_velocity(a.top, 0, -0.5 * specimen_height(a));
   w.set_damping_relative_to_neighbours(scene.damping.shear_frame == ShearFrame::neighbours);

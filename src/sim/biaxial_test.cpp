@@ -157,8 +157,7 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
   const Checkpoint* resumed = opt.resume;
   // A resumed run rebuilds the world from the checkpoint's bodies (same bodies, links
   // and order as the original) and puts back what Box2D carries between steps.
-  Assembly a = build(resumed ? resumed->bodies : specimen, scene,
-                     {scene.grains.contact.friction, scene.grains.contact.rolling_friction}, dt);
+  Assembly a = build(resumed ? resumed->bodies : specimen, scene, shear_friction(scene), dt);
   DemWorld& w = *a.world;
   const ShearStart start = resumed ? resumed->start : shear_start(a, *scene.shear);
   if (resumed) {

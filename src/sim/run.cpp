@@ -95,9 +95,11 @@ SpecimenState prepare_stage(const Scene& scene, const RunOptions& opt, double dt
   prep_csv.open(dir + "/preparation.csv", preparation_columns());
   StageIO io{&prep_csv, progress, opt.watch};
   // Preparation has no pore fluid: its step is the dry one (the fluid bounds, which
-  // can be 100x smaller on fine grids, apply from shear on).
+  // can be 100x smaller on fine grids, apply from shear on). Nor the shear's rolling
+  // resistance (its stages have their own), so shears of any mu_r share one specimen.
   Scene dry = scene;
   dry.fluid.reset();
+  dry.grains.contact.rolling_friction = 0;
   const double prep_dt = scene.time.dt > 0 ? dt : choose_time_step(dry, opt.scene_file);
   if (prep_dt != dt) summary.dt_preparation_s = prep_dt;
   summary.dt_generation_s = generation_time_step(scene, prep_dt);

@@ -111,6 +111,8 @@ double generation_time_step(const Scene& scene, double dt) {
   Scene box = scene;
   box.membrane.reset();
   box.fluid.reset();
+  box.grains.contact.rolling_friction = 0;  // the generation's own rolling friction only
+  if (box.consolidation) box.consolidation->rolling_friction = 0;
   return std::max(dt, scene.time.safety * stable_time_steps(box).springs());
 }
 

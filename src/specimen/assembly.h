@@ -60,6 +60,11 @@ struct GrainFriction {
   double rolling = 0;  // rolling mu_r, -
 };
 
+// The shear's: the grains' contact law's.
+inline GrainFriction shear_friction(const Scene& scene) {
+  return {scene.grains.contact.friction, scene.grains.contact.rolling_friction};
+}
+
 // Contact laws of every pair of kinds from the scene; grains get `grain`'s friction.
 void configure_laws(DemWorld& world, const Scene& scene, GrainFriction grain);
 
