@@ -8,6 +8,14 @@
 set(POREBOX_BOX2D_SOURCE "" CACHE STRING
     "Box2D v2.4.1 source: a .tar.gz/.zip or a directory. Empty: Debian's source package (apt-get source box2d)")
 
+# The source is pinned: upstream's v2.4.1 tarball (github.com/erincatto/box2d, tag
+# v2.4.1) is byte for byte Debian's box2d_2.4.1.orig.tar.gz (bookworm's 2.4.1-3 .dsc
+# lists this SHA-256), so one hash names both. A directory, or an archive of another
+# form (zip), is accepted when the tree's include/ and src/, the files compiled, hash
+# to what that tarball unpacks to (Debian's own patches touch only unit-test/ and docs/).
+set(POREBOX_BOX2D_ARCHIVE_SHA256 "d6b4650ff897ee1ead27cf77a5933ea197cbeef6705638dd181adc2e816b23c2")
+set(POREBOX_BOX2D_TREE_SHA256 "54697317195f835f6f6304049336863ae73fefea01150069c866c7d73f60ceac")
+
 set(_b2_root "${CMAKE_BINARY_DIR}/box2d")
 set(_b2_pristine "${_b2_root}/pristine")
 set(_b2_patched "${_b2_root}/patched")
@@ -23,6 +31,27 @@ function(_b2_find_tree base out)
     endif()
   endforeach()
   set(${out} "" PARENT_SCOPE)
+endfunction()
+
+# SHA-256 over "path:sha256\n" of every file under include/ and src/, sorted by path.
+function(_b2_tree_hash tree out)
+  file(GLOB_RECURSE _files LIST_DIRECTORIES false RELATIVE "${tree}" "${tree}/include/*" "${tree}/src/*")
+  list(SORT _files)
+  set(_text "")
+  foreach(_f IN LISTS _files)
+    file(SHA256 "${tree}/${_f}" _h)
+    string(APPEND _text "${_f}:${_h}\n")
+  endforeach()
+  string(SHA256 _sum "${_text}")
+  set(${out} "${_sum}" PARENT_SCOPE)
+endfunction()
+
+function(_b2_check_archive archive)
+  file(SHA256 "${archive}" _h)
+  if(NOT _h STREQUAL POREBOX_BOX2D_ARCHIVE_SHA256)
+    message(FATAL_ERROR "Box2D source ${archive}: SHA-256 ${_h}, expected ${POREBOX_BOX2D_ARCHIVE_SHA256} "
+      "(upstream's v2.4.1 tarball, which is Debian's box2d_2.4.1.orig.tar.gz)")
+  endif()
 endfunction()
 
 # 1. Pristine source (fetched again when the requested origin changes).
@@ -46,6 +75,9 @@ if(NOT EXISTS "${_b2_pristine}/.porebox-source")
     if(IS_DIRECTORY "${POREBOX_BOX2D_SOURCE}")
       file(COPY "${POREBOX_BOX2D_SOURCE}/" DESTINATION "${_b2_pristine}/tree")
     elseif(EXISTS "${POREBOX_BOX2D_SOURCE}")
+      if(POREBOX_BOX2D_SOURCE MATCHES "\\.tar\\.gz$")
+        _b2_check_archive("${POREBOX_BOX2D_SOURCE}")
+      endif()
       file(ARCHIVE_EXTRACT INPUT "${POREBOX_BOX2D_SOURCE}" DESTINATION "${_b2_pristine}")
     else()
       message(FATAL_ERROR "POREBOX_BOX2D_SOURCE=${POREBOX_BOX2D_SOURCE}: no such file or directory")
@@ -65,6 +97,10 @@ if(NOT EXISTS "${_b2_pristine}/.porebox-source")
         "It needs a deb-src entry and 'apt-get update' (tools/bootstrap does both), "
         "or pass -DPOREBOX_BOX2D_SOURCE=/path/to/box2d-2.4.1.tar.gz")
     endif()
+    if(NOT EXISTS "${_b2_pristine}/box2d_2.4.1.orig.tar.gz")
+      message(FATAL_ERROR "apt-get source box2d left no box2d_2.4.1.orig.tar.gz in ${_b2_pristine} to verify")
+    endif()
+    _b2_check_archive("${_b2_pristine}/box2d_2.4.1.orig.tar.gz")
     set(_origin "${_want}")
   endif()
   _b2_find_tree("${_b2_pristine}" _tree)
@@ -76,6 +112,11 @@ endif()
 file(STRINGS "${_b2_pristine}/.porebox-source" _meta)
 list(GET _meta 0 _b2_tree)
 list(GET _meta 1 POREBOX_BOX2D_ORIGIN)
+_b2_tree_hash("${_b2_tree}" _tree_sum)
+if(NOT _tree_sum STREQUAL POREBOX_BOX2D_TREE_SHA256)
+  message(FATAL_ERROR "Box2D source ${_b2_tree} (${POREBOX_BOX2D_ORIGIN}): its include/ and src/ hash to ${_tree_sum}, "
+    "expected ${POREBOX_BOX2D_TREE_SHA256} (upstream's v2.4.1 as released)")
+endif()
 
 # 2. Patched copy, redone when a patch, the series or apply.sh changes (CONFIGURE_DEPENDS).
 file(GLOB _patches CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/third_party_patches/[0-9][0-9]-*"

@@ -11,7 +11,7 @@ grep -q 'project(box2d VERSION 2.4.1)' "$dir/CMakeLists.txt" || {
 grep -v -e '^#' -e '^[[:space:]]*$' "$here/series" | while read -r p; do
   case $p in
     *.sh) sh "$here/$p" "$dir" ;;
-    *.diff) patch -d "$dir" -p1 --forward --quiet --no-backup-if-mismatch < "$here/$p" ;;
+    *.diff) patch -d "$dir" -p1 --forward --quiet --fuzz=0 --no-backup-if-mismatch < "$here/$p" ;;
     *) echo "apply.sh: series entry '$p' is neither .sh nor .diff" >&2; exit 1 ;;
   esac
   echo "applied $p"
