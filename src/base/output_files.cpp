@@ -17,24 +17,33 @@ namespace fs = std::filesystem;
 
 void write_file_atomic(const std::string& path, const std::string& contents) {
   // A temp name of this process's own: runs started together (emitted jobs preparing
-  // one shared specimen) never write into each other's.
+  // one shared specimen) never write into each other's. A write that fails (a full
+  // disk) removes it: nothing half-written is left beside the file.
   const std::string tmp = path + ".tmp" + std::to_string(::getpid());
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (fd < 0) throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(errno));
+  auto fail = [&](const std::string& what) {
+    const std::string why = std::strerror(errno);
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    throw std::runtime_error(what + ": " + why);
+  };
   std::size_t done = 0;
   while (done < contents.size()) {
     const ssize_t n = ::write(fd, contents.data() + done, contents.size() - done);
     if (n < 0) {
       if (errno == EINTR) continue;
-      ::close(fd);
-      throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(errno));
+      fail("cannot write " + path);
     }
     done += static_cast<std::size_t>(n);
   }
-  ::fsync(fd);
+  if (::fsync(fd) != 0) fail("cannot write " + path + " (fsync)");
   ::close(fd);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + std::strerror(errno));
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    ::unlink(tmp.c_str());
+    throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + why);
+  }
 }
 
 std::string prepare_output_dir(const std::string& dir, bool force) {

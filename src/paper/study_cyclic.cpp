@@ -43,7 +43,7 @@ double cycles_to(const json& r, const Criterion& c, bool& censored) {
 }
 
 double csr(const json& r) { return number_or_nan(r, summary_key(&Summary::cyclic_stress_ratio)); }
-bool done(const json& r) { return r.value("status", "") == "completed"; }
+bool cyclic_run_completed(const json& r) { return r.value("status", "") == "completed"; }
 
 // The study's points by one criterion: per curve and CSR, the completed runs over its
 // seeds (paper/csr_n_curve.h); in curve, then variant order.
@@ -57,7 +57,7 @@ std::vector<CsrPoint> points_of(const std::vector<json>& results, const Criterio
     std::vector<CyclesTo> runs;
     double x = NAN;
     for (const json& q : results)
-      if (q["curve"].get<int>() == at.first && q["index"].get<int>() == at.second && done(q)) {
+      if (q["curve"].get<int>() == at.first && q["index"].get<int>() == at.second && cyclic_run_completed(q)) {
         CyclesTo c;
         c.n = cycles_to(q, k, c.censored);
         runs.push_back(c);
@@ -171,7 +171,7 @@ std::vector<std::pair<std::int64_t, double>> n_by_seed(const std::vector<json>& 
                                                        const Criterion& key) {
   std::vector<std::pair<std::int64_t, double>> n;
   for (const json& r : results) {
-    if (r["curve"].get<int>() != curve || !done(r) || std::fabs(csr(r) - x) > 1e-12) continue;
+    if (r["curve"].get<int>() != curve || !cyclic_run_completed(r) || std::fabs(csr(r) - x) > 1e-12) continue;
     bool censored = false;
     const double c = cycles_to(r, key, censored);
     if (!censored) n.emplace_back(r.value("seed", std::int64_t(0)), c);
@@ -336,7 +336,7 @@ std::string seeded_plot(const Study& s, const std::vector<json>& results) {
         }
       }
       for (const json& r : results) {
-        if (r["curve"].get<std::size_t>() != c || !done(r)) continue;
+        if (r["curve"].get<std::size_t>() != c || !cyclic_run_completed(r)) continue;
         bool censored = false;
         const double n = cycles_to(r, kCriteria[k], censored), x = csr(r);
         if (n > 0 && std::isfinite(x)) (censored ? open : runs) << std::setprecision(8) << n << " " << x << "\n";
@@ -387,7 +387,7 @@ std::string CyclicStudy::plot(const Study& s, const std::vector<json>& results) 
     for (int k = 0; k < 2; ++k) {
       std::ostringstream liquefied, not_liquefied;
       for (const json& r : results) {
-        if (r["curve"].get<std::size_t>() != c || !done(r)) continue;
+        if (r["curve"].get<std::size_t>() != c || !cyclic_run_completed(r)) continue;
         bool censored = false;
         const double n = cycles_to(r, kCriteria[k], censored), x = csr(r);
         if (!(n > 0) || !std::isfinite(x)) continue;
@@ -418,7 +418,7 @@ json CyclicStudy::checks(const Study& s, const std::vector<json>& results) const
     std::vector<double> e0(s.curves.size(), 0.0);
     std::vector<int> count(s.curves.size(), 0);
     for (const json& r : results)
-      if (done(r) && std::isfinite(number_or_nan(r, e0_key))) {
+      if (cyclic_run_completed(r) && std::isfinite(number_or_nan(r, e0_key))) {
         e0[r["curve"].get<std::size_t>()] += number_or_nan(r, e0_key);
         ++count[r["curve"].get<std::size_t>()];
       }

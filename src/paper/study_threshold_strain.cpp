@@ -27,7 +27,7 @@ double shear_strain(double axial_amplitude) { return 2.0 * axial_amplitude; }
 constexpr const char* kRuLastCycle = "ru_last_cycle";            // ru max within the last completed cycle, -
 constexpr const char* kShearAmplitude = "shear_strain_amplitude";  // 2 x the axial amplitude, -
 
-bool done(const json& r) { return r.value("status", "") == "completed"; }
+bool threshold_run_completed(const json& r) { return r.value("status", "") == "completed"; }
 double amplitude(const json& r) { return number_or_nan(r, summary_key(&Summary::cyclic_strain_amplitude)); }
 
 // One amplitude of one curve over the seeds.
@@ -44,7 +44,7 @@ struct Level {
 std::vector<Level> levels_of(const std::vector<json>& results) {
   std::vector<Level> levels;
   for (const json& r : results) {
-    if (!done(r) || !std::isfinite(number_or_nan(r, kRuLastCycle))) continue;
+    if (!threshold_run_completed(r) || !std::isfinite(number_or_nan(r, kRuLastCycle))) continue;
     const int c = r["curve"].get<int>();
     const double a = amplitude(r);
     auto it = std::find_if(levels.begin(), levels.end(), [&](const Level& l) { return l.curve == c && l.amplitude == a; });
