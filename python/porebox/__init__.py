@@ -251,6 +251,20 @@ def _raise_if_interrupted(code, out):
         raise KeyboardInterrupt(f"porebox: interrupted; outputs so far in {out}")
 
 
+_STAGES = ("generation", "consolidation", "shear")
+
+
+def _stages(stage):
+    """on_step's stage: None (every stage), a stage's name or a list of them."""
+    if stage is None:
+        return None
+    names = [stage] if isinstance(stage, str) else list(stage)
+    for n in names:
+        if n not in _STAGES:
+            raise ValueError(f"on_step: stage {n!r} is none of {', '.join(_STAGES)}")
+    return frozenset(names)
+
+
 class Simulation:
     """A scene run stage by stage or step by step, the assembly read between (docs/python.md).
 
@@ -300,9 +314,10 @@ class Simulation:
         self._live.close()
         return self.result if self._live.finished else None
 
-    def on_step(self, fn, every=100):
-        """Calls ``fn(sim)`` at every ``every``-th step of each stage, at its observe
-        phase, while the run waits. ``fn`` returning False (or calling
+    def on_step(self, fn, every=100, stage=None):
+        """Calls ``fn(sim)`` at every ``every``-th step of each stage (or only of
+        ``stage``: "generation", "consolidation", "shear", or a list of them), at its
+        observe phase, while the run waits. ``fn`` returning False (or calling
         ``sim.stop_stage()``) ends the stage there: the shear then ends as at its own
         end (summary stop_reason "callback"), a preparation stage goes on to the next.
         An exception in ``fn`` fails the run (its outputs so far are kept) and is
@@ -310,10 +325,11 @@ class Simulation:
         if not callable(fn):
             raise TypeError(f"on_step: a function fn(sim), not {type(fn).__name__}")
         every = _count(every, "every")
+        stages = _stages(stage)
         if self._in_callback:
             raise SimulationError("on_step() from inside a callback")
-        self._callbacks.append((every, fn))
-        self._live.set_callback([e for e, _ in self._callbacks], self._dispatch)
+        self._callbacks.append((every, fn, stages))
+        self._live.set_callback([e for e, _, _ in self._callbacks], self._dispatch)
         return fn
 
     def stop_stage(self):
@@ -396,8 +412,9 @@ class Simulation:
         self._in_callback = True
         self._stop = False
         try:
-            for every, fn in self._callbacks:
-                if stage_step % every == 0 and fn(self) is False:
+            here = self.stage
+            for every, fn, stages in self._callbacks:
+                if stage_step % every == 0 and (stages is None or here in stages) and fn(self) is False:
                     self._stop = True
         finally:
             self._in_callback = False

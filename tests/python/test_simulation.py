@@ -110,6 +110,22 @@ def test_a_callback_ends_the_shear_as_its_own_end_would(tmp_path):
     assert r.summary["axial_strain_final"] == strain[-1] and np.all(np.diff(strain) > 0)
 
 
+def test_a_callback_limited_to_the_shear_never_meets_a_preparation_row(tmp_path):
+    seen = []
+
+    def until_strain(s):  # reads a shear column: a preparation row has none
+        seen.append(s.stage)
+        return s.measures()["axial_strain"] < 0.001
+
+    sim = porebox.Simulation(small_scene(), out=tmp_path / "r")
+    sim.on_step(until_strain, every=10, stage="shear")
+    r = sim.run()
+    assert r.status == "completed" and r.summary["stop_reason"] == "callback"
+    assert seen and set(seen) == {"shear"}
+    with pytest.raises(ValueError, match="stage 'shearing' is none of generation, consolidation, shear"):
+        porebox.Simulation(small_scene(), out=tmp_path / "q").on_step(until_strain, stage="shearing")
+
+
 def test_a_callback_ends_consolidation_and_the_shear_starts_there(tmp_path):
     def stop_at_200(s):
         if s.stage == "consolidation" and s.where()["stage_step"] == 200:
