@@ -12,6 +12,7 @@
 #include <sstream>
 #include "base/constants.h"
 #include "base/number_text.h"
+#include "base/run_status.h"
 
 namespace porebox {
 
@@ -411,7 +412,7 @@ std::vector<TestResult> means_over(const std::vector<std::vector<TestResult>>& s
     std::vector<const TestResult*> runs;
     for (std::size_t k : use)
       for (const TestResult& t : sets[k])
-        if (t.number == n && t.status == "completed") runs.push_back(&t);
+        if (t.number == n && is_status(t.status, RunStatus::completed)) runs.push_back(&t);
     if (!runs.empty()) means.push_back(mean_result(runs));
   }
   return means;
@@ -419,7 +420,7 @@ std::vector<TestResult> means_over(const std::vector<std::vector<TestResult>>& s
 
 void index_tests(const std::vector<TestResult>& tests, const TestResult* (&by)[10]) {
   for (const TestResult& t : tests)
-    if (t.number >= 1 && t.number <= 9 && t.status == "completed") by[t.number] = &t;
+    if (t.number >= 1 && t.number <= 9 && is_status(t.status, RunStatus::completed)) by[t.number] = &t;
 }
 
 // The jackknife standard error of a statistic from its leave-one-out values (for a
@@ -455,7 +456,7 @@ json test_rows(const std::vector<std::vector<TestResult>>& realisations, const s
       for (const TestResult& t : set)
         if (t.number == number) {
           if (!first) first = &t;
-          if (t.status == "completed") summaries.push_back(stat_keys(t.summary));
+          if (is_status(t.status, RunStatus::completed)) summaries.push_back(stat_keys(t.summary));
         }
     if (!first) continue;
     const TestResult* mean = nullptr;

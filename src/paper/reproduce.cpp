@@ -24,6 +24,7 @@
 #include "scene/scene_load.h"
 #include "base/subprocess.h"
 #include "sim/checkpoint.h"
+#include "base/run_status.h"
 
 namespace porebox {
 
@@ -177,7 +178,7 @@ Left left_by(const Job& j) {
         scene_hash(load_scene_file(dir + "/scene.json").scene) != scene_hash(load_scene_file(j.scene_file, j.sets).scene))
       return Left::nothing;
     std::ifstream in(dir + "/summary.json");
-    if (in && json::parse(in).value("status", "") == "completed") return Left::completed;
+    if (in && is_status(json::parse(in).value("status", ""), RunStatus::completed)) return Left::completed;
   } catch (const std::exception&) {
     return Left::nothing;
   }
@@ -315,7 +316,7 @@ json write_reports(const std::vector<Job>& jobs, const ReproduceOptions& opt, do
     report["parallel_jobs"] = parallel;
     report["interrupted"] = !finished;
     report["seed_offset"] = k;
-    for (const TestResult& t : results) failed += t.status != "completed";
+    for (const TestResult& t : results) failed += !is_status(t.status, RunStatus::completed);
     if (k > 0) {
       write_file_atomic(rdir + "/report.json", report.dump(2) + "\n");
       write_file_atomic(rdir + "/report.md", report_markdown(report));
@@ -333,7 +334,7 @@ json write_reports(const std::vector<Job>& jobs, const ReproduceOptions& opt, do
     for (std::size_t i = 0; i < first.size(); ++i) {
       std::vector<const TestResult*> runs;
       for (const auto& set : realisations)
-        if (set[i].status == "completed") runs.push_back(&set[i]);
+        if (is_status(set[i].status, RunStatus::completed)) runs.push_back(&set[i]);
       if (!runs.empty()) write_series_csv(dir + "/mean/" + first[i]->name + ".csv", mean_series_with_sd(runs));
     }
     plot_comparisons(first, dir, true, plot_note);

@@ -30,6 +30,7 @@
 #include "scene/scene_load.h"
 #include "base/subprocess.h"
 #include "paper/verification_cases.h"
+#include "base/run_status.h"
 
 namespace porebox {
 
@@ -53,7 +54,7 @@ json run_variant(const Study& s, const StudyVariant& v, const std::string& out, 
   const json p = variant_parameters(s, v, kind.runs_scenes());
   if (v.seed > 0) r["seed"] = v.seed;
   r["parameters"] = p;
-  r["status"] = "completed";
+  r["status"] = status_name(RunStatus::completed);
   kind.run(s, v, p, out, log, r);
   return r;
 }
@@ -76,7 +77,9 @@ bool kept_result(const Study& s, const StudyVariant& v, const std::string& out) 
       r.value("seed", std::int64_t(0)) != v.seed || r.value("parameters", json()) != variant_parameters(s, v, kind.runs_scenes()))
     return false;
   const std::string status = r.value("status", "");
-  if (status != "completed" && status != "diverged" && status != "unstable") return false;
+  if (!is_status(status, RunStatus::completed) && !is_status(status, RunStatus::diverged) &&
+      !is_status(status, RunStatus::unstable))
+    return false;
   if (!kind.runs_scenes()) return true;
   const json summary = read(dir + "/summary.json");
   if (!summary.is_object() || summary.value("status", "") != status) return false;
@@ -93,7 +96,7 @@ void compute_errors(const Study& s, const std::string& out, std::vector<json>& r
   const StudyKind& kind = study_kind(s.kind);
   if (kind.closed_form() || kind.measures().empty()) return;
   for (json& r : results) {
-    if (r.value("status", "") != "completed") continue;
+    if (!is_status(r.value("status", ""), RunStatus::completed)) continue;
     const StudyCurve& curve = s.curves[r["curve"].get<std::size_t>()];
     const json* ref = nullptr;
     for (const json& q : results)
@@ -101,7 +104,7 @@ void compute_errors(const Study& s, const std::string& out, std::vector<json>& r
         ref = &q;
     const bool is_reference = curve.reference == r["index"].get<int>();
     r["reference"] = is_reference;
-    if (!ref || ref->value("status", "") != "completed") {
+    if (!ref || !is_status(ref->value("status", ""), RunStatus::completed)) {
       r["message"] = "its curve's reference variant did not complete";
       continue;
     }
@@ -125,7 +128,7 @@ std::string StudyKind::plot(const Study& s, const std::vector<json>& results) co
     << "set xlabel 'wall time of the variant (s)'\n"
     ;
   int not_drawn = 0;
-  for (const json& r : results) not_drawn += r.value("status", "") != "completed";
+  for (const json& r : results) not_drawn += !is_status(r.value("status", ""), RunStatus::completed);
   std::string title = "porebox study " + s.name;
   if (not_drawn) title += " (" + std::to_string(not_drawn) + " variants diverged, unstable or failed: not drawn, see study.csv)";
   g << "set multiplot layout 1," << ms.size() << " title " << json(title).dump() << "\n";
@@ -185,7 +188,7 @@ void name_missing(const Study& s, const std::string& out, const std::vector<json
   err << "porebox study: " << missing << " variant(s) wrote no result.json in " << out
       << "/variants (not run yet, or failed before their result):";
   for (const json& r : results)
-    if (r["status"] == "missing") err << " " << r["id"].get<std::string>();
+    if (is_status(r.value("status", ""), RunStatus::missing)) err << " " << r["id"].get<std::string>();
   err << "\nporebox study: their commands alone: porebox study " << s.file << " --out " << out
       << " --resume --emit-jobs; or run them here: porebox study " << s.file << " --out " << out << " --resume\n";
 }
@@ -202,7 +205,7 @@ int collect(const Study& s, const std::string& out, std::ostream& os, std::ostre
     } catch (const std::exception&) {
     }
     if (!r.is_object()) {
-      r = json{{"id", v.id}, {"curve", v.curve}, {"index", v.index}, {"label", v.label}, {"status", "missing"}};
+      r = json{{"id", v.id}, {"curve", v.curve}, {"index", v.index}, {"label", v.label}, {"status", status_name(RunStatus::missing)}};
       if (v.seed > 0) r["seed"] = v.seed;
       ++missing;
     }
@@ -255,7 +258,7 @@ int collect(const Study& s, const std::string& out, std::ostream& os, std::ostre
       const double e = number_or_nan(r, m.name);
       if (std::isfinite(e)) os << "  " << m.name << " " << std::setprecision(3) << e;
     }
-    if (r["status"] != "missing") kind.describe(r, os);  // a missing variant has nothing to describe
+    if (!is_status(r.value("status", ""), RunStatus::missing)) kind.describe(r, os);  // a missing variant has nothing to describe
     if (r.contains("message")) os << "  (" << r["message"].get<std::string>() << ")";
     os << "\n";
   }
@@ -441,7 +444,11 @@ int run_one_variant(const StudyOptions& opt, const Study& s, const std::vector<S
   write_file_atomic(variant_dir(dir, it->id) + "/result.json", r.dump(2) + "\n");
   out << "porebox study: " << s.name << " " << it->id << " (" << it->label << "): " << r["status"].get<std::string>()
       << "\n";
-  return r["status"] == "completed" || r["status"] == "diverged" || r["status"] == "unstable" ? kExitOk : kExitFailed;
+  const std::string status = r.value("status", "");
+  return is_status(status, RunStatus::completed) || is_status(status, RunStatus::diverged) ||
+                 is_status(status, RunStatus::unstable)
+             ? kExitOk
+             : kExitFailed;
 }
 
 // --emit-jobs: one self-contained command per variant in DIR/jobs.txt, and how to run them.

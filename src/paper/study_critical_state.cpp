@@ -22,6 +22,7 @@
 #include "paper/study_variants.h"
 #include "paper/verdict.h"
 #include "sim/preparation.h"
+#include "base/run_status.h"
 
 namespace porebox {
 
@@ -88,7 +89,7 @@ std::vector<State> states_of(const std::vector<json>& results) {
   std::vector<State> out;
   std::map<double, int> rates;
   for (const json& r : results) {
-    if (r.value("status", "") != "completed") continue;
+    if (!is_status(r.value("status", ""), RunStatus::completed)) continue;
     State s;
     s.r = &r;
     s.curve = r["curve"].get<int>();

@@ -15,6 +15,7 @@
 #include "paper/study_kind.h"
 #include "paper/study_variants.h"
 #include "paper/verdict.h"
+#include "base/run_status.h"
 
 namespace porebox {
 
@@ -43,7 +44,7 @@ double cycles_to(const json& r, const Criterion& c, bool& censored) {
 }
 
 double csr(const json& r) { return number_or_nan(r, summary_key(&Summary::cyclic_stress_ratio)); }
-bool cyclic_run_completed(const json& r) { return r.value("status", "") == "completed"; }
+bool cyclic_run_completed(const json& r) { return is_status(r.value("status", ""), RunStatus::completed); }
 
 // The study's points by one criterion: per curve and CSR, the completed runs over its
 // seeds (paper/csr_n_curve.h); in curve, then variant order.

@@ -7,6 +7,7 @@
 #include "paper/study_kind.h"
 #include "paper/study_variants.h"
 #include "paper/verification_cases.h"
+#include "base/run_status.h"
 
 namespace porebox {
 
@@ -31,7 +32,7 @@ class TerzaghiStudy : public StudyKind {
     r["dt_s"] = t.dt;
     r["fixed_point_bound"] = t.fixed_point_bound;
     if (t.diverged) {
-      r["status"] = "diverged";
+      r["status"] = status_name(RunStatus::diverged);
       r["message"] = t.message;
     } else {
       r["pressure_rms_error"] = t.rms_error;

@@ -14,6 +14,7 @@
 #include "paper/study_kind.h"
 #include "paper/study_variants.h"
 #include "paper/verdict.h"
+#include "base/run_status.h"
 
 namespace porebox {
 
@@ -27,7 +28,7 @@ double shear_strain(double axial_amplitude) { return 2.0 * axial_amplitude; }
 constexpr const char* kRuLastCycle = "ru_last_cycle";            // ru max within the last completed cycle, -
 constexpr const char* kShearAmplitude = "shear_strain_amplitude";  // 2 x the axial amplitude, -
 
-bool threshold_run_completed(const json& r) { return r.value("status", "") == "completed"; }
+bool threshold_run_completed(const json& r) { return is_status(r.value("status", ""), RunStatus::completed); }
 double amplitude(const json& r) { return number_or_nan(r, summary_key(&Summary::cyclic_strain_amplitude)); }
 
 // One amplitude of one curve over the seeds.

@@ -10,6 +10,7 @@
 #include "sim/checkpoint.h"
 #include "sim/preparation.h"
 #include "sim/run.h"
+#include "base/run_status.h"
 
 namespace porebox {
 
@@ -106,7 +107,7 @@ std::optional<Summary> run_scene_variant(const Study& s, const StudyVariant& v, 
                                          bool per_curve, std::ostream& log, json& r) {
   const int prepared = ensure_specimen(s, out, v, per_curve, log);
   if (prepared != kExitOk) {
-    r["status"] = "failed";
+    r["status"] = status_name(RunStatus::failed);
     r["message"] = "preparing the shared specimen failed (exit " + std::to_string(prepared) + ")";
     return std::nullopt;
   }
@@ -141,7 +142,7 @@ Summary run_variant_scene(const LoadedScene& scene, const Study& s, const StudyV
     if (in) sum = read_summary(json::parse(in));
   } catch (const std::exception&) {
   }
-  r["status"] = code == kExitOk ? "completed" : code == kExitUnstable ? "unstable" : "failed";
+  r["status"] = status_name(code == kExitOk ? RunStatus::completed : code == kExitUnstable ? RunStatus::unstable : RunStatus::failed);
   if (code != kExitOk) r["message"] = sum.message.value_or("exit " + std::to_string(code));
   r["wall_time_s"] = value_or_nan(sum.shear_wall_time_s);
   r["dt_s"] = value_or_nan(sum.dt_s);

@@ -24,6 +24,7 @@
 #include "sim/run_guard.h"
 #include "specimen/specimen_file.h"
 #include "base/version.h"
+#include "base/run_status.h"
 
 namespace porebox {
 
@@ -266,8 +267,8 @@ int execute(const LoadedScene& loaded, const RunOptions& opt, const Checkpoint* 
   }
   const double before = resume ? resume->wall_time : 0.0;
   std::ostream* progress = opt.progress ? &err : nullptr;
-  auto finish = [&](const std::string& status, const std::string& message) {
-    summary.status = status;
+  auto finish = [&](RunStatus status, const std::string& message) {
+    summary.status = status_name(status);
     if (!message.empty()) summary.message = message;
     if (opt.watch && !opt.watch->ended().empty()) summary.stages_ended_by_callback = opt.watch->ended();
     summary.wall_time_s = before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -278,7 +279,7 @@ int execute(const LoadedScene& loaded, const RunOptions& opt, const Checkpoint* 
   bool shearing = false;
   try {
     run_stages(loaded, opt, resume, dt, before, t0, progress, out, summary, shearing);
-    finish("completed", "");
+    finish(RunStatus::completed, "");
     std::error_code ec;
     std::filesystem::remove(checkpoint_path, ec);  // done: nothing to resume
     if (scene.shear && scene.output.plots) plot_curves(scene, dir, out);
@@ -289,20 +290,20 @@ int execute(const LoadedScene& loaded, const RunOptions& opt, const Checkpoint* 
       err << "porebox: checkpoint written; continue with: porebox resume " << dir << "\n";
     else
       err << "porebox: stopped while preparing (not checkpointed): run the scene again to redo it\n";
-    finish("interrupted", e.what());
+    finish(RunStatus::interrupted, e.what());
     return 128 + e.signal();
   } catch (const UnstableRun& e) {
     err << "\nporebox: " << e.what() << "\nporebox: outputs so far kept in " << dir << "\n";
-    finish("unstable", e.what());
+    finish(RunStatus::unstable, e.what());
     return kExitUnstable;
   } catch (const StateFileError& e) {
     err << "\nporebox: " << e.what() << "\n";
-    finish("failed", e.what());
+    finish(RunStatus::failed, e.what());
     return kExitBadInput;
   } catch (const std::exception& e) {
     err << "\nporebox: " << e.what() << "\nporebox: outputs so far kept in " << dir << "\n";
     try {
-      finish("failed", e.what());
+      finish(RunStatus::failed, e.what());
     } catch (...) {
     }
     return kExitFailed;
@@ -336,7 +337,7 @@ int resume_run(const std::string& dir, RunOptions opt, std::ostream& out, std::o
     } catch (const std::exception&) {
     }
     err << "porebox resume: " << ck_file << " does not exist"
-        << (status == "completed" ? " (the run completed: nothing to resume)"
+        << (is_status(status, RunStatus::completed) ? " (the run completed: nothing to resume)"
                                   : " (checkpoints are written while shearing, every --checkpoint-every N steps and "
                                     "when the run is stopped by SIGINT/SIGTERM; run the scene again)")
         << "\n";

@@ -18,6 +18,8 @@ namespace fs = std::filesystem;
 
 TEST_CASE("shipped scenes and studies: every file under scenes/ is accepted") {
   const std::string out = testing::temp_dir("shipped", "studies");
+  const fs::path was = fs::current_path();
+  fs::current_path(POREBOX_SOURCE_DIR);  // the studies name their base scenes from the project's root
   int scenes = 0, studies = 0;
   for (const auto& e : fs::recursive_directory_iterator(std::string(POREBOX_SOURCE_DIR) + "/scenes")) {
     if (e.path().extension() != ".json") continue;
@@ -35,6 +37,7 @@ TEST_CASE("shipped scenes and studies: every file under scenes/ is accepted") {
     const bool refused = e.path().filename() == "dt_10x_critical.json";
     CHECK_MESSAGE(code == (refused ? 2 : 0), file << ": " << err.str());
   }
+  fs::current_path(was);
   CHECK(scenes >= 40);
   CHECK(studies > 8);
   fs::remove_all(out);
