@@ -1,5 +1,6 @@
 #include "sim/time_step.h"
 #include "app/cli.h"
+#include "observe/preparation_row.h"
 
 #include <unistd.h>
 
@@ -127,6 +128,8 @@ int outputs_verb(const Args&, std::ostream& out, std::ostream&) {
     out << "| `" << k.name << "` | " << k.type << " | " << k.unit << " | " << k.meaning << " |\n";
   out << "\n### series.csv\n\n| column | unit | meaning |\n|---|---|---|\n";
   for (const OutputKey& k : series_keys()) out << "| `" << k.name << "` | " << k.unit << " | " << k.meaning << " |\n";
+  out << "\n### preparation.csv\n\n| column | unit | meaning |\n|---|---|---|\n";
+  for (const OutputKey& k : PreparationRow::keys()) out << "| `" << k.name << "` | " << k.unit << " | " << k.meaning << " |\n";
   return kExitOk;
 }
 

@@ -130,9 +130,12 @@ void ContactKernel::record_contact(Lane& l, int a, int b, Vec2 n, Vec2 point, co
 // opposite in fixed point. The relative spin and the pair's rolling inertia come from
 // the bodies that turn (a wall's w is 0 and a bead's too while beads do not rotate;
 // their inverse inertia is 0, so they add nothing to 1 / I).
-RollingMoment ContactKernel::roll(const PairLaw& law, const ContactForce& f, SpringHistory& h, int a, int b,
-                                  double r_eff, const Bodies& bodies, double dt, Lane& l, std::int64_t& ta,
-                                  std::int64_t& tb) {
+// Inlined into the two contact functions: called, it cost the dry shear 17% of its step
+// at 1.5k grains with rolling resistance on, inlined 10% (bench/rolling_cost).
+__attribute__((always_inline)) inline RollingMoment ContactKernel::roll(const PairLaw& law, const ContactForce& f,
+                                                                        SpringHistory& h, int a, int b, double r_eff,
+                                                                        const Bodies& bodies, double dt, Lane& l,
+                                                                        std::int64_t& ta, std::int64_t& tb) {
   double inertia = 0;
   if (law.rolling_damping > 0) {
     const double inv = bodies.inv_inertia[std::size_t(a)] + bodies.inv_inertia[std::size_t(b)];

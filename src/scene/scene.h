@@ -387,7 +387,7 @@ struct Fluid {
   FlowBoundary left = FlowBoundary::no_flow, right = FlowBoundary::no_flow;
   FlowBoundary bottom = FlowBoundary::no_flow, top = FlowBoundary::no_flow;
   bool buoyancy = true;                  // eqs (18), (19)
-  bool drag = true;                      // eq (20)
+  bool drag = true;                      // the drag of drag_law on the grains
   DragLaw drag_law = DragLaw::ergun;     // eq (20), the paper's; or seepage, -n grad u
 
   template <class V>
@@ -419,7 +419,7 @@ struct Fluid {
       enum_choice(v, side.first, *side.second, kFlowBoundaries,
                   "boundary of that side: no flow (undrained membrane) or drained (u = 0)");
     v.flag("buoyancy", buoyancy, "apply buoyancy -grad(u) Vp (eqs 18, 19)");
-    v.flag("drag", drag, "apply Ergun drag (eq 20)");
+    v.flag("drag", drag, "apply the fluid's drag on the grains, by drag_law (Ergun, eq 20, or the seepage force)");
     enum_choice(v, "drag_law", drag_law, kDragLaws,
              "ergun: eq (20) on the Darcy velocity, the paper's (at its k far below the pressure gradient, so "
              "buoyancy and the membrane push leave a net force n grad(u) per unit volume on the solid); "

@@ -18,6 +18,7 @@
 #include "sim/step.h"
 #include "sim/time_step.h"
 #include "base/constants.h"
+#include "observe/preparation_row.h"
 #include "observe/series_row.h"
 
 namespace porebox {
@@ -52,12 +53,19 @@ Stage preparation_stage(const char* name, Part& motion, MembraneLoad& membrane, 
   return s;
 }
 
-// preparation.csv's row (preparation_columns()): the stage (0 generation, 1
-// consolidation), the step, the time, e, the two stresses, the unbalance, the contacts
-// and the friction.
+// preparation.csv's row (observe/preparation_row.h) of this step.
 std::vector<double> row_values(int stage, const Assembly& a, double sx, double sy, double friction) {
-  return {double(stage), double(a.steps), a.time, void_ratio(a), sx, sy, a.world->unbalanced_ratio(),
-          double(a.world->contacts().size()), friction};
+  PreparationRow r;
+  r.stage = double(stage);
+  r.step = double(a.steps);
+  r.time_s = a.time;
+  r.void_ratio = void_ratio(a);
+  r.sigma_x = sx;
+  r.sigma_y = sy;
+  r.unbalanced_force_ratio = a.world->unbalanced_ratio();
+  r.contacts = double(a.world->contacts().size());
+  r.grain_friction = friction;
+  return r.values();
 }
 
 void row(const StageIO& io, int stage, const Assembly& a, double sx, double sy, double friction) {
@@ -153,10 +161,7 @@ std::string settle_report(const Assembly& a, double sx, double sy, double target
 
 }  // namespace
 
-std::vector<std::string> preparation_columns() {
-  return {"stage", "step", "time_s", "void_ratio", "sigma_x_Pa", "sigma_y_Pa", "unbalanced_force_ratio",
-          "contacts", "grain_friction"};
-}
+std::vector<std::string> preparation_columns() { return PreparationRow::columns(); }
 
 std::string preparation_key(const Scene& scene) {
   Scene s = scene;

@@ -44,7 +44,7 @@ class Watch {
   // Looks at the step; false ends the stage there. An exception fails the run with its message.
   virtual bool look(const StepView& view) = 0;
 
-  // The stages it ended, "consolidation at step 1200" (summary: stage_stopped_by_callback).
+  // The stages it ended, "consolidation at step 1200" (summary: stages_ended_by_callback).
   const std::vector<std::string>& ended() const { return ended_; }
   bool ended_a_preparation() const { return ended_preparation_; }
   void record_end(const std::string& stage, long long step);
