@@ -37,6 +37,7 @@ struct CycleRecord {
   double ru_max = 0;                        // -, filtered
   double mean_effective_stress_min_Pa = 0;  // Pa, filtered
   double contacts_at_end = 0;               // -
+  double inertial_number_max = 0;           // -, largest I = |strain rate| d50 sqrt(rho_s / p') in the cycle
   template <class V>
   void fields(V& v) {
     v("cycle", cycle);
@@ -44,6 +45,7 @@ struct CycleRecord {
     v("ru_max", ru_max);
     v("mean_effective_stress_min_Pa", mean_effective_stress_min_Pa);
     v("contacts_at_end", contacts_at_end);
+    v("inertial_number_max", inertial_number_max);
   }
 };
 

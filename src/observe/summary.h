@@ -84,6 +84,7 @@ struct Summary {
   Opt<double> mean_effective_stress_min_Pa;
   Opt<MomentRecord> state_at_liquefaction_ru, state_at_liquefaction_strain;  // contacts, fabric, stresses then
   Opt<std::vector<CycleRecord>> per_cycle;  // per completed cycle
+  Opt<double> inertial_number_max;          // -, the test's largest inertial number
   Opt<double> shear_wall_time_s, ns_per_particle_step;
   Opt<std::int64_t> steps;
 
@@ -219,7 +220,8 @@ struct Summary {
     v("mean_effective_stress_min_Pa", s.mean_effective_stress_min_Pa, "Pa", "smallest p': cyclic, averaged over 1% of a period; undrained monotonic, smoothed over sin_phi_peak_window");
     v("state_at_liquefaction_ru", s.state_at_liquefaction_ru, "-", "cyclic: cycles, time, strain, ru, p', q, contacts, coordination, anisotropies one step after the ru criterion (null: not reached)");
     v("state_at_liquefaction_strain", s.state_at_liquefaction_strain, "-", "cyclic: the same at the strain criterion");
-    v("per_cycle", s.per_cycle, "-", "cyclic: per completed cycle its double-amplitude strain, ru max, p' min, contacts at its end");
+    v("per_cycle", s.per_cycle, "-", "cyclic: per completed cycle its double-amplitude strain, ru max, p' min, contacts at its end, and its largest inertial number");
+    v("inertial_number_max", s.inertial_number_max, "-", "cyclic: the largest inertial number I = |d eps1/dt| d50 sqrt(rho_s / p') of the test (d50 by mass, p' averaged as ru is and at least 5% of sigma3')");
   }
   // What the shear cost.
   template <class Self, class V>

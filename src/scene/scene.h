@@ -65,6 +65,12 @@ struct Grains {
     v.number("bulk_modulus", bulk_modulus, "Pa", positive(), "grain bulk modulus Bp (eq. 4)");
     v.object("contact", contact, "grain-grain contact law");
   }
+  // d50 as a sieve gives it, by mass (solid area here): for diameters uniform by count
+  // on [a, b] the median of d^2 is at d^3 = (a^3 + b^3) / 2; uniform by area, (a + b) / 2.
+  double median_diameter_by_mass() const {
+    const double a = diameter_min, b = diameter_max;
+    return distribution == Distribution::uniform_area ? 0.5 * (a + b) : std::cbrt(0.5 * (a * a * a + b * b * b));
+  }
 };
 
 // PFC local damping F_damp = -alpha |F| sign(v) per degree of freedom, and an

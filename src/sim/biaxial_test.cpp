@@ -50,8 +50,9 @@ struct ShearParts {
     if (scene.vtk) vtk = std::make_unique<VtkPart>(scene, dir, *snapshots);
     VtkPart* liquefaction_vtk = vtk && scene.vtk->at_liquefaction ? vtk.get() : nullptr;
     if (shear.cyclic)
-      cyclic = std::make_unique<CyclicLoading>(*shear.cyclic, sigma3, start.H0, scene.walls->contact.kn, *snapshots,
-                                               liquefaction_vtk);
+      cyclic = std::make_unique<CyclicLoading>(*shear.cyclic, sigma3, start.H0, scene.walls->contact.kn,
+                                               scene.grains.median_diameter_by_mass(), scene.grains.density,
+                                               *snapshots, liquefaction_vtk);
     else
       end = std::make_unique<AxialStrainEnd>(shear.axial_strain_end);
     series = std::make_unique<SeriesRecorder>(scene, writer, cyclic.get(), membrane, start.A0);

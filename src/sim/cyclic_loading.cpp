@@ -21,10 +21,10 @@ double finite_or_nan(double v) { return std::isfinite(v) ? v : NAN; }
 
 }  // namespace
 
-CyclicLoading::CyclicLoading(const Cyclic& c, double sigma3, double H0, double kn_wall, SnapshotPart& snapshots,
-                             VtkPart* vtk)
-    : c_(c), sigma3_eff0_(sigma3), H0_(H0), kn_wall_(kn_wall), seating_(c.seating * sigma3), snapshots_(snapshots),
-      vtk_(vtk) {
+CyclicLoading::CyclicLoading(const Cyclic& c, double sigma3, double H0, double kn_wall, double d50, double density,
+                             SnapshotPart& snapshots, VtkPart* vtk)
+    : c_(c), sigma3_eff0_(sigma3), H0_(H0), kn_wall_(kn_wall), d50_(d50), density_(density),
+      seating_(c.seating * sigma3), snapshots_(snapshots), vtk_(vtk) {
   s_.end_pull = -seating_;
 }
 
@@ -102,9 +102,10 @@ void CyclicLoading::on_observe(StepContext& ctx) {
   const double n = cycles(a.time);
   const int cycle = int(std::floor(n));
   if (cycle > s_.cycle) {
-    s_.per_cycle.push_back(
-        {s_.cycle + 1, double_amplitude(), s_.cycle_ru_max, s_.cycle_p_min, double(a.world->contacts().size())});
+    s_.per_cycle.push_back({s_.cycle + 1, double_amplitude(), s_.cycle_ru_max, s_.cycle_p_min,
+                            double(a.world->contacts().size()), s_.cycle_inertial_max});
     s_.cycle = cycle;
+    s_.cycle_inertial_max = 0;
     s_.strain_min = INFINITY;
     s_.strain_max = -INFINITY;
     s_.cycle_ru_max = -INFINITY;
@@ -125,6 +126,9 @@ void CyclicLoading::on_observe(StepContext& ctx) {
   s_.cycle_p_min = std::min(s_.cycle_p_min, p_eff);
   s_.ru_max = std::max(s_.ru_max, r);
   s_.p_min = std::min(s_.p_min, p_eff);
+  const double inertial = inertial_number(ctx);
+  s_.cycle_inertial_max = std::max(s_.cycle_inertial_max, inertial);
+  s_.inertial_max = std::max(s_.inertial_max, inertial);
   if (std::isnan(s_.n_ru) && r >= c_.ru_liquefaction) {
     s_.n_ru = n;
     s_.pending_ru = true;
@@ -172,6 +176,17 @@ void CyclicLoading::capture(const StepContext& ctx, double u, double p_eff) {
   s_.pending_ru = s_.pending_strain = false;
 }
 
+// I = |d eps1 / dt| d50 sqrt(rho_s / p'): the platen's speed into the specimen over H0 is
+// the strain rate this step moves at.
+double CyclicLoading::inertial_number(const StepContext& ctx) const {
+  const Assembly& a = ctx.a;
+  const DemWorld& w = *a.world;
+  const Vec2 n = w.wall_normal(a.top), v = w.velocity(a.top);
+  const double rate = std::fabs(v.x * n.x + v.y * n.y) / H0_;
+  const double p = std::max(s_.p_filtered, kOtherCriteria.mean_effective_stress * sigma3_eff0_);
+  return rate * d50_ * std::sqrt(density_ / p);
+}
+
 const char* CyclicLoading::end_reason(const StepContext& ctx) const {
   if (capture_due()) return nullptr;  // the moment's state first
   if (cycles(ctx.a.time) >= c_.cycles - 1e-12) return "cycles";
@@ -197,6 +212,7 @@ void CyclicLoading::summarise(Summary& s, double time) const {
   s.state_at_liquefaction_ru = s_.state_ru;
   s.state_at_liquefaction_strain = s_.state_strain;
   s.per_cycle = s_.per_cycle;
+  s.inertial_number_max = s_.inertial_max;
 }
 
 }  // namespace porebox

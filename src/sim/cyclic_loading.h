@@ -44,7 +44,9 @@ class CyclicLoading : public Part {
  public:
   // `snapshots`: where the moments of liquefaction get their rose and frame; `vtk`: their
   // VTK frame (null: none).
-  CyclicLoading(const Cyclic& c, double sigma3, double H0, double kn_wall, SnapshotPart& snapshots, VtkPart* vtk);
+  // `d50` (m) and `density` (kg/m^3): the grains', for the inertial number.
+  CyclicLoading(const Cyclic& c, double sigma3, double H0, double kn_wall, double d50, double density,
+                SnapshotPart& snapshots, VtkPart* vtk);
   const char* name() const override { return "cyclic loading"; }
   unsigned hooks() const override { return motion | boundary | observe; }
   // A criterion met last step asks for this step's contacts (its moment's state), and
@@ -88,6 +90,7 @@ class CyclicLoading : public Part {
     double strain_min = INFINITY, strain_max = -INFINITY;  // -, this cycle's axial strain extremes
     double cycle_ru_max = -INFINITY, cycle_p_min = INFINITY;  // -, Pa
     double ru_max = -INFINITY, p_min = INFINITY;              // -, Pa
+    double cycle_inertial_max = 0, inertial_max = 0;          // -, this cycle's and the test's largest I
     double n_ru = NAN, n_strain = NAN;      // cycles at liquefaction by each criterion
     double n_ru_90 = NAN, n_strain_2p5 = NAN, n_p_5pct = NAN;  // the same by kOtherCriteria
     bool pending_ru = false, pending_strain = false;  // met last step: captured this step
@@ -111,6 +114,8 @@ class CyclicLoading : public Part {
       v("cycle_p_min", cycle_p_min);
       v("ru_max", ru_max);
       v("p_min", p_min);
+      v("cycle_inertial_max", cycle_inertial_max);
+      v("inertial_max", inertial_max);
       v("n_ru", n_ru);
       v("n_strain", n_strain);
       v("n_ru_90", n_ru_90);
@@ -130,8 +135,13 @@ class CyclicLoading : public Part {
   // asked to stop there), or nullptr.
   const char* end_reason(const StepContext& ctx) const;
 
+  // The inertial number of this step (GDR MiDi 2004), from the platen's strain rate and
+  // the filtered p' (at least kOtherCriteria's 5% of sigma3', so that it stays finite
+  // as a liquefying specimen's p' falls to nothing).
+  double inertial_number(const StepContext& ctx) const;
+
   Cyclic c_;
-  double sigma3_eff0_, H0_, kn_wall_;
+  double sigma3_eff0_, H0_, kn_wall_, d50_, density_;
   double seating_;  // Pa, the platen's least load (over W)
   SnapshotPart& snapshots_;
   VtkPart* vtk_;

@@ -178,6 +178,36 @@ TEST_CASE("cyclic - strain control: the axial strain follows its sine - extensio
   }
   CHECK(q_max > 20e3);
   CHECK(q_min < -5e3);  // the end caps' pull: the platens alone would keep q >= 0
+  // The inertial number I = |d eps1/dt| d50 sqrt(rho_s / p'): under strain control the
+  // rate peaks at 2 pi f A (the sine's), d50 by mass of diameters uniform by count is
+  // cbrt((a^3 + b^3) / 2), and the filtered p' the cycle's I reads lies within the range
+  // of the rows' p' (an average of them; 5% for the rows' sampling). So each cycle's
+  // largest I lies between the peak rate over the largest p' and over the least
+  // (2% for a step's travel beyond the sine).
+  const json& g = r.scene["grains"];
+  const double a = g["diameter_min"].get<double>(), b = g["diameter_max"].get<double>();
+  const double d50 = std::cbrt(0.5 * (a * a * a + b * b * b)), rho = g["density"].get<double>();
+  const double rate = 2 * M_PI * f * amplitude, floor = 0.05 * r.summary["sigma3_Pa"].get<double>();
+  const json& cycles = r.summary["per_cycle"];
+  REQUIRE(cycles.size() >= 1);
+  const auto& n = r.series["cycles"];
+  const auto& p = r.series["mean_effective_stress_Pa"];
+  double largest = 0;
+  for (const json& c : cycles) {
+    const int k = c["cycle"].get<int>();
+    double p_lo = INFINITY, p_hi = 0;
+    for (std::size_t i = 0; i < n.size(); ++i)
+      if (n[i] >= k - 1 && n[i] < k) {
+        p_lo = std::min(p_lo, p[i]);
+        p_hi = std::max(p_hi, p[i]);
+      }
+    const double inertial = c["inertial_number_max"].get<double>();
+    CAPTURE(k);
+    CHECK(inertial >= 0.98 * rate * d50 * std::sqrt(rho / (1.05 * p_hi)));
+    CHECK(inertial <= 1.02 * rate * d50 * std::sqrt(rho / std::max(0.95 * p_lo, floor)));
+    largest = std::max(largest, inertial);
+  }
+  CHECK(r.summary["inertial_number_max"].get<double>() >= largest);
 }
 
 TEST_CASE("cyclic - VTK frames: every_cycles from 0 to the end - one more at each moment of liquefaction" * doctest::test_suite("slow")) {
