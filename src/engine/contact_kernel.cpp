@@ -132,7 +132,7 @@ void ContactKernel::record_contact(Lane& l, int a, int b, Vec2 n, Vec2 point, co
 // their inverse inertia is 0, so they add nothing to 1 / I).
 // Inlined into the two contact functions: called, it cost the dry shear 17% of its step
 // at 1.5k grains with rolling resistance on, inlined 10% (bench/rolling_cost).
-__attribute__((always_inline)) inline RollingMoment ContactKernel::roll(const PairLaw& law, const ContactForce& f,
+__attribute__((always_inline)) inline RollingMoment ContactKernel::roll(const PairLaw& law, double fn,
                                                                         SpringHistory& h, int a, int b, double r_eff,
                                                                         const Bodies& bodies, double dt, Lane& l,
                                                                         std::int64_t& ta, std::int64_t& tb) {
@@ -142,7 +142,7 @@ __attribute__((always_inline)) inline RollingMoment ContactKernel::roll(const Pa
     inertia = inv > 0 ? 1.0 / inv : 0.0;
   }
   const RollingMoment m =
-      rolling_moment(law, f.fn, bodies.state[b].w - bodies.state[a].w, r_eff, inertia, dt, h.rolling);
+      rolling_moment(law, fn, bodies.state[b].w - bodies.state[a].w, r_eff, inertia, dt, h.rolling);
   const std::int64_t q = fixed(m.moment, l.overflow);
   ta += q;
   tb -= q;
@@ -199,7 +199,7 @@ bool ContactKernel::disk_contact(SpringHistory& h, int a, int b, const Bodies& b
   const Vec2 F = f.fn * n + f.fs * t;  // on b
   std::int64_t ta = fixed(la * f.fs, l.overflow), tb = fixed(lb * f.fs, l.overflow);
   RollingMoment m;
-  if (law.rolling_friction > 0) m = roll(law, f, h, a, b, ra * rb / reach, bodies, dt, l, ta, tb);
+  if (law.rolling_friction > 0) m = roll(law, f.fn, h, a, b, rolling_radius(ra, rb), bodies, dt, l, ta, tb);
   add_pair(l, a, b, A, B, fixed(F.x, l.overflow), fixed(F.y, l.overflow), ta, tb);
   const Vec2 point(A.x + la * n.x, A.y + la * n.y);
   if (recorded_) record_contact(l, bodies.id[a], bodies.id[b], n, point, f, overlap, m);
@@ -230,7 +230,7 @@ bool ContactKernel::wall_contact(SpringHistory& h, int w, int b, const Bodies& b
   const Vec2 F = f.fn * n + f.fs * t;
   std::int64_t ta = 0, tb = fixed(lb * f.fs, l.overflow);  // the wall carries the reaction
   RollingMoment m;
-  if (law.rolling_friction > 0) m = roll(law, f, h, w, b, rb, bodies, dt, l, ta, tb);
+  if (law.rolling_friction > 0) m = roll(law, f.fn, h, w, b, rolling_radius(0.0, rb), bodies, dt, l, ta, tb);
   add_pair(l, w, b, W, B, fixed(F.x, l.overflow), fixed(F.y, l.overflow), ta, tb);
   const Vec2 point(B.x - lb * n.x, B.y - lb * n.y);
   if (recorded_) record_contact(l, bodies.id[w], bodies.id[b], n, point, f, overlap, m);

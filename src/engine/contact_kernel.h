@@ -123,7 +123,7 @@ class ContactKernel {
   bool wall_contact(SpringHistory& h, int wall, int disk, const Bodies& bodies, double dt, Lane& l);
   // The pair's rolling moment (law.rolling_friction > 0 only), its torques added to
   // (ta, tb), the torques the pair's forces take off a and b in fixed point.
-  RollingMoment roll(const PairLaw& law, const ContactForce& f, SpringHistory& h, int a, int b, double r_eff,
+  RollingMoment roll(const PairLaw& law, double fn, SpringHistory& h, int a, int b, double r_eff,
                      const Bodies& bodies, double dt, Lane& l, std::int64_t& ta, std::int64_t& tb);
   void add_pair(Lane& l, int a, int b, const HotState& A, const HotState& B, std::int64_t qx, std::int64_t qy,
                 std::int64_t ta, std::int64_t tb);

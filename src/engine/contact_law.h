@@ -57,6 +57,10 @@ inline ContactForce contact_force(const PairLaw& law, double overlap, double vn,
   return f;
 }
 
+// R* of a pair for the rolling law: RA RB / (RA + RB), the disk's own R against a wall
+// (whose radius is 0).
+inline double rolling_radius(double ra, double rb) { return ra > 0 ? ra * rb / (ra + rb) : rb; }
+
 struct RollingMoment {
   double moment = 0;    // on B (A takes -moment), N m
   bool at_cap = false;  // |moment| was capped at mu_r R* fn

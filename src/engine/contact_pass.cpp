@@ -176,8 +176,7 @@ double DemWorld::elastic_energy() const {
     if (l.kn > 0) e += 0.5 * c.fn * c.fn / l.kn;
     if (l.ks > 0) e += 0.5 * c.fs * c.fs / l.ks;
     if (l.rolling_friction > 0 && l.rolling_stiffness > 0) {
-      const double ra = radius(c.a), rb = radius(c.b);  // a wall's radius is 0: R* is the disk's
-      const double r_eff = ra > 0 ? ra * rb / (ra + rb) : rb;
+      const double r_eff = rolling_radius(radius(c.a), radius(c.b));
       e += 0.5 * c.moment * c.moment / (l.rolling_stiffness * r_eff * r_eff);
     }
   }

@@ -39,6 +39,8 @@ struct ContactMaterial {
                      "viscous rolling damping, fraction of critical on the pair's rolling inertia, while the "
                      "moment is below its cap");
   }
+  // The rolling spring k_roll in use, N/m: rolling_stiffness, or ks when it is 0.
+  double rolling_spring() const { return rolling_stiffness > 0 ? rolling_stiffness : ks; }
 };
 
 enum class Distribution { uniform_count, uniform_area };

@@ -36,7 +36,7 @@ namespace {
 double max_rolling_stiffness(const Scene& scene) {
   double k = 0;
   auto add = [&](const ContactMaterial& m, bool on) {
-    if (on) k = std::max(k, m.rolling_stiffness > 0 ? m.rolling_stiffness : m.ks);
+    if (on) k = std::max(k, m.rolling_spring());
   };
   const ContactMaterial& g = scene.grains.contact;
   add(g, g.rolling_friction > 0 || scene.generation.rolling_friction > 0 ||

@@ -12,8 +12,7 @@ namespace porebox {
 namespace {
 
 PairLaw pair_law(const ContactMaterial& m, double dashpot) {
-  return {m.kn, m.ks, m.friction, dashpot, m.rolling_friction, m.rolling_stiffness > 0 ? m.rolling_stiffness : m.ks,
-          m.rolling_damping};
+  return {m.kn, m.ks, m.friction, dashpot, m.rolling_friction, m.rolling_spring(), m.rolling_damping};
 }
 }  // namespace
 
