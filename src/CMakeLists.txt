@@ -3,7 +3,7 @@
 # src/<room>, so `#include "engine/dem_world.h"` compiles only in a room that links the
 # engine. Box2D is linked privately by the engine alone. Arrows run one way:
 #   base <- scene <- fluid; base <- engine; engine, scene <- specimen <- observe
-#   (with fluid) <- sim <- paper <- app
+#   (with fluid) <- sim <- batch <- studies, paper <- app
 # (a test checks the sources say the same: tools/check_rooms).
 
 function(porebox_room name)
@@ -26,8 +26,10 @@ porebox_room(fluid    USES porebox_scene Eigen3::Eigen)
 porebox_room(specimen USES porebox_engine porebox_scene)
 porebox_room(observe  USES porebox_specimen porebox_fluid)
 porebox_room(sim      USES porebox_observe)
-porebox_room(paper    USES porebox_sim)
-porebox_room(app      USES porebox_paper)
+porebox_room(batch    USES porebox_sim)
+porebox_room(studies  USES porebox_batch)
+porebox_room(paper    USES porebox_batch)
+porebox_room(app      USES porebox_studies porebox_paper)
 target_include_directories(porebox_observe SYSTEM PRIVATE "${STB_INCLUDE_DIR}")
 
 # Everything a tool built on porebox links (tests, benchmarks, the executable).

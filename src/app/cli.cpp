@@ -18,7 +18,7 @@
 #include "observe/summary.h"
 #include "sim/run.h"
 #include "scene/scene_load.h"
-#include "paper/study.h"
+#include "studies/study.h"
 #include "base/parallel.h"
 #include "base/version.h"
 

@@ -4,7 +4,7 @@
 #include "observe/series_row.h"
 #include "observe/summary.h"
 #include "paper/realisations.h"
-#include "paper/verdict.h"
+#include "batch/verdict.h"
 
 #include <algorithm>
 #include <cmath>

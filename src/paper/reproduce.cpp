@@ -14,7 +14,9 @@
 
 #include "base/exit_code.h"
 #include "base/interrupt.h"
-#include "base/job_pool.h"
+#include "batch/job_pool.h"
+#include "batch/jobs_file.h"
+#include "batch/run_left.h"
 #include "base/parallel.h"
 #include "base/output_files.h"
 #include "observe/plot_scripts.h"
@@ -167,22 +169,19 @@ std::vector<PoolJob*> preparations(std::vector<Job>& jobs, std::map<std::string,
   return tuned;
 }
 
-// The tests' own runs.
-// Where a test's run stands in its directory (ReproduceOptions::resume): its run there
-// is of its scene (scene.json), and completed (summary.json) or stopped with a checkpoint.
+// Where a test's run stands in its directory (ReproduceOptions::resume): completed, or
+// stopped with a checkpoint to resume from, or neither.
 enum class Left { nothing, completed, checkpoint };
 Left left_by(const Job& j) {
-  const std::string dir = j.dir + "/" + j.name;
+  RunLeft left;
   try {
-    if (!fs::exists(dir + "/scene.json") ||
-        scene_hash(load_scene_file(dir + "/scene.json").scene) != scene_hash(load_scene_file(j.scene_file, j.sets).scene))
-      return Left::nothing;
-    std::ifstream in(dir + "/summary.json");
-    if (in && is_status(json::parse(in).value("status", ""), RunStatus::completed)) return Left::completed;
-  } catch (const std::exception&) {
+    left = run_left(j.dir + "/" + j.name, load_scene_file(j.scene_file, j.sets).scene);
+  } catch (const SceneError&) {
     return Left::nothing;
   }
-  return fs::exists(dir + "/checkpoint.pbox") ? Left::checkpoint : Left::nothing;
+  if (!left.of_scene) return Left::nothing;
+  if (is_status(left.status, RunStatus::completed)) return Left::completed;
+  return left.checkpoint ? Left::checkpoint : Left::nothing;
 }
 
 // Each test's command: its run, or resuming, the rest of it (none when it completed).
@@ -215,22 +214,11 @@ int describe_runs(std::vector<Job>& jobs, const std::string& self, bool resume, 
 // preparing its specimen or loading it (tests sharing one and starting together
 // prepare the same one), and how to run them.
 int emit_jobs(const std::vector<Job>& jobs, const std::string& dir, std::ostream& out) {
-  const std::string cwd = fs::current_path().string();
-  std::ostringstream lines;
-  int n = 0;
-  for (const Job& j : jobs) {
-    if (j.run.argv.empty()) continue;
-    lines << "cd " << shell_quoted(cwd) << " &&";
-    for (const std::string& a : j.run.argv) lines << " " << shell_quoted(a);
-    lines << "\n";
-    ++n;
-  }
-  write_file_atomic(dir + "/jobs.txt", lines.str());
-  out << "porebox reproduce: " << n << " commands in " << dir << "/jobs.txt, one per test. Run them with\n"
-      << "  parallel --jobs " << std::max(1u, std::thread::hardware_concurrency()) << " < " << dir << "/jobs.txt\n"
-      << "or as a Slurm array (sbatch --array=1-" << n << "), each task running\n"
-      << "  sed -n \"${SLURM_ARRAY_TASK_ID}p\" " << fs::absolute(dir).string() << "/jobs.txt | sh\n"
-      << "then the same command with --collect (instead of --emit-jobs) for the report\n";
+  std::vector<std::vector<std::string>> commands;
+  for (const Job& j : jobs)
+    if (!j.run.argv.empty()) commands.push_back(j.run.argv);
+  write_jobs_file({"porebox reproduce", dir, "test", "then the same command with --collect (instead of --emit-jobs) for the report"},
+                  fs::current_path().string(), commands, out);
   return kExitOk;
 }
 

@@ -140,5 +140,15 @@ TEST_CASE("study critical_state: the line and the end states are the variants' o
   CHECK(file("c1v0s1") == file("c0v1s1"));
   CHECK(file("c1v0s1") != file("c1v1s1"));
   CHECK(fs::exists(dir + "/run/study.png"));
+  // Resumed, the study finds every result standing: its runs are of the scenes its
+  // variants run (the specimen of their preparation), so no command is left to emit.
+  const int again = std::system(("'" + std::string(POREBOX_BINARY) + "' study " + dir + "/s.json --out " + dir +
+                                 "/run --resume --emit-jobs > " + log + " 2>&1").c_str());
+  std::ifstream resumed(log);
+  std::stringstream said;
+  said << resumed.rdbuf();
+  INFO(said.str());
+  CHECK(WIFEXITED(again));
+  CHECK(said.str().find("--resume: 8 of 8 variants kept, 0 to run") != std::string::npos);
   fs::remove_all(dir);
 }

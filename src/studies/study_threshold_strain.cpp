@@ -10,10 +10,10 @@
 #include <sstream>
 
 #include "base/number_text.h"
-#include "paper/line_fit.h"
-#include "paper/study_kind.h"
-#include "paper/study_variants.h"
-#include "paper/verdict.h"
+#include "batch/line_fit.h"
+#include "studies/study_kind.h"
+#include "studies/study_variants.h"
+#include "batch/verdict.h"
 #include "base/run_status.h"
 
 namespace porebox {

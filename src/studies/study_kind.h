@@ -16,7 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "paper/study.h"
+#include "scene/scene_load.h"
+#include "studies/study.h"
 
 namespace porebox {
 
@@ -44,6 +45,10 @@ class StudyKind {
   // Runs a variant with parameters p; fills r's status, wall_time_s, dt_s and its numbers.
   virtual void run(const Study& s, const StudyVariant& v, const json& p, const std::string& out, std::ostream& log,
                    json& r) const = 0;
+  // The scene a scene kind's variant runs, as its run's scene.json holds it: what a
+  // resumed study compares a run it finds with (default: the variant's settings on its
+  // shared or its curve's specimen).
+  virtual LoadedScene run_scene(const Study& s, const StudyVariant& v, const json& p, const std::string& out) const;
   // A completed variant's errors against its curve's completed reference.
   virtual void errors(const std::string& /*out*/, const json& /*ref*/, json& /*r*/) const {}
   // study.gp: error against wall time, one line per curve (a kind may draw its own).

@@ -9,7 +9,7 @@
 // curve, points labelled with their values).
 //
 // The kinds (terzaghi, two_disk, scene, cyclic, critical_state, threshold_strain), each in a file of its own, say what a
-// variant runs, measures, draws and checks: paper/study_kind.h.
+// variant runs, measures, draws and checks: studies/study_kind.h.
 //
 // Beyond one machine: --emit-jobs writes one self-contained shell command per variant
 // (OUT/jobs.txt, for GNU parallel or a Slurm array), --collect builds the same outputs
@@ -36,7 +36,7 @@ struct StudyCurve {
   int same_as = -1;
 };
 
-// What a study's variants are (paper/study_kind.h: one file per kind).
+// What a study's variants are (studies/study_kind.h: one file per kind).
 enum class StudyKindName { terzaghi, two_disk, scene, cyclic, critical_state, threshold_strain };
 inline constexpr Named<StudyKindName> kStudyKindNames[] = {{StudyKindName::terzaghi, "terzaghi"},
                                                           {StudyKindName::two_disk, "two_disk"},

@@ -1,4 +1,4 @@
-// The seeded CSR-N curve (paper/csr_n_curve.h) against closed forms: a power law's a
+// The seeded CSR-N curve (studies/csr_n_curve.h) against closed forms: a power law's a
 // and b recovered from its own points, the spread of known scatter, censored runs
 // counted as the header says; two curves that should agree compared on their means.
 #include <doctest/doctest.h>
@@ -9,9 +9,9 @@
 #include <sstream>
 #include <vector>
 
-#include "paper/csr_n_curve.h"
-#include "paper/study_kind.h"
-#include "paper/study_variants.h"
+#include "studies/csr_n_curve.h"
+#include "studies/study_kind.h"
+#include "studies/study_variants.h"
 #include "scene/scene_fields.h"
 #include "support/temp_files.h"
 

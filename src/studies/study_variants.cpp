@@ -1,4 +1,4 @@
-#include "paper/study_variants.h"
+#include "studies/study_variants.h"
 
 #include <unistd.h>
 
@@ -7,6 +7,7 @@
 #include <ostream>
 
 #include "base/exit_code.h"
+#include "batch/run_left.h"
 #include "sim/checkpoint.h"
 #include "sim/preparation.h"
 #include "sim/run.h"
@@ -103,6 +104,10 @@ int ensure_specimen(const Study& s, const std::string& out, const StudyVariant& 
   return code;
 }
 
+LoadedScene specimen_scene(const Study& s, const StudyVariant& v, const json& p, const std::string& out, bool per_curve) {
+  return variant_scene(s, p, fs::absolute(specimen_file(s, out, v, per_curve)).string());
+}
+
 std::optional<Summary> run_scene_variant(const Study& s, const StudyVariant& v, const json& p, const std::string& out,
                                          bool per_curve, std::ostream& log, json& r) {
   const int prepared = ensure_specimen(s, out, v, per_curve, log);
@@ -111,7 +116,7 @@ std::optional<Summary> run_scene_variant(const Study& s, const StudyVariant& v, 
     r["message"] = "preparing the shared specimen failed (exit " + std::to_string(prepared) + ")";
     return std::nullopt;
   }
-  const LoadedScene scene = variant_scene(s, p, fs::absolute(specimen_file(s, out, v, per_curve)).string());
+  const LoadedScene scene = specimen_scene(s, v, p, out, per_curve);
   Summary sum = run_variant_scene(scene, s, v, out, log, r);
   r[summary_key(&Summary::sin_phi_peak)] = value_or_nan(sum.sin_phi_peak);
   return sum;
@@ -128,13 +133,7 @@ Summary run_variant_scene(const LoadedScene& scene, const Study& s, const StudyV
   // A run of this scene stopped there (a study interrupted) goes on from its checkpoint;
   // one the resume refuses (another build) runs again.
   int code = kExitBadInput;
-  if (fs::exists(dir + "/checkpoint.pbox") && fs::exists(dir + "/scene.json")) {
-    try {
-      if (scene_hash(load_scene_file(dir + "/scene.json").scene) == scene_hash(scene.scene))
-        code = resume_run(dir, ro, log, log);
-    } catch (const SceneError&) {
-    }
-  }
+  if (const RunLeft left = run_left(dir, scene.scene); left.of_scene && left.checkpoint) code = resume_run(dir, ro, log, log);
   if (code == kExitBadInput) code = run_scene(scene, ro, log, log);
   std::ifstream in(dir + "/summary.json");
   Summary sum;

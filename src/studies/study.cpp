@@ -1,7 +1,7 @@
-#include "paper/study.h"
+#include "studies/study.h"
 
-#include "paper/study_kind.h"
-#include "paper/study_variants.h"
+#include "studies/study_kind.h"
+#include "studies/study_variants.h"
 
 #include <unistd.h>
 
@@ -19,12 +19,13 @@
 #include "base/exit_code.h"
 #include "base/curve.h"
 #include "base/interrupt.h"
-#include "base/job_pool.h"
+#include "batch/job_pool.h"
+#include "batch/jobs_file.h"
+#include "batch/run_left.h"
 #include "base/parallel.h"
 #include "base/output_files.h"
 #include "observe/plot_scripts.h"
 #include "sim/checkpoint.h"
-#include "paper/report.h"
 #include "observe/summary.h"
 #include "sim/run.h"
 #include "scene/scene_load.h"
@@ -81,11 +82,11 @@ bool kept_result(const Study& s, const StudyVariant& v, const std::string& out) 
       !is_status(status, RunStatus::unstable))
     return false;
   if (!kind.runs_scenes()) return true;
-  const json summary = read(dir + "/summary.json");
-  if (!summary.is_object() || summary.value("status", "") != status) return false;
-  try {  // the run's scene is the variant's, with the specimen it read
-    const Scene ran = load_scene_file(dir + "/scene.json").scene;
-    return scene_hash(ran) == scene_hash(variant_scene(s, r["parameters"], ran.specimen.file).scene);
+  try {  // the variant's scene, on the specimen file its run read (the study's directory may have moved)
+    Scene expected = kind.run_scene(s, v, r["parameters"], out).scene;
+    expected.specimen.file = load_scene_file(dir + "/scene.json").scene.specimen.file;
+    const RunLeft left = run_left(dir, expected);
+    return left.of_scene && left.status == status;
   } catch (const SceneError&) {
     return false;
   }
@@ -118,6 +119,10 @@ void compute_errors(const Study& s, const std::string& out, std::vector<json>& r
 }
 
 }  // namespace
+
+LoadedScene StudyKind::run_scene(const Study& s, const StudyVariant& v, const json& p, const std::string& out) const {
+  return specimen_scene(s, v, p, out, specimen_per_curve());
+}
 
 std::string StudyKind::plot(const Study& s, const std::vector<json>& results) const {
   const auto& ms = measures();
@@ -453,21 +458,14 @@ int run_one_variant(const StudyOptions& opt, const Study& s, const std::vector<S
 
 // --emit-jobs: one self-contained command per variant in DIR/jobs.txt, and how to run them.
 int emit_jobs(const StudyOptions& opt, const Study& s, const std::vector<StudyVariant>& vs, const std::string& dir,
-              const std::string& cwd, const std::string& abs_dir,
-              const std::function<std::vector<std::string>(const StudyVariant&)>& argv_of, std::ostream& out) {
-  std::ostringstream jobs;
-  for (const StudyVariant& v : vs) {
-    jobs << "cd " << shell_quoted(cwd) << " &&";
-    for (const std::string& a : argv_of(v)) jobs << " " << shell_quoted(a);
-    jobs << "\n";
-  }
-  write_file_atomic(dir + "/jobs.txt", jobs.str());
-  out << "porebox study: " << vs.size() << " commands in " << dir << "/jobs.txt, one per variant. Run them with\n"
-      << "  parallel --jobs " << std::max(1u, std::thread::hardware_concurrency()) << " < " << dir << "/jobs.txt\n"
-      << "or as a Slurm array (sbatch --array=1-" << vs.size() << "), each task running\n"
-      << "  sed -n \"${SLURM_ARRAY_TASK_ID}p\" " << abs_dir << "/jobs.txt | sh\n"
-      << "then: porebox study " << opt.file << " --collect " << dir << "\n";
+              const std::string& cwd, const std::function<std::vector<std::string>(const StudyVariant&)>& argv_of,
+              std::ostream& out) {
+  std::vector<std::vector<std::string>> commands;
+  for (const StudyVariant& v : vs) commands.push_back(argv_of(v));
+  write_jobs_file({"porebox study", dir, "variant", "then: porebox study " + opt.file + " --collect " + dir}, cwd,
+                  commands, out);
   const StudyKind& kind = study_kind(s.kind);
+  if (vs.empty()) return kExitOk;
   if (kind.shares_specimen() || kind.specimen_per_curve())
     out << "(the first variant to start prepares " << (kind.specimen_per_curve() ? "its curve's" : "the shared")
         << " specimen, as " << specimen_file(s, dir, vs.front(), kind.specimen_per_curve())
@@ -559,7 +557,7 @@ int run_study(const StudyOptions& opt, std::ostream& out, std::ostream& err) {
     return a;
   };
 
-  if (opt.emit_jobs) return emit_jobs(opt, s, to_run, dir, cwd, abs_dir, argv_of, out);
+  if (opt.emit_jobs) return emit_jobs(opt, s, to_run, dir, cwd, argv_of, out);
 
   install_interrupt_handlers();
   const int parallel = opt.jobs > 0 ? opt.jobs : std::max(1u, std::thread::hardware_concurrency());

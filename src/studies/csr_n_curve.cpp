@@ -1,4 +1,4 @@
-#include "paper/csr_n_curve.h"
+#include "studies/csr_n_curve.h"
 
 #include <algorithm>
 #include <cmath>

@@ -18,10 +18,10 @@
 #include "base/number_text.h"
 #include "observe/series_row.h"
 #include "base/jackknife.h"
-#include "paper/line_fit.h"
-#include "paper/study_kind.h"
-#include "paper/study_variants.h"
-#include "paper/verdict.h"
+#include "batch/line_fit.h"
+#include "studies/study_kind.h"
+#include "studies/study_variants.h"
+#include "batch/verdict.h"
 #include "sim/preparation.h"
 #include "base/run_status.h"
 
@@ -417,13 +417,16 @@ class CriticalStateStudy : public StudyKind {
   }
   // The variant's specimen: one file per preparation in OUT/specimens, named by a hash
   // of its preparation settings, so the tests of one density, sigma3' and seed share it.
-  void run(const Study& s, const StudyVariant& v, const json& p, const std::string& out, std::ostream& log,
-           json& r) const override {
+  LoadedScene run_scene(const Study& s, const StudyVariant&, const json& p, const std::string& out) const override {
     const LoadedScene bare = variant_scene(s, p, "");
     json q = p;
     q["specimen.file"] = fs::absolute(out + "/specimens/" + preparation_hash(bare.scene) + ".specimen").string();
     q["specimen.same_preparation"] = true;
-    const LoadedScene scene = variant_scene(s, q, "");
+    return variant_scene(s, q, "");
+  }
+  void run(const Study& s, const StudyVariant& v, const json& p, const std::string& out, std::ostream& log,
+           json& r) const override {
+    const LoadedScene scene = run_scene(s, v, p, out);
     const Summary sum = run_variant_scene(scene, s, v, out, log, r);
     const json j = summary_json(sum);
     for (const char* k : kept_numbers()) r[k] = j.contains(k) ? j[k] : json(nullptr);

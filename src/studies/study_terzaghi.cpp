@@ -4,8 +4,8 @@
 #include <iomanip>
 #include <ostream>
 
-#include "paper/study_kind.h"
-#include "paper/study_variants.h"
+#include "studies/study_kind.h"
+#include "studies/study_variants.h"
 #include "sim/verification_cases.h"
 #include "base/run_status.h"
 

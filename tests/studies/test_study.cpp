@@ -12,8 +12,7 @@
 
 #include "support/temp_files.h"
 #include "base/subprocess.h"
-#include "paper/report.h"
-#include "paper/study_variants.h"
+#include "studies/study_variants.h"
 #include "scene/scene_fields.h"
 
 using namespace porebox;
@@ -256,6 +255,10 @@ TEST_CASE("study cyclic: a specimen per curve - cycles to liquefaction per CSR -
   CHECK(fs::exists(dir + "/run/study.gp"));
   if (on_path("gnuplot")) CHECK(fs::exists(dir + "/run/study.png"));
   CHECK(out.find("check: the denser specimen needs more cycles at the same CSR") != std::string::npos);
+  // Resumed, every result stands (the runs are of their variants' scenes): nothing to emit.
+  std::string again;
+  shell(binary() + " study " + file + " --out " + dir + "/run --resume --emit-jobs", &again);
+  CHECK(again.find("--resume: 4 of 4 variants kept, 0 to run") != std::string::npos);
 }
 
 TEST_CASE("study seeds: every variant at every seed - its id, label, parameters and specimen file say which") {
@@ -378,6 +381,9 @@ TEST_CASE("study threshold_strain: ru after the cycles per amplitude over the se
   CHECK(s["checks"][0]["pairs"] == 1);
   CHECK(s["checks"][0]["violations"] == (violated ? 1 : 0));
   CHECK(fs::exists(dir + "/run/study.gp"));
+  std::string again;
+  shell(binary() + " study " + file + " --out " + dir + "/run --resume --emit-jobs", &again);
+  CHECK(again.find("--resume: 4 of 4 variants kept, 0 to run") != std::string::npos);
 }
 
 // The scenes and studies porebox ships load as they stand (a study with every variant's

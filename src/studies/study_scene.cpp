@@ -7,8 +7,8 @@
 #include "base/curve.h"
 #include "observe/series_row.h"
 #include "observe/series_table.h"
-#include "paper/study_kind.h"
-#include "paper/study_variants.h"
+#include "studies/study_kind.h"
+#include "studies/study_variants.h"
 
 namespace porebox {
 

@@ -2,8 +2,8 @@
 // reference run and the closed form of the contact's duration.
 #include <cmath>
 
-#include "paper/study_kind.h"
-#include "paper/study_variants.h"
+#include "studies/study_kind.h"
+#include "studies/study_variants.h"
 #include "sim/verification_cases.h"
 
 namespace porebox {

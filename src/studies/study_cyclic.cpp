@@ -2,7 +2,7 @@
 // has them: each curve shears a specimen per seed, prepared with the curve's `with`
 // (curves prepared alike share it: specimen_curve); each variant's cycles to
 // liquefaction by five criteria; over the seeds each point's N and each curve's fitted
-// CSR = a N^-b (paper/csr_n_curve.h); the CSR-N figure; and the sweep's own checks,
+// CSR = a N^-b (studies/csr_n_curve.h); the CSR-N figure; and the sweep's own checks,
 // decided on the points.
 #include <algorithm>
 #include <cmath>
@@ -11,10 +11,10 @@
 #include <sstream>
 
 #include "base/number_text.h"
-#include "paper/csr_n_curve.h"
-#include "paper/study_kind.h"
-#include "paper/study_variants.h"
-#include "paper/verdict.h"
+#include "studies/csr_n_curve.h"
+#include "studies/study_kind.h"
+#include "studies/study_variants.h"
+#include "batch/verdict.h"
 #include "base/run_status.h"
 
 namespace porebox {
@@ -47,7 +47,7 @@ double csr(const json& r) { return number_or_nan(r, summary_key(&Summary::cyclic
 bool cyclic_run_completed(const json& r) { return is_status(r.value("status", ""), RunStatus::completed); }
 
 // The study's points by one criterion: per curve and CSR, the completed runs over its
-// seeds (paper/csr_n_curve.h); in curve, then variant order.
+// seeds (studies/csr_n_curve.h); in curve, then variant order.
 std::vector<CsrPoint> points_of(const std::vector<json>& results, const Criterion& k) {
   std::vector<CsrPoint> points;
   std::vector<std::pair<int, int>> seen;

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "observe/summary.h"
-#include "paper/study.h"
+#include "studies/study.h"
 #include "scene/scene_load.h"
 
 namespace porebox {
@@ -39,6 +39,8 @@ std::string study_scene_path(const Study& s);
 std::vector<std::string> scene_overrides(const json& p);
 // The variant's scene: the base scene with its settings, shearing `specimen` ("" none).
 LoadedScene variant_scene(const Study& s, const json& p, const std::string& specimen);
+// The variant's scene on its curve's (or the shared) specimen, as run_scene_variant runs it.
+LoadedScene specimen_scene(const Study& s, const StudyVariant& v, const json& p, const std::string& out, bool per_curve);
 // A scene kind's variant run from its curve's specimen (prepared first if missing; one
 // per curve or one shared): status, wall time, dt, steps into r, and the summary it
 // wrote (the kind takes its numbers from it); none when the specimen failed.

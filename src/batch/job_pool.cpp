@@ -1,4 +1,4 @@
-#include "base/job_pool.h"
+#include "batch/job_pool.h"
 
 #include <signal.h>
 #include <sys/wait.h>

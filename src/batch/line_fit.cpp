@@ -1,4 +1,4 @@
-#include "paper/line_fit.h"
+#include "batch/line_fit.h"
 
 namespace porebox {
 
