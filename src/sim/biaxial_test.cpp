@@ -54,16 +54,13 @@ struct ShearParts {
       servo = std::make_unique<ConstantVolumeServo>(AreaServo{shear.servo_stiffness, shear.servo_time}, start.A0, sigma3);
     snapshots = std::make_unique<SnapshotPart>(scene, dir, poses(*a.world));
     if (scene.vtk) vtk = std::make_unique<VtkPart>(scene, dir, *snapshots);
-    VtkPart* liquefaction_vtk = vtk && scene.vtk->at_liquefaction ? vtk.get() : nullptr;
     if (shear.cyclic)
       cyclic = std::make_unique<CyclicLoading>(*shear.cyclic, sigma3, start.H0, scene.walls->contact.kn,
-                                               scene.grains.median_diameter_by_mass(), scene.grains.density,
-                                               *snapshots, liquefaction_vtk);
+                                               scene.grains.median_diameter_by_mass(), scene.grains.density);
     else
       end = std::make_unique<AxialStrainEnd>(shear.axial_strain_end);
-    series = std::make_unique<SeriesRecorder>(scene, writer, cyclic.get(), membrane, start.A0);
-    progress = std::make_unique<ShearProgress>(out, name_of(shear.method), cyclic.get(),
-                                               cyclic ? shear.cyclic->cycles : shear.axial_strain_end);
+    series = std::make_unique<SeriesRecorder>(scene, writer, start.A0);
+    progress = std::make_unique<ShearProgress>(out, name_of(shear.method), shear.cyclic ? shear.cyclic->cycles : shear.axial_strain_end);
     if (onlooker) watch = std::make_unique<WatchPart>(*onlooker, "shear", measures(scene));
     for (Part* p : std::initializer_list<Part*>{lateral.get(), servo.get(), &membrane, cyclic.get(), end.get(), watch.get(),
                                                 snapshots.get(), vtk.get(), series.get(), progress.get()})

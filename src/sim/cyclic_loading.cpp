@@ -7,8 +7,6 @@
 #include "base/state_fields.h"
 #include "observe/fabric.h"
 #include "sim/fluid_coupling.h"
-#include "sim/snapshot_part.h"
-#include "sim/vtk_part.h"
 #include "specimen/measure.h"
 #include "specimen/membrane.h"
 #include "specimen/servo.h"
@@ -21,10 +19,9 @@ double finite_or_nan(double v) { return std::isfinite(v) ? v : NAN; }
 
 }  // namespace
 
-CyclicLoading::CyclicLoading(const Cyclic& c, double sigma3, double H0, double kn_wall, double d50, double density,
-                             SnapshotPart& snapshots, VtkPart* vtk)
+CyclicLoading::CyclicLoading(const Cyclic& c, double sigma3, double H0, double kn_wall, double d50, double density)
     : c_(c), sigma3_eff0_(sigma3), H0_(H0), kn_wall_(kn_wall), d50_(d50), density_(density),
-      seating_(c.seating * sigma3), snapshots_(snapshots), vtk_(vtk) {
+      seating_(c.seating * sigma3) {
   s_.end_pull = -seating_;
 }
 
@@ -149,13 +146,22 @@ void CyclicLoading::on_observe(StepContext& ctx) {
   first(s_.n_ru_90, r >= kOtherCriteria.ru);
   first(s_.n_strain_2p5, double_amplitude() >= kOtherCriteria.double_amplitude);
   first(s_.n_p_5pct, p_eff <= kOtherCriteria.mean_effective_stress * sigma3_eff0_);
-  if (const char* why = end_reason(ctx)) {
+  const char* why = end_reason(ctx);
+  if (why) {
     s_.stop_reason = why;
     ctx.last = ctx.stop = true;
   }
+  ctx.cycle = StepContext::Cycle{n,
+                                 q,
+                                 c_.control == CyclicControl::stress ? deviator_target(a.time) : 0.0,
+                                 ru(u),
+                                 s_.ru_filtered,
+                                 double_amplitude(),
+                                 s_.end_pull,
+                                 why};
 }
 
-void CyclicLoading::capture(const StepContext& ctx, double u, double p_eff) {
+void CyclicLoading::capture(StepContext& ctx, double u, double p_eff) {
   const Assembly& a = ctx.a;
   const Fabric f = measure_fabric(*a.world);
   const MomentRecord state{true,
@@ -169,16 +175,14 @@ void CyclicLoading::capture(const StepContext& ctx, double u, double p_eff) {
                            coordination_number(a),
                            f.orientation.a,
                            f.force.a};
-  const PoreFluid* fluid = pore_fluid(ctx);
   if (s_.pending_ru) {
     s_.state_ru = state;
-    snapshots_.snapshots().take_named(a, fluid, "liquefaction_ru", cycles(a.time), ctx.strain);
+    ctx.moments[std::size_t(ctx.moment_count++)] = "liquefaction_ru";
   }
   if (s_.pending_strain) {
     s_.state_strain = state;
-    snapshots_.snapshots().take_named(a, fluid, "liquefaction_strain", cycles(a.time), ctx.strain);
+    ctx.moments[std::size_t(ctx.moment_count++)] = "liquefaction_strain";
   }
-  if (vtk_) vtk_->take_now(ctx);  // one frame for the moment, whichever criteria it met
   s_.pending_ru = s_.pending_strain = false;
 }
 

@@ -28,9 +28,6 @@
 
 namespace porebox {
 
-class SnapshotPart;
-class VtkPart;
-
 // The criteria reported beside the scene's two: thresholds fixed so that every test is
 // read at the same ones (the scene's own stay the field's 0.95 and 5%).
 struct OtherCriteria {
@@ -42,11 +39,8 @@ inline constexpr OtherCriteria kOtherCriteria{};
 
 class CyclicLoading : public Part {
  public:
-  // `snapshots`: where the moments of liquefaction get their rose and frame; `vtk`: their
-  // VTK frame (null: none).
   // `d50` (m) and `density` (kg/m^3): the grains', for the inertial number.
-  CyclicLoading(const Cyclic& c, double sigma3, double H0, double kn_wall, double d50, double density,
-                SnapshotPart& snapshots, VtkPart* vtk);
+  CyclicLoading(const Cyclic& c, double sigma3, double H0, double kn_wall, double d50, double density);
   const char* name() const override { return "cyclic loading"; }
   unsigned hooks() const override { return motion | boundary | observe; }
   // A criterion met last step asks for this step's contacts (its moment's state), and
@@ -57,8 +51,10 @@ class CyclicLoading : public Part {
   // Phase 4: the end caps' pull (<= 0 Pa) on the beads between grains and platens,
   // updated from the platen's load (strain control) or the target (stress control).
   void on_boundary(StepContext& ctx) override;
-  // The captures of a criterion met last step, the cycle count, ru, the cycle's strain
-  // extremes, the criteria (ru and p' averaged over 1% of a period), and the end.
+  // The captures of a criterion met last step (their records here, their moments in
+  // ctx.moments for the snapshots and VTK), the cycle count, ru, the cycle's strain
+  // extremes, the criteria (ru and p' averaged over 1% of a period), the end, and what
+  // the recorders read in ctx.cycle.
   void on_observe(StepContext& ctx) override;
   bool has_state() const override { return true; }
   std::string state() const override;
@@ -135,7 +131,7 @@ class CyclicLoading : public Part {
     }
   };
   bool capture_due() const { return s_.pending_ru || s_.pending_strain; }
-  void capture(const StepContext& ctx, double u, double p_eff);
+  void capture(StepContext& ctx, double u, double p_eff);
   // Why the test ends at this step ("cycles", "axial_strain_limit", "liquefaction" when
   // asked to stop there), or nullptr.
   const char* end_reason(const StepContext& ctx) const;
@@ -148,8 +144,6 @@ class CyclicLoading : public Part {
   Cyclic c_;
   double sigma3_eff0_, H0_, kn_wall_, d50_, density_;
   double seating_;  // Pa, the platen's least load (over W)
-  SnapshotPart& snapshots_;
-  VtkPart* vtk_;
   State s_;
 };
 

@@ -15,6 +15,7 @@ void MembraneLoad::on_boundary(StepContext& ctx) {
   load_.resize(u.size());
   for (std::size_t i = 0; i < u.size(); ++i) load_[i] = ctx.cell_pressure - u[i];
   apply_membrane_pressures(*a.world, a.ring, ctx.m.boundary, load_);
+  ctx.bead_load = &load_;
 }
 
 }  // namespace porebox

@@ -13,9 +13,8 @@ class MembraneLoad : public Part {
  public:
   const char* name() const override { return "membrane load"; }
   unsigned hooks() const override { return boundary; }
+  // The loads, and with a fluid what each bead carries in ctx.bead_load.
   void on_boundary(StepContext& ctx) override;
-  // What each bead carried this step, Pa (the fluid's audit reads it).
-  const std::vector<double>& bead_load() const { return load_; }
 
  private:
   std::vector<double> load_;

@@ -5,8 +5,11 @@
 // its parts, each hook run in list order, so a part that sets what another reads comes
 // before it. Before each step the step asks every part whether it needs that step's
 // contact records. What parts hand each other travels in the StepContext, in the open.
+#include <array>
 #include <cmath>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "specimen/measure.h"
 
@@ -28,6 +31,26 @@ struct StepContext {
   double lateral_stress = NAN;   // Pa, sigma3' the lateral walls carry this step (NaN: no lateral walls)
   bool last = false;             // this is the stage's last step (set in observe by its end condition)
   bool stop = false;             // a part ends the stage here, before damping (nothing integrated)
+  // Pa, what each membrane bead carries this step (set in phase 4 by the membrane's load;
+  // null: no membrane load): the fluid's audit reads it.
+  const std::vector<double>* bead_load = nullptr;
+  // A cyclic test's state this step, set in observe by the cyclic loading before the
+  // recorders, the snapshots and the progress read it (absent: a monotonic test).
+  struct Cycle {
+    double cycles = 0;            // -, cycles so far
+    double deviator = 0;          // Pa, q the specimen carries (platen load and end caps over W)
+    double deviator_target = 0;   // Pa, stress control's target (0 under strain control)
+    double ru = 0;                // -, du / sigma3' this step
+    double ru_filtered = 0;       // -, over 1% of a period: what the criterion reads
+    double double_amplitude = 0;  // -, this cycle's axial strain range so far
+    double end_cap_pressure = 0;  // Pa, the end caps' pull (<= 0)
+    const char* end_reason = nullptr;  // why the test ends at this step (null: it goes on)
+  };
+  std::optional<Cycle> cycle;
+  // Moments met this step that the snapshot and VTK parts capture by name (a cyclic
+  // test's liquefaction by ru and by strain), at `cycle->cycles`.
+  std::array<const char*, 2> moments{};
+  int moment_count = 0;
 };
 
 class Part {

@@ -10,19 +10,15 @@
 #include "observe/fabric.h"
 #include "observe/interior_void_ratio.h"
 #include "observe/undrained_response.h"
-#include "sim/cyclic_loading.h"
 #include "sim/fluid_coupling.h"
-#include "sim/membrane_load.h"
 #include "specimen/measure.h"
 
 namespace porebox {
 
-SeriesRecorder::SeriesRecorder(const Scene& scene, SeriesWriter& series, const CyclicLoading* cyclic,
-                               const MembraneLoad& membrane, double A0)
+SeriesRecorder::SeriesRecorder(const Scene& scene, SeriesWriter& series, double A0)
     : scene_(scene),
       series_(series),
-      cyclic_(cyclic),
-      membrane_(membrane),
+      cyclic_(scene.shear && scene.shear->cyclic),
       constant_volume_(scene.shear->method == ShearMethod::constant_volume),
       pore_pressure_(scene.fluid.has_value() || constant_volume_),
       A0_(A0) {}
@@ -50,7 +46,7 @@ SeriesRow SeriesRecorder::row(const StepContext& ctx) const {
   // sigma1' itself, no cell pressure on them); with a membrane sigma3 is the cell's.
   const bool walls = !std::isnan(ctx.lateral_stress);
   const double s3 = walls ? ctx.lateral_stress + u : ctx.sigma3;
-  const double s1 = walls ? wall_deviator(a) + u : s3 + (cyclic_ ? cyclic_->deviator(ctx) : wall_deviator(a));
+  const double s1 = walls ? wall_deviator(a) + u : s3 + (ctx.cycle ? ctx.cycle->deviator : wall_deviator(a));
   SeriesRow r = series_layout(scene_);
   r.step = double(a.steps);
   r.time_s = a.time;
@@ -91,21 +87,24 @@ SeriesRow SeriesRecorder::row(const StepContext& ctx) const {
   if (fluid) {
     r.fluid_balance_error = fluid->balance_error();
     r.cell_pressure = fluid->pressure();
-    const FluidCoupling::Forces f = ctx.fluid->forces_on_solid(a, ctx.m.boundary, membrane_.bead_load(), ctx.cell_pressure);
+    static const std::vector<double> none;
+    const FluidCoupling::Forces f =
+        ctx.fluid->forces_on_solid(a, ctx.m.boundary, ctx.bead_load ? *ctx.bead_load : none, ctx.cell_pressure);
     r.fluid_force_grains_x = f.grains_x;
     r.fluid_force_grains_y = f.grains_y;
     r.fluid_force_membrane_x = f.membrane_x;
     r.fluid_force_membrane_y = f.membrane_y;
     r.platens_lateral_force = w.force_x(a.top) + w.force_x(a.bottom);
   }
-  if (cyclic_) {
-    r.cycles = cyclic_->cycles(a.time);
-    r.deviator_target = scene_.shear->cyclic->control == CyclicControl::stress ? cyclic_->deviator_target(a.time) : 0.0;
+  if (ctx.cycle) {
+    const StepContext::Cycle& c = *ctx.cycle;
+    r.cycles = c.cycles;
+    r.deviator_target = c.deviator_target;
     r.mean_effective_stress = 0.5 * (r.sigma1_eff + r.sigma3_eff);
-    r.ru = cyclic_->ru(u);
-    r.ru_filtered = cyclic_->ru_filtered();
-    r.double_amplitude_strain = cyclic_->double_amplitude();
-    r.end_cap_pressure = cyclic_->end_cap_pressure();
+    r.ru = c.ru;
+    r.ru_filtered = c.ru_filtered;
+    r.double_amplitude_strain = c.double_amplitude;
+    r.end_cap_pressure = c.end_cap_pressure;
     r.sigma3_eff0 = s3;
   }
   return r;
@@ -136,9 +135,9 @@ void SeriesRecorder::keep(const StepContext& ctx, const SeriesRow& r) {
   }
   if (s_.strain.size() == 1) s_.e_interior0 = r.void_ratio_interior;
   s_.last_row_step = ctx.a.steps;
-  if (cyclic_) {
+  if (ctx.cycle) {
     const double every = 1.0 / scene_.shear->cyclic->rows_per_cycle;
-    while (s_.next_row <= cyclic_->cycles(ctx.a.time)) s_.next_row += every;
+    while (s_.next_row <= ctx.cycle->cycles) s_.next_row += every;
   } else {
     while (s_.next_row <= strain) s_.next_row += scene_.output.series_strain_interval;
   }

@@ -15,16 +15,11 @@
 
 namespace porebox {
 
-class CyclicLoading;
-class MembraneLoad;
-
 class SeriesRecorder : public Part {
  public:
-  // `cyclic`: the loading whose deviator and columns a cyclic test's rows carry (null:
-  // monotonic); `membrane`: the loads the fluid's audit reads; A0: the area at the
-  // start of shear, m^2.
-  SeriesRecorder(const Scene& scene, SeriesWriter& series, const CyclicLoading* cyclic, const MembraneLoad& membrane,
-                 double A0);
+  // A0: the area at the start of shear, m^2. A cyclic test's rows carry the deviator
+  // and the columns of ctx.cycle.
+  SeriesRecorder(const Scene& scene, SeriesWriter& series, double A0);
   const char* name() const override { return "series"; }
   unsigned hooks() const override { return observe; }
   bool needs_records(const StepContext& ctx) const override { return due(ctx); }
@@ -84,8 +79,7 @@ class SeriesRecorder : public Part {
 
   const Scene& scene_;
   SeriesWriter& series_;
-  const CyclicLoading* cyclic_;
-  const MembraneLoad& membrane_;
+  bool cyclic_;
   bool constant_volume_, pore_pressure_;  // u from the servo; u recorded (fluid or constant volume)
   double A0_;
   State s_;

@@ -2,22 +2,20 @@
 
 #include <sstream>
 
-#include "sim/cyclic_loading.h"
 
 namespace porebox {
 
-ShearProgress::ShearProgress(std::ostream* out, const char* method, const CyclicLoading* cyclic, double end)
-    : bar_(out, std::string("shear ") + method), cyclic_(cyclic), end_(end) {}
+ShearProgress::ShearProgress(std::ostream* out, const char* method, double end)
+    : bar_(out, std::string("shear ") + method), end_(end) {}
 
 void ShearProgress::on_between_steps(StepContext& ctx) {
   const Assembly& a = ctx.a;
   if (a.steps % kEvery != 0) return;
   std::ostringstream d;
   d.precision(2);
-  if (cyclic_) {
-    d << std::fixed << "cycle " << cyclic_->cycles(a.time) << ", ru " << cyclic_->ru(mean_pore_pressure(ctx))
-      << ", strain " << 100 * ctx.strain << "%";
-    bar_.update(a.steps, cyclic_->cycles(a.time) / end_, d.str());
+  if (ctx.cycle) {
+    d << std::fixed << "cycle " << ctx.cycle->cycles << ", ru " << ctx.cycle->ru << ", strain " << 100 * ctx.strain << "%";
+    bar_.update(a.steps, ctx.cycle->cycles / end_, d.str());
   } else {
     d << std::fixed << "strain " << 100 * ctx.strain << "%";
     bar_.update(a.steps, ctx.strain / end_, d.str());
@@ -27,7 +25,8 @@ void ShearProgress::on_between_steps(StepContext& ctx) {
 void ShearProgress::done(const StepContext& ctx) {
   std::ostringstream d;
   d.precision(2);
-  if (cyclic_) d << std::fixed << "cycle " << cyclic_->cycles(ctx.a.time) << " (" << cyclic_->stop_reason() << ")";
+  if (ctx.cycle)
+    d << std::fixed << "cycle " << ctx.cycle->cycles << " (" << (ctx.cycle->end_reason ? ctx.cycle->end_reason : "") << ")";
   else d << std::fixed << "reached " << 100 * ctx.strain << "% axial strain";
   bar_.done(d.str());
 }

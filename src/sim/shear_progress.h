@@ -6,12 +6,10 @@
 
 namespace porebox {
 
-class CyclicLoading;
-
 class ShearProgress : public Part {
  public:
-  // `cyclic`: null for a monotonic test; `end`: the axial strain or the cycles it runs to.
-  ShearProgress(std::ostream* out, const char* method, const CyclicLoading* cyclic, double end);
+  // `end`: the axial strain or the cycles it runs to (a cyclic test's, from ctx.cycle).
+  ShearProgress(std::ostream* out, const char* method, double end);
   const char* name() const override { return "progress"; }
   unsigned hooks() const override { return between_steps; }
   void on_between_steps(StepContext& ctx) override;
@@ -21,7 +19,6 @@ class ShearProgress : public Part {
  private:
   static constexpr int kEvery = 100;  // steps between updates
   Progress bar_;
-  const CyclicLoading* cyclic_;
   double end_;
 };
 

@@ -1,6 +1,7 @@
 #pragma once
 // Fabric roses and frames at chosen strains or cycles (observe/snapshots.h), observe:
-// taken at the stage's axis, the last step included.
+// taken at the stage's axis, the last step included, and at the moments another part
+// names in ctx.moments (a cyclic test's liquefaction).
 #include "observe/snapshots.h"
 #include "sim/part.h"
 
@@ -13,6 +14,7 @@ class SnapshotPart : public Part {
   const char* name() const override { return "snapshots"; }
   unsigned hooks() const override { return observe; }
   bool needs_records(const StepContext& ctx) const override { return snapshots_.due(ctx.axis, ctx.last); }
+  // The named moments first, then the due ones.
   void on_observe(StepContext& ctx) override;
   bool has_state() const override { return true; }
   std::string state() const override;

@@ -65,6 +65,9 @@ void begin(const Stage& s, StepContext& ctx) {
   ctx.strain = s.clock ? s.clock->strain(ctx.m) : 0.0;
   ctx.axis = s.clock && s.clock->frequency > 0 ? s.clock->cycles(ctx.a.time) : ctx.strain;
   ctx.last = ctx.stop = false;
+  ctx.bead_load = nullptr;
+  ctx.cycle.reset();
+  ctx.moment_count = 0;
 }
 
 bool needs_records(const Stage& s, const StepContext& ctx, bool record) {

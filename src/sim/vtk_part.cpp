@@ -7,13 +7,11 @@
 namespace porebox {
 
 void VtkPart::on_observe(StepContext& ctx) {
+  // One frame for the moments, whichever criteria they were, on that step's contact records.
+  if (at_moments_ && ctx.moment_count > 0)
+    vtk_.take_now(ctx.a, pore_fluid(ctx), snapshots_.snapshots().reference(), ctx.strain, ctx.sigma3);
   vtk_.take(ctx.a, pore_fluid(ctx), snapshots_.snapshots().reference(), ctx.axis,
             ctx.strain, ctx.sigma3, ctx.last);
-}
-
-void VtkPart::take_now(const StepContext& ctx) {
-  vtk_.take_now(ctx.a, pore_fluid(ctx), snapshots_.snapshots().reference(), ctx.strain,
-                ctx.sigma3);
 }
 
 std::string VtkPart::state() const { return encode_fields(vtk_.state()); }

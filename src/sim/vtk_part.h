@@ -1,6 +1,7 @@
 #pragma once
 // ParaView output of a shear (observe/vtk_output.h), observe: at its triggers (axial
-// strains, or a cyclic test's cycles), and the last step.
+// strains, or a cyclic test's cycles), the last step, and with vtk.at_liquefaction one
+// frame at a step where another part names moments in ctx.moments.
 #include "observe/vtk_output.h"
 #include "sim/part.h"
 
@@ -12,7 +13,7 @@ class VtkPart : public Part {
  public:
   // `snapshots`: the reference positions the displacements are measured from.
   VtkPart(const Scene& scene, const std::string& dir, const SnapshotPart& snapshots)
-      : vtk_(scene, dir), snapshots_(snapshots) {}
+      : vtk_(scene, dir), snapshots_(snapshots), at_moments_(scene.vtk && scene.vtk->at_liquefaction) {}
   const char* name() const override { return "vtk"; }
   unsigned hooks() const override { return observe; }
   bool needs_records(const StepContext& ctx) const override { return vtk_.due(ctx.axis, ctx.a.steps, ctx.last); }
@@ -21,12 +22,11 @@ class VtkPart : public Part {
   std::string state() const override;
   void restore(const std::string& bytes, const std::string& file) override;
   int frames() const { return vtk_.frames(); }
-  // A frame now (a cyclic test's moment of liquefaction, on that step's contact records).
-  void take_now(const StepContext& ctx);
 
  private:
   VtkOutput vtk_;
   const SnapshotPart& snapshots_;
+  bool at_moments_;
 };
 
 }  // namespace porebox
