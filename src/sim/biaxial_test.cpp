@@ -113,8 +113,7 @@ void summarise(const Scene& scene, const StepContext& ctx, const ShearStart& sta
   summary.void_ratio_initial = start.e0;
   summary.sigma3_Pa = ctx.sigma3;
   summary.friction = scene.grains.contact.friction;
-  if (parts.cyclic) parts.cyclic->summarise(summary, a.time);
-  parts.series->summarise(summary, ctx.strain, ctx.sigma3);
+  for (const Part* p : parts.list) p->summarise(ctx, summary);
   summary.axial_strain_final = ctx.strain;
   summary.loading_velocity_m_per_s = start.v;
   if (coupling.fluid) {
@@ -141,9 +140,6 @@ void summarise(const Scene& scene, const StepContext& ctx, const ShearStart& sta
   }
   summary.bulge_ratio = bulge_ratio(a);
   summary.contacts_final = std::int64_t(w.contacts().size());
-  summary.fabric = snapshots.fabric();
-  summary.frames = snapshots.frames();
-  if (parts.vtk) summary.vtk_frames = parts.vtk->frames();
   const double shear_seconds = parts.checkpoints->shear_wall_time();
   int bodies = 0;
   for (int id = 0; id < w.size(); ++id) bodies += w.alive(id) && w.kind(id) != Kind::wall;
@@ -199,7 +195,6 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
   w.set_recording(true);
   parts.progress->done(ctx);
   summarise(scene, ctx, start, parts, coupling, summary);
-  if (parts.watch && parts.watch->ended()) summary.stop_reason = "callback";
 }
 
 }  // namespace porebox

@@ -205,7 +205,8 @@ const char* CyclicLoading::end_reason(const StepContext& ctx) const {
   return nullptr;
 }
 
-void CyclicLoading::summarise(Summary& s, double time) const {
+void CyclicLoading::summarise(const StepContext& ctx, Summary& s) const {
+  const double time = ctx.a.time;
   s.cyclic_control = c_.control == CyclicControl::stress ? "stress" : "strain";
   s.stop_reason = s_.stop_reason;
   if (c_.control == CyclicControl::stress) s.cyclic_stress_ratio = c_.csr;

@@ -71,7 +71,8 @@ class CyclicLoading : public Part {
   const std::string& stop_reason() const { return s_.stop_reason; }
   bool liquefied() const { return s_.n_ru == s_.n_ru && s_.n_strain == s_.n_strain; }  // both met (not NaN)
 
-  void summarise(Summary& s, double time) const;
+  // The cycles to each criterion, the per-cycle records, the state at liquefaction, why it ended.
+  void summarise(const StepContext& ctx, Summary& s) const override;
 
  private:
   struct State {

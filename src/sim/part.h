@@ -16,6 +16,7 @@
 namespace porebox {
 
 struct FluidCoupling;
+struct Summary;
 
 // What a step hands its parts. The step fills the first block at its start; the parts
 // fill the rest as they run.
@@ -71,6 +72,9 @@ class Part {
   virtual void on_boundary(StepContext&) {}
   virtual void on_observe(StepContext&) {}
   virtual void on_between_steps(StepContext&) {}
+  // The summary fields this part reports, its own (after the stage, on its last step's
+  // context): as a LAMMPS compute adds its own output, no other part writes them.
+  virtual void summarise(const StepContext&, Summary&) const {}
   // The state a checkpoint keeps of this part (base/state_fields.h: its field list
   // encoded), and the same put back into a part built afresh when a run resumes.
   virtual bool has_state() const { return false; }

@@ -184,7 +184,8 @@ struct ReadAbove {
 
 }  // namespace
 
-void SeriesRecorder::summarise(Summary& summary, double strain, double sigma3) const {
+void SeriesRecorder::summarise(const StepContext& ctx, Summary& summary) const {
+  const double strain = ctx.strain, sigma3 = ctx.sigma3;
   if (!cyclic_) {
     summarise_sin_phi(summary, strain, sigma3);
     summarise_state(summary, sigma3);

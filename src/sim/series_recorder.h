@@ -29,9 +29,9 @@ class SeriesRecorder : public Part {
   void restore(const std::string& bytes, const std::string& file) override;
 
   // The curves' results: peaks, values at 1.6% and 10%, plateaus, extremes; monotonic,
-  // the critical state, the undrained response and the dilatancy. sigma3: the
-  // consolidation's sigma3', Pa.
-  void summarise(Summary& s, double strain_final, double sigma3) const;
+  // the critical state, the undrained response and the dilatancy (at the context's
+  // final strain, against its sigma3', the consolidation's).
+  void summarise(const StepContext& ctx, Summary& s) const override;
   double void_ratio_interior_initial() const { return s_.e_interior0; }
   // The row this step's state makes (what on_observe writes when a row is due).
   SeriesRow row(const StepContext& ctx) const;

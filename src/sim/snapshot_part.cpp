@@ -1,6 +1,7 @@
 #include "sim/snapshot_part.h"
 
 #include "base/state_fields.h"
+#include "observe/summary.h"
 #include "sim/fluid_coupling.h"
 
 namespace porebox {
@@ -10,6 +11,11 @@ void SnapshotPart::on_observe(StepContext& ctx) {
     snapshots_.take_named(ctx.a, pore_fluid(ctx), ctx.moments[std::size_t(k)], ctx.cycle ? ctx.cycle->cycles : ctx.axis,
                           ctx.strain);
   snapshots_.take(ctx.a, pore_fluid(ctx), ctx.axis, ctx.last, ctx.strain);
+}
+
+void SnapshotPart::summarise(const StepContext&, Summary& s) const {
+  s.fabric = snapshots_.fabric();
+  s.frames = snapshots_.frames();
 }
 
 std::string SnapshotPart::state() const { return encode_fields(snapshots_.state()); }

@@ -16,6 +16,7 @@ class SnapshotPart : public Part {
   bool needs_records(const StepContext& ctx) const override { return snapshots_.due(ctx.axis, ctx.last); }
   // The named moments first, then the due ones.
   void on_observe(StepContext& ctx) override;
+  void summarise(const StepContext& ctx, Summary& s) const override;  // the roses' and frames' lists
   bool has_state() const override { return true; }
   std::string state() const override;
   void restore(const std::string& bytes, const std::string& file) override;

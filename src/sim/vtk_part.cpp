@@ -1,6 +1,7 @@
 #include "sim/vtk_part.h"
 
 #include "base/state_fields.h"
+#include "observe/summary.h"
 #include "sim/fluid_coupling.h"
 #include "sim/snapshot_part.h"
 
@@ -13,6 +14,8 @@ void VtkPart::on_observe(StepContext& ctx) {
   vtk_.take(ctx.a, pore_fluid(ctx), snapshots_.snapshots().reference(), ctx.axis,
             ctx.strain, ctx.sigma3, ctx.last);
 }
+
+void VtkPart::summarise(const StepContext&, Summary& s) const { s.vtk_frames = vtk_.frames(); }
 
 std::string VtkPart::state() const { return encode_fields(vtk_.state()); }
 

@@ -18,10 +18,10 @@ class VtkPart : public Part {
   unsigned hooks() const override { return observe; }
   bool needs_records(const StepContext& ctx) const override { return vtk_.due(ctx.axis, ctx.a.steps, ctx.last); }
   void on_observe(StepContext& ctx) override;
+  void summarise(const StepContext&, Summary& s) const override;  // the frames written
   bool has_state() const override { return true; }
   std::string state() const override;
   void restore(const std::string& bytes, const std::string& file) override;
-  int frames() const { return vtk_.frames(); }
 
  private:
   VtkOutput vtk_;

@@ -1,5 +1,7 @@
 #include "sim/watch.h"
 
+#include "observe/summary.h"
+
 namespace porebox {
 
 void Watch::record_end(const std::string& stage, long long step) {
@@ -24,6 +26,10 @@ void WatchPart::on_observe(StepContext& ctx) {
   ctx.last = ctx.stop = true;
   ended_ = true;
   watch_.record_end(stage_, steps_);
+}
+
+void WatchPart::summarise(const StepContext&, Summary& s) const {
+  if (ended_) s.stop_reason = "callback";
 }
 
 }  // namespace porebox

@@ -69,6 +69,8 @@ class WatchPart : public Part {
     return watch_.due({index_, steps_ + 1, watch_.steps_observed() + 1});
   }
   void on_observe(StepContext& ctx) override;
+  // A stage ended by a look: its stop_reason "callback".
+  void summarise(const StepContext&, Summary& s) const override;
   bool ended() const { return ended_; }  // this stage was ended by a look
 
  private:
