@@ -12,6 +12,7 @@
 
 #include "specimen/assembly.h"
 #include "engine/dem_world.h"
+#include "paper/report_row.h"
 #include "paper/reproduce.h"
 #include "app/resources.h"
 #include "observe/series_row.h"
@@ -130,6 +131,10 @@ int outputs_verb(const Args&, std::ostream& out, std::ostream&) {
   for (const OutputKey& k : series_keys()) out << "| `" << k.name << "` | " << k.unit << " | " << k.meaning << " |\n";
   out << "\n### preparation.csv\n\n| column | unit | meaning |\n|---|---|---|\n";
   for (const OutputKey& k : PreparationRow::keys()) out << "| `" << k.name << "` | " << k.unit << " | " << k.meaning << " |\n";
+  out << "\n### report.json: each test's row (`tests`)\n\nBeside `test`, `name`, `status` and, when the run left one, "
+         "`message`; over several realisations each row also has `mean` and `sd` of the summary's keys and `paper` with "
+         "the paper's stated values.\n\n| key | unit | meaning |\n|---|---|---|\n";
+  for (const OutputKey& k : ReportRow::keys()) out << "| `" << k.name << "` | " << k.unit << " | " << k.meaning << " |\n";
   return kExitOk;
 }
 

@@ -1,4 +1,5 @@
 #include "paper/report.h"
+#include "paper/report_row.h"
 
 #include "base/curve.h"
 #include "observe/series_row.h"
@@ -90,27 +91,28 @@ json test_row(const TestResult& t) {
   row["test"] = t.number;
   row["name"] = t.name;
   row["status"] = t.status;
-  auto put = [&](const char* key, double v) { row[key] = number_or_null(v); };
   const TestResult* p = &t;
-  put("particles", num(p, &Summary::particles));
-  put("sigma3_kPa", num(p, &Summary::sigma3_Pa) / 1e3);
-  put("friction", num(p, &Summary::friction));
-  put("sin_phi_peak", num(p, &Summary::sin_phi_peak));
-  put("sin_phi_at_1p6pct", num(p, &Summary::sin_phi_at_1p6pct));
+  ReportRow r;
+  r.particles = num(p, &Summary::particles);
+  r.sigma3 = num(p, &Summary::sigma3_Pa) / 1e3;
+  r.friction = num(p, &Summary::friction);
+  r.sin_phi_peak = num(p, &Summary::sin_phi_peak);
+  r.sin_phi_at_1p6pct = num(p, &Summary::sin_phi_at_1p6pct);
   // At 10%, or at the end of a shorter (quick) test.
   const double s10 = std::isfinite(num(p, &Summary::sin_phi_at_10pct)) ? num(p, &Summary::sin_phi_at_10pct) : num(p, &Summary::sin_phi_final);
-  put("sin_phi_at_10pct", s10);
-  put("phi_peak_deg", degrees_of_sin(num(p, &Summary::sin_phi_peak)));
-  put("phi_at_1p6pct_deg", degrees_of_sin(num(p, &Summary::sin_phi_at_1p6pct)));
-  put("phi_at_10pct_deg", degrees_of_sin(s10));
-  put("deviator_peak_kPa", num(p, &Summary::deviator_peak_Pa) / 1e3);
-  put("pore_pressure_max_kPa", num(p, &Summary::pore_pressure_max_Pa) / 1e3);
-  put("pore_pressure_min_kPa", num(p, &Summary::pore_pressure_min_Pa) / 1e3);
-  put("void_ratio_initial", num(p, &Summary::void_ratio_initial));
-  put("void_ratio_min", num(p, &Summary::void_ratio_min));
-  put("void_ratio_final", num(p, &Summary::void_ratio_final));
-  put("axial_strain_final", num(p, &Summary::axial_strain_final));
-  put("wall_time_s", num(p, &Summary::wall_time_s));
+  r.sin_phi_at_10pct = s10;
+  r.phi_peak = degrees_of_sin(num(p, &Summary::sin_phi_peak));
+  r.phi_at_1p6pct = degrees_of_sin(num(p, &Summary::sin_phi_at_1p6pct));
+  r.phi_at_10pct = degrees_of_sin(s10);
+  r.deviator_peak = num(p, &Summary::deviator_peak_Pa) / 1e3;
+  r.pore_pressure_max = num(p, &Summary::pore_pressure_max_Pa) / 1e3;
+  r.pore_pressure_min = num(p, &Summary::pore_pressure_min_Pa) / 1e3;
+  r.void_ratio_initial = num(p, &Summary::void_ratio_initial);
+  r.void_ratio_min = num(p, &Summary::void_ratio_min);
+  r.void_ratio_final = num(p, &Summary::void_ratio_final);
+  r.axial_strain_final = num(p, &Summary::axial_strain_final);
+  r.wall_time = num(p, &Summary::wall_time_s);
+  r.fields([&](const char* key, double v, const char*, const char*) { row[key] = number_or_null(v); });
   if (t.record.message) row["message"] = *t.record.message;
   return row;
 }
@@ -350,10 +352,12 @@ std::vector<Observation> observe_all(const ByTest& by) {
 }
 
 // The summary keys a report gives as mean and sd per test, and the paper's stated values.
-const char* const kStatKeys[] = {"sin_phi_peak", "sin_phi_at_1p6pct", "sin_phi_at_10pct", "sin_phi_mean_5_10pct",
-                                 "sin_phi_contacts_peak", "sin_phi_contacts_at_1p6pct", "sin_phi_contacts_at_10pct",
-                                 "sin_phi_contacts_mean_5_10pct", "deviator_peak_Pa", "pore_pressure_max_Pa",
-                                 "pore_pressure_min_Pa", "void_ratio_initial", "void_ratio_interior_initial"};
+std::optional<double> Summary::* const kStatFields[] = {
+    &Summary::sin_phi_peak,          &Summary::sin_phi_at_1p6pct,          &Summary::sin_phi_at_10pct,
+    &Summary::sin_phi_mean_5_10pct,  &Summary::sin_phi_contacts_peak,      &Summary::sin_phi_contacts_at_1p6pct,
+    &Summary::sin_phi_contacts_at_10pct, &Summary::sin_phi_contacts_mean_5_10pct, &Summary::deviator_peak_Pa,
+    &Summary::pore_pressure_max_Pa,  &Summary::pore_pressure_min_Pa,       &Summary::void_ratio_initial,
+    &Summary::void_ratio_interior_initial};
 
 // What the paper states of each test (Table 6's void ratios; tests 1 and 9: "a peak at
 // approximately 0.44 and a residual value of 0.36 of sin(phi)", read as the 5-10% plateau;
@@ -362,21 +366,24 @@ json paper_values(int test) {
   static const double e0[10] = {NAN, 0.158, 0.170, 0.176, 0.153, 0.148, 0.158, 0.158, 0.158, 0.158};
   json p = json::object();
   if (test < 1 || test > 9) return p;
-  p["void_ratio_initial"] = e0[test];
+  p[summary_key(&Summary::void_ratio_initial)] = e0[test];
   if (test == 1 || test == 9) {
-    p["sin_phi_peak"] = 0.44;
-    p["sin_phi_mean_5_10pct"] = 0.36;
+    p[summary_key(&Summary::sin_phi_peak)] = 0.44;
+    p[summary_key(&Summary::sin_phi_mean_5_10pct)] = 0.36;
   }
   if (test == 1) {
-    p["sin_phi_at_1p6pct"] = std::sin(26.4 * kPi / 180.0);
-    p["sin_phi_at_10pct"] = std::sin(22.6 * kPi / 180.0);
+    p[summary_key(&Summary::sin_phi_at_1p6pct)] = std::sin(26.4 * kPi / 180.0);
+    p[summary_key(&Summary::sin_phi_at_10pct)] = std::sin(22.6 * kPi / 180.0);
   }
   return p;
 }
 
 json stat_keys(const json& summary) {
   json out = json::object();
-  for (const char* k : kStatKeys) out[k] = summary.is_object() && summary.contains(k) ? summary[k] : json(nullptr);
+  for (const auto field : kStatFields) {
+    const char* k = summary_key(field);
+    out[k] = summary.is_object() && summary.contains(k) ? summary[k] : json(nullptr);
+  }
   return out;
 }
 
@@ -531,7 +538,8 @@ std::string report_markdown(const json& r) {
     return row.contains(key) && row[key].is_number() ? fixed(row[key].get<double>(), digits) : std::string("-");
   };
   // mean +- sd of a summary key, scaled, and the paper's value where it states one.
-  auto stat = [&](const json& row, const char* key, int digits, double scale = 1.0) {
+  auto stat = [&](const json& row, std::optional<double> Summary::*field, int digits, double scale = 1.0) {
+    const char* key = summary_key(field);
     const json& m = row.contains("mean") ? row["mean"] : json(nullptr);
     if (!m.is_object() || !m.contains(key) || !m[key].is_number()) return std::string("-");
     std::string t = fixed(m[key].get<double>() * scale, digits);
@@ -547,12 +555,12 @@ std::string report_markdown(const json& r) {
     std::string status = row["status"].get<std::string>();
     if (n > 1) status = std::to_string(row.value("realisations_completed", 0)) + " of " + std::to_string(n) + " completed";
     s << "| " << row["test"].get<int>() << " " << row["name"].get<std::string>() << " | " << status << " | "
-      << cell(row, "sigma3_kPa", 0) << " | " << cell(row, "friction", 2) << " | " << stat(row, "void_ratio_initial", 4)
-      << " | " << stat(row, "sin_phi_peak", 3) << " | " << stat(row, "sin_phi_at_1p6pct", 3) << " | "
-      << stat(row, "sin_phi_at_10pct", 3) << " | " << stat(row, "sin_phi_mean_5_10pct", 3) << " | "
-      << stat(row, "sin_phi_contacts_peak", 3) << " | " << stat(row, "sin_phi_contacts_mean_5_10pct", 3) << " | "
-      << stat(row, "deviator_peak_Pa", 0, 1e-3) << " | " << stat(row, "pore_pressure_max_Pa", 1, 1e-3) << " | "
-      << stat(row, "pore_pressure_min_Pa", 1, 1e-3) << " | " << cell(row, "wall_time_s", 0) << " |\n";
+      << cell(row, "sigma3_kPa", 0) << " | " << cell(row, "friction", 2) << " | " << stat(row, &Summary::void_ratio_initial, 4)
+      << " | " << stat(row, &Summary::sin_phi_peak, 3) << " | " << stat(row, &Summary::sin_phi_at_1p6pct, 3) << " | "
+      << stat(row, &Summary::sin_phi_at_10pct, 3) << " | " << stat(row, &Summary::sin_phi_mean_5_10pct, 3) << " | "
+      << stat(row, &Summary::sin_phi_contacts_peak, 3) << " | " << stat(row, &Summary::sin_phi_contacts_mean_5_10pct, 3)
+      << " | " << stat(row, &Summary::deviator_peak_Pa, 0, 1e-3) << " | " << stat(row, &Summary::pore_pressure_max_Pa, 1, 1e-3)
+      << " | " << stat(row, &Summary::pore_pressure_min_Pa, 1, 1e-3) << " | " << cell(row, "wall_time_s", 0) << " |\n";
   }
   s << "\nsin phi' by the boundary stresses less u; contacts: by the grains' own contact stress (Love-Weber). at 10%: "
        "of a test that stops earlier (quick), at its end. Peaks: maximum of the curve smoothed over "
