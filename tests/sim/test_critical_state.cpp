@@ -24,6 +24,18 @@ namespace {
 
 const std::string kBase = std::string(POREBOX_SOURCE_DIR) + "/scenes/critical_state/base.json";
 
+// `porebox study ARGS` as a child process of the porebox binary (this test's own
+// executable would run the tests again): its exit status (-1: it did not exit), what it
+// printed in `text`.
+int porebox_study(const std::string& args, const std::string& log, std::string& text) {
+  const int status = std::system(("'" + std::string(POREBOX_BINARY) + "' study " + args + " > " + log + " 2>&1").c_str());
+  std::ifstream in(log);
+  std::stringstream said;
+  said << in.rdbuf();
+  text = said.str();
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
 }  // namespace
 
 TEST_CASE("static liquefaction: a loose 300-grain specimen sheared undrained flows - sin phi' read only where p' is" *
@@ -81,17 +93,11 @@ TEST_CASE("study critical_state: the line and the end states are the variants' o
       { "label": "constant volume",
         "with": { "shear.method": "constant_volume", "fluid": null, "consolidation.sigma3": 200000 },
         "vary": { "generation.friction": [0.0, 1.0] } } ] })";
-  // The study runs its variants as child processes of the porebox binary (this test's
-  // own executable would run the tests again).
   const std::string log = dir + "/log.txt";
-  const int status = std::system(("'" + std::string(POREBOX_BINARY) + "' study " + dir + "/s.json --out " + dir +
-                                  "/run --quiet > " + log + " 2>&1").c_str());
-  std::ifstream in(log);
-  std::stringstream text;
-  text << in.rdbuf();
-  INFO(text.str());
-  REQUIRE(WIFEXITED(status));
-  REQUIRE(WEXITSTATUS(status) == 0);
+  std::string text;
+  const int status = porebox_study(dir + "/s.json --out " + dir + "/run --quiet", log, text);
+  INFO(text);
+  REQUIRE(status == 0);
   const json s = testing::read_json(dir + "/run/study.json");
   // The line fitted here from the variants' summaries (least squares, e on ln p').
   double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0, spp = 0, spq = 0;
@@ -142,13 +148,9 @@ TEST_CASE("study critical_state: the line and the end states are the variants' o
   CHECK(fs::exists(dir + "/run/study.png"));
   // Resumed, the study finds every result standing: its runs are of the scenes its
   // variants run (the specimen of their preparation), so no command is left to emit.
-  const int again = std::system(("'" + std::string(POREBOX_BINARY) + "' study " + dir + "/s.json --out " + dir +
-                                 "/run --resume --emit-jobs > " + log + " 2>&1").c_str());
-  std::ifstream resumed(log);
-  std::stringstream said;
-  said << resumed.rdbuf();
-  INFO(said.str());
-  CHECK(WIFEXITED(again));
-  CHECK(said.str().find("--resume: 8 of 8 variants kept, 0 to run") != std::string::npos);
+  std::string said;
+  CHECK(porebox_study(dir + "/s.json --out " + dir + "/run --resume --emit-jobs", log, said) == 0);
+  INFO(said);
+  CHECK(said.find("--resume: 8 of 8 variants kept, 0 to run") != std::string::npos);
   fs::remove_all(dir);
 }
