@@ -20,7 +20,7 @@
 
 namespace porebox {
 
-constexpr std::uint32_t kCheckpointFormatVersion = 5;  // 5: every part's state by its field list
+constexpr std::uint32_t kCheckpointFormatVersion = 6;  // 6: the bodies and contacts by their field list too
 
 // What a shear measured when it began.
 struct ShearStart {

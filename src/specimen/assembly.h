@@ -31,12 +31,40 @@ struct BodyState {
   double radius = 0, density = 0, mass = 0, inertia = 0;  // m, kg/m^3, kg, kg m^2
   double x = 0, y = 0, angle = 0, vx = 0, vy = 0, w = 0;  // m, rad, m/s, rad/s
   double nx = 0, ny = 0, half_length = 0;                 // walls: normal, half length (m)
+  // A table row (base/state_fields.h); a kind read that names none is kept as 255,
+  // which the specimen's check refuses.
+  template <class V, class Tag>
+  void fields(V& v, Tag t) {
+    int k = int(kind);
+    t(v, "kind", k);
+    kind = k >= 0 && k <= int(Kind::wall) ? Kind(k) : Kind(255);
+    t(v, "radius", radius);
+    t(v, "density", density);
+    t(v, "mass", mass);
+    t(v, "inertia", inertia);
+    t(v, "x", x);
+    t(v, "y", y);
+    t(v, "angle", angle);
+    t(v, "vx", vx);
+    t(v, "vy", vy);
+    t(v, "w", w);
+    t(v, "nx", nx);
+    t(v, "ny", ny);
+    t(v, "half_length", half_length);
+  }
 };
 
 struct ContactHistory {
   int a = 0, b = 0;    // body indices in SpecimenState::bodies
   double shear = 0;    // tangential spring force, N
   double rolling = 0;  // rolling spring's moment on b, N m
+  template <class V, class Tag>
+  void fields(V& v, Tag t) {
+    t(v, "a", a);
+    t(v, "b", b);
+    t(v, "shear", shear);
+    t(v, "rolling", rolling);
+  }
 };
 
 struct SpecimenState {
@@ -51,6 +79,25 @@ struct SpecimenState {
   double generation_friction = 0;  // -
   double generation_void_ratio = 0;  // - (before consolidation)
   std::string preparation_key;     // resolved preparation settings it was made from
+
+  // The specimen file's and the checkpoint's one layout (base/state_fields.h).
+  template <class V>
+  void fields(V& v) {
+    v.table("bodies", bodies);
+    v("grains", grains);
+    v("beads", beads);
+    v("bead_radius", bead_radius);
+    v("spacing", spacing);
+    v("link_length", link_length);
+    v("bottom", bottom);
+    v("top", top);
+    v.table("history", history);
+    v("void_ratio", void_ratio);
+    v("sigma3", sigma3);
+    v("generation_friction", generation_friction);
+    v("generation_void_ratio", generation_void_ratio);
+    v("preparation_key", preparation_key);
+  }
 };
 
 // The grain-grain friction of a stage: the preparation's stages set their own, the

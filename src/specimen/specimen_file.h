@@ -1,8 +1,9 @@
 #pragma once
 // Prepared specimens on disk: the state-file container (binary_file.h) with magic
-// "PBOXSPEC" around the SpecimenState (the contacts' rolling moments after its last
-// field, only when one is not zero). Written atomically (temp file, fsync,
-// rename). Checkpoints (checkpoint.h) hold a SpecimenState in the same encoding.
+// "PBOXSPEC" around the SpecimenState, written and read by its field list
+// (base/state_fields.h: bodies and contact histories as tables whose columns are named
+// once). Written atomically (temp file, fsync, rename). Checkpoints (checkpoint.h) hold
+// a SpecimenState in the same encoding. Another format version is refused.
 #include <stdexcept>
 #include <string>
 
@@ -11,7 +12,7 @@
 
 namespace porebox {
 
-constexpr unsigned kSpecimenFormatVersion = 1;
+constexpr unsigned kSpecimenFormatVersion = 2;  // 2: by the field list
 
 using SpecimenFileError = StateFileError;
 

@@ -64,9 +64,9 @@ TEST_CASE("specimen file: exact round trip, truncated, foreign and other-version
   };
   CHECK(error_of(bytes.substr(0, bytes.size() / 2)).find("s.specimen: truncated specimen file") == 0);
   CHECK(error_of("hello") == "s.specimen: not a porebox specimen file (no PBOXSPEC header)");
-  std::string v2 = bytes;
-  v2[8] = 2;
-  CHECK(error_of(v2) == "s.specimen: specimen file format version 2; this porebox reads version 1 (prepare the specimen again)");
+  std::string v1 = bytes;  // the positional format before the field list
+  v1[8] = 1;
+  CHECK(error_of(v1) == "s.specimen: specimen file format version 1; this porebox reads version 2 (prepare the specimen again)");
   std::string flipped = bytes;
   flipped[100] ^= 1;
   CHECK(error_of(flipped) == "s.specimen: corrupted specimen file (checksum mismatch)");
