@@ -175,7 +175,7 @@ void run_biaxial_test(const Scene& scene, const SpecimenState& specimen, double 
                                   sigma3, start, resumed ? resumed->shear_wall_time : 0.0, opt.wall_time_before,
                                   opt.run_start, std::chrono::steady_clock::now()};
   parts.add(std::make_unique<Checkpointer>(setup, parts.list, coupling.fluid ? &coupling : nullptr, series,
-                                           summary_json(summary).dump(), summary));
+                                           summary, summary));
   if (resumed)
     for (Part* p : parts.list)
       if (p->has_state()) p->restore(resumed->part(p->name(), opt.checkpoint_path), opt.checkpoint_path);

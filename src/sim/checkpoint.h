@@ -8,7 +8,7 @@
 //   Box2D's solver state (links' impulses, previous 1/dt, links' reactions)
 //   the shear's start and clock, each stateful part's state by its name (servo, cyclic
 //   loading, series, snapshots, VTK), the pore fluid's state
-//   summary.json so far and the length of series.csv at the checkpoint
+//   the summary so far (by its own field list) and the length of series.csv then
 // Written atomically (temp file, fsync, rename) to DIR/checkpoint.pbox. Only the
 // shear stage is checkpointed; a run stopped while preparing starts again.
 #include <cstdint>
@@ -16,11 +16,12 @@
 #include <vector>
 
 #include "fluid/pore_fluid.h"
+#include "observe/summary.h"
 #include "specimen/assembly.h"
 
 namespace porebox {
 
-constexpr std::uint32_t kCheckpointFormatVersion = 6;  // 6: the bodies and contacts by their field list too
+constexpr std::uint32_t kCheckpointFormatVersion = 6;  // 6: the bodies, contacts and summary by their field lists too
 
 // What a shear measured when it began.
 struct ShearStart {
@@ -45,6 +46,16 @@ struct PartState {
   }
 };
 
+// The summary so far, through its own field list (observe/summary.h), into a checkpoint.
+struct SummaryFields {
+  Summary& summary;
+  template <class V>
+  void fields(V& v) {
+    auto each = [&v](const char* key, auto& field, const char*, const char*) { v(key, field); };
+    Summary::fields(summary, each);
+  }
+};
+
 struct Checkpoint {
   SpecimenState bodies;      // sigma3 included
   std::string scene_hash;    // scene_hash() of the scene it belongs to
@@ -58,7 +69,7 @@ struct Checkpoint {
   double shear_wall_time = 0;    // s spent shearing before this checkpoint
   std::vector<PartState> parts;  // the stateful parts', in the stage's order
   FluidState fluid;
-  std::string summary;           // summary.json so far (JSON text)
+  Summary summary;               // summary.json so far
   std::int64_t series_bytes = 0;  // length of series.csv when it was written
   double wall_time = 0;          // s of wall time of the run so far
   template <class V>
@@ -74,7 +85,8 @@ struct Checkpoint {
     v("shear_wall_time", shear_wall_time);
     v("parts", parts);
     v("fluid", fluid);
-    v("summary", summary);
+    SummaryFields so_far{summary};
+    v("summary", so_far);
     v("series_bytes", series_bytes);
     v("wall_time", wall_time);
   }

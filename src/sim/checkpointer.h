@@ -31,7 +31,7 @@ class Checkpointer : public Part {
   // `parts`: the stage's, whose states it keeps; `summary`: the summary as the shear
   // found it (the checkpoint's) and the one it marks when a signal stops the run.
   Checkpointer(Setup setup, const std::vector<Part*>& parts, const FluidCoupling* fluid, const SeriesWriter& series,
-               std::string summary_before, Summary& summary)
+               Summary summary_before, Summary& summary)
       : setup_(std::move(setup)), parts_(parts), fluid_(fluid), series_(series),
         summary_before_(std::move(summary_before)), summary_(summary) {}
   const char* name() const override { return "checkpoints"; }
@@ -46,7 +46,7 @@ class Checkpointer : public Part {
   const std::vector<Part*>& parts_;
   const FluidCoupling* fluid_;
   const SeriesWriter& series_;
-  std::string summary_before_;
+  Summary summary_before_;
   Summary& summary_;
 };
 

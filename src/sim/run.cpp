@@ -259,7 +259,7 @@ int execute(const LoadedScene& loaded, const RunOptions& opt, const Checkpoint* 
   install_interrupt_handlers();
   Summary summary;
   if (resume) {
-    summary = read_summary(json::parse(resume->summary));
+    summary = resume->summary;
   } else {
     summary.test = scene.name;
     summary.particles = scene.grains.count;
