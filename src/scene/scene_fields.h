@@ -112,6 +112,12 @@ class JsonReader {
   void numbers(const char* key, std::vector<double>& value, const char* unit, Range each,
                std::size_t min_count, std::size_t max_count, const char* help);
 
+  // Any JSON value, checked by its reader (a study's curves, a kind's free parameters).
+  void raw(const char* key, json& value, const char* help) {
+    (void)help;
+    if (const json* j = find(key)) value = *j;
+  }
+  bool has(const char* key) const { return object_.contains(key); }
   template <class S>
   void object(const char* key, S& sub, const char* help) {
     (void)help;

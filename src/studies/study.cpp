@@ -281,21 +281,50 @@ int collect(const Study& s, const std::string& out, std::ostream& os, std::ostre
 
 namespace {
 
+// A study file's keys and a curve's (docs/studies.md), each read as a scene's are:
+// strictly, an unknown key refused naming the keys known.
+struct StudyFileKeys {
+  std::string name, description, kind;
+  json base = json::object(), seeds, curves;
+  template <class V>
+  void fields(V& v) {
+    v.text("name", name, "letters, digits, _ and -: it names the output directory");
+    v.text("description", description, "what the study is for");
+    v.text("kind", kind, "what its variants run (studies/study_kind.h)");
+    v.raw("base", base, "the kind's parameters, or {scene, set} for the kinds that run scenes");
+    v.raw("seeds", seeds, "a number of realisations N (seeds 1 to N) or a list of seeds");
+    v.raw("curves", curves, "the curves: label, vary, with, reference, same_as");
+  }
+};
+struct CurveKeys {
+  std::string label;
+  json vary, with = json::object();
+  std::int64_t reference = 0, same_as = -1;
+  template <class V>
+  void fields(V& v) {
+    v.text("label", label, "the curve's name on the plot");
+    v.raw("vary", vary, "setting -> list of values (lists of one length, zipped)");
+    v.raw("with", with, "settings fixed for this curve");
+    v.integer("reference", reference, at_least(0), "the index of the reference value");
+    v.integer("same_as", same_as, at_least(0), "in a cyclic study, an earlier curve whose outcome this one should equal");
+  }
+};
+
 // One curve of a study file, checked: label, vary (zipped lists), with, reference.
 StudyCurve read_curve(const std::string& file, const json& cj, const std::string& path) {
   if (!cj.is_object()) study_error(file, path, "an object {label, vary, with, reference, same_as}", &cj);
+  CurveKeys keys;
+  JsonReader reader(cj, path, file);
+  keys.fields(reader);
+  reader.finish();
   StudyCurve curve;
-  for (auto it = cj.begin(); it != cj.end(); ++it)
-    if (it.key() != "label" && it.key() != "vary" && it.key() != "with" && it.key() != "reference" && it.key() != "same_as")
-      study_error(file, path + "/" + it.key(), "one of label, vary, with, reference, same_as (unknown key)");
-  if (!cj.contains("label") || !cj["label"].is_string())
-    study_error(file, path + "/label", "a string", cj.contains("label") ? &cj["label"] : nullptr);
-  curve.label = cj["label"];
-  if (!cj.contains("vary") || !cj["vary"].is_object() || cj["vary"].empty())
+  if (!cj.contains("label")) study_error(file, path + "/label", "a string");
+  curve.label = keys.label;
+  if (!keys.vary.is_object() || keys.vary.empty())
     study_error(file, path + "/vary", "an object of setting -> list of values (lists of one length, zipped)",
-        cj.contains("vary") ? &cj["vary"] : nullptr);
+                cj.contains("vary") ? &cj["vary"] : nullptr);
   std::size_t n = 0;
-  for (auto it = cj["vary"].begin(); it != cj["vary"].end(); ++it) {
+  for (auto it = keys.vary.begin(); it != keys.vary.end(); ++it) {
     if (!it.value().is_array() || it.value().empty())
       study_error(file, path + "/vary/" + it.key(), "a non-empty list of values", &it.value());
     if (n && it.value().size() != n)
@@ -305,17 +334,12 @@ StudyCurve read_curve(const std::string& file, const json& cj, const std::string
   }
   curve.values.assign(n, {});
   for (std::size_t i = 0; i < n; ++i)
-    for (const std::string& k : curve.keys) curve.values[i].push_back(cj["vary"][k][i]);
-  if (cj.contains("with")) {
-    if (!cj["with"].is_object()) study_error(file, path + "/with", "an object of settings", &cj["with"]);
-    curve.with = cj["with"];
-  }
-  if (cj.contains("reference")) {
-    const json& r = cj["reference"];
-    if (!r.is_number_integer() || r.get<long long>() < 0 || r.get<long long>() >= (long long)n)
-      study_error(file, path + "/reference", "the index of the reference value, 0 to " + std::to_string(n - 1), &r);
-    curve.reference = r.get<int>();
-  }
+    for (const std::string& k : curve.keys) curve.values[i].push_back(keys.vary[k][i]);
+  if (!keys.with.is_object()) study_error(file, path + "/with", "an object of settings", &cj["with"]);
+  curve.with = keys.with;
+  if (keys.reference >= std::int64_t(n))
+    study_error(file, path + "/reference", "the index of the reference value, 0 to " + std::to_string(n - 1), &cj["reference"]);
+  curve.reference = int(keys.reference);
   return curve;
 }
 
@@ -349,37 +373,28 @@ Study load_study(const std::string& file) {
   text << in.rdbuf();
   const json j = parse_json_file_text(text.str(), file);
   if (!j.is_object()) study_error(file, "", "a JSON object at the top (a study)", &j);
+  StudyFileKeys keys;
+  JsonReader reader(j, "", file);
+  keys.fields(reader);
+  reader.finish();
   Study s;
   s.file = file;
-  for (auto it = j.begin(); it != j.end(); ++it)
-    if (it.key() != "name" && it.key() != "description" && it.key() != "kind" && it.key() != "base" &&
-        it.key() != "curves" && it.key() != "seeds")
-      study_error(file, "/" + it.key(), "one of the keys name, description, kind, base, curves, seeds (unknown key)");
-  auto text_at = [&](const char* key, bool required) {
-    if (!j.contains(key)) {
-      if (required) study_error(file, std::string("/") + key, "a string (required)");
-      return std::string();
-    }
-    if (!j[key].is_string()) study_error(file, std::string("/") + key, "a string", &j[key]);
-    return j[key].get<std::string>();
-  };
-  s.name = text_at("name", true);
+  if (!j.contains("name")) study_error(file, "/name", "a string (required)");
+  s.name = keys.name;
   if (s.name.empty() || s.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") !=
                             std::string::npos)
     study_error(file, "/name", "a name of letters, digits, _ and - (it names the output directory)", &j["name"]);
-  s.description = text_at("description", false);
-  const std::string kind_name = text_at("kind", true);
+  s.description = keys.description;
+  if (!j.contains("kind")) study_error(file, "/kind", "a string (required)");
   bool known = false;
   std::string names;
   for (const Named<StudyKindName>& k : kStudyKindNames) {
-    if (kind_name == k.name) s.kind = k.value, known = true;
+    if (keys.kind == k.name) s.kind = k.value, known = true;
     names += std::string(names.empty() ? "" : ", ") + "\"" + k.name + "\"";
   }
   if (!known) study_error(file, "/kind", "one of " + names, &j["kind"]);
-  if (j.contains("base")) {
-    if (!j["base"].is_object()) study_error(file, "/base", "an object", &j["base"]);
-    s.base = j["base"];
-  }
+  if (!keys.base.is_object()) study_error(file, "/base", "an object", &j["base"]);
+  s.base = keys.base;
   if (study_kind(s.kind).runs_scenes()) {
     for (auto it = s.base.begin(); it != s.base.end(); ++it)
       if (it.key() != "scene" && it.key() != "set") study_error(file, "/base/" + it.key(), "scene or set (unknown key)");
@@ -388,13 +403,13 @@ Study load_study(const std::string& file) {
     if (s.base.contains("set") && !s.base["set"].is_object())
       study_error(file, "/base/set", "an object of scene settings (\"shear.strain_rate\": 0.5)", &s.base["set"]);
   }
-  if (j.contains("seeds")) s.seeds = read_seeds(s, j["seeds"]);
-  if (!j.contains("curves") || !j["curves"].is_array() || j["curves"].empty())
+  if (j.contains("seeds")) s.seeds = read_seeds(s, keys.seeds);
+  if (!keys.curves.is_array() || keys.curves.empty())
     study_error(file, "/curves", "a non-empty array of curves", j.contains("curves") ? &j["curves"] : nullptr);
-  for (std::size_t c = 0; c < j["curves"].size(); ++c) {
-    s.curves.push_back(read_curve(file, j["curves"][c], "/curves/" + std::to_string(c)));
-    if (!j["curves"][c].contains("same_as")) continue;
-    const json& same = j["curves"][c]["same_as"];
+  for (std::size_t c = 0; c < keys.curves.size(); ++c) {
+    s.curves.push_back(read_curve(file, keys.curves[c], "/curves/" + std::to_string(c)));
+    if (!keys.curves[c].contains("same_as")) continue;
+    const json& same = keys.curves[c]["same_as"];
     if (s.kind != StudyKindName::cyclic || !same.is_number_integer() || same.get<long long>() < 0 ||
         same.get<long long>() >= (long long)c)
       study_error(file, "/curves/" + std::to_string(c) + "/same_as",
