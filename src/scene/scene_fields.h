@@ -117,7 +117,6 @@ class JsonReader {
     (void)help;
     if (const json* j = find(key)) value = *j;
   }
-  bool has(const char* key) const { return object_.contains(key); }
   template <class S>
   void object(const char* key, S& sub, const char* help) {
     (void)help;
