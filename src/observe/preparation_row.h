@@ -42,13 +42,7 @@ struct PreparationRow {
     PreparationRow().fields([&](const char* n, double, const char*, const char*) { names.push_back(n); });
     return names;
   }
-  static std::vector<OutputKey> keys() {
-    std::vector<OutputKey> k;
-    PreparationRow().fields([&](const char* n, double, const char* unit, const char* meaning) {
-      k.push_back({n, "number", unit, meaning});
-    });
-    return k;
-  }
+  static std::vector<OutputKey> keys() { return row_keys<PreparationRow>("number"); }
 };
 
 }  // namespace porebox

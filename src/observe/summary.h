@@ -238,6 +238,14 @@ json summary_json(const Summary& s);
 struct OutputKey {
   std::string name, type, unit, meaning;
 };
+// The keys of a row struct whose const fields(f) calls f(name, value, unit, meaning),
+// each of `type` (a CSV row, a report row), for docs/outputs.md.
+template <class Row>
+std::vector<OutputKey> row_keys(const char* type) {
+  std::vector<OutputKey> k;
+  Row().fields([&](const char* n, double, const char* unit, const char* meaning) { k.push_back({n, type, unit, meaning}); });
+  return k;
+}
 // Every summary key in the order written, for docs/outputs.md.
 std::vector<OutputKey> summary_keys();
 // Keys it does not know are left aside; a value of the wrong type leaves its field unset.

@@ -29,7 +29,7 @@ struct ReportRow {
   double wall_time = NAN;           // s
 
   template <class F>
-  void fields(F&& f) {
+  void fields(F&& f) const {
     f("particles", particles, "-", "grains and membrane beads");
     f("sigma3_kPa", sigma3, "kPa", "the confining stress sigma3'");
     f("friction", friction, "-", "the grains' sliding friction mu in shear");
@@ -48,13 +48,7 @@ struct ReportRow {
     f("axial_strain_final", axial_strain_final, "-", "axial strain at the end");
     f("wall_time_s", wall_time, "s", "the run's wall time");
   }
-  static std::vector<OutputKey> keys() {
-    std::vector<OutputKey> k;
-    ReportRow().fields([&](const char* n, double, const char* unit, const char* meaning) {
-      k.push_back({n, "number or null", unit, meaning});
-    });
-    return k;
-  }
+  static std::vector<OutputKey> keys() { return row_keys<ReportRow>("number or null"); }
 };
 
 }  // namespace porebox
