@@ -31,12 +31,12 @@ add_test(NAME "architecture: rooms include only the rooms below them, Box2D only
          COMMAND sh "${CMAKE_SOURCE_DIR}/tools/check_rooms" "${CMAKE_SOURCE_DIR}/src")
 
 # Every source compiles on its own, as the unity build would not tell (tools/check_includes:
-# about 80 s of one core's compiling; labelled slow, so the sanitizers' pass, which
+# about 150 s of one core's compiling, on two; labelled slow, so the sanitizers' pass, which
 # compiles the same sources, leaves it out).
 add_test(NAME "hygiene: every source of src/ compiles on its own, not through its unity batch's includes"
-         COMMAND sh "${CMAKE_SOURCE_DIR}/tools/check_includes" "${CMAKE_SOURCE_DIR}/src" "${CMAKE_BINARY_DIR}" 1)
+         COMMAND sh "${CMAKE_SOURCE_DIR}/tools/check_includes" "${CMAKE_SOURCE_DIR}/src" "${CMAKE_BINARY_DIR}" 2)
 set_tests_properties("hygiene: every source of src/ compiles on its own, not through its unity batch's includes"
-                     PROPERTIES LABELS slow COST 500)
+                     PROPERTIES LABELS slow COST 2000)
 
 # porebox's VTK output read by VTK's own XML readers: Debian's python3-vtk9, which
 # tools/bootstrap installs for Debian's python3 (another python3 on the PATH may lack it).
