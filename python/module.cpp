@@ -16,8 +16,10 @@
 #include "base/subprocess.h"
 #include "base/exit_code.h"
 #include "base/version.h"
+#include "paper/reproduce.h"
 #include "scene/scene_load.h"
 #include "sim/run.h"
+#include "studies/study.h"
 #include "signals_kept.h"
 #include "simulation.h"
 
@@ -104,6 +106,9 @@ PYBIND11_MODULE(_porebox, m) {
   m.def("run", &run, py::arg("text"), py::arg("file"), py::arg("overrides"), py::arg("out_dir"), py::arg("force"),
         py::arg("progress"));
   m.def("verb", &verb, py::arg("args"), py::arg("progress"));
+  // The verbs' default output directories, as the command line picks them.
+  m.def("study_dir", [](const std::string& file) { return default_study_dir(load_study(file)); }, py::arg("file"));
+  m.def("reproduce_dir", &default_reproduce_dir, py::arg("quick"), py::arg("grains"));
   // The command line that study and reproduce start for each test (this process is python3).
   m.def("set_binary", &set_self_executable, py::arg("path"));
   m.attr("built_binary") = POREBOX_BINARY_PATH;

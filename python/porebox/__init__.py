@@ -196,10 +196,7 @@ def study(file, out=None, jobs=0, force=False, progress=False, emit_jobs=False, 
     an output directory in use RunError, Ctrl-C KeyboardInterrupt."""
     file = os.fspath(file)
     if out is None:
-        data = _read_json(file)
-        if not isinstance(data.get("name"), str):
-            raise SceneError(f"{file}: a study file with a \"name\" (docs/studies.md)")
-        out = os.path.join("runs", "study_" + data["name"])
+        out = _porebox.study_dir(file)  # the command line's default; a refused study file raises SceneError
     args = ["study", file, "--out", os.fspath(out)] + _options(
         jobs=jobs, force=force, progress=progress, emit_jobs=emit_jobs, collect=collect, variant=variant,
         resume=resume, checkpoint_every=checkpoint_every)
@@ -220,8 +217,7 @@ def reproduce(out=None, scenes=None, jobs=0, seeds=1, quick=False, force=False, 
     command line's default; out defaults to runs/reproduce, runs/reproduce_quick or
     runs/reproduce_g<grains>). Returns a ReproduceResult; refused options raise
     RunError, Ctrl-C KeyboardInterrupt."""
-    default = "reproduce_quick" if quick else f"reproduce_g{grains}" if grains else "reproduce"
-    out = os.fspath(out) if out is not None else os.path.join("runs", default)
+    out = os.fspath(out) if out is not None else _porebox.reproduce_dir(bool(quick), int(grains))
     args = ["reproduce", "--out", out] + _options(jobs=jobs, seeds=seeds if seeds != 1 else 0, quick=quick,
                                                    force=force, progress=progress, report_only=report_only,
                                                    scenes=scenes, grains=grains, resume=resume,

@@ -162,11 +162,7 @@ int reproduce_verb(const Args& a, std::ostream& out, std::ostream& err) {
   o.emit_jobs = a.emit_jobs;
   o.collect = !a.collect.empty();
   o.report_only = a.report_only || o.collect;
-  o.out_dir = !a.collect.empty() ? a.collect
-              : !a.out.empty() ? a.out
-              : a.quick      ? "runs/reproduce_quick"
-              : a.grains > 0 ? "runs/reproduce_g" + std::to_string(a.grains)
-                             : "runs/reproduce";
+  o.out_dir = !a.collect.empty() ? a.collect : !a.out.empty() ? a.out : default_reproduce_dir(a.quick, a.grains);
   if (!a.scenes.empty()) o.scenes_dir = a.scenes;
   o.jobs = a.jobs;
   o.threads = a.threads;

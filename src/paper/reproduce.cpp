@@ -373,6 +373,10 @@ int report_all(const std::vector<Job>& jobs, const ReproduceOptions& opt, double
 
 }  // namespace
 
+std::string default_reproduce_dir(bool quick, int grains) {
+  return quick ? "runs/reproduce_quick" : grains > 0 ? "runs/reproduce_g" + std::to_string(grains) : "runs/reproduce";
+}
+
 int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err) {
   const auto t0 = std::chrono::steady_clock::now();
   // 1. The nine scenes, each test's runs, the realisations.

@@ -52,6 +52,10 @@ struct ReproduceOptions {
 // docs/results.md, Table 6 at four times the grains).
 std::vector<std::string> grain_scaling(const Scene& s, int base_grains, int grains);
 
+// Where reproduce writes without --out: runs/reproduce, runs/reproduce_quick with quick,
+// runs/reproduce_g<grains> with grains.
+std::string default_reproduce_dir(bool quick, int grains);
+
 int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err);
 
 }  // namespace porebox

@@ -536,6 +536,8 @@ int prepare_specimens(const Study& s, const std::vector<StudyVariant>& to_run, c
 
 }  // namespace
 
+std::string default_study_dir(const Study& s) { return "runs/study_" + s.name; }
+
 int run_study(const StudyOptions& opt, std::ostream& out, std::ostream& err) {
   Study s;
   try {
@@ -547,7 +549,7 @@ int run_study(const StudyOptions& opt, std::ostream& out, std::ostream& err) {
   }
   const std::vector<StudyVariant> vs = study_variants(s);
   if (!opt.collect_dir.empty()) return collect(s, opt.collect_dir, out, err);
-  const std::string dir = opt.out_dir.empty() ? "runs/study_" + s.name : opt.out_dir;
+  const std::string dir = opt.out_dir.empty() ? default_study_dir(s) : opt.out_dir;
 
   set_threads(opt.threads > 0 ? opt.threads : default_threads(1));  // this process's own runs
   if (!opt.variant.empty()) return run_one_variant(opt, s, vs, dir, out, err);

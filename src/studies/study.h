@@ -89,6 +89,9 @@ struct StudyOptions {
   bool progress = false;
 };
 
+// Where a study writes without --out: runs/study_<name>.
+std::string default_study_dir(const Study& s);
+
 int run_study(const StudyOptions& opt, std::ostream& out, std::ostream& err);
 
 }  // namespace porebox

@@ -43,8 +43,8 @@ def test_refusals_raise_with_the_command_lines_message(tmp_path):
     with pytest.raises(porebox.SceneError) as e:
         porebox.study(bad, out=tmp_path / "out")
     assert str(bad) in str(e.value) and "cels_x" in str(e.value)
-    with pytest.raises(porebox.SceneError, match="name"):
-        porebox.study(tmp_path / "nowhere.json")
+    with pytest.raises(porebox.SceneError, match="nowhere.json.*a readable study file"):
+        porebox.study(tmp_path / "nowhere.json")  # the command line's refusal, as out defaults from the file
     good = tmp_path / "good.json"
     good.write_text(json.dumps(TERZAGHI))
     (tmp_path / "busy").mkdir()
