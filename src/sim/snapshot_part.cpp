@@ -8,8 +8,7 @@ namespace porebox {
 
 void SnapshotPart::on_observe(StepContext& ctx) {
   for (int k = 0; k < ctx.moment_count; ++k)
-    snapshots_.take_named(ctx.a, pore_fluid(ctx), ctx.moments[std::size_t(k)], ctx.cycle ? ctx.cycle->cycles : ctx.axis,
-                          ctx.strain);
+    snapshots_.take_named(ctx.a, pore_fluid(ctx), ctx.moments[std::size_t(k)], ctx.axis, ctx.strain);
   snapshots_.take(ctx.a, pore_fluid(ctx), ctx.axis, ctx.last, ctx.strain);
 }
 

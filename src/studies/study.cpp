@@ -340,6 +340,7 @@ StudyCurve read_curve(const std::string& file, const json& cj, const std::string
   if (keys.reference >= std::int64_t(n))
     study_error(file, path + "/reference", "the index of the reference value, 0 to " + std::to_string(n - 1), &cj["reference"]);
   curve.reference = int(keys.reference);
+  curve.same_as = int(keys.same_as);  // checked against the earlier curves by load_study
   return curve;
 }
 
@@ -408,13 +409,11 @@ Study load_study(const std::string& file) {
     study_error(file, "/curves", "a non-empty array of curves", j.contains("curves") ? &j["curves"] : nullptr);
   for (std::size_t c = 0; c < keys.curves.size(); ++c) {
     s.curves.push_back(read_curve(file, keys.curves[c], "/curves/" + std::to_string(c)));
-    if (!keys.curves[c].contains("same_as")) continue;
-    const json& same = keys.curves[c]["same_as"];
-    if (s.kind != StudyKindName::cyclic || !same.is_number_integer() || same.get<long long>() < 0 ||
-        same.get<long long>() >= (long long)c)
+    const int same = s.curves.back().same_as;
+    if (same >= 0 && (s.kind != StudyKindName::cyclic || same >= int(c)))
       study_error(file, "/curves/" + std::to_string(c) + "/same_as",
-                  "in a cyclic study, the index of an earlier curve (0 to " + std::to_string(c) + " - 1)", &same);
-    s.curves.back().same_as = same.get<int>();
+                  "in a cyclic study, the index of an earlier curve (0 to " + std::to_string(c) + " - 1)",
+                  &keys.curves[c]["same_as"]);
   }
   for (const StudyVariant& v : study_variants(s)) check_variant(s, v.curve, v.index);
   return s;
