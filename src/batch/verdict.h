@@ -1,10 +1,10 @@
 #pragma once
 // What the studies and reproduce share when they decide a claim over realisations and
-// write its numbers: the significance, degrees from sin phi, a number or null.
+// write its numbers: the significance, a number or null (and degrees from sin phi, base/angles.h).
 #include <algorithm>
 #include <cmath>
 
-#include "base/constants.h"
+#include "base/angles.h"
 #include "scene/scene_fields.h"
 
 namespace porebox {
@@ -12,11 +12,6 @@ namespace porebox {
 // A margin counts as holding (or failing) when it is this many of its standard errors
 // above (below) zero; between, the realisations cannot tell.
 constexpr double kSignificance = 2.0;  // standard errors
-
-// The friction angle of a mobilised sin phi.
-inline double degrees_of_sin(double sin_phi) {  // deg
-  return std::asin(std::clamp(sin_phi, -1.0, 1.0)) * 180.0 / kPi;
-}
 
 // A JSON number, or null where the value is not finite (NaN: not reached, not measured).
 inline json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }

@@ -8,11 +8,11 @@
 // with censored runs gives the fraction liquefied and, when more than half liquefied,
 // the median (the censored runs counted above every liquefied one), never a mean of
 // lower bounds. The fit takes the points whose every run liquefied: log CSR against
-// log of mean N by least squares (batch/line_fit.h), b the negated slope, a = exp of
+// log of mean N by least squares (base/line_fit.h), b the negated slope, a = exp of
 // the intercept with a_se = a x the intercept's se (to first order).
 #include <vector>
 
-#include "batch/line_fit.h"
+#include "base/line_fit.h"
 
 namespace porebox {
 

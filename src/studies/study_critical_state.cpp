@@ -16,9 +16,10 @@
 
 #include "base/constants.h"
 #include "base/number_text.h"
+#include "observe/critical_state_line.h"
 #include "observe/series_row.h"
 #include "base/jackknife.h"
-#include "batch/line_fit.h"
+#include "base/line_fit.h"
 #include "studies/study_kind.h"
 #include "studies/study_variants.h"
 #include "batch/verdict.h"
@@ -34,7 +35,6 @@ namespace {
 constexpr double kMSpread = 0.02;      // -, the families' M within this of each other (issue 26)
 constexpr double kFlowBrittleness = 0.5;  // -, I_B above which a specimen flows (static liquefaction)
 constexpr double kFlowRu = 0.9;        // -, u_max / sigma3' a flowing specimen reaches (ru toward 1)
-constexpr double kReferenceStress = 1e3;  // Pa: the line e = Gamma - lambda ln(p' / 1 kPa)
 
 // The summary keys a variant keeps (its end state and response), in study.csv's order.
 std::vector<const char*> kept_numbers() {
@@ -124,21 +124,12 @@ std::vector<State> at_base_rate(const std::vector<State>& all) {
   return out;
 }
 
-struct Csl {
-  LineFit line;  // e = a + b ln(p' / 1 kPa): Gamma = a, lambda = -b
-  LineFit m;     // q = M p'
-  double e_at(double p) const { return line.a + line.b * std::log(p / kReferenceStress); }
-};
+using Csl = CriticalStateLine;
 
 Csl fit_csl(const std::vector<State>& states) {
-  std::vector<double> lnp, e, p, q;
-  for (const State& s : states) {
-    lnp.push_back(std::log(s.p / kReferenceStress));
-    e.push_back(s.e);
-    p.push_back(s.p);
-    q.push_back(s.q);
-  }
-  return {fit_line(lnp, e), fit_through_origin(p, q)};
+  std::vector<EndState> ends;
+  for (const State& s : states) ends.push_back({s.p, s.q, s.e});
+  return fit_critical_state_line(ends);
 }
 
 // A check's verdict from its margin (positive: holds) and the margin's standard error.
@@ -219,7 +210,7 @@ json one_line_checks(const std::vector<State>& states, const Csl& csl) {
   for (const std::string& f : families(states)) {
     std::vector<double> residual;
     for (const State& s : states)
-      if (s.method == f) residual.push_back(s.e - csl.e_at(s.p));
+      if (s.method == f) residual.push_back(csl.state_parameter(s.e, s.p));
     const Spread r = spread(residual);
     // Within its standard error: the margin is kSignificance se - |offset|, whose own
     // error is se (the offset's).
@@ -257,7 +248,7 @@ json contacts_checks(const std::vector<State>& states) {
                                "M by the contacts: "));
   std::vector<double> lnp, m;
   for (const State& s : states)
-    if (std::isfinite(m_contacts(s))) lnp.push_back(std::log(s.p / kReferenceStress)), m.push_back(m_contacts(s));
+    if (std::isfinite(m_contacts(s))) lnp.push_back(std::log(s.p / kCriticalStateReferenceStress)), m.push_back(m_contacts(s));
   const LineFit f = fit_line(lnp, m);
   json d = verdict("M by the grains' contact stress independent of p': its slope on ln p' within noise of zero",
                    kSignificance * f.b_se - std::fabs(f.b), f.b_se,
@@ -270,7 +261,7 @@ json contacts_checks(const std::vector<State>& states) {
 
 json m_pressure_check(const std::vector<State>& states) {
   std::vector<double> lnp, m;
-  for (const State& s : states) lnp.push_back(std::log(s.p / kReferenceStress)), m.push_back(s.q / s.p);
+  for (const State& s : states) lnp.push_back(std::log(s.p / kCriticalStateReferenceStress)), m.push_back(s.q / s.p);
   const LineFit f = fit_line(lnp, m);
   json c = verdict("M independent of p': the slope of q/p' on ln p' within noise of zero",
                    kSignificance * f.b_se - std::fabs(f.b), f.b_se,
@@ -295,7 +286,7 @@ json undrained_checks(const std::vector<State>& states, const Csl& csl) {
   if (!any_undrained) return out;
   // Loosest and densest undrained specimens by their initial state parameter.
   double lo = INFINITY, hi = -INFINITY;
-  auto psi0 = [&](const State& s) { return s.e0 - csl.e_at(s.sigma3); };
+  auto psi0 = [&](const State& s) { return csl.state_parameter(s.e0, s.sigma3); };
   for (const State& s : states)
     if (s.method != "drained") lo = std::min(lo, s.friction), hi = std::max(hi, s.friction);
   auto loose = [&](const State& s) { return s.method != "drained" && s.friction == hi; };
@@ -331,15 +322,13 @@ json undrained_checks(const std::vector<State>& states, const Csl& csl) {
 }
 
 json dilatancy_check(const std::vector<State>& states, const Csl& csl) {
-  const double phi_cs = degrees_of_sin(0.5 * csl.m.b);  // M = 2 sin phi_cs in plane strain
-  std::vector<double> x, y;
-  for (const State& s : states) {
-    if (s.method != "drained") continue;
-    const double psi = s.num(summary_key(&Summary::dilatancy_angle_max_deg));
-    const double peak = s.num(summary_key(&Summary::sin_phi_peak));
-    if (std::isfinite(psi) && std::isfinite(peak)) x.push_back(psi), y.push_back(degrees_of_sin(peak) - phi_cs);
-  }
-  const LineFit f = fit_line(x, y);
+  const double phi_cs = critical_friction_angle_deg(csl.M());
+  std::vector<double> psi, peak;
+  for (const State& s : states)
+    if (s.method == "drained")
+      psi.push_back(s.num(summary_key(&Summary::dilatancy_angle_max_deg))),
+          peak.push_back(s.num(summary_key(&Summary::sin_phi_peak)));
+  const LineFit f = stress_dilatancy_fit(psi, peak, phi_cs);
   json c = verdict("stress-dilatancy: phi_peak - phi_cs grows with the peak dilatancy angle (drained)", f.b, f.b_se,
                    "slope " + significant(f.b) + " +- " + significant(f.b_se) +
                        " (Bolton 1986: 0.8 in plane strain), phi_cs " + significant(phi_cs) + " deg");
@@ -368,9 +357,9 @@ json rate_checks(const std::vector<State>& all, const Csl& csl) {
             s.seed == slow.seed) {
           const char* k = summary_key(&Summary::sin_phi_critical);
           d_sin.push_back(slow.num(k) - s.num(k));
-          d_e.push_back((slow.e - csl.e_at(slow.p)) - (s.e - csl.e_at(s.p)));
+          d_e.push_back((csl.state_parameter(slow.e, slow.p)) - (csl.state_parameter(s.e, s.p)));
           base_sin.push_back(s.num(k));
-          base_e.push_back(s.e - csl.e_at(s.p));
+          base_e.push_back(csl.state_parameter(s.e, s.p));
           label = slow.method + ", generation friction " + significant(slow.friction) + ", sigma3' " +
                   significant(slow.sigma3 / 1e3) + " kPa, rate " + significant(slow.rate) + "/s";
         }
@@ -490,13 +479,13 @@ void CriticalStateStudy::add_to_study(const Study& s, const std::vector<json>& r
     if (std::isfinite(m_contacts(st))) mcs.push_back(m_contacts(st));
   }
   const Spread mc = spread(mcs);
-  j["csl"] = {{"gamma", number_or_null(csl.line.a)},
+  j["csl"] = {{"gamma", number_or_null(csl.gamma())},
               {"gamma_se", number_or_null(csl.line.a_se)},
-              {"lambda", number_or_null(-csl.line.b)},
+              {"lambda", number_or_null(csl.lambda())},
               {"lambda_se", number_or_null(csl.line.b_se)},
-              {"M", number_or_null(csl.m.b)},
+              {"M", number_or_null(csl.M())},
               {"M_se", number_or_null(csl.m.b_se)},
-              {"sin_phi_cs", number_or_null(0.5 * csl.m.b)},
+              {"sin_phi_cs", number_or_null(0.5 * csl.M())},
               {"M_contacts", number_or_null(mc.mean)},
               {"M_contacts_se", number_or_null(mc.se)},
               {"scatter_e", number_or_null(csl.line.scatter)},
@@ -531,7 +520,7 @@ void CriticalStateStudy::add_to_study(const Study& s, const std::vector<json>& r
       sd[k] = number_or_null(sp.sd);
     }
     std::vector<double> psi;
-    for (const State* st : mine) psi.push_back(st->e0 - csl.e_at(st->sigma3));
+    for (const State* st : mine) psi.push_back(csl.state_parameter(st->e0, st->sigma3));
     mean["state_parameter_initial"] = number_or_null(spread(psi).mean);
     sd["state_parameter_initial"] = number_or_null(spread(psi).sd);
     if (!mine.empty()) t["method"] = mine.front()->method;
@@ -558,7 +547,7 @@ struct CslFigure {
       g << "$end_" << colour(f) << " << EOD\n";
       for (const State& st : base)
         if (st.method == f)
-          g << st.p / 1e3 << "," << st.e << "," << st.q / 1e3 << "," << st.e0 - csl.e_at(st.sigma3) << ","
+          g << st.p / 1e3 << "," << st.e << "," << st.q / 1e3 << "," << csl.state_parameter(st.e0, st.sigma3) << ","
             << st.num(summary_key(&Summary::brittleness_index)) << "," << st.num(summary_key(&Summary::sin_phi_peak))
             << "," << st.num(summary_key(&Summary::dilatancy_rate_max)) << ","
             << st.num(summary_key(&Summary::dilatancy_angle_max_deg)) << ","
@@ -588,7 +577,7 @@ struct CslFigure {
     const std::string s1 = series_column(&SeriesRow::sigma1_eff), s3 = series_column(&SeriesRow::sigma3_eff);
     const std::string ev = series_column(&SeriesRow::void_ratio), qv = series_column(&SeriesRow::deviator);
     const std::string p = "(0.5*(column(\"" + s1 + "\")+column(\"" + s3 + "\"))/1000)";
-    const double gamma = csl.line.a, lambda = -csl.line.b, band = 2 * csl.line.scatter;
+    const double gamma = csl.gamma(), lambda = csl.lambda(), band = 2 * csl.line.scatter;
     auto all = [](const std::string&) { return true; };
     g << "set title 'e against ln p (paths, end states, the line +- 2 scatter)'\nset xlabel 'ln(p'' / 1 kPa)'\n"
       << "set ylabel 'void ratio e'\n"

@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "base/number_text.h"
-#include "batch/line_fit.h"
+#include "base/line_fit.h"
 #include "studies/study_kind.h"
 #include "studies/study_variants.h"
 #include "batch/verdict.h"

@@ -1,4 +1,4 @@
-#include "batch/line_fit.h"
+#include "base/line_fit.h"
 
 namespace porebox {
 
