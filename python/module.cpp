@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "app/cli.h"
 #include "app/resources.h"
 #include "base/subprocess.h"
 #include "base/exit_code.h"
+#include "base/run_error.h"
 #include "base/version.h"
 #include "paper/reproduce.h"
 #include "scene/scene_load.h"
@@ -86,10 +86,48 @@ py::tuple as_verb(bool progress, Verb call) {
   return py::make_tuple(code, out.str(), err.str());
 }
 
-// A verb of the command line (reproduce, study) with its arguments, as `porebox ARGS`
-// runs it: the same parsing, defaults and refusals. Returns (exit code, stdout, stderr).
-py::tuple verb(const std::vector<std::string>& args, bool progress) {
-  return as_verb(progress, [&](std::ostream& out, std::ostream& err) { return cli_main(args, out, err); });
+// porebox study with its options: (exit code, stdout, stderr); refusals raise SceneError
+// or RunError with the command line's messages.
+py::tuple study(const StudyOptions& o) {
+  return as_verb(o.progress, [&](std::ostream& out, std::ostream& err) { return run_study(o, out, err); });
+}
+
+// porebox reproduce with its options, as study().
+py::tuple reproduce_table(const ReproduceOptions& o) {
+  return as_verb(o.progress, [&](std::ostream& out, std::ostream& err) { return reproduce(o, out, err); });
+}
+
+// The verbs' option structs, field by field as their headers document them.
+void bind_options(py::module_& m) {
+  py::class_<StudyOptions>(m, "StudyOptions")
+      .def(py::init<>())
+      .def_readwrite("file", &StudyOptions::file)
+      .def_readwrite("out_dir", &StudyOptions::out_dir)
+      .def_readwrite("variant", &StudyOptions::variant)
+      .def_readwrite("collect_dir", &StudyOptions::collect_dir)
+      .def_readwrite("emit_jobs", &StudyOptions::emit_jobs)
+      .def_readwrite("force", &StudyOptions::force)
+      .def_readwrite("resume", &StudyOptions::resume)
+      .def_readwrite("jobs", &StudyOptions::jobs)
+      .def_readwrite("threads", &StudyOptions::threads)
+      .def_readwrite("checkpoint_every", &StudyOptions::checkpoint_every)
+      .def_readwrite("progress", &StudyOptions::progress);
+  py::class_<ReproduceOptions>(m, "ReproduceOptions")
+      .def(py::init<>())
+      .def_readwrite("out_dir", &ReproduceOptions::out_dir)
+      .def_readwrite("scenes_dir", &ReproduceOptions::scenes_dir)
+      .def_readwrite("report_only", &ReproduceOptions::report_only)
+      .def_readwrite("jobs", &ReproduceOptions::jobs)
+      .def_readwrite("threads", &ReproduceOptions::threads)
+      .def_readwrite("quick", &ReproduceOptions::quick)
+      .def_readwrite("force", &ReproduceOptions::force)
+      .def_readwrite("progress", &ReproduceOptions::progress)
+      .def_readwrite("seeds", &ReproduceOptions::seeds)
+      .def_readwrite("checkpoint_every", &ReproduceOptions::checkpoint_every)
+      .def_readwrite("grains", &ReproduceOptions::grains)
+      .def_readwrite("resume", &ReproduceOptions::resume)
+      .def_readwrite("emit_jobs", &ReproduceOptions::emit_jobs)
+      .def_readwrite("collect", &ReproduceOptions::collect);
 }
 
 }  // namespace
@@ -105,7 +143,10 @@ PYBIND11_MODULE(_porebox, m) {
   m.def("resume", &resume, py::arg("dir"), py::arg("progress"));
   m.def("run", &run, py::arg("text"), py::arg("file"), py::arg("overrides"), py::arg("out_dir"), py::arg("force"),
         py::arg("progress"));
-  m.def("verb", &verb, py::arg("args"), py::arg("progress"));
+  py::register_exception<RunError>(m, "RunError", PyExc_RuntimeError);
+  bind_options(m);
+  m.def("study", &study, py::arg("options"));
+  m.def("reproduce", &reproduce_table, py::arg("options"));
   // The verbs' default output directories, as the command line picks them.
   m.def("study_dir", [](const std::string& file) { return default_study_dir(load_study(file)); }, py::arg("file"));
   m.def("reproduce_dir", &default_reproduce_dir, py::arg("quick"), py::arg("grains"));

@@ -21,6 +21,7 @@
 #include "scene/scene_load.h"
 #include "studies/study.h"
 #include "base/parallel.h"
+#include "base/run_error.h"
 #include "base/version.h"
 
 namespace porebox {
@@ -71,15 +72,17 @@ std::string parse(const std::vector<std::string>& a, Args& r) {
       const std::string v = value("--seeds");
       char* end = nullptr;
       const long n = std::strtol(v.c_str(), &end, 10);
-      if (v.empty() || *end || n < 1 || n > 100) throw std::string("--seeds needs a whole number in [1, 100], found \"") + v + "\"";
+      if (v.empty() || *end || n < 1 || n > kMaxSeeds)
+        throw "--seeds needs a whole number in [1, " + std::to_string(kMaxSeeds) + "], found \"" + v + "\"";
       r.seeds = int(n);
     }
     else if (s == "--grains" && r.command == "reproduce") {
       const std::string v = value("--grains");
       char* end = nullptr;
       const long n = std::strtol(v.c_str(), &end, 10);
-      if (v.empty() || *end || n < 50 || n > 1000000)
-        throw std::string("--grains needs a whole number in [50, 1000000], found \"") + v + "\"";
+      if (v.empty() || *end || n < kMinGrains || n > kMaxGrains)
+        throw "--grains needs a whole number in [" + std::to_string(kMinGrains) + ", " + std::to_string(kMaxGrains) +
+            "], found \"" + v + "\"";
       r.grains = int(n);
     }
     else if (s == "--emit-jobs" && (r.command == "study" || r.command == "reproduce")) r.emit_jobs = true;
@@ -90,7 +93,8 @@ std::string parse(const std::vector<std::string>& a, Args& r) {
       const std::string v = value("--jobs");
       char* end = nullptr;
       const long n = std::strtol(v.c_str(), &end, 10);
-      if (v.empty() || *end || n < 1 || n > 256) throw std::string("--jobs needs a whole number in [1, 256], found \"") + v + "\"";
+      if (v.empty() || *end || n < 1 || n > kMaxThreads)
+        throw "--jobs needs a whole number in [1, " + std::to_string(kMaxThreads) + "], found \"" + v + "\"";
       r.jobs = int(n);
     }
     else if (s == "--threads" &&
@@ -98,7 +102,8 @@ std::string parse(const std::vector<std::string>& a, Args& r) {
       const std::string v = value("--threads");
       char* end = nullptr;
       const long n = std::strtol(v.c_str(), &end, 10);
-      if (v.empty() || *end || n < 1 || n > 256) throw std::string("--threads needs a whole number in [1, 256], found \"") + v + "\"";
+      if (v.empty() || *end || n < 1 || n > kMaxThreads)
+        throw "--threads needs a whole number in [1, " + std::to_string(kMaxThreads) + "], found \"" + v + "\"";
       r.threads = int(n);
     }
     else if (!s.empty() && s[0] == '-') return "unknown option " + s;
@@ -108,6 +113,20 @@ std::string parse(const std::vector<std::string>& a, Args& r) {
   return "";
 }
 
+
+// A verb's refusals as the command line reports them: its message after the verb's
+// name, exit 2.
+template <class Call>
+int refusing(const char* verb, std::ostream& err, Call call) {
+  try {
+    return call();
+  } catch (const SceneError& e) {
+    err << verb << ": " << e.what() << "\n";
+  } catch (const RunError& e) {
+    err << verb << ": " << e.what() << "\n";
+  }
+  return kExitBadInput;
+}
 
 int version_verb(const Args&, std::ostream& out, std::ostream&) {
   out << "porebox " << kVersion << "\nBox2D " << engine_version() << " (" << engine_build()
@@ -143,16 +162,8 @@ int reproduce_verb(const Args& a, std::ostream& out, std::ostream& err) {
     err << "porebox reproduce: takes no scene and no --set (it runs scenes/paper; see --scenes)\n";
     return kExitBadInput;
   }
-  if (a.quick && a.grains > 0) {
-    err << "porebox reproduce: --quick and --grains go one at a time (--quick is the 300-grain smoke test)\n";
-    return kExitBadInput;
-  }
-  if (a.resume && (a.force || a.report_only || !a.collect.empty())) {
-    err << "porebox reproduce: --resume continues the runs in --out; --force, --report-only and --collect go without it\n";
-    return kExitBadInput;
-  }
-  if (!a.collect.empty() && (a.emit_jobs || !a.out.empty())) {
-    err << "porebox reproduce: --collect DIR builds the report in DIR: no --emit-jobs or --out with it\n";
+  if (!a.collect.empty() && !a.out.empty()) {
+    err << "porebox reproduce: --collect DIR builds the report in DIR: no --out with it\n";
     return kExitBadInput;
   }
   ReproduceOptions o;
@@ -170,7 +181,7 @@ int reproduce_verb(const Args& a, std::ostream& out, std::ostream& err) {
   if (a.checkpoint_every > 0) o.checkpoint_every = a.checkpoint_every;
   o.force = a.force;
   o.progress = !a.quiet && isatty(STDERR_FILENO);
-  return reproduce(o, out, err);
+  return refusing("porebox reproduce", err, [&] { return reproduce(o, out, err); });
 }
 
 int study_verb(const Args& a, std::ostream& out, std::ostream& err) {
@@ -180,14 +191,6 @@ int study_verb(const Args& a, std::ostream& out, std::ostream& err) {
   }
   if (!a.sets.empty()) {
     err << "porebox study: takes no --set (a study's settings are in its file: base and each curve's with)\n";
-    return kExitBadInput;
-  }
-  if (int(a.emit_jobs) + int(!a.collect.empty()) + int(!a.variant.empty()) > 1) {
-    err << "porebox study: --emit-jobs, --collect and --variant go one at a time\n";
-    return kExitBadInput;
-  }
-  if (a.resume && (!a.collect.empty() || !a.variant.empty())) {
-    err << "porebox study: --resume continues a study's run (with or without --emit-jobs), not --collect or --variant\n";
     return kExitBadInput;
   }
   StudyOptions o;
@@ -202,7 +205,7 @@ int study_verb(const Args& a, std::ostream& out, std::ostream& err) {
   o.threads = a.threads;
   if (a.checkpoint_every > 0) o.checkpoint_every = a.checkpoint_every;
   o.progress = !a.quiet && isatty(STDERR_FILENO);
-  return run_study(o, out, err);
+  return refusing("porebox study", err, [&] { return run_study(o, out, err); });
 }
 
 int resume_verb(const Args& a, std::ostream& out, std::ostream& err) {

@@ -15,6 +15,9 @@
 
 namespace porebox {
 
+// The most threads a run, or jobs a batch, may ask for.
+inline constexpr int kMaxThreads = 256;
+
 // The threads porebox's phases use (1: everything on the calling thread). The pool is
 // made on the first parallel pass after a change.
 void set_threads(int n);

@@ -11,9 +11,12 @@
 #include <iomanip>
 #include <ostream>
 #include <sstream>
+#include <string>
 #include <thread>
 
 #include "base/interrupt.h"
+#include "base/parallel.h"
+#include "base/run_error.h"
 #include "base/subprocess.h"
 
 namespace porebox {
@@ -114,6 +117,18 @@ bool run_pool(std::vector<PoolJob*>& jobs, int parallel, const PoolOptions& opt,
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
   }
   return true;
+}
+
+void check_batch_counts(int jobs, int threads, long long checkpoint_every) {
+  auto count = [](const char* what, int n) {
+    if (n < 0 || n > kMaxThreads)
+      throw RunError(std::string(what) + " 0 (the default) or in [1, " + std::to_string(kMaxThreads) + "], not " +
+                     std::to_string(n));
+  };
+  count("jobs", jobs);
+  count("threads", threads);
+  if (checkpoint_every < 1)
+    throw RunError("checkpoint_every a whole number of steps >= 1, not " + std::to_string(checkpoint_every));
 }
 
 }  // namespace porebox

@@ -35,6 +35,10 @@ bool run_pool(std::vector<PoolJob*>& jobs, int parallel, const PoolOptions& opt,
 // Step (1st column) and axial strain (3rd) of the last complete line of a growing series.csv.
 std::pair<double, double> last_series_row(const std::string& csv);
 
+// Refuses a batch's counts out of range (RunError): jobs and threads 0 (the default) or
+// in [1, kMaxThreads], steps between checkpoints at least 1.
+void check_batch_counts(int jobs, int threads, long long checkpoint_every);
+
 // "12m05s".
 std::string clock_text(double seconds);
 

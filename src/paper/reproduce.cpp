@@ -26,6 +26,7 @@
 #include "scene/scene_load.h"
 #include "base/subprocess.h"
 #include "sim/checkpoint.h"
+#include "base/run_error.h"
 #include "base/run_status.h"
 
 namespace porebox {
@@ -377,34 +378,38 @@ std::string default_reproduce_dir(bool quick, int grains) {
   return quick ? "runs/reproduce_quick" : grains > 0 ? "runs/reproduce_g" + std::to_string(grains) : "runs/reproduce";
 }
 
+void check_reproduce_options(const ReproduceOptions& opt) {
+  if (opt.quick && opt.grains > 0)
+    throw RunError("--quick and --grains go one at a time (--quick is the 300-grain smoke test)");
+  if (opt.resume && (opt.force || opt.report_only || opt.collect))
+    throw RunError("--resume continues the runs in --out; --force, --report-only and --collect go without it");
+  if (opt.collect && opt.emit_jobs) throw RunError("--collect builds the report from emitted jobs: not with --emit-jobs");
+  if (opt.seeds < 1 || opt.seeds > kMaxSeeds)
+    throw RunError("seeds in [1, " + std::to_string(kMaxSeeds) + "], not " + std::to_string(opt.seeds));
+  if (opt.grains != 0 && (opt.grains < kMinGrains || opt.grains > kMaxGrains))
+    throw RunError("grains 0 (the scenes' own) or in [" + std::to_string(kMinGrains) + ", " +
+                   std::to_string(kMaxGrains) + "], not " + std::to_string(opt.grains));
+  check_batch_counts(opt.jobs, opt.threads, opt.checkpoint_every);
+}
+
 int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err) {
   const auto t0 = std::chrono::steady_clock::now();
   // 1. The nine scenes, each test's runs, the realisations.
   std::vector<Job> jobs;
   std::error_code ec;
+  check_reproduce_options(opt);
   const std::string bad_scenes = find_tests(opt.scenes_dir, jobs);
-  if (!bad_scenes.empty()) {
-    err << "porebox reproduce: " << bad_scenes << "\n";
-    return kExitBadInput;
-  }
+  if (!bad_scenes.empty()) throw RunError(bad_scenes);
   const std::string dir = opt.out_dir;
+  configure(jobs, opt, dir + "/specimens");  // a scene refused before anything is written
   const std::string bad_dir =
       opt.report_only || opt.resume
           ? (fs::is_directory(dir, ec) ? "" : dir + " does not exist (nothing to " + (opt.resume ? "resume)" : "report)"))
           : prepare_output_dir(dir, opt.force);
-  if (!bad_dir.empty()) {
-    err << "porebox reproduce: --out " << bad_dir << " (specimens prepared there are reused with --force)\n";
-    return kExitBadInput;
-  }
+  if (!bad_dir.empty()) throw RunError("--out " + bad_dir + " (specimens prepared there are reused with --force)");
   const std::string logs = dir + "/logs", specimens = dir + "/specimens";
   fs::create_directories(logs);
   fs::create_directories(specimens);
-  try {
-    configure(jobs, opt, specimens);
-  } catch (const SceneError& e) {
-    err << "porebox reproduce: " << e.what() << "\n";
-    return kExitBadInput;
-  }
   add_realisations(jobs, opt.seeds, dir);
   const int parallel = opt.jobs > 0 ? opt.jobs : std::max(1u, std::thread::hardware_concurrency());
   install_interrupt_handlers();

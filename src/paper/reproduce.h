@@ -16,6 +16,9 @@
 
 namespace porebox {
 
+inline constexpr int kMaxSeeds = 100;                           // realisations per test
+inline constexpr int kMinGrains = 50, kMaxGrains = 1000000;     // test 1's grains with --grains
+
 struct ReproduceOptions {
   std::string out_dir = "runs/reproduce";
   std::string scenes_dir = "scenes/paper";
@@ -56,6 +59,11 @@ std::vector<std::string> grain_scaling(const Scene& s, int base_grains, int grai
 // runs/reproduce_g<grains> with grains.
 std::string default_reproduce_dir(bool quick, int grains);
 
+// Refuses options that do not go together (RunError).
+void check_reproduce_options(const ReproduceOptions& opt);
+// Runs Table 6 as the options say; returns the exit code of what ran. Throws SceneError
+// for a scene refused, RunError for options, a scenes directory or an output directory
+// refused, before anything is written.
 int reproduce(const ReproduceOptions& opt, std::ostream& out, std::ostream& err);
 
 }  // namespace porebox

@@ -31,6 +31,7 @@
 #include "scene/scene_load.h"
 #include "base/subprocess.h"
 #include "sim/verification_cases.h"
+#include "base/run_error.h"
 #include "base/run_status.h"
 
 namespace porebox {
@@ -444,22 +445,14 @@ namespace {
 
 // One variant, as an emitted command runs it: its result.json in its directory.
 int run_one_variant(const StudyOptions& opt, const Study& s, const std::vector<StudyVariant>& vs, const std::string& dir,
-                    std::ostream& out, std::ostream& err) {
+                    std::ostream& out) {
   const auto it = std::find_if(vs.begin(), vs.end(), [&](const StudyVariant& v) { return v.id == opt.variant; });
-  if (it == vs.end()) {
-    err << "porebox study: " << opt.file << " has no variant " << opt.variant << " (c0v0 to c"
-        << s.curves.size() - 1 << "v" << s.curves.back().values.size() - 1 << ")\n";
-    return kExitBadInput;
-  }
+  if (it == vs.end())
+    throw RunError(opt.file + " has no variant " + opt.variant + " (c0v0 to c" + std::to_string(s.curves.size() - 1) +
+                   "v" + std::to_string(s.curves.back().values.size() - 1) + ")");
   fs::create_directories(variant_dir(dir, it->id));
   std::ofstream log(variant_dir(dir, it->id) + "/log.txt");
-  json r;
-  try {
-    r = run_variant(s, *it, dir, log);
-  } catch (const SceneError& e) {
-    err << "porebox study: " << e.what() << "\n";
-    return kExitBadInput;
-  }
+  const json r = run_variant(s, *it, dir, log);
   write_file_atomic(variant_dir(dir, it->id) + "/result.json", r.dump(2) + "\n");
   out << "porebox study: " << s.name << " " << it->id << " (" << it->label << "): " << r["status"].get<std::string>()
       << "\n";
@@ -537,31 +530,29 @@ int prepare_specimens(const Study& s, const std::vector<StudyVariant>& to_run, c
 
 std::string default_study_dir(const Study& s) { return "runs/study_" + s.name; }
 
+void check_study_options(const StudyOptions& opt) {
+  if (int(opt.emit_jobs) + int(!opt.collect_dir.empty()) + int(!opt.variant.empty()) > 1)
+    throw RunError("--emit-jobs, --collect and --variant go one at a time");
+  if (opt.resume && (!opt.collect_dir.empty() || !opt.variant.empty()))
+    throw RunError("--resume continues a study's run (with or without --emit-jobs), not --collect or --variant");
+  check_batch_counts(opt.jobs, opt.threads, opt.checkpoint_every);
+}
+
 int run_study(const StudyOptions& opt, std::ostream& out, std::ostream& err) {
-  Study s;
-  try {
-    s = load_study(opt.file);
-    s.checkpoint_every = opt.checkpoint_every;
-  } catch (const SceneError& e) {
-    err << "porebox study: " << e.what() << "\n";
-    return kExitBadInput;
-  }
+  check_study_options(opt);
+  Study s = load_study(opt.file);
+  s.checkpoint_every = opt.checkpoint_every;
   const std::vector<StudyVariant> vs = study_variants(s);
   if (!opt.collect_dir.empty()) return collect(s, opt.collect_dir, out, err);
   const std::string dir = opt.out_dir.empty() ? default_study_dir(s) : opt.out_dir;
 
   set_threads(opt.threads > 0 ? opt.threads : default_threads(1));  // this process's own runs
-  if (!opt.variant.empty()) return run_one_variant(opt, s, vs, dir, out, err);
+  if (!opt.variant.empty()) return run_one_variant(opt, s, vs, dir, out);
 
-  if (opt.resume && !fs::is_directory(dir + "/variants")) {
-    err << "porebox study: --resume: " << dir << " holds no study to continue (no variants/); run without --resume\n";
-    return kExitBadInput;
-  }
+  if (opt.resume && !fs::is_directory(dir + "/variants"))
+    throw RunError("--resume: " + dir + " holds no study to continue (no variants/); run without --resume");
   const std::string bad_dir = opt.resume ? "" : prepare_output_dir(dir, opt.force);
-  if (!bad_dir.empty()) {
-    err << "porebox study: --out " << bad_dir << " (--resume continues a study stopped there)\n";
-    return kExitBadInput;
-  }
+  if (!bad_dir.empty()) throw RunError("--out " + bad_dir + " (--resume continues a study stopped there)");
   fs::create_directories(dir + "/variants");
   const std::vector<StudyVariant> to_run = variants_to_run(opt, s, vs, dir, out);
   const std::string self = self_executable();

@@ -92,6 +92,11 @@ struct StudyOptions {
 // Where a study writes without --out: runs/study_<name>.
 std::string default_study_dir(const Study& s);
 
+// Refuses options that do not go together (RunError).
+void check_study_options(const StudyOptions& opt);
+// Runs the study as the options say; returns the exit code of what ran (base/exit_code.h).
+// Throws SceneError for a study file or a variant's scene refused, RunError for options,
+// an output directory or a variant refused, before anything is written for them.
 int run_study(const StudyOptions& opt, std::ostream& out, std::ostream& err);
 
 }  // namespace porebox

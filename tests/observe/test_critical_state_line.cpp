@@ -37,7 +37,7 @@ TEST_SUITE("observe") {
     CHECK(csl.line.b_se > 0);
   }
 
-  TEST_CASE("critical state line: too few states give NaN, not a line") {
+  TEST_CASE("critical state line: too few states give NaN and no line") {
     const CriticalStateLine csl = fit_critical_state_line({{100e3, 110e3, 0.7}, {200e3, 220e3, 0.68}});
     CHECK(std::isnan(csl.gamma()));
     CHECK(csl.M() == doctest::Approx(1.1).epsilon(1e-12));  // two points fix a line through the origin

@@ -96,8 +96,16 @@ def test_reproduce_emitted_as_jobs_and_collected_is_the_direct_run(tmp_path, tab
     assert "tiny4" in line
 
 
-def test_refused_options_raise_with_the_command_lines_message(tmp_path):
-    with pytest.raises(porebox.RunError, match="--seeds needs a whole number"):
+def test_refused_options_raise_run_error_from_the_options_check(tmp_path):
+    # The options are checked in C++ (check_reproduce_options), the same check the
+    # command line's options meet after it has parsed them.
+    with pytest.raises(porebox.RunError, match=r"seeds in \[1, 100\], not 500"):
         porebox.reproduce(out=tmp_path / "r", seeds=500)
     with pytest.raises(porebox.RunError, match="--quick and --grains"):
         porebox.reproduce(out=tmp_path / "r", quick=True, grains=4912)
+    with pytest.raises(porebox.RunError, match="jobs 0 .the default. or in"):
+        porebox.reproduce(out=tmp_path / "r", jobs=-1)
+    assert not (tmp_path / "r").exists()  # refused before anything is written
+    cli = subprocess.run([BINARY, "reproduce", "--quick", "--grains", "4912", "--out", str(tmp_path / "c")],
+                         capture_output=True, text=True)
+    assert cli.returncode == 2 and "porebox reproduce: --quick and --grains" in cli.stderr
