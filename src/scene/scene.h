@@ -273,6 +273,7 @@ struct Cyclic {
   double servo_gain = 0.3;             // -, stress control: fraction of the deviator error removed per step
   double max_strain_rate = 2;          // 1/s, stress control: the top platen's speed limit / H0
   double end_cap_time = 1e-3;          // s, strain control: time constant of the end caps' pull
+  double deviator_feedback = 0;        // -, stress control: gain of the half-cycle amplitude loop (0: open loop)
   double seating = 0.02;               // -, the platen's least load, x sigma3'
   int rows_per_cycle = 200;            // -, series rows per cycle
   std::vector<double> frames_at_cycles{};  // cycles that get a frame and a fabric rose
@@ -303,6 +304,11 @@ struct Cyclic {
              "ringing once the skeleton has lost its stiffness)");
     v.number("end_cap_time", end_cap_time, "s", positive(),
              "strain control: time over which the end caps' pull works off a seating-load error (extension)");
+    v.number("deviator_feedback", deviator_feedback, "-", between(0, 1),
+             "stress control: the fraction of a half cycle's shortfall of the measured deviator's peak (the "
+             "filtered q against 2 csr sigma3') added to that side's load for the next half cycle: the top "
+             "platen's in compression, the end caps' pull in extension, whose own loads differ from q by the "
+             "bottom platen's share and the caps' reach; 0: open loop, each load set from the target alone");
     v.number("seating", seating, "-", above_up_to(0, 0.5),
              "the top platen's least load over W, as a fraction of sigma3': it keeps touching the specimen, "
              "whose height it measures, while the end caps carry the extension");

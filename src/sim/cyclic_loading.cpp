@@ -31,9 +31,7 @@ void CyclicLoading::restore(const std::string& bytes, const std::string& file) {
   decode_fields(bytes, s_, file, "checkpoint (cyclic loading)");
 }
 
-double CyclicLoading::deviator_target(double t) const {
-  return 2.0 * c_.csr * sigma3_eff0_ * std::sin(2.0 * kPi * c_.frequency * t);
-}
+double CyclicLoading::deviator_target(double t) const { return amplitude() * std::sin(2.0 * kPi * c_.frequency * t); }
 
 void CyclicLoading::on_motion(StepContext& ctx) {
   Assembly& a = ctx.a;
@@ -49,7 +47,7 @@ void CyclicLoading::on_motion(StepContext& ctx) {
   } else {
     // The platen carries the compression and the seating load: q_target - end pull.
     const double q = deviator_target(a.time + dt);
-    const double target = std::max(q, 0.0) + seating_;
+    const double target = std::max(q, 0.0) * (1.0 + s_.push_correction / amplitude()) + seating_;
     const double width = ctx.m.area / ctx.m.height;
     const WallServo servo{c_.servo_gain, kn_wall_, c_.max_strain_rate * H0_};
     v = servo.speed(target - s_.platen_stress, width, s_.platen_contacts, dt);
@@ -66,7 +64,8 @@ void CyclicLoading::on_boundary(StepContext& ctx) {
     // The pull the target asks for over W, on the length of the upper end the caps
     // act on (their 45-degree limits; the last step's, W at first).
     const double extent = s_.top_extent > 0 ? s_.top_extent : width;
-    s_.end_pull = (std::min(deviator_target(a.time + dt), 0.0) - seating_) * width / extent;
+    const double q = std::min(deviator_target(a.time + dt), 0.0);
+    s_.end_pull = std::min(0.0, q * (1.0 - s_.pull_correction / amplitude()) - seating_) * width / extent;
   } else {
     // Integral control of the platen's seating load: pull harder while the specimen
     // leaves the platen, let go while the platen pushes; never a push, never more than
@@ -98,6 +97,7 @@ void CyclicLoading::on_observe(StepContext& ctx) {
   s_.platen_contacts = wall_contacts(*a.world, a.top);
   const double n = cycles(a.time);
   const int cycle = int(std::floor(n));
+  if (c_.control == CyclicControl::stress && c_.deviator_feedback > 0) feed_back(n);
   if (cycle > s_.cycle) {
     s_.per_cycle.push_back({s_.cycle + 1, double_amplitude(), s_.cycle_ru_max, s_.cycle_p_min,
                             double(a.world->contacts().size()), s_.cycle_inertial_max,
@@ -159,6 +159,20 @@ void CyclicLoading::on_observe(StepContext& ctx) {
                                  double_amplitude(),
                                  s_.end_pull,
                                  why};
+}
+
+void CyclicLoading::feed_back(double n) {
+  // Each correction is held to the amplitude: a specimen that cannot carry the target
+  // (liquefied) does not wind the loop up without bound.
+  const double g = c_.deviator_feedback;
+  const int cycle = int(std::floor(n));
+  if (cycle > s_.cycle) {  // an extension half ended
+    s_.pull_correction = std::clamp(s_.pull_correction + g * (-amplitude() - s_.cycle_q_min), -amplitude(), amplitude());
+    s_.compression_fed_back = false;
+  } else if (!s_.compression_fed_back && n - cycle >= 0.5) {  // the compression half ended
+    s_.push_correction = std::clamp(s_.push_correction + g * (amplitude() - s_.cycle_q_max), -amplitude(), amplitude());
+    s_.compression_fed_back = true;
+  }
 }
 
 void CyclicLoading::capture(StepContext& ctx, double u, double p_eff) {

@@ -13,6 +13,8 @@
 // through a pull on the end caps (membrane.h, apply_end_cap_pressure), as a triaxial
 // piston pulls on the top cap; the platen keeps a seating load so the specimen's
 // height stays measured. The deviator is then q = (platen load + end caps' push) / W.
+// With deviator_feedback > 0 a loop on the measured q's peak of each half cycle adds to
+// that side's load what its open loop missed (the bottom platen's share, the caps' reach).
 //   stress control: q follows 2 csr sigma3' sin(2 pi f t): the platen's servo on the
 //                   stiffness of its contacts, capped at max_strain_rate, while q > 0;
 //                   the end caps' pull while q < 0;
@@ -61,6 +63,7 @@ class CyclicLoading : public Part {
   void restore(const std::string& bytes, const std::string& file) override;
 
   double cycles(double t) const { return c_.frequency * t; }
+  double amplitude() const { return 2.0 * c_.csr * sigma3_eff0_; }  // Pa, the target's (stress control)
   double deviator_target(double t) const;  // Pa (stress control)
   // The deviator the specimen carries this step, Pa: platen load and end caps over W.
   double deviator(const StepContext& ctx) const;
@@ -80,10 +83,15 @@ class CyclicLoading : public Part {
     double top_force = 0;                   // N/m, its vertical resultant on the top end (> 0: up)
     double top_extent = 0;                  // m, the length of the upper end it acts on (0: not yet)
     double platen_stress = 0;               // Pa, the top platen's load over W at the last step
+    // Pa, the deviator loop's addition to the compression's peak (the platen's load
+    // target scaled by 1 + this / amplitude) and to the extension's (< 0: more pull).
+    double push_correction = 0;
+    double pull_correction = 0;
     int platen_contacts = 0;                // its contacts then
     double ru_filtered = 0, p_filtered = 0;  // -, Pa: ru and p' averaged over 1% of a period
     double q_filtered = 0;                  // Pa: the deviator, likewise
     double cycle_q_min = INFINITY, cycle_q_max = -INFINITY;  // Pa, this cycle's filtered deviator extremes
+    bool compression_fed_back = false;      // this cycle's compression half has moved push_correction
     double last_time = -1;                  // s, the last step's time
     int cycle = 0;                          // current cycle, from 0
     double strain_min = INFINITY, strain_max = -INFINITY;  // -, this cycle's axial strain extremes
@@ -102,12 +110,15 @@ class CyclicLoading : public Part {
       v("top_force", top_force);
       v("top_extent", top_extent);
       v("platen_stress", platen_stress);
+      v("push_correction", push_correction);
+      v("pull_correction", pull_correction);
       v("platen_contacts", platen_contacts);
       v("ru_filtered", ru_filtered);
       v("p_filtered", p_filtered);
       v("q_filtered", q_filtered);
       v("cycle_q_min", cycle_q_min);
       v("cycle_q_max", cycle_q_max);
+      v("compression_fed_back", compression_fed_back);
       v("last_time", last_time);
       v("cycle", cycle);
       v("strain_min", strain_min);
@@ -133,6 +144,11 @@ class CyclicLoading : public Part {
   };
   bool capture_due() const { return s_.pending_ru || s_.pending_strain; }
   void capture(StepContext& ctx, double u, double p_eff);
+  // The deviator loop (shear.cyclic.deviator_feedback): at the end of each half cycle,
+  // the side's correction moves by the gain times the shortfall of its filtered peak;
+  // it scales that side's target, so the load keeps the sine's shape and the other side
+  // is left alone.
+  void feed_back(double n);
   // Why the test ends at this step ("cycles", "axial_strain_limit", "liquefaction" when
   // asked to stop there), or nullptr.
   const char* end_reason(const StepContext& ctx) const;

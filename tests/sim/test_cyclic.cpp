@@ -236,6 +236,36 @@ TEST_CASE("cyclic - VTK frames: every_cycles from 0 to the end - one more at eac
   CHECK(r.summary["vtk_frames"].get<int>() == 4 + moments - int(one_moment));
 }
 
+TEST_CASE("cyclic - the deviator loop: the amplitude the open loop loses as the specimen softens is restored" *
+          doctest::test_suite("slow")) {
+  // Open loop the delivered amplitude decays with the specimen's stiffness (at CSR 0.12
+  // on this scene over seeds 1-3, cycles 2-10: 0.73 +- 0.03 of the target); the loop at
+  // gain 1 keeps it at 0.95 +- 0.02 (docs/cyclic.md). Cycles 2-4 of seed 1 read 0.84
+  // open and 0.95 with the loop: the check asks the loop's mean to be nearer the target
+  // by at least half that gap, and each of its cycles within the 25% the seeds' sd (0.11)
+  // allows at two sd.
+  const std::vector<std::string> sets = {"shear.cyclic.csr=0.12", "shear.cyclic.cycles=4"};
+  std::vector<std::string> with = sets;
+  with.push_back("shear.cyclic.deviator_feedback=1");
+  const Run open = run_small("open_loop", sets), loop = run_small("deviator_loop", with);
+  REQUIRE(open.code == 0);
+  REQUIRE(loop.code == 0);
+  const double amplitude = 2 * 0.12 * 100e3;
+  auto mean_error = [&](const Run& r) {
+    double e = 0;
+    int n = 0;
+    for (const json& c : r.summary["per_cycle"])
+      if (c["cycle"].get<int>() >= 2) e += std::fabs(c["deviator_amplitude_delivered_Pa"].get<double>() / amplitude - 1), ++n;
+    REQUIRE(n == 3);
+    return e / n;
+  };
+  const double e_open = mean_error(open), e_loop = mean_error(loop);
+  MESSAGE("cycles 2-4: mean |delivered / target - 1| open " << e_open << ", with the loop " << e_loop);
+  CHECK(e_loop < e_open - 0.05);
+  for (const json& c : loop.summary["per_cycle"])
+    CHECK(c["deviator_amplitude_delivered_Pa"].get<double>() == doctest::Approx(amplitude).epsilon(0.25));
+}
+
 TEST_CASE("cyclic: refused with a drained method - with VTK output - or an amplitude beyond the strain limit") {
   const std::string base = R"("walls": {}, "membrane": {}, "consolidation": {}, )";
   auto rejection = [&](const std::string& text) {
