@@ -1,7 +1,8 @@
-// porebox's C++ side for Python (the `porebox` package, python/porebox/__init__.py):
-// scenes resolved and runs made by the same functions the command line calls, so a run
-// through Python writes the same files. Text in, text out: the package turns JSON into
-// dicts and the series into numpy arrays.
+// porebox's C++ side for Python (the `porebox` package, python/porebox/): scenes
+// resolved and runs, studies and reproduce made by the same functions the command line
+// calls, with its option structs and exception types (SceneError, RunError), so a run
+// through Python writes the same files. The package turns JSON into dicts and the
+// series into numpy arrays.
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
