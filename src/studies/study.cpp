@@ -2,6 +2,7 @@
 
 #include "studies/study_kind.h"
 #include "studies/study_variants.h"
+#include "studies/variant_result.h"
 
 #include <unistd.h>
 
@@ -46,18 +47,17 @@ void check_variant(const Study& s, int c, int i) {
   kind.check(s, variant_parameters(s, c, i, kind.runs_scenes()), path);
 }
 
-json run_variant(const Study& s, const StudyVariant& v, const std::string& out, std::ostream& log) {
+VariantResult run_variant(const Study& s, const StudyVariant& v, const std::string& out, std::ostream& log) {
   const StudyKind& kind = study_kind(s.kind);
-  json r;
-  r["id"] = v.id;
-  r["curve"] = v.curve;
-  r["index"] = v.index;
-  r["label"] = v.label;
-  const json p = variant_parameters(s, v, kind.runs_scenes());
-  if (v.seed > 0) r["seed"] = v.seed;
-  r["parameters"] = p;
-  r["status"] = status_name(RunStatus::completed);
-  kind.run(s, v, p, out, log, r);
+  VariantResult r;
+  r.id = v.id;
+  r.curve = v.curve;
+  r.index = v.index;
+  r.label = v.label;
+  r.seed = v.seed;
+  r.parameters = variant_parameters(s, v, kind.runs_scenes());
+  r.status = RunStatus::completed;
+  kind.run(s, v, r.parameters, out, log, r);
   return r;
 }
 
@@ -74,47 +74,50 @@ bool kept_result(const Study& s, const StudyVariant& v, const std::string& out) 
       return json();
     }
   };
-  const json r = read(dir + "/result.json");
-  if (!r.is_object() || r.value("id", "") != v.id || r.value("curve", -1) != v.curve || r.value("index", -1) != v.index ||
-      r.value("seed", std::int64_t(0)) != v.seed || r.value("parameters", json()) != variant_parameters(s, v, kind.runs_scenes()))
+  VariantResult r;
+  try {
+    r = read_result(read(dir + "/result.json"));
+  } catch (const std::runtime_error&) {
     return false;
-  const std::string status = r.value("status", "");
-  if (!is_status(status, RunStatus::completed) && !is_status(status, RunStatus::diverged) &&
-      !is_status(status, RunStatus::unstable))
+  }
+  if (r.id != v.id || r.curve != v.curve || r.index != v.index || r.seed != v.seed ||
+      r.parameters != variant_parameters(s, v, kind.runs_scenes()))
+    return false;
+  if (r.status != RunStatus::completed && r.status != RunStatus::diverged && r.status != RunStatus::unstable)
     return false;
   if (!kind.runs_scenes()) return true;
   try {  // the variant's scene, on the specimen file its run read (the study's directory may have moved)
-    Scene expected = kind.run_scene(s, v, r["parameters"], out).scene;
+    Scene expected = kind.run_scene(s, v, r.parameters, out).scene;
     expected.specimen.file = load_scene_file(dir + "/scene.json").scene.specimen.file;
     const RunLeft left = run_left(dir, expected);
-    return left.of_scene && left.status == status;
+    return left.of_scene && left.status == status_name(r.status);
   } catch (const SceneError&) {
     return false;
   }
 }
 
 // Errors of every variant against its curve's reference (kinds without a closed form).
-void compute_errors(const Study& s, const std::string& out, std::vector<json>& results) {
+void compute_errors(const Study& s, const std::string& out, std::vector<VariantResult>& results) {
   const StudyKind& kind = study_kind(s.kind);
   if (kind.closed_form() || kind.measures().empty()) return;
-  for (json& r : results) {
-    if (!is_status(r.value("status", ""), RunStatus::completed)) continue;
-    const StudyCurve& curve = s.curves[r["curve"].get<std::size_t>()];
-    const json* ref = nullptr;
-    for (const json& q : results)
-      if (q["curve"] == r["curve"] && q["index"].get<int>() == curve.reference && q.value("seed", 0) == r.value("seed", 0))
-        ref = &q;
-    const bool is_reference = curve.reference == r["index"].get<int>();
-    r["reference"] = is_reference;
-    if (!ref || !is_status(ref->value("status", ""), RunStatus::completed)) {
-      r["message"] = "its curve's reference variant did not complete";
+  for (VariantResult& r : results) {
+    if (!r.completed()) continue;
+    const StudyCurve& curve = s.curves[std::size_t(r.curve)];
+    const VariantResult* ref = nullptr;
+    for (const VariantResult& q : results)
+      if (q.curve == r.curve && q.index == curve.reference && q.seed == r.seed) ref = &q;
+    const bool is_reference = curve.reference == r.index;
+    r.reference = is_reference;
+    if (!ref || !ref->completed()) {
+      r.message = "its curve's reference variant did not complete";
       continue;
     }
     kind.errors(out, *ref, r);
     // The reference against itself is 0, not the rounding of interpolating a curve at
     // its own points; and so is a variant that reproduced the reference to 1e-12.
     for (const Measure& m : kind.measures())
-      if (r.contains(m.name) && r[m.name].is_number() && (is_reference || std::fabs(r[m.name].get<double>()) < 1e-12))
+      if (r.values.contains(m.name) && r.values[m.name].is_number() &&
+          (is_reference || std::fabs(r.number(m.name)) < 1e-12))
         r[m.name] = 0.0;
   }
 }
@@ -125,7 +128,7 @@ LoadedScene StudyKind::run_scene(const Study& s, const StudyVariant& v, const js
   return specimen_scene(s, v, p, out, specimen_per_curve());
 }
 
-std::string StudyKind::plot(const Study& s, const std::vector<json>& results) const {
+std::string StudyKind::plot(const Study& s, const std::vector<VariantResult>& results) const {
   const auto& ms = measures();
   std::ostringstream g;
   g << "# porebox study " << s.name << ": error against wall time, one line per curve.\n"
@@ -134,7 +137,7 @@ std::string StudyKind::plot(const Study& s, const std::vector<json>& results) co
     << "set xlabel 'wall time of the variant (s)'\n"
     ;
   int not_drawn = 0;
-  for (const json& r : results) not_drawn += !is_status(r.value("status", ""), RunStatus::completed);
+  for (const VariantResult& r : results) not_drawn += !r.completed();
   std::string title = "porebox study " + s.name;
   if (not_drawn) title += " (" + std::to_string(not_drawn) + " variants diverged, unstable or failed: not drawn, see study.csv)";
   g << "set multiplot layout 1," << ms.size() << " title " << json(title).dump() << "\n";
@@ -145,12 +148,12 @@ std::string StudyKind::plot(const Study& s, const std::vector<json>& results) co
     for (std::size_t c = 0; c < s.curves.size(); ++c) {
       std::ostringstream data;
       int points = 0;
-      for (const json& r : results) {
-        if (r["curve"].get<std::size_t>() != c) continue;
-        const double t = number_or_nan(r, "wall_time_s"), e = number_or_nan(r, m.name);
+      for (const VariantResult& r : results) {
+        if (std::size_t(r.curve) != c) continue;
+        const double t = r.wall_time_s.value_or(NAN), e = r.number(m.name);
         if (!(t > 0) || !(e > 0)) continue;  // the reference itself (0) and failed runs are not drawn
         std::string label;  // the values only: the curve's title names the settings
-        for (const json& val : s.curves[c].values[r["index"].get<std::size_t>()])
+        for (const json& val : s.curves[c].values[std::size_t(r.index)])
           label += (label.empty() ? "" : ",") + (val.is_string() ? val.get<std::string>() : val.dump());
         data << std::setprecision(8) << t << " " << e << " " << json(label).dump() << "\n";
         ++points;
@@ -189,30 +192,33 @@ const StudyKind& study_kind(StudyKindName kind) {
 namespace {
 
 // The variants that wrote no result, and how to run or emit just them.
-void name_missing(const Study& s, const std::string& out, const std::vector<json>& results, int missing,
+void name_missing(const Study& s, const std::string& out, const std::vector<VariantResult>& results, int missing,
                   std::ostream& err) {
   err << "porebox study: " << missing << " variant(s) wrote no result.json in " << out
       << "/variants (not run yet, or failed before their result):";
-  for (const json& r : results)
-    if (is_status(r.value("status", ""), RunStatus::missing)) err << " " << r["id"].get<std::string>();
+  for (const VariantResult& r : results)
+    if (r.status == RunStatus::missing) err << " " << r.id;
   err << "\nporebox study: their commands alone: porebox study " << s.file << " --out " << out
       << " --resume --emit-jobs; or run them here: porebox study " << s.file << " --out " << out << " --resume\n";
 }
 
 int collect(const Study& s, const std::string& out, std::ostream& os, std::ostream& err) {
   const std::vector<StudyVariant> vs = study_variants(s);
-  std::vector<json> results;
+  std::vector<VariantResult> results;
   int missing = 0;
   for (const StudyVariant& v : vs) {
     std::ifstream in(variant_dir(out, v.id) + "/result.json");
-    json r;
+    VariantResult r;
     try {
-      if (in) r = json::parse(in);
-    } catch (const std::exception&) {
-    }
-    if (!r.is_object()) {
-      r = json{{"id", v.id}, {"curve", v.curve}, {"index", v.index}, {"label", v.label}, {"status", status_name(RunStatus::missing)}};
-      if (v.seed > 0) r["seed"] = v.seed;
+      r = read_result(json::parse(in));
+    } catch (const std::exception&) {  // none, or not a result: the variant is missing
+      r = VariantResult{};
+      r.id = v.id;
+      r.curve = v.curve;
+      r.index = v.index;
+      r.label = v.label;
+      r.seed = v.seed;
+      r.status = RunStatus::missing;
       ++missing;
     }
     results.push_back(r);
@@ -227,14 +233,13 @@ int collect(const Study& s, const std::string& out, std::ostream& os, std::ostre
   csv << ",message\n";
   csv << std::setprecision(10);
   auto cell = [](double v) { return std::isfinite(v) ? format_number(v) : std::string(""); };
-  for (const json& r : results) {
-    const StudyCurve& c = s.curves[r["curve"].get<std::size_t>()];
-    csv << json(c.label).dump() << "," << json(r["label"].get<std::string>()).dump() << "," << r["id"].get<std::string>()
-        << "," << r["status"].get<std::string>() << "," << cell(number_or_nan(r, "wall_time_s")) << ","
-        << cell(number_or_nan(r, "dt_s"));
-    for (const std::string& x : kind.extras()) csv << "," << cell(number_or_nan(r, x));
-    for (const Measure& m : ms) csv << "," << cell(number_or_nan(r, m.name));
-    csv << "," << json(r.value("message", "")).dump() << "\n";
+  for (const VariantResult& r : results) {
+    const StudyCurve& c = s.curves[std::size_t(r.curve)];
+    csv << json(c.label).dump() << "," << json(r.label).dump() << "," << r.id << "," << status_name(r.status) << ","
+        << cell(r.wall_time_s.value_or(NAN)) << "," << cell(r.dt_s.value_or(NAN));
+    for (const std::string& x : kind.extras()) csv << "," << cell(r.number(x));
+    for (const Measure& m : ms) csv << "," << cell(r.number(m.name));
+    csv << "," << json(r.message).dump() << "\n";
   }
   json j;
   j["study"] = s.name;
@@ -244,7 +249,9 @@ int collect(const Study& s, const std::string& out, std::ostream& os, std::ostre
   json mj = json::object();
   for (const Measure& m : ms) mj[m.name] = m.meaning;
   j["measures"] = mj;
-  j["variants"] = results;
+  json variants = json::array();
+  for (const VariantResult& r : results) variants.push_back(result_json(r));
+  j["variants"] = variants;
   j["missing"] = missing;
   write_file_atomic(out + "/study.csv", csv.str());
   const json checks = kind.checks(s, results);
@@ -255,17 +262,17 @@ int collect(const Study& s, const std::string& out, std::ostream& os, std::ostre
       write_and_plot(out, "study.gp", kind.plot(s, results));
   // A table on the terminal.
   os << "porebox study " << s.name << ": " << results.size() - missing << " of " << results.size() << " variants\n";
-  for (const json& r : results) {
-    os << "  " << std::left << std::setw(34) << (s.curves[r["curve"].get<std::size_t>()].label + ": " + r["label"].get<std::string>())
-       << std::right << " " << std::setw(10) << r["status"].get<std::string>();
-    const double t = number_or_nan(r, "wall_time_s");
+  for (const VariantResult& r : results) {
+    os << "  " << std::left << std::setw(34) << (s.curves[std::size_t(r.curve)].label + ": " + r.label) << std::right
+       << " " << std::setw(10) << status_name(r.status);
+    const double t = r.wall_time_s.value_or(NAN);
     if (std::isfinite(t)) os << std::setw(11) << std::setprecision(3) << t << " s";
     for (const Measure& m : ms) {
-      const double e = number_or_nan(r, m.name);
+      const double e = r.number(m.name);
       if (std::isfinite(e)) os << "  " << m.name << " " << std::setprecision(3) << e;
     }
-    if (!is_status(r.value("status", ""), RunStatus::missing)) kind.describe(r, os);  // a missing variant has nothing to describe
-    if (r.contains("message")) os << "  (" << r["message"].get<std::string>() << ")";
+    if (r.status != RunStatus::missing) kind.describe(r, os);  // a missing variant has nothing to describe
+    if (!r.message.empty()) os << "  (" << r.message << ")";
     os << "\n";
   }
   if (!checks.is_null()) kind.print_checks(checks, os);
@@ -452,13 +459,10 @@ int run_one_variant(const StudyOptions& opt, const Study& s, const std::vector<S
                    "v" + std::to_string(s.curves.back().values.size() - 1) + ")");
   fs::create_directories(variant_dir(dir, it->id));
   std::ofstream log(variant_dir(dir, it->id) + "/log.txt");
-  const json r = run_variant(s, *it, dir, log);
-  write_file_atomic(variant_dir(dir, it->id) + "/result.json", r.dump(2) + "\n");
-  out << "porebox study: " << s.name << " " << it->id << " (" << it->label << "): " << r["status"].get<std::string>()
-      << "\n";
-  const std::string status = r.value("status", "");
-  return is_status(status, RunStatus::completed) || is_status(status, RunStatus::diverged) ||
-                 is_status(status, RunStatus::unstable)
+  const VariantResult r = run_variant(s, *it, dir, log);
+  write_file_atomic(variant_dir(dir, it->id) + "/result.json", result_json(r).dump(2) + "\n");
+  out << "porebox study: " << s.name << " " << it->id << " (" << it->label << "): " << status_name(r.status) << "\n";
+  return r.status == RunStatus::completed || r.status == RunStatus::diverged || r.status == RunStatus::unstable
              ? kExitOk
              : kExitFailed;
 }

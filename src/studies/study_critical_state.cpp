@@ -76,27 +76,27 @@ const char* kReached = "critical_state_reached";
 
 // One completed variant's end state.
 struct State {
-  const json* r = nullptr;
+  const VariantResult* r = nullptr;
   int curve = 0, index = 0;
   std::int64_t seed = 0;
   std::string method;
   double sigma3 = NAN, friction = NAN, rate = NAN, e0 = NAN;
   double p = NAN, q = NAN, e = NAN;
   bool base_rate = true;  // sheared at the study's usual rate (not a rate variant)
-  double num(const char* key) const { return number_or_nan(*r, key); }
+  double num(const char* key) const { return r->number(key); }
 };
 
-std::vector<State> states_of(const std::vector<json>& results) {
+std::vector<State> states_of(const std::vector<VariantResult>& results) {
   std::vector<State> out;
   std::map<double, int> rates;
-  for (const json& r : results) {
-    if (!is_status(r.value("status", ""), RunStatus::completed)) continue;
+  for (const VariantResult& r : results) {
+    if (!r.completed()) continue;
     State s;
     s.r = &r;
-    s.curve = r["curve"].get<int>();
-    s.index = r["index"].get<int>();
-    s.seed = r.value("seed", std::int64_t(0));
-    s.method = r.value(summary_key(&Summary::method), "");
+    s.curve = r.curve;
+    s.index = r.index;
+    s.seed = r.seed;
+    s.method = r.values.value(summary_key(&Summary::method), "");
     s.sigma3 = s.num(summary_key(&Summary::sigma3_Pa));
     s.friction = s.num(summary_key(&Summary::generation_friction));
     s.rate = s.num(kStrainRate);
@@ -414,7 +414,7 @@ class CriticalStateStudy : public StudyKind {
     return variant_scene(s, q, "");
   }
   void run(const Study& s, const StudyVariant& v, const json& p, const std::string& out, std::ostream& log,
-           json& r) const override {
+           VariantResult& r) const override {
     const LoadedScene scene = run_scene(s, v, p, out);
     const Summary sum = run_variant_scene(scene, s, v, out, log, r);
     const json j = summary_json(sum);
@@ -424,21 +424,21 @@ class CriticalStateStudy : public StudyKind {
     r[summary_key(&Summary::critical_state_window)] = j.value(summary_key(&Summary::critical_state_window), json(nullptr));
     r[kStrainRate] = scene.scene.shear->strain_rate;
   }
-  std::string plot(const Study& s, const std::vector<json>& results) const override;
-  json checks(const Study& s, const std::vector<json>& results) const override;
-  void add_to_study(const Study& s, const std::vector<json>& results, json& j) const override;
+  std::string plot(const Study& s, const std::vector<VariantResult>& results) const override;
+  json checks(const Study& s, const std::vector<VariantResult>& results) const override;
+  void add_to_study(const Study& s, const std::vector<VariantResult>& results, json& j) const override;
   void print_checks(const json& checks, std::ostream& os) const override {
     for (const json& c : checks)
       os << "  check: " << c["check"].get<std::string>() << ": " << c["verdict"].get<std::string>() << " ("
          << c["measured"].get<std::string>() << ")\n";
   }
-  void describe(const json& r, std::ostream& os) const override {
-    const double e = number_or_nan(r, summary_key(&Summary::void_ratio_critical));
-    const double p = number_or_nan(r, summary_key(&Summary::mean_effective_stress_critical_Pa));
-    const double sp = number_or_nan(r, summary_key(&Summary::sin_phi_critical));
+  void describe(const VariantResult& r, std::ostream& os) const override {
+    const double e = r.number(summary_key(&Summary::void_ratio_critical));
+    const double p = r.number(summary_key(&Summary::mean_effective_stress_critical_Pa));
+    const double sp = r.number(summary_key(&Summary::sin_phi_critical));
     if (std::isfinite(e))
       os << "  e_cs " << significant(e, 4) << " p'_cs " << significant(p / 1e3) << " kPa sin phi'_cs "
-         << significant(sp) << (r.value(kReached, false) ? "" : " (not steady)");
+         << significant(sp) << (r.values.value(kReached, false) ? "" : " (not steady)");
   }
 
  private:
@@ -451,7 +451,7 @@ class CriticalStateStudy : public StudyKind {
   }
 };
 
-json CriticalStateStudy::checks(const Study&, const std::vector<json>& results) const {
+json CriticalStateStudy::checks(const Study&, const std::vector<VariantResult>& results) const {
   const std::vector<State> all = states_of(results);
   const std::vector<State> base = at_base_rate(all);
   json out = json::array();
@@ -468,14 +468,14 @@ json CriticalStateStudy::checks(const Study&, const std::vector<json>& results) 
 
 // study.json's csl (the line and M with their standard errors) and each test's end
 // state as mean and sd over its seeds.
-void CriticalStateStudy::add_to_study(const Study& s, const std::vector<json>& results, json& j) const {
+void CriticalStateStudy::add_to_study(const Study& s, const std::vector<VariantResult>& results, json& j) const {
   const std::vector<State> all = states_of(results);
   const std::vector<State> base = at_base_rate(all);
   const Csl csl = fit_csl(base);
   int reached = 0;
   std::vector<double> mcs;
   for (const State& st : base) {
-    reached += st.r->value(kReached, false);
+    reached += st.r->values.value(kReached, false);
     if (std::isfinite(m_contacts(st))) mcs.push_back(m_contacts(st));
   }
   const Spread mc = spread(mcs);
@@ -507,7 +507,7 @@ void CriticalStateStudy::add_to_study(const Study& s, const std::vector<json>& r
     int n = 0, steady = 0;
     std::vector<const State*> mine;
     for (const State& st : all)
-      if (st.curve == v.curve && st.index == v.index) mine.push_back(&st), ++n, steady += st.r->value(kReached, false);
+      if (st.curve == v.curve && st.index == v.index) mine.push_back(&st), ++n, steady += st.r->values.value(kReached, false);
     t["seeds_completed"] = n;
     t["seeds_steady"] = steady;
     json mean = json::object(), sd = json::object();
@@ -559,7 +559,7 @@ struct CslFigure {
   std::string paths(const std::string& x, const std::string& y) const {
     std::ostringstream o;
     for (const State& st : base)
-      o << (o.tellp() > 0 ? ", \\\n     " : "plot ") << "'variants/" << st.r->at("id").get<std::string>()
+      o << (o.tellp() > 0 ? ", \\\n     " : "plot ") << "'variants/" << st.r->id
         << "/series.csv' using " << x << ":" << y << " every 50 with lines lw 0.5 lc " << colour(st.method)
         << " notitle";
     return o.str();
@@ -627,7 +627,7 @@ struct CslFigure {
 // line with a band of twice its scatter); q against p' with the M line; drained peak
 // sin phi' against the largest dilatancy rate; phi_peak - phi_cs against the peak
 // dilatancy angle with its fitted line; brittleness and peak sin phi' against psi_0.
-std::string CriticalStateStudy::plot(const Study& s, const std::vector<json>& results) const {
+std::string CriticalStateStudy::plot(const Study& s, const std::vector<VariantResult>& results) const {
   CslFigure f;
   f.base = at_base_rate(states_of(results));
   f.csl = fit_csl(f.base);

@@ -37,28 +37,28 @@ const Criterion kAllCriteria[] = {{&Summary::cycles_to_liquefaction_ru},
 
 // Cycles to liquefaction by one criterion, or, when the variant did not liquefy, the
 // cycles it ran with `censored` set: at least that many.
-double cycles_to(const json& r, const Criterion& c, bool& censored) {
-  const double n = number_or_nan(r, c.key());
+double cycles_to(const VariantResult& r, const Criterion& c, bool& censored) {
+  const double n = r.number(c.key());
   censored = !std::isfinite(n);
-  return censored ? number_or_nan(r, summary_key(&Summary::cycles_completed)) : n;
+  return censored ? r.number(summary_key(&Summary::cycles_completed)) : n;
 }
 
-double csr(const json& r) { return number_or_nan(r, summary_key(&Summary::cyclic_stress_ratio)); }
-bool cyclic_run_completed(const json& r) { return is_status(r.value("status", ""), RunStatus::completed); }
+double csr(const VariantResult& r) { return r.number(summary_key(&Summary::cyclic_stress_ratio)); }
+bool cyclic_run_completed(const VariantResult& r) { return r.completed(); }
 
 // The study's points by one criterion: per curve and CSR, the completed runs over its
 // seeds (studies/csr_n_curve.h); in curve, then variant order.
-std::vector<CsrPoint> points_of(const std::vector<json>& results, const Criterion& k) {
+std::vector<CsrPoint> points_of(const std::vector<VariantResult>& results, const Criterion& k) {
   std::vector<CsrPoint> points;
   std::vector<std::pair<int, int>> seen;
-  for (const json& r : results) {
-    const std::pair<int, int> at{r["curve"].get<int>(), r["index"].get<int>()};
+  for (const VariantResult& r : results) {
+    const std::pair<int, int> at{r.curve, r.index};
     if (std::find(seen.begin(), seen.end(), at) != seen.end()) continue;
     seen.push_back(at);
     std::vector<CyclesTo> runs;
     double x = NAN;
-    for (const json& q : results)
-      if (q["curve"].get<int>() == at.first && q["index"].get<int>() == at.second && cyclic_run_completed(q)) {
+    for (const VariantResult& q : results)
+      if (q.curve == at.first && q.index == at.second && cyclic_run_completed(q)) {
         CyclesTo c;
         c.n = cycles_to(q, k, c.censored);
         runs.push_back(c);
@@ -168,14 +168,14 @@ json density_check(const Study& s, const std::vector<CsrPoint>& points, const Cr
 
 // Per seed, N of a curve's variants at one CSR by one criterion (the completed ones that
 // liquefied).
-std::vector<std::pair<std::int64_t, double>> n_by_seed(const std::vector<json>& results, int curve, double x,
+std::vector<std::pair<std::int64_t, double>> n_by_seed(const std::vector<VariantResult>& results, int curve, double x,
                                                        const Criterion& key) {
   std::vector<std::pair<std::int64_t, double>> n;
-  for (const json& r : results) {
-    if (r["curve"].get<int>() != curve || !cyclic_run_completed(r) || std::fabs(csr(r) - x) > 1e-12) continue;
+  for (const VariantResult& r : results) {
+    if (r.curve != curve || !cyclic_run_completed(r) || std::fabs(csr(r) - x) > 1e-12) continue;
     bool censored = false;
     const double c = cycles_to(r, key, censored);
-    if (!censored) n.emplace_back(r.value("seed", std::int64_t(0)), c);
+    if (!censored) n.emplace_back(r.seed, c);
   }
   return n;
 }
@@ -189,7 +189,7 @@ std::vector<std::pair<std::int64_t, double>> n_by_seed(const std::vector<json>& 
 // otherwise the two means' combined standard error, sqrt(se_a^2 + se_b^2). A point
 // with a run that did not liquefy, or with one run (no standard error), is listed
 // undecided.
-json same_as_checks(const Study& s, const std::vector<json>& results, const Criterion& key,
+json same_as_checks(const Study& s, const std::vector<VariantResult>& results, const Criterion& key,
                     const std::vector<int>& specimen) {
   json checks = json::array();
   const std::vector<CsrPoint> points = points_of(results, key);
@@ -260,7 +260,7 @@ class CyclicStudy : public StudyKind {
   bool specimen_per_curve() const override { return true; }
   void check(const Study& s, const json& p, const std::string& path) const override { scene_study().check(s, p, path); }
   void run(const Study& s, const StudyVariant& v, const json& p, const std::string& out, std::ostream& log,
-           json& r) const override {
+           VariantResult& r) const override {
     const std::optional<Summary> ran = run_scene_variant(s, v, p, out, true, log, r);
     if (!ran) return;
     const Summary& sum = *ran;
@@ -271,9 +271,9 @@ class CyclicStudy : public StudyKind {
     for (const Criterion& k : kAllCriteria) r[k.key()] = value_or_nan(sum.*k.cycles);
     r[summary_key(&Summary::stop_reason)] = sum.stop_reason.value_or("");
   }
-  std::string plot(const Study& s, const std::vector<json>& results) const override;
-  json checks(const Study& s, const std::vector<json>& results) const override;
-  void add_to_study(const Study& s, const std::vector<json>& results, json& j) const override;
+  std::string plot(const Study& s, const std::vector<VariantResult>& results) const override;
+  json checks(const Study& s, const std::vector<VariantResult>& results) const override;
+  void add_to_study(const Study& s, const std::vector<VariantResult>& results, json& j) const override;
   void print_checks(const json& checks, std::ostream& os) const override {
     for (const json& c : checks) {
       if (c.contains("other")) {
@@ -300,9 +300,9 @@ class CyclicStudy : public StudyKind {
          << " within noise\n";
     }
   }
-  void describe(const json& r, std::ostream& os) const override {
+  void describe(const VariantResult& r, std::ostream& os) const override {
     for (const Criterion& k : kCriteria) {
-      const double n = number_or_nan(r, k.key());
+      const double n = r.number(k.key());
       os << "  " << k.key() << " " << (std::isfinite(n) ? format_number(std::round(n * 100) / 100) : std::string("not reached"));
     }
   }
@@ -312,7 +312,7 @@ class CyclicStudy : public StudyKind {
 // horizontal bar (every run liquefied), or its median open (more than half did), each
 // run a small mark (open: did not liquefy, at the cycles it ran), and the fitted
 // CSR = a N^-b over the points it was fitted to.
-std::string seeded_plot(const Study& s, const std::vector<json>& results) {
+std::string seeded_plot(const Study& s, const std::vector<VariantResult>& results) {
   std::ostringstream g, plot;
   g << "set title "
     << json("porebox study " + s.name + " over " + std::to_string(s.seeds.size()) +
@@ -336,8 +336,8 @@ std::string seeded_plot(const Study& s, const std::vector<json>& results) {
           medians << std::setprecision(8) << p.median << " " << p.csr << "\n";
         }
       }
-      for (const json& r : results) {
-        if (r["curve"].get<std::size_t>() != c || !cyclic_run_completed(r)) continue;
+      for (const VariantResult& r : results) {
+        if (std::size_t(r.curve) != c || !cyclic_run_completed(r)) continue;
         bool censored = false;
         const double n = cycles_to(r, kCriteria[k], censored), x = csr(r);
         if (n > 0 && std::isfinite(x)) (censored ? open : runs) << std::setprecision(8) << n << " " << x << "\n";
@@ -371,7 +371,7 @@ std::string seeded_plot(const Study& s, const std::vector<json>& results) {
 
 // The CSR-N figure: CSR against cycles to liquefaction (log), a line per curve and
 // criterion; variants that did not liquefy drawn open at the cycles they ran.
-std::string CyclicStudy::plot(const Study& s, const std::vector<json>& results) const {
+std::string CyclicStudy::plot(const Study& s, const std::vector<VariantResult>& results) const {
   std::ostringstream g;
   g << "# porebox study " << s.name << ": cyclic stress ratio against cycles to liquefaction.\n"
     << "set terminal pngcairo noenhanced size 1000,700 font ',10'\nset output 'study.png'\n"
@@ -387,8 +387,8 @@ std::string CyclicStudy::plot(const Study& s, const std::vector<json>& results) 
   for (std::size_t c = 0; c < s.curves.size(); ++c)
     for (int k = 0; k < 2; ++k) {
       std::ostringstream liquefied, not_liquefied;
-      for (const json& r : results) {
-        if (r["curve"].get<std::size_t>() != c || !cyclic_run_completed(r)) continue;
+      for (const VariantResult& r : results) {
+        if (std::size_t(r.curve) != c || !cyclic_run_completed(r)) continue;
         bool censored = false;
         const double n = cycles_to(r, kCriteria[k], censored), x = csr(r);
         if (!(n > 0) || !std::isfinite(x)) continue;
@@ -406,7 +406,7 @@ std::string CyclicStudy::plot(const Study& s, const std::vector<json>& results) 
   return g.str();
 }
 
-json CyclicStudy::checks(const Study& s, const std::vector<json>& results) const {
+json CyclicStudy::checks(const Study& s, const std::vector<VariantResult>& results) const {
   json checks = json::array();
   const char* e0_key = summary_key(&Summary::void_ratio_initial);
   std::vector<int> specimen;  // each curve's specimen_curve (each a scene resolved per curve before it)
@@ -418,10 +418,10 @@ json CyclicStudy::checks(const Study& s, const std::vector<json>& results) const
     if (s.curves.size() < 2) continue;
     std::vector<double> e0(s.curves.size(), 0.0);
     std::vector<int> count(s.curves.size(), 0);
-    for (const json& r : results)
-      if (cyclic_run_completed(r) && std::isfinite(number_or_nan(r, e0_key))) {
-        e0[r["curve"].get<std::size_t>()] += number_or_nan(r, e0_key);
-        ++count[r["curve"].get<std::size_t>()];
+    for (const VariantResult& r : results)
+      if (cyclic_run_completed(r) && std::isfinite(r.number(e0_key))) {
+        e0[std::size_t(r.curve)] += r.number(e0_key);
+        ++count[std::size_t(r.curve)];
       }
     for (std::size_t c = 0; c < e0.size(); ++c) e0[c] = count[c] ? e0[c] / count[c] : NAN;
     // Only curves on different specimens differ in density: curves that shear one
@@ -437,7 +437,7 @@ json CyclicStudy::checks(const Study& s, const std::vector<json>& results) const
 // study.json over the seeds: per criterion each point's runs, fraction liquefied, N's
 // mean, sd, se and median; per curve and criterion the fitted CSR = a N^-b; and per
 // curve each criterion's relative spread, the least of which is the best conditioned.
-void CyclicStudy::add_to_study(const Study& s, const std::vector<json>& results, json& j) const {
+void CyclicStudy::add_to_study(const Study& s, const std::vector<VariantResult>& results, json& j) const {
   json points = json::array(), fits = json::array(), conditioning = json::array();
   for (const Criterion& k : kAllCriteria) {
     const std::vector<CsrPoint> all = points_of(results, k);

@@ -18,6 +18,7 @@
 
 #include "scene/scene_load.h"
 #include "studies/study.h"
+#include "studies/variant_result.h"
 
 namespace porebox {
 
@@ -42,24 +43,24 @@ class StudyKind {
   virtual bool specimen_per_curve() const { return false; }
   // Refuses parameters the variant cannot run with (SceneError at `path`).
   virtual void check(const Study& s, const json& p, const std::string& path) const = 0;
-  // Runs a variant with parameters p; fills r's status, wall_time_s, dt_s and its numbers.
+  // Runs a variant with parameters p; fills r's status, wall_time_s, dt_s and its values.
   virtual void run(const Study& s, const StudyVariant& v, const json& p, const std::string& out, std::ostream& log,
-                   json& r) const = 0;
+                   VariantResult& r) const = 0;
   // The scene a scene kind's variant runs, as its run's scene.json holds it: what a
   // resumed study compares a run it finds with (default: the variant's settings on its
   // shared or its curve's specimen).
   virtual LoadedScene run_scene(const Study& s, const StudyVariant& v, const json& p, const std::string& out) const;
   // A completed variant's errors against its curve's completed reference.
-  virtual void errors(const std::string& /*out*/, const json& /*ref*/, json& /*r*/) const {}
+  virtual void errors(const std::string& /*out*/, const VariantResult& /*ref*/, VariantResult& /*r*/) const {}
   // study.gp: error against wall time, one line per curve (a kind may draw its own).
-  virtual std::string plot(const Study& s, const std::vector<json>& results) const;
+  virtual std::string plot(const Study& s, const std::vector<VariantResult>& results) const;
   // The kind's own checks in study.json (null: none), and their lines on the terminal.
-  virtual json checks(const Study&, const std::vector<json>&) const { return nullptr; }
+  virtual json checks(const Study&, const std::vector<VariantResult>&) const { return nullptr; }
   virtual void print_checks(const json& /*checks*/, std::ostream& /*os*/) const {}
   // What else the kind puts in study.json (a fit over the variants, means over seeds).
-  virtual void add_to_study(const Study&, const std::vector<json>& /*results*/, json& /*study*/) const {}
+  virtual void add_to_study(const Study&, const std::vector<VariantResult>& /*results*/, json& /*study*/) const {}
   // A variant's further figures on the terminal's line.
-  virtual void describe(const json& /*r*/, std::ostream& /*os*/) const {}
+  virtual void describe(const VariantResult& /*r*/, std::ostream& /*os*/) const {}
   // Whether a running variant's progress is its series' axial strain (a monotonic shear).
   virtual bool progress_by_strain() const { return false; }
 };

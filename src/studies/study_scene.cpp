@@ -66,14 +66,14 @@ class SceneStudy : public StudyKind {
     }
   }
   void run(const Study& s, const StudyVariant& v, const json& p, const std::string& out, std::ostream& log,
-           json& r) const override {
+           VariantResult& r) const override {
     run_scene_variant(s, v, p, out, false, log, r);
   }
-  void errors(const std::string& out, const json& ref, json& r) const override {
+  void errors(const std::string& out, const VariantResult& ref, VariantResult& r) const override {
     const char* peak = summary_key(&Summary::sin_phi_peak);
-    r["sin_phi_peak_error"] = std::fabs(r[peak].get<double>() - ref[peak].get<double>());
-    const VariantCurves a = smoothed_curves(variant_dir(out, r["id"]) + "/series.csv");
-    const VariantCurves b = smoothed_curves(variant_dir(out, ref["id"]) + "/series.csv");
+    r["sin_phi_peak_error"] = std::fabs(r.number(peak) - ref.number(peak));
+    const VariantCurves a = smoothed_curves(variant_dir(out, r.id) + "/series.csv");
+    const VariantCurves b = smoothed_curves(variant_dir(out, ref.id) + "/series.csv");
     r["deviator_curve_error"] = curve_error(a.deviator, b.deviator);
     r["pore_pressure_curve_error"] = curve_error(a.u, b.u);
   }

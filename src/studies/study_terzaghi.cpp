@@ -25,23 +25,23 @@ class TerzaghiStudy : public StudyKind {
   std::vector<std::string> extras() const override { return {"fixed_point_bound"}; }
   bool closed_form() const override { return true; }
   void check(const Study& s, const json& p, const std::string& path) const override { read_case<TerzaghiCase>(s, p, path); }
-  void run(const Study& s, const StudyVariant&, const json& p, const std::string&, std::ostream&, json& r) const override {
+  void run(const Study& s, const StudyVariant&, const json& p, const std::string&, std::ostream&, VariantResult& r) const override {
     const TerzaghiCase c = read_case<TerzaghiCase>(s, p, "/");
     TerzaghiResult t;
-    r["wall_time_s"] = timed([&] { t = terzaghi_consolidation(c); });
-    r["dt_s"] = t.dt;
+    r.wall_time_s = timed([&] { t = terzaghi_consolidation(c); });
+    r.dt_s = t.dt;
     r["fixed_point_bound"] = t.fixed_point_bound;
     if (t.diverged) {
-      r["status"] = status_name(RunStatus::diverged);
-      r["message"] = t.message;
+      r.status = RunStatus::diverged;
+      r.message = t.message;
     } else {
       r["pressure_rms_error"] = t.rms_error;
       r["pressure_max_error"] = t.max_error;
       r["degree_error"] = t.degree_error;
     }
   }
-  void describe(const json& r, std::ostream& os) const override {
-    os << "  fixed_point_bound " << std::setprecision(3) << number_or_nan(r, "fixed_point_bound");
+  void describe(const VariantResult& r, std::ostream& os) const override {
+    os << "  fixed_point_bound " << std::setprecision(3) << r.number("fixed_point_bound");
   }
 };
 

@@ -28,8 +28,8 @@ double shear_strain(double axial_amplitude) { return 2.0 * axial_amplitude; }
 constexpr const char* kRuLastCycle = "ru_last_cycle";            // ru max within the last completed cycle, -
 constexpr const char* kShearAmplitude = "shear_strain_amplitude";  // 2 x the axial amplitude, -
 
-bool threshold_run_completed(const json& r) { return is_status(r.value("status", ""), RunStatus::completed); }
-double amplitude(const json& r) { return number_or_nan(r, summary_key(&Summary::cyclic_strain_amplitude)); }
+bool threshold_run_completed(const VariantResult& r) { return r.completed(); }
+double amplitude(const VariantResult& r) { return r.number(summary_key(&Summary::cyclic_strain_amplitude)); }
 
 // One amplitude of one curve over the seeds.
 struct Level {
@@ -42,18 +42,18 @@ struct Level {
 };
 
 // The levels in curve, then amplitude order.
-std::vector<Level> levels_of(const std::vector<json>& results) {
+std::vector<Level> levels_of(const std::vector<VariantResult>& results) {
   std::vector<Level> levels;
-  for (const json& r : results) {
-    if (!threshold_run_completed(r) || !std::isfinite(number_or_nan(r, kRuLastCycle))) continue;
-    const int c = r["curve"].get<int>();
+  for (const VariantResult& r : results) {
+    if (!threshold_run_completed(r) || !std::isfinite(r.number(kRuLastCycle))) continue;
+    const int c = r.curve;
     const double a = amplitude(r);
     auto it = std::find_if(levels.begin(), levels.end(), [&](const Level& l) { return l.curve == c && l.amplitude == a; });
     if (it == levels.end()) {
       levels.push_back({c, a, {}});
       it = levels.end() - 1;
     }
-    it->ru.push_back(number_or_nan(r, kRuLastCycle));
+    it->ru.push_back(r.number(kRuLastCycle));
   }
   std::sort(levels.begin(), levels.end(),
             [](const Level& x, const Level& y) { return x.curve != y.curve ? x.curve < y.curve : x.amplitude < y.amplitude; });
@@ -80,7 +80,7 @@ class ThresholdStrainStudy : public StudyKind {
       study_error(s.file, path, "a strain-controlled cyclic scene (shear.cyclic.control = \"strain\")");
   }
   void run(const Study& s, const StudyVariant& v, const json& p, const std::string& out, std::ostream& log,
-           json& r) const override {
+           VariantResult& r) const override {
     const std::optional<Summary> ran = run_scene_variant(s, v, p, out, true, log, r);
     if (!ran) return;
     const Summary& sum = *ran;
@@ -91,9 +91,9 @@ class ThresholdStrainStudy : public StudyKind {
     const bool cycles = sum.per_cycle && !sum.per_cycle->empty();
     r[kRuLastCycle] = cycles ? sum.per_cycle->back().ru_max : NAN;
   }
-  std::string plot(const Study& s, const std::vector<json>& results) const override;
-  json checks(const Study& s, const std::vector<json>& results) const override;
-  void add_to_study(const Study& s, const std::vector<json>& results, json& j) const override;
+  std::string plot(const Study& s, const std::vector<VariantResult>& results) const override;
+  json checks(const Study& s, const std::vector<VariantResult>& results) const override;
+  void add_to_study(const Study& s, const std::vector<VariantResult>& results, json& j) const override;
   void print_checks(const json& checks, std::ostream& os) const override {
     for (const json& c : checks) {
       os << "  check: " << c["check"].get<std::string>() << " (" << c["curve"].get<std::string>() << "): ";
@@ -104,15 +104,15 @@ class ThresholdStrainStudy : public StudyKind {
            << c["pairs"].get<int>() << " pairs against it\n";
     }
   }
-  void describe(const json& r, std::ostream& os) const override {
-    const double ru = number_or_nan(r, kRuLastCycle);
+  void describe(const VariantResult& r, std::ostream& os) const override {
+    const double ru = r.number(kRuLastCycle);
     os << "  " << kRuLastCycle << " " << (std::isfinite(ru) ? format_number(std::round(ru * 1000) / 1000) : "none");
   }
 };
 
 // ru after the cycles against the shear strain amplitude (log): each run, and per curve
 // the mean over the seeds with its standard error.
-std::string ThresholdStrainStudy::plot(const Study& s, const std::vector<json>& results) const {
+std::string ThresholdStrainStudy::plot(const Study& s, const std::vector<VariantResult>& results) const {
   std::ostringstream g, plot;
   g << "# porebox study " << s.name << ": excess pore pressure after the cycles against the shear strain amplitude.\n"
     << "set terminal pngcairo noenhanced size 1000,700 font ',10'\nset output 'study.png'\n"
@@ -141,7 +141,7 @@ std::string ThresholdStrainStudy::plot(const Study& s, const std::vector<json>& 
 
 // Of every pair of one curve's amplitudes, the larger builds at least as much excess
 // pore pressure on the mean over the seeds, beyond the two standard errors combined.
-json ThresholdStrainStudy::checks(const Study& s, const std::vector<json>& results) const {
+json ThresholdStrainStudy::checks(const Study& s, const std::vector<VariantResult>& results) const {
   json checks = json::array();
   const std::vector<Level> levels = levels_of(results);
   for (std::size_t c = 0; c < s.curves.size(); ++c) {
@@ -163,7 +163,7 @@ json ThresholdStrainStudy::checks(const Study& s, const std::vector<json>& resul
 }
 
 // study.json: per curve and amplitude, the runs and ru's mean, sd and se over the seeds.
-void ThresholdStrainStudy::add_to_study(const Study& s, const std::vector<json>& results, json& j) const {
+void ThresholdStrainStudy::add_to_study(const Study& s, const std::vector<VariantResult>& results, json& j) const {
   json table = json::array();
   for (const Level& l : levels_of(results))
     table.push_back({{"curve", s.curves[std::size_t(l.curve)].label},

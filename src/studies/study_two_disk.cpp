@@ -21,11 +21,11 @@ class TwoDiskStudy : public StudyKind {
   }
   std::vector<std::string> extras() const override { return {"steps", "duration_s", "restitution", "max_overlap_m"}; }
   void check(const Study& s, const json& p, const std::string& path) const override { read_case<CollisionCase>(s, p, path); }
-  void run(const Study& s, const StudyVariant&, const json& p, const std::string&, std::ostream&, json& r) const override {
+  void run(const Study& s, const StudyVariant&, const json& p, const std::string&, std::ostream&, VariantResult& r) const override {
     const CollisionCase c = read_case<CollisionCase>(s, p, "/");
     CollisionResult t;
-    r["wall_time_s"] = timed([&] { t = head_on_collision(c); });
-    r["dt_s"] = t.dt;
+    r.wall_time_s = timed([&] { t = head_on_collision(c); });
+    r.dt_s = t.dt;
     r["steps"] = t.steps;
     r["duration_s"] = t.duration;
     r["restitution"] = t.restitution;
@@ -33,10 +33,10 @@ class TwoDiskStudy : public StudyKind {
     r["duration_exact_s"] = collision_duration_exact(c);
     r["restitution_exact"] = collision_restitution_exact(c);
   }
-  void errors(const std::string&, const json& ref, json& r) const override {
-    r["duration_error"] = std::fabs(r["duration_s"].get<double>() / ref["duration_s"].get<double>() - 1);
-    r["restitution_error"] = std::fabs(r["restitution"].get<double>() - ref["restitution"].get<double>());
-    r["duration_error_exact"] = std::fabs(r["duration_s"].get<double>() / r["duration_exact_s"].get<double>() - 1);
+  void errors(const std::string&, const VariantResult& ref, VariantResult& r) const override {
+    r["duration_error"] = std::fabs(r.number("duration_s") / ref.number("duration_s") - 1);
+    r["restitution_error"] = std::fabs(r.number("restitution") - ref.number("restitution"));
+    r["duration_error_exact"] = std::fabs(r.number("duration_s") / r.number("duration_exact_s") - 1);
   }
 };
 

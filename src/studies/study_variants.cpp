@@ -109,11 +109,11 @@ LoadedScene specimen_scene(const Study& s, const StudyVariant& v, const json& p,
 }
 
 std::optional<Summary> run_scene_variant(const Study& s, const StudyVariant& v, const json& p, const std::string& out,
-                                         bool per_curve, std::ostream& log, json& r) {
+                                         bool per_curve, std::ostream& log, VariantResult& r) {
   const int prepared = ensure_specimen(s, out, v, per_curve, log);
   if (prepared != kExitOk) {
-    r["status"] = status_name(RunStatus::failed);
-    r["message"] = "preparing the shared specimen failed (exit " + std::to_string(prepared) + ")";
+    r.status = RunStatus::failed;
+    r.message = "preparing the shared specimen failed (exit " + std::to_string(prepared) + ")";
     return std::nullopt;
   }
   const LoadedScene scene = specimen_scene(s, v, p, out, per_curve);
@@ -123,7 +123,7 @@ std::optional<Summary> run_scene_variant(const Study& s, const StudyVariant& v, 
 }
 
 Summary run_variant_scene(const LoadedScene& scene, const Study& s, const StudyVariant& v, const std::string& out,
-                          std::ostream& log, json& r) {
+                          std::ostream& log, VariantResult& r) {
   const std::string dir = variant_dir(out, v.id);
   RunOptions ro;
   ro.scene_file = study_scene_path(s);
@@ -141,16 +141,12 @@ Summary run_variant_scene(const LoadedScene& scene, const Study& s, const StudyV
     if (in) sum = read_summary(json::parse(in));
   } catch (const std::exception&) {
   }
-  r["status"] = status_name(code == kExitOk ? RunStatus::completed : code == kExitUnstable ? RunStatus::unstable : RunStatus::failed);
-  if (code != kExitOk) r["message"] = sum.message.value_or("exit " + std::to_string(code));
-  r["wall_time_s"] = value_or_nan(sum.shear_wall_time_s);
-  r["dt_s"] = value_or_nan(sum.dt_s);
+  r.status = code == kExitOk ? RunStatus::completed : code == kExitUnstable ? RunStatus::unstable : RunStatus::failed;
+  if (code != kExitOk) r.message = sum.message.value_or("exit " + std::to_string(code));
+  r.wall_time_s = value_or_nan(sum.shear_wall_time_s);
+  r.dt_s = value_or_nan(sum.dt_s);
   r[summary_key(&Summary::steps)] = sum.steps.value_or(0);
   return sum;
-}
-
-double number_or_nan(const json& r, const char* key) {
-  return r.contains(key) && r[key].is_number() ? r[key].get<double>() : NAN;
 }
 
 }  // namespace porebox

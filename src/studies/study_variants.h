@@ -11,6 +11,7 @@
 
 #include "observe/summary.h"
 #include "studies/study.h"
+#include "studies/variant_result.h"
 #include "scene/scene_load.h"
 
 namespace porebox {
@@ -45,7 +46,7 @@ LoadedScene specimen_scene(const Study& s, const StudyVariant& v, const json& p,
 // per curve or one shared): status, wall time, dt, steps into r, and the summary it
 // wrote (the kind takes its numbers from it); none when the specimen failed.
 std::optional<Summary> run_scene_variant(const Study& s, const StudyVariant& v, const json& p, const std::string& out,
-                                         bool per_curve, std::ostream& log, json& r);
+                                         bool per_curve, std::ostream& log, VariantResult& r);
 // The curve whose specimen curve c's variants shear: the first curve whose preparation
 // (the base scene with its `set` and that curve's `with`, preparation_key) is the same,
 // so that curves differing only in their shear (frequency, method) shear one specimen per
@@ -59,10 +60,7 @@ int ensure_specimen(const Study& s, const std::string& out, const StudyVariant& 
 // A variant's run of its scene into its directory: status, wall time, dt, steps into r;
 // the summary it wrote.
 Summary run_variant_scene(const LoadedScene& scene, const Study& s, const StudyVariant& v, const std::string& out,
-                          std::ostream& log, json& r);
-
-double number_or_nan(const json& r, const char* key);
-inline double number_or_nan(const json& r, const std::string& key) { return number_or_nan(r, key.c_str()); }
+                          std::ostream& log, VariantResult& r);
 
 // Wall time of fn: the fastest of as many repetitions as fit in 0.1 s (at least one),
 // so that millisecond runs are timed above the clock's and the machine's noise.

@@ -12,6 +12,7 @@
 #include "studies/csr_n_curve.h"
 #include "studies/study_kind.h"
 #include "studies/study_variants.h"
+#include "studies/variant_result.h"
 #include "scene/scene_fields.h"
 #include "support/temp_files.h"
 
@@ -21,8 +22,10 @@ namespace {
 
 // A made-up variant's result as a cyclic study reads it: N by ru (NaN: did not liquefy
 // within its 20 cycles), none by strain.
-json run_result(int curve, int index, int seed, double csr, double n_ru, double e0) {
-  return {{"curve", curve},
+// A cyclic variant's result as result.json has it, read back as the study reads it.
+VariantResult run_result(int curve, int index, int seed, double csr, double n_ru, double e0) {
+  return read_result({{"id", "c" + std::to_string(curve) + "v" + std::to_string(index) + "s" + std::to_string(seed)},
+          {"curve", curve},
           {"index", index},
           {"seed", seed},
           {"status", "completed"},
@@ -30,7 +33,7 @@ json run_result(int curve, int index, int seed, double csr, double n_ru, double 
           {"cycles_completed", 20.0},
           {"cycles_to_liquefaction_ru", std::isfinite(n_ru) ? json(n_ru) : json(nullptr)},
           {"cycles_to_liquefaction_strain", json(nullptr)},
-          {"void_ratio_initial", e0}};
+          {"void_ratio_initial", e0}});
 }
 
 }  // namespace
@@ -83,14 +86,14 @@ TEST_CASE("cyclic study over seeds: N falls as CSR rises and the denser lasts lo
   // (se sqrt(1/3 + 1/3)): against. The loose NaN at 0.2: one run did not liquefy.
   double n[2][3][3] = {{{8, 10, 12}, {9, 11, 13}, {2, 3, 4}}, {{2, 3, NAN}, {1, 2, 3}, {9, 10, 11}}};
   const auto results_of = [&n] {
-    std::vector<json> results;
+    std::vector<VariantResult> results;
     for (int c = 0; c < 2; ++c)
       for (int i = 0; i < 3; ++i)
         for (int k = 0; k < 3; ++k)
           results.push_back(run_result(c, i, k + 1, 0.2 + 0.1 * i, n[c][i][k], c ? 0.22 : 0.20));
     return results;
   };
-  const std::vector<json> results = results_of();
+  const std::vector<VariantResult> results = results_of();
   const json checks = study_kind(StudyKindName::cyclic).checks(s, results);
   int seen = 0;
   for (const json& c : checks) {
@@ -183,7 +186,7 @@ TEST_CASE(
     // Curves on one specimen are not compared for density, even when their mean e0
     // differ because a seed is missing from one (seeds' e0 0.20, 0.21, 0.22; the 5 Hz
     // curve without seed 3); curves on other specimens are.
-    std::vector<json> partial;
+    std::vector<VariantResult> partial;
     for (int c = 0; c < 3; ++c)
       for (int k = 1; k <= (c == 1 ? 2 : 3); ++k)
         partial.push_back(run_result(c, 0, k, 0.2, 5.0 + c, c == 2 ? 0.25 : 0.19 + 0.01 * k));
@@ -203,7 +206,7 @@ TEST_CASE(
   // seed, so its change is systematic although within the seeds' spread; the third
   // curve the same counts on other specimens; at CSR 0.3 a 5 Hz run did not liquefy.
   const double n[3][2][3] = {{{8, 10, 12}, {3, 4, 5}}, {{9, 11, 13}, {2, 4, NAN}}, {{9, 11, 13}, {2, 4, NAN}}};
-  std::vector<json> results;
+  std::vector<VariantResult> results;
   for (int c = 0; c < 3; ++c)
     for (int i = 0; i < 2; ++i)
       for (int k = 0; k < 3; ++k) {
