@@ -47,16 +47,22 @@ void check_variant(const Study& s, int c, int i) {
   kind.check(s, variant_parameters(s, c, i, kind.runs_scenes()), path);
 }
 
-VariantResult run_variant(const Study& s, const StudyVariant& v, const std::string& out, std::ostream& log) {
-  const StudyKind& kind = study_kind(s.kind);
+// The record of variant v before anything is known of its outcome.
+VariantResult result_of(const StudyVariant& v, RunStatus status) {
   VariantResult r;
   r.id = v.id;
   r.curve = v.curve;
   r.index = v.index;
   r.label = v.label;
   r.seed = v.seed;
+  r.status = status;
+  return r;
+}
+
+VariantResult run_variant(const Study& s, const StudyVariant& v, const std::string& out, std::ostream& log) {
+  const StudyKind& kind = study_kind(s.kind);
+  VariantResult r = result_of(v, RunStatus::completed);
   r.parameters = variant_parameters(s, v, kind.runs_scenes());
-  r.status = RunStatus::completed;
   kind.run(s, v, r.parameters, out, log, r);
   return r;
 }
@@ -202,34 +208,29 @@ void name_missing(const Study& s, const std::string& out, const std::vector<Vari
       << " --resume --emit-jobs; or run them here: porebox study " << s.file << " --out " << out << " --resume\n";
 }
 
-int collect(const Study& s, const std::string& out, std::ostream& os, std::ostream& err) {
-  const std::vector<StudyVariant> vs = study_variants(s);
+// Every variant's result.json in out; one that wrote none (or not a result) is missing.
+std::vector<VariantResult> read_results(const Study& s, const std::string& out, int& missing) {
   std::vector<VariantResult> results;
-  int missing = 0;
-  for (const StudyVariant& v : vs) {
+  missing = 0;
+  for (const StudyVariant& v : study_variants(s)) {
     std::ifstream in(variant_dir(out, v.id) + "/result.json");
-    VariantResult r;
     try {
-      r = read_result(json::parse(in));
-    } catch (const std::exception&) {  // none, or not a result: the variant is missing
-      r = VariantResult{};
-      r.id = v.id;
-      r.curve = v.curve;
-      r.index = v.index;
-      r.label = v.label;
-      r.seed = v.seed;
-      r.status = RunStatus::missing;
+      results.push_back(read_result(json::parse(in)));
+    } catch (const std::exception&) {
+      results.push_back(result_of(v, RunStatus::missing));
       ++missing;
     }
-    results.push_back(r);
   }
-  compute_errors(s, out, results);
+  return results;
+}
+
+// study.csv: a row per variant, its status, times, the kind's extras and measures.
+std::string study_csv(const Study& s, const std::vector<VariantResult>& results) {
   const StudyKind& kind = study_kind(s.kind);
-  const auto& ms = kind.measures();
   std::ostringstream csv;
   csv << "curve,label,id,status,wall_time_s,dt_s";
   for (const std::string& x : kind.extras()) csv << "," << x;
-  for (const Measure& m : ms) csv << "," << m.name;
+  for (const Measure& m : kind.measures()) csv << "," << m.name;
   csv << ",message\n";
   csv << std::setprecision(10);
   auto cell = [](double v) { return std::isfinite(v) ? format_number(v) : std::string(""); };
@@ -238,9 +239,37 @@ int collect(const Study& s, const std::string& out, std::ostream& os, std::ostre
     csv << json(c.label).dump() << "," << json(r.label).dump() << "," << r.id << "," << status_name(r.status) << ","
         << cell(r.wall_time_s.value_or(NAN)) << "," << cell(r.dt_s.value_or(NAN));
     for (const std::string& x : kind.extras()) csv << "," << cell(r.number(x));
-    for (const Measure& m : ms) csv << "," << cell(r.number(m.name));
+    for (const Measure& m : kind.measures()) csv << "," << cell(r.number(m.name));
     csv << "," << json(r.message).dump() << "\n";
   }
+  return csv.str();
+}
+
+// The variants as a table on the terminal.
+void print_results(const Study& s, const std::vector<VariantResult>& results, int missing, std::ostream& os) {
+  const StudyKind& kind = study_kind(s.kind);
+  os << "porebox study " << s.name << ": " << results.size() - missing << " of " << results.size() << " variants\n";
+  for (const VariantResult& r : results) {
+    os << "  " << std::left << std::setw(34) << (s.curves[std::size_t(r.curve)].label + ": " + r.label) << std::right
+       << " " << std::setw(10) << status_name(r.status);
+    const double t = r.wall_time_s.value_or(NAN);
+    if (std::isfinite(t)) os << std::setw(11) << std::setprecision(3) << t << " s";
+    for (const Measure& m : kind.measures()) {
+      const double e = r.number(m.name);
+      if (std::isfinite(e)) os << "  " << m.name << " " << std::setprecision(3) << e;
+    }
+    if (r.status != RunStatus::missing) kind.describe(r, os);  // a missing variant has nothing to describe
+    if (!r.message.empty()) os << "  (" << r.message << ")";
+    os << "\n";
+  }
+}
+
+int collect(const Study& s, const std::string& out, std::ostream& os, std::ostream& err) {
+  int missing = 0;
+  std::vector<VariantResult> results = read_results(s, out, missing);
+  compute_errors(s, out, results);
+  const StudyKind& kind = study_kind(s.kind);
+  const auto& ms = kind.measures();
   json j;
   j["study"] = s.name;
   j["description"] = s.description;
@@ -253,28 +282,13 @@ int collect(const Study& s, const std::string& out, std::ostream& os, std::ostre
   for (const VariantResult& r : results) variants.push_back(result_json(r));
   j["variants"] = variants;
   j["missing"] = missing;
-  write_file_atomic(out + "/study.csv", csv.str());
+  write_file_atomic(out + "/study.csv", study_csv(s, results));
   const json checks = kind.checks(s, results);
   if (!checks.is_null()) j["checks"] = checks;
   kind.add_to_study(s, results, j);
   write_file_atomic(out + "/study.json", j.dump(2) + "\n");
-  const std::string note =
-      write_and_plot(out, "study.gp", kind.plot(s, results));
-  // A table on the terminal.
-  os << "porebox study " << s.name << ": " << results.size() - missing << " of " << results.size() << " variants\n";
-  for (const VariantResult& r : results) {
-    os << "  " << std::left << std::setw(34) << (s.curves[std::size_t(r.curve)].label + ": " + r.label) << std::right
-       << " " << std::setw(10) << status_name(r.status);
-    const double t = r.wall_time_s.value_or(NAN);
-    if (std::isfinite(t)) os << std::setw(11) << std::setprecision(3) << t << " s";
-    for (const Measure& m : ms) {
-      const double e = r.number(m.name);
-      if (std::isfinite(e)) os << "  " << m.name << " " << std::setprecision(3) << e;
-    }
-    if (r.status != RunStatus::missing) kind.describe(r, os);  // a missing variant has nothing to describe
-    if (!r.message.empty()) os << "  (" << r.message << ")";
-    os << "\n";
-  }
+  const std::string note = write_and_plot(out, "study.gp", kind.plot(s, results));
+  print_results(s, results, missing, os);
   if (!checks.is_null()) kind.print_checks(checks, os);
   os << "porebox study: " << out << "/study.csv, study.json" << (note.empty() ? ", study.png" : "") << "\n";
   if (!note.empty()) os << "porebox study: " << note << "\n";

@@ -124,9 +124,7 @@ std::vector<State> at_base_rate(const std::vector<State>& all) {
   return out;
 }
 
-using Csl = CriticalStateLine;
-
-Csl fit_csl(const std::vector<State>& states) {
+CriticalStateLine fit_csl(const std::vector<State>& states) {
   std::vector<EndState> ends;
   for (const State& s : states) ends.push_back({s.p, s.q, s.e});
   return fit_critical_state_line(ends);
@@ -205,7 +203,7 @@ json family_m_check(const std::vector<State>& states, double (*m_of)(const std::
   return c;
 }
 
-json one_line_checks(const std::vector<State>& states, const Csl& csl) {
+json one_line_checks(const std::vector<State>& states, const CriticalStateLine& csl) {
   json out = json::array();
   for (const std::string& f : families(states)) {
     std::vector<double> residual;
@@ -280,7 +278,7 @@ Spread mean_of(const std::vector<State>& states, const std::function<bool(const 
   return spread(v);
 }
 
-json undrained_checks(const std::vector<State>& states, const Csl& csl) {
+json undrained_checks(const std::vector<State>& states, const CriticalStateLine& csl) {
   json out = json::array();
   const bool any_undrained = std::any_of(states.begin(), states.end(), [](const State& s) { return s.method != "drained"; });
   if (!any_undrained) return out;
@@ -321,7 +319,7 @@ json undrained_checks(const std::vector<State>& states, const Csl& csl) {
   return out;
 }
 
-json dilatancy_check(const std::vector<State>& states, const Csl& csl) {
+json dilatancy_check(const std::vector<State>& states, const CriticalStateLine& csl) {
   const double phi_cs = critical_friction_angle_deg(csl.M());
   std::vector<double> psi, peak;
   for (const State& s : states)
@@ -342,7 +340,7 @@ json dilatancy_check(const std::vector<State>& states, const Csl& csl) {
 // Each rate variant against the same test at the usual rate (same method, density,
 // sigma3', seed): the change of sin phi'_cs and of e's offset from the line, against
 // the usual tests' seed-to-seed spread.
-json rate_checks(const std::vector<State>& all, const Csl& csl) {
+json rate_checks(const std::vector<State>& all, const CriticalStateLine& csl) {
   json out = json::array();
   std::set<std::pair<int, int>> tests;
   for (const State& s : all)
@@ -456,7 +454,7 @@ json CriticalStateStudy::checks(const Study&, const std::vector<VariantResult>& 
   const std::vector<State> base = at_base_rate(all);
   json out = json::array();
   if (base.size() < 3) return out;
-  const Csl csl = fit_csl(base);
+  const CriticalStateLine csl = fit_csl(base);
   for (const json& c : one_line_checks(base, csl)) out.push_back(c);
   out.push_back(m_pressure_check(base));
   for (const json& c : contacts_checks(base)) out.push_back(c);
@@ -471,7 +469,7 @@ json CriticalStateStudy::checks(const Study&, const std::vector<VariantResult>& 
 void CriticalStateStudy::add_to_study(const Study& s, const std::vector<VariantResult>& results, json& j) const {
   const std::vector<State> all = states_of(results);
   const std::vector<State> base = at_base_rate(all);
-  const Csl csl = fit_csl(base);
+  const CriticalStateLine csl = fit_csl(base);
   int reached = 0;
   std::vector<double> mcs;
   for (const State& st : base) {
@@ -535,7 +533,7 @@ void CriticalStateStudy::add_to_study(const Study& s, const std::vector<VariantR
 // line, and a gnuplot colour per family.
 struct CslFigure {
   std::vector<State> base;
-  Csl csl;
+  CriticalStateLine csl;
   std::vector<std::string> fams;
   std::ostringstream g;
 
