@@ -26,7 +26,8 @@
 // The dry shear's contact and damping-and-integration phases beside their floor
 // (bench/floor.h) on the same bodies and pairs: floor_contact_ns=, floor_integration_ns=,
 // porebox_contact_ns=, porebox_integration_ns=, contact_phase_over_floor=,
-// integration_phase_over_floor=.
+// integration_phase_over_floor=; then the floor's contact pass with porebox's choices
+// added one by one: floor_rung_records_ns=, floor_rung_fixed_ns=, floor_rung_pairs_ns=.
 #include "floor.h"
 
 #include <algorithm>
@@ -125,11 +126,14 @@ void floor_case(const Scene& scene, const SpecimenState& spec, double dt, int st
   const Stage stage = membrane_stage("bench floor", membrane);
   StepContext ctx(a);
   step(stage, ctx);  // Box2D's pairs found
-  const FloorTimes f = measure_floor(a, scene.damping.local, dt, steps, repeats);
+  a.world->set_damping_relative_to_neighbours(scene.damping.shear_frame == ShearFrame::neighbours);  // as run_case
+  const FloorTimes f = measure_floor(a, scene.damping.local, dt, steps, repeats, [&] { step(stage, ctx); });
   std::printf("floor_contact_ns=%.1f floor_integration_ns=%.1f porebox_contact_ns=%.1f "
               "porebox_integration_ns=%.1f contact_phase_over_floor=%.2f integration_phase_over_floor=%.2f\n",
               f.contact_ns, f.integration_ns, p.contact_forces, p.damping_and_integration,
               p.contact_forces / f.contact_ns, p.damping_and_integration / f.integration_ns);
+  std::printf("floor_rung_records_ns=%.1f floor_rung_fixed_ns=%.1f floor_rung_pairs_ns=%.1f\n", f.records_ns,
+              f.fixed_ns, f.pairs_ns);
 }
 
 void layout_drift(const Scene& scene, const SpecimenState& spec, double dt) {
