@@ -12,12 +12,12 @@
 #define CAT(a, b) CAT2(a, b)
 
 double CAT(FN, _measure)(const double* beads, int nb, double rb, double x0, double y0, double x1, double y1,
-                         const double* g5, int ng, int reps, double* checksum) {
+                         const double* g5, int ng, int nx, int ny, int reps, double* checksum) {
   std::vector<porebox::Point> b(nb);
   for (int i = 0; i < nb; ++i) b[i] = {beads[2 * i], beads[2 * i + 1]};
   std::vector<porebox::GrainView> g(ng);
   for (int i = 0; i < ng; ++i) g[i] = {g5[5 * i], g5[5 * i + 1], g5[5 * i + 2], g5[5 * i + 3], g5[5 * i + 4]};
-  porebox::PoreGrid grid(3, 6);
+  porebox::PoreGrid grid(nx, ny);
   grid.measure(b, rb, x0, y0, x1, y1, g);  // as in a run, where the grid measured the step before
   const auto t0 = std::chrono::steady_clock::now();
   for (int k = 0; k < reps; ++k) grid.measure(b, rb, x0, y0, x1, y1, g);
@@ -28,13 +28,13 @@ double CAT(FN, _measure)(const double* beads, int nb, double rb, double x0, doub
   return us;
 }
 
-double CAT(FN, _polygon)(const double* beads, int nb, double x0, double y0, double dx, double dy, int reps,
-                         double* checksum) {
+double CAT(FN, _polygon)(const double* beads, int nb, double x0, double y0, double dx, double dy, int nx, int ny,
+                         int reps, double* checksum) {
   std::vector<porebox::Point> b(nb);
   for (int i = 0; i < nb; ++i) b[i] = {beads[2 * i], beads[2 * i + 1]};
   std::vector<double> area, full;
   const auto t0 = std::chrono::steady_clock::now();
-  for (int k = 0; k < reps; ++k) porebox::polygon_grid_areas(b, x0, y0, dx, dy, 3, 6, area, full);
+  for (int k = 0; k < reps; ++k) porebox::polygon_grid_areas(b, x0, y0, dx, dy, nx, ny, area, full);
   const double us = 1e6 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / reps;
   double s = 0;
   for (double a : area) s += a;

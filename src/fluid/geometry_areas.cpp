@@ -8,11 +8,14 @@ namespace porebox {
 
 namespace {
 
-// Integral of sqrt(r^2 - t^2) from -r to t (t in [-r, r]): the area of the half disk
-// Y >= 0 left of X = t.
-double half_strip(double t, double r) {
+// S(t) = t sqrt(r^2 - t^2) + r^2 asin(t / r), t clamped to [-r, r]: the integral of
+// sqrt(r^2 - X^2) from -r to t, the area of the half disk Y >= 0 left of X = t, is
+// S(t) / 2 + pi r^2 / 4. S is odd to the bit (asin is, and the rest is symmetric in t;
+// tests/fluid/test_geometry_areas.cpp checks libm's asin), so S(-t) is -S(t) without a
+// second asin.
+double strip_integral(double t, double r) {
   t = std::clamp(t, -r, r);
-  return 0.5 * (t * std::sqrt(std::max(0.0, r * r - t * t)) + r * r * std::asin(t / r)) + 0.25 * kPi * r * r;
+  return t * std::sqrt(std::max(0.0, r * r - t * t)) + r * r * std::asin(t / r);
 }
 
 // Area of the disk of radius r at the origin with X <= x and Y <= y.
@@ -20,16 +23,28 @@ double half_strip(double t, double r) {
 // length clamp(y + s, 0, 2s). With c = sqrt(r^2 - y^2):
 //   y >= 0: 2s outside |X| < c, s + y inside;
 //   y <  0: nothing outside |X| < c, s + y inside.
+// The half strips it needs lie at x, +-c and -r: two asin, at x and at c (asin(-1) once).
 double quadrant(double x, double y, double r) {
+  static const double asin_minus_one = std::asin(-1.0);
   x = std::clamp(x, -r, r);
   y = std::clamp(y, -r, r);
   const double c = std::sqrt(std::max(0.0, r * r - y * y));
   const double a = -c, b = std::min(x, c);  // the columns |X| < c left of x
-  const double inner = b > a ? (half_strip(b, r) - half_strip(a, r)) + y * (b - a) : 0.0;
+  if (!(b > a) && y < 0) return 0.0;
+  const double quarter = 0.25 * kPi * r * r;
+  const double s_c = strip_integral(c, r);
+  const double strip_c = 0.5 * s_c + quarter, strip_minus_c = 0.5 * -s_c + quarter;
+  // The half strip at x, unless the one at c stands for it (b = c) and nothing else asks.
+  const bool x_needed = !(c < x) || y >= 0;
+  const double strip_x = x_needed ? 0.5 * strip_integral(x, r) + quarter : 0.0;
+  const double strip_b = c < x ? strip_c : strip_x;  // b = min(x, c)
+  const double inner = b > a ? (strip_b - strip_minus_c) + y * (b - a) : 0.0;
   if (y < 0) return inner;
   // Outside |X| < c: the full chord 2s, on [-r, min(x, -c)] and [c, x].
-  double outer = 2.0 * (half_strip(std::min(x, a), r) - half_strip(-r, r));
-  if (x > c) outer += 2.0 * (half_strip(x, r) - half_strip(c, r));
+  const double strip_minus_r = 0.5 * (-r * 0.0 + r * r * asin_minus_one) + quarter;
+  const double strip_m = a < x ? strip_minus_c : strip_x;  // min(x, a)
+  double outer = 2.0 * (strip_m - strip_minus_r);
+  if (x > c) outer += 2.0 * (strip_x - strip_c);
   return inner + outer;
 }
 

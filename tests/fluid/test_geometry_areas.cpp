@@ -2,7 +2,11 @@
 // fine numerical integration.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <random>
+#include <vector>
 
 #include "fluid/geometry_areas.h"
 #include "base/constants.h"
@@ -26,7 +30,66 @@ double numeric_disk_rect(double cx, double cy, double r, double x0, double y0, d
   }
   return sum;
 }
+
+// The quadrant's closed form with each half strip evaluated on its own (six asin where
+// geometry_areas.cpp takes two): the reference its shared strips must match to the bit.
+double reference_half_strip(double t, double r) {
+  t = std::clamp(t, -r, r);
+  return 0.5 * (t * std::sqrt(std::max(0.0, r * r - t * t)) + r * r * std::asin(t / r)) + 0.25 * kPi * r * r;
+}
+double reference_quadrant(double x, double y, double r) {
+  x = std::clamp(x, -r, r);
+  y = std::clamp(y, -r, r);
+  const double c = std::sqrt(std::max(0.0, r * r - y * y));
+  const double a = -c, b = std::min(x, c);
+  const double inner = b > a ? (reference_half_strip(b, r) - reference_half_strip(a, r)) + y * (b - a) : 0.0;
+  if (y < 0) return inner;
+  double outer = 2.0 * (reference_half_strip(std::min(x, a), r) - reference_half_strip(-r, r));
+  if (x > c) outer += 2.0 * (reference_half_strip(x, r) - reference_half_strip(c, r));
+  return inner + outer;
+}
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 }  // namespace
+
+TEST_CASE("disk quadrant: the shared half strips give every bit of the strips taken one by one") {
+  // The sharing rests on asin(-t) being -asin(t) to the bit in this libm.
+  std::mt19937_64 gen(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int odd_failures = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const double t = std::ldexp(unit(gen), -int(gen() % 40));
+    if (!same_bits(std::asin(-t), -std::asin(t))) ++odd_failures;
+  }
+  CHECK(odd_failures == 0);
+  // Corners anywhere about the disk, and on the places where the cases meet: x at +-c,
+  // +-r and 0, y at +-r and 0, beyond the disk on either side.
+  const double r = 2.5e-3, cx = 0.01, cy = -0.02;
+  std::vector<double> xs, ys;
+  for (double f : {-1.5, -1.0, -0.5, 0.0, 0.5, 1.0, 1.5}) {
+    xs.push_back(f * r);
+    ys.push_back(f * r);
+  }
+  for (double y : {-0.6 * r, 0.3 * r, 0.8 * r}) {
+    const double c = std::sqrt(r * r - y * y);
+    xs.insert(xs.end(), {c, -c, std::nextafter(c, 1.0), std::nextafter(-c, -1.0)});
+    ys.push_back(y);
+  }
+  for (int i = 0; i < 200000; ++i) {
+    xs.push_back((2.4 * unit(gen) - 1.2) * r);
+    ys.push_back((2.4 * unit(gen) - 1.2) * r);
+  }
+  int differ = 0;
+  const std::size_t n = std::min(xs.size(), ys.size());
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j : {i, n - 1 - i}) {  // the edge values against each other and the random ones
+      const double got = disk_quadrant_area(cx, cy, r, cx + xs[i], cy + ys[j]);
+      if (!same_bits(got, reference_quadrant(cx + xs[i] - cx, cy + ys[j] - cy, r))) ++differ;
+    }
+  for (double x : xs)
+    for (double y : {-r, -0.3 * r, 0.0, 0.7 * r, r})
+      if (!same_bits(disk_quadrant_area(cx, cy, r, cx + x, cy + y), reference_quadrant(cx + x - cx, cy + y - cy, r))) ++differ;
+  CHECK(differ == 0);
+}
 
 TEST_CASE("disk in rectangle: whole, halves, quarters, exact") {
   const double r = 2e-3;
