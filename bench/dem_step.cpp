@@ -454,9 +454,12 @@ int main(int argc, char** argv) {
   Fluid paper, fine;
   fine.cells_x = 24;
   fine.cells_y = 48;
+  Fluid fine_cg = fine;
+  fine_cg.solver = SolverMethod::cg;
   struct Case { const char* name; bool shear; const Fluid* fluid; };
   for (const Case& c : {Case{"dry_static", false, nullptr}, Case{"dry_shear", true, nullptr},
-                        Case{"fluid_3x6_shear", true, &paper}, Case{"fluid_24x48_shear", true, &fine}}) {
+                        Case{"fluid_3x6_shear", true, &paper}, Case{"fluid_24x48_shear", true, &fine},
+                        Case{"fluid_24x48_shear_cg", true, &fine_cg}}) {
     if (argc > 6 && std::string(argv[6]) != c.name) continue;
     // The dry cases at the LAMMPS peer's step (stable for them); the fluid cases at the
     // step a run of them would take, at most that.

@@ -1,6 +1,8 @@
-// Pressure solve cost per step: direct (LDLT, refactorised every step), CG warm-started
-// from the last pressure, and the paper's fixed point, on the paper's 3 x 6 grid and
-// a 24 x 48 one, with cell properties of a dense specimen (B ~ 7e9 Pa, k ~ 1e-5 m/s).
+// Pressure solve cost per step: direct (LDLT), CG from the last pressure preconditioned by
+// the LDLT's factors, and the paper's fixed point, on the paper's 3 x 6 grid and a 24 x 48
+// one, with cell properties of a dense specimen (B ~ 7e9 Pa, k ~ 1e-5 m/s) that do not
+// change (so the factors are the matrix's own every step: a drifting matrix, as in
+// shear, is bench_dem's fluid_24x48_shear and fluid_24x48_shear_cg).
 // Build: cmake --build build --target bench_pressure_solve; run ./build/bench_pressure_solve
 #include <chrono>
 #include <cmath>

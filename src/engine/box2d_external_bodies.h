@@ -51,7 +51,8 @@ class ExternalBodies : public b2ExternalBodies {
     force += b2Vec2(fx, fy);
     const b2Vec2 gravity(0.0, 0.0);
     v += h * (1.0 / st.mass) * (1.0 * st.mass * gravity + force);
-    v *= 1.0 / (1.0 + h * 0.0);
+    // Box2D's linear damping (v *= 1 / (1 + h 0)) is not applied: for a finite h its
+    // factor is exactly 1, and v * 1 is v.
     move(slot, st, c0, v, h);
   }
   // The same for a kinematic body (a wall): its velocity is not integrated.

@@ -8,6 +8,7 @@
 // damping sees it through the links' reactions of the previous step.
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "engine/bodies.h"
@@ -51,6 +52,17 @@ class Integrator {
   std::vector<double> jx_, jy_;  // the links' reactions on each body in the last step, N
   std::vector<int> ends_;        // the slots jx_ and jy_ may be non-zero at (the links' ends)
   std::vector<double> power_;    // each body's |power| of the non-contact forces this step, W/m
+  // 1 / (1 + n) for the contact counts n a grain has, made once by the same division
+  // the damping would make each step.
+  static constexpr int kInverseCounts = 64;
+  struct InverseCounts {
+    double v[kInverseCounts];
+    InverseCounts() {
+      for (int n = 0; n < kInverseCounts; ++n) v[n] = 1.0 / (1.0 + double(n));
+    }
+    double operator[](std::int64_t n) const { return v[n]; }
+  };
+  InverseCounts inverse_count_;
 };
 
 template <class Apply>
@@ -67,7 +79,7 @@ void Integrator::damp_and_rotate(Bodies& b, const ContactKernel& k, double dt, s
     // included) is (own + the neighbours' sum) / (1 + contacts), summed in fixed point by
     // the contact pass (so the order of the contact list does not matter).
     if (damp_relative_ && b.kind[i] == Kind::grain) {
-      const double inv_n = 1.0 / (1.0 + double(q.count));
+      const double inv_n = q.count < kInverseCounts ? inverse_count_[q.count] : 1.0 / (1.0 + double(q.count));
       const ContactKernel::FixedVelocity own = ContactKernel::fixed_velocity(st);
       v.x -= unfixed(own.x + q.vx) * inv_n;
       v.y -= unfixed(own.y + q.vy) * inv_n;

@@ -98,8 +98,7 @@ void PressureSolver::assemble_values(const FlowCells& c, double dt, double alpha
   std::fill(v, v + matrix_.nonZeros(), 0.0);
   const int n = c.nx * c.ny;
   for (int i = 0; i < n; ++i) v[diag_at_[i]] = c.volume[i] / (c.modulus[i] * dt);
-  for_each_face(
-      c,
+  for_each_listed_face(
       [&](int i, int j, double t) {
         v[diag_at_[i]] += alpha * t;
         v[diag_at_[j]] += alpha * t;
@@ -127,13 +126,24 @@ void PressureSolver::factorise(const double* values) {
   factored_values_.assign(values, values + nnz);
 }
 
-double PressureSolver::inflow(const FlowCells& c, const std::vector<double>& p) {
+void PressureSolver::list_faces(const FlowCells& c) {
+  faces_.clear();
+  for_each_face(
+      c, [&](int i, int j, double t) { faces_.push_back({i, j, t}); }, [&](int i, double t) { faces_.push_back({i, -1, t}); });
+}
+
+void PressureSolver::take_restored_factors(std::size_t nnz) {
+  if (pending_factors_.empty()) return;
+  if (pending_factors_.size() == nnz) factorise(pending_factors_.data());
+  pending_factors_.clear();
+}
+
+double PressureSolver::inflow(const std::vector<double>& p) {
   // Net inflow of each cell for a pressure field p (the right side of eq 7), and the
   // inflow through drained sides.
   std::fill(flux_.begin(), flux_.end(), 0.0);
   double boundary = 0;
-  for_each_face(
-      c,
+  for_each_listed_face(
       [&](int i, int j, double t) {
         const double q = t * (p[j] - p[i]);
         flux_[i] += q;
@@ -150,26 +160,70 @@ double PressureSolver::inflow(const FlowCells& c, const std::vector<double>& p) 
 void PressureSolver::right_side(const FlowCells& c, const std::vector<double>& u, const std::vector<double>& start,
                                 double dt, double alpha) {
   const int n = c.nx * c.ny;
-  inflow(c, u);
+  inflow(u);
   rhs_.resize(n);
   for (int i = 0; i < n; ++i) rhs_[i] = c.volume[i] / (c.modulus[i] * dt) * start[i] + (1.0 - alpha) * flux_[i];
 }
 
+// Conjugate gradients preconditioned by the kept factors: the matrix drifts little from
+// step to step, so the preconditioned system's eigenvalues cluster at 1 and a few
+// iterations reach the tolerance (3.1 a step at 24 x 48 in shear, against the direct
+// solve's 1 solve and 3.7 refinement passes).
 int PressureSolver::solve_cg(const FlowCells& c, const std::vector<double>& u, double dt, double alpha,
                              std::vector<double>& u_star) {
   const int n = c.nx * c.ny;
   assemble_values(c, dt, alpha);
+  const double* v = matrix_.valuePtr();
+  const std::size_t nnz = std::size_t(matrix_.nonZeros());
+  take_restored_factors(nnz);
   right_side(c, u, u_star, dt, alpha);
-  cg_.setTolerance(1e-10);
-  cg_.compute(matrix_);
-  Eigen::VectorXd guess(n);
-  for (int i = 0; i < n; ++i) guess[i] = u_star[i];  // u (+ du)
-  x_ = cg_.solveWithGuess(rhs_, guess);
-  if (cg_.info() != Eigen::Success)
-    throw SolverDiverged("pore pressure: conjugate gradients did not converge in " + std::to_string(cg_.iterations()) +
-                         " iterations (error " + std::to_string(cg_.error()) + ")");
+  x_.resize(n);
+  for (int i = 0; i < n; ++i) x_[i] = u_star[i];  // from u (+ du)
+  const double tolerance = kCgTolerance * rhs_.norm();
+  if (tolerance == 0) {  // b = 0: u* = 0
+    for (int i = 0; i < n; ++i) u_star[i] = 0.0;
+    return 0;
+  }
+  if (factored_values_.size() != nnz) factorise(v);
+  bool own = std::equal(v, v + nnz, factored_values_.begin());  // the factors are this matrix's
+  r_ = rhs_;
+  r_.noalias() -= matrix_ * x_;
+  int total = 0;
+  while (r_.norm() > tolerance) {
+    // One run of the iteration on the factors at hand; past its allowance on another
+    // matrix's factors, A is factorised and the iteration starts again from x.
+    const int allowance = own ? kMaxCgIterationsOwn : kMaxCgIterations;
+    dx_ = ldlt_.solve(r_);
+    p_ = dx_;
+    double rz = r_.dot(dx_);
+    bool converged = false;
+    for (int k = 0; k < allowance; ++k) {
+      ap_.noalias() = matrix_ * p_;
+      const double step = rz / p_.dot(ap_);
+      x_ += step * p_;
+      r_ -= step * ap_;
+      ++total;
+      if (r_.norm() <= tolerance) {
+        converged = true;
+        break;
+      }
+      dx_ = ldlt_.solve(r_);
+      const double rz_next = r_.dot(dx_);
+      p_ = dx_ + (rz_next / rz) * p_;
+      rz = rz_next;
+    }
+    if (converged) break;
+    if (own)
+      throw SolverDiverged("pore pressure: conjugate gradients on the matrix's own factors did not reach " +
+                           std::to_string(kCgTolerance) + " of the right side in " + std::to_string(allowance) +
+                           " iterations (residual " + std::to_string(r_.norm() / rhs_.norm()) + ")");
+    factorise(v);
+    own = true;
+    r_ = rhs_;
+    r_.noalias() -= matrix_ * x_;
+  }
   for (int i = 0; i < n; ++i) u_star[i] = x_[i];
-  return int(cg_.iterations());
+  return total;
 }
 
 void PressureSolver::solve_direct(const FlowCells& c, const std::vector<double>& u, double dt, double alpha,
@@ -178,10 +232,7 @@ void PressureSolver::solve_direct(const FlowCells& c, const std::vector<double>&
   assemble_values(c, dt, alpha);
   const double* v = matrix_.valuePtr();
   const std::size_t nnz = std::size_t(matrix_.nonZeros());
-  if (!pending_factors_.empty()) {
-    if (pending_factors_.size() == nnz) factorise(pending_factors_.data());
-    pending_factors_.clear();
-  }
+  take_restored_factors(nnz);
   right_side(c, u, u_star, dt, alpha);
   ++direct_solves_;
   bool solved = false;
@@ -223,6 +274,7 @@ FlowResult PressureSolver::solve(const FlowCells& c, const std::vector<double>& 
     for (int i = 0; i < n; ++i) start[i] += (*source)[i];
   u_star = start;
   flux_.resize(n);
+  list_faces(c);
   std::vector<double>& ubar = ubar_;
   ubar.resize(n);
   if (method == SolverMethod::cg) {
@@ -234,7 +286,7 @@ FlowResult PressureSolver::solve(const FlowCells& c, const std::vector<double>& 
     // Paper: iterate (7)-(14) `iterations` times from u* = u (+ du).
     for (int m = 0; m < iterations; ++m) {
       for (int i = 0; i < n; ++i) ubar[i] = (1.0 - alpha) * u[i] + alpha * u_star[i];
-      inflow(c, ubar);
+      inflow(ubar);
       for (int i = 0; i < n; ++i) u_star[i] = start[i] + c.modulus[i] * dt / c.volume[i] * flux_[i];
     }
     result.iterations = iterations;
@@ -243,7 +295,7 @@ FlowResult PressureSolver::solve(const FlowCells& c, const std::vector<double>& 
     ubar[i] = (1.0 - alpha) * u[i] + alpha * u_star[i];
     result.storage += c.volume[i] * (u_star[i] - start[i]) / c.modulus[i];
   }
-  result.boundary_inflow = dt * inflow(c, ubar);
+  result.boundary_inflow = dt * inflow(ubar);
   return result;
 }
 

@@ -23,13 +23,14 @@
 // is A factorised again. (The answer differs from a fresh factorisation's by that
 // tolerance.) "fixed_point": the paper's
 // iteration of (7)-(14), u*_(m+1) = u + D^-1 [flux of ubar(u*_m)], for comparison.
-// "cg": Jacobi-preconditioned conjugate gradients from u, to a relative residual of
-// 1e-10 (bench/pressure_solve.cpp compares the three; at 1e-13 it stalled on 8192 cells).
+// "cg": conjugate gradients from u (+ du), preconditioned by the kept factors of the
+// direct solve, to a residual of kCgTolerance of b (2-norms); past kMaxCgIterations on
+// another matrix's factors A is factorised again (bench/pressure_solve.cpp compares the
+// three methods; tests/fluid/test_pressure_solver.cpp bounds cg's answer against direct's).
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
@@ -55,7 +56,7 @@ struct FlowCells {
 };
 
 struct FlowResult {
-  int iterations = 0;             // fixed point: iterations done; direct: 1
+  int iterations = 0;             // fixed point and cg: iterations done; direct: 1
   double storage = 0;             // sum V (u* - u - du) / B: fluid volume taken in by the cells, m^2
   double boundary_inflow = 0;     // dt x flux in through drained sides, m^2
 };
@@ -64,6 +65,11 @@ class PressureSolver {
  public:
   static constexpr double kRefineTolerance = 1e-12;  // max |b - A x| / max |b|, -
   static constexpr int kMaxRefinements = 4;          // refinement passes before refactorising, -
+  static constexpr double kCgTolerance = 1e-10;      // cg: ||b - A x|| / ||b||, -
+  // cg: iterations on kept factors before refactorising, -; at 24 x 48 in shear 3 is the
+  // cheapest of 2 (a factorisation every step), 3, 4 and 6 (bench/README.md, Fine grids).
+  static constexpr int kMaxCgIterations = 3;
+  static constexpr int kMaxCgIterationsOwn = 20;     // cg: on the matrix's own factors, before it has failed, -
 
   // u: pressures at the start of the step (Pa); returns u* in `u_star`. source: the
   // increment du (Pa) per cell that the step's volume change adds, or null.
@@ -79,7 +85,23 @@ class PressureSolver {
   long long direct_solves() const { return direct_solves_; }
 
  private:
-  double inflow(const FlowCells& c, const std::vector<double>& p);  // into flux_; returns the drained sides'
+  // Every face's conductance, computed once a solve (the matrix, the right side and the
+  // balance read them), in the order for_each_face gives them: sums over the list add in
+  // the order they did over the faces.
+  struct Face {
+    int i, j;  // the cells it joins; j = -1: a face of cell i on a drained side
+    double t;  // its conductance T, m^2 / (Pa s)
+  };
+  void list_faces(const FlowCells& c);
+  template <class F, class G>
+  void for_each_listed_face(F f, G g) const {
+    for (const Face& face : faces_)
+      if (face.j >= 0)
+        f(face.i, face.j, face.t);
+      else
+        g(face.i, face.t);
+  }
+  double inflow(const std::vector<double>& p);  // into flux_; returns the drained sides'
   // The storage term's start, u (+ du), is `start` here and what u_star holds on entry
   // to solve_cg and solve_direct.
   void right_side(const FlowCells& c, const std::vector<double>& u, const std::vector<double>& start, double dt,
@@ -90,17 +112,18 @@ class PressureSolver {
   void build_pattern(const FlowCells& c);
   void assemble_values(const FlowCells& c, double dt, double alpha);
   void factorise(const double* values);
+  void take_restored_factors(std::size_t nnz);  // a checkpoint's factors, at the first solve after it
   Eigen::SparseMatrix<double> matrix_;  // column-major, both triangles
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
-  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> cg_;
   int pattern_nx_ = -1, pattern_ny_ = -1;
   std::vector<int> diag_at_;              // value index of (i, i)
   std::vector<int> east_at_, north_at_;   // value indices of (i, i+1), (i+1, i); (i, i+nx), (i+nx, i)
   std::vector<double> factored_values_;   // the matrix ldlt_ holds the factors of
   std::vector<double> pending_factors_;   // restored from a checkpoint, factorised at the next solve
   long long factorisations_ = 0, direct_solves_ = 0;
+  std::vector<Face> faces_;
   std::vector<double> flux_, ubar_, start_;
-  Eigen::VectorXd rhs_, x_, r_, dx_;
+  Eigen::VectorXd rhs_, x_, r_, dx_, p_, ap_;
 };
 
 // Conductance of every face, as used by the solver (exposed for the fluid-velocity

@@ -414,7 +414,7 @@ struct Fluid {
   double permeability = 1e-5;            // k_initial, m/s
   double laboratory_strain_rate = 0;     // 1/s; > 0: k scaled by the model's speed-up over it
   double alpha = 0.6;                    // theta scheme weight (eq 14), -
-  SolverMethod solver = SolverMethod::direct;  // Eigen LDLT, conjugate gradients, the paper's fixed point
+  SolverMethod solver = SolverMethod::direct;  // Eigen LDLT, conjugate gradients on its factors, the paper's fixed point
   int iterations = 3;                    // fixed-point iterations per step, -
   CellStrain strain = CellStrain::pore_volume;  // per-cell volumetric strain
   PressureIncrement increment = PressureIncrement::after_solve;  // where du = B eps_v (eq 6) enters
@@ -440,7 +440,8 @@ struct Fluid {
              "loading time) is the laboratory's, not the sped-up model's");
     v.number("alpha", alpha, "-", between(0.5, 1), "theta-scheme weight of the new pressure (eq 14)");
     enum_choice(v, "solver", solver, kSolverMethods,
-             "pressure solve: sparse Cholesky, conjugate gradients, or the paper's fixed-point iteration");
+             "pressure solve: sparse Cholesky (refined on kept factors), conjugate gradients preconditioned by "
+             "the kept factors (to 1e-10 of the right side; cheaper on fine grids), or the paper's fixed-point iteration");
     v.integer("iterations", iterations, between(1, 100000), "fixed-point iterations per step");
     enum_choice(v, "strain", strain, kCellStrains,
              "cell volumetric strain: pore_volume = -d(n V)/V, conserving the specimen's pore volume as grains "

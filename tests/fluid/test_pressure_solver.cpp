@@ -2,8 +2,10 @@
 // solution, mass balance, and the paper's fixed-point iteration.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "fluid/pressure_solver.h"
 #include "sim/verification_cases.h"
@@ -227,6 +229,80 @@ TEST_CASE("direct solve: a solver restored from the kept matrix continues bit fo
     std::vector<double> u_a = u, u_b = u;
     a.solve(c, u_a, 1e-4, 0.6, SolverMethod::direct, 0, ua);
     b.solve(c, u_b, 1e-4, 0.6, SolverMethod::direct, 0, ub);
+    CHECK(ua == ub);
+    u = ua;
+  }
+}
+
+// The right side of the theta scheme, b = D u + (1 - alpha) L u on closed cells, from the
+// faces' conductances, apart from the solver's own assembly.
+static std::vector<double> right_side_of(const FlowCells& c, const std::vector<double>& u, double dt, double alpha) {
+  std::vector<double> b(u.size());
+  for (int row = 0; row < c.ny; ++row)
+    for (int col = 0; col < c.nx; ++col) {
+      const int i = row * c.nx + col;
+      double flux = 0;
+      auto face = [&](int j, double length, double distance) {
+        flux += face_conductance(c.conductivity[i], c.conductivity[j], length, distance, c.unit_weight) * (u[j] - u[i]);
+      };
+      if (col > 0) face(i - 1, c.dy, c.dx);
+      if (col + 1 < c.nx) face(i + 1, c.dy, c.dx);
+      if (row > 0) face(i - c.nx, c.dx, c.dy);
+      if (row + 1 < c.ny) face(i + c.nx, c.dx, c.dy);
+      b[i] = c.volume[i] / (c.modulus[i] * dt) * u[i] + (1 - alpha) * flux;
+    }
+  return b;
+}
+
+static double norm2(const std::vector<double>& a, const std::vector<double>& b = {}) {
+  double s = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += (a[i] - (b.empty() ? 0.0 : b[i])) * (a[i] - (b.empty() ? 0.0 : b[i]));
+  return std::sqrt(s);
+}
+
+TEST_CASE("cg on the kept factors: within its residual's bound of the direct answer as the matrix drifts") {
+  // A = D + alpha L with L positive semidefinite, so |A^-1| <= 1 / min D, and an answer with
+  // residual r is within |r| / min D of the exact one: here |r| <= 1e-10 |b|.
+  PressureSolver cg;
+  std::vector<double> u(24 * 48), ours, direct;
+  for (int i = 0; i < int(u.size()); ++i) u[i] = 1e5 * std::sin(0.1 * i);
+  const double dt = 1e-4, alpha = 0.6;
+  const int steps = 40;
+  int iterations = 0;
+  for (int s = 0; s < steps; ++s) {
+    const FlowCells c = drifting_cells(s, 1e-4);
+    const FlowResult r = cg.solve(c, u, dt, alpha, SolverMethod::cg, 0, ours);
+    iterations += r.iterations;
+    PressureSolver fresh;
+    fresh.solve(c, u, dt, alpha, SolverMethod::direct, 0, direct);
+    double d_min = INFINITY;
+    for (std::size_t i = 0; i < u.size(); ++i) d_min = std::min(d_min, c.volume[i] / (c.modulus[i] * dt));
+    const double bound = PressureSolver::kCgTolerance * norm2(right_side_of(c, u, dt, alpha)) / d_min;
+    INFO("step " << s << ": |cg - direct| " << norm2(ours, direct) << " against " << bound);
+    CHECK(norm2(ours, direct) <= bound + 1e-11 * norm2(direct));  // + the direct solve's own round-off
+    u = ours;
+  }
+  // The kept factors serve several steps; each step a few iterations.
+  CHECK(cg.factorisations() < steps / 4);
+  CHECK(iterations <= steps * PressureSolver::kMaxCgIterations);
+  MESSAGE("cg: " << iterations << " iterations and " << cg.factorisations() << " factorisations in " << steps
+                 << " steps");
+}
+
+TEST_CASE("cg: a solver restored from the kept matrix continues bit for bit (checkpoints)") {
+  PressureSolver a;
+  std::vector<double> u(24 * 48), ua, ub;
+  for (int i = 0; i < int(u.size()); ++i) u[i] = 1e5 * std::cos(0.05 * i);
+  for (int s = 0; s < 5; ++s) {
+    a.solve(drifting_cells(s, 1e-4), u, 1e-4, 0.6, SolverMethod::cg, 0, ua);
+    u = ua;
+  }
+  PressureSolver b;
+  b.restore_factors(a.factored_values());
+  for (int s = 5; s < 15; ++s) {
+    const FlowCells c = drifting_cells(s, 1e-4);
+    a.solve(c, u, 1e-4, 0.6, SolverMethod::cg, 0, ua);
+    b.solve(c, u, 1e-4, 0.6, SolverMethod::cg, 0, ub);
     CHECK(ua == ub);
     u = ua;
   }
