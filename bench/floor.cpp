@@ -50,6 +50,52 @@ void refresh(Flat& f, const DemWorld& w) {
   }
 }
 
+// One disk as the law reads it, from either layout.
+struct Disk {
+  double x, y, vx, vy, w, r, m;
+};
+inline Disk disk_of(const Flat& f, int i) { return {f.x[i], f.y[i], f.vx[i], f.vy[i], f.w[i], f.r[i], f.m[i]}; }
+inline Disk disk_of(const HotState& s) { return {s.x, s.y, s.vx, s.vy, s.w, s.radius, s.mass}; }
+
+// The law on a pair of disks: false when apart (the history dropped), else the force on
+// B (A takes its reaction) and the torques the pair takes off A and B.
+struct PairForce {
+  double fx, fy, ta, tb;  // N, N, N m, N m
+};
+inline bool pair_force(const PairLaw& law, const Disk& A, const Disk& B, double dt, double& shear, PairForce& p) {
+  const double dx = B.x - A.x, dy = B.y - A.y, reach = A.r + B.r;
+  const double d2 = dx * dx + dy * dy;
+  if (d2 >= reach * reach) {
+    shear = 0;
+    return false;
+  }
+  const double d = std::sqrt(d2), overlap = reach - d, nx = dx / d, ny = dy / d;
+  const double la = A.r - 0.5 * overlap, lb = B.r - 0.5 * overlap;
+  const double rvx = (B.vx + B.w * lb * ny) - (A.vx - A.w * la * ny);
+  const double rvy = (B.vy - B.w * lb * nx) - (A.vy + A.w * la * nx);
+  const double m_eff = A.m * B.m / (A.m + B.m);
+  const ContactForce c = contact_force(law, overlap, -(rvx * nx + rvy * ny), -rvx * ny + rvy * nx, m_eff, dt, shear);
+  p = {c.fn * nx - c.fs * ny, c.fn * ny + c.fs * nx, la * c.fs, lb * c.fs};
+  return true;
+}
+
+// A touching pair into the floor's sums in doubles: forces, torques, the neighbours'
+// velocities and counts.
+inline void add_pair(Flat& f, int i, int j, const PairForce& p, const Disk& A, const Disk& B) {
+  f.fx[j] += p.fx;
+  f.fy[j] += p.fy;
+  f.fx[i] -= p.fx;
+  f.fy[i] -= p.fy;
+  f.tq[i] -= p.ta;
+  f.tq[j] -= p.tb;
+  f.nvx[i] += B.vx;
+  f.nvy[i] += B.vy;
+  f.nvx[j] += A.vx;
+  f.nvy[j] += A.vy;
+  f.count[i] += 1;
+  f.count[j] += 1;
+}
+
 Flat flatten(const Assembly& a) {
   const DemWorld& w = *a.world;
   Flat f;
@@ -106,31 +152,9 @@ void contacts(Flat& f, double dt) {
   const std::size_t n = f.a.size();
   for (std::size_t k = 0; k < n; ++k) {
     const int i = f.a[k], j = f.b[k];
-    const double dx = f.x[j] - f.x[i], dy = f.y[j] - f.y[i], reach = f.r[i] + f.r[j];
-    const double d2 = dx * dx + dy * dy;
-    if (d2 >= reach * reach) {
-      f.shear[k] = 0;
-      continue;
-    }
-    const double d = std::sqrt(d2), overlap = reach - d, nx = dx / d, ny = dy / d;
-    const double la = f.r[i] - 0.5 * overlap, lb = f.r[j] - 0.5 * overlap;
-    const double rvx = (f.vx[j] + f.w[j] * lb * ny) - (f.vx[i] - f.w[i] * la * ny);
-    const double rvy = (f.vy[j] - f.w[j] * lb * nx) - (f.vy[i] + f.w[i] * la * nx);
-    const double m_eff = f.m[i] * f.m[j] / (f.m[i] + f.m[j]);
-    const ContactForce c = contact_force(f.law, overlap, -(rvx * nx + rvy * ny), -rvx * ny + rvy * nx, m_eff, dt, f.shear[k]);
-    const double Fx = c.fn * nx - c.fs * ny, Fy = c.fn * ny + c.fs * nx;
-    f.fx[j] += Fx;
-    f.fy[j] += Fy;
-    f.fx[i] -= Fx;
-    f.fy[i] -= Fy;
-    f.tq[i] -= la * c.fs;
-    f.tq[j] -= lb * c.fs;
-    f.nvx[i] += f.vx[j];
-    f.nvy[i] += f.vy[j];
-    f.nvx[j] += f.vx[i];
-    f.nvy[j] += f.vy[i];
-    f.count[i] += 1;
-    f.count[j] += 1;
+    PairForce p;
+    if (!pair_force(f.law, disk_of(f, i), disk_of(f, j), dt, f.shear[k], p)) continue;
+    add_pair(f, i, j, p, disk_of(f, i), disk_of(f, j));
   }
   const std::size_t nw = f.wall.size();
   for (std::size_t k = 0; k < nw; ++k) {
@@ -223,31 +247,9 @@ void contacts_records(Flat& f, Rungs& g, double dt) {
   for (std::size_t k = 0; k < n; ++k) {
     const int i = f.a[k], j = f.b[k];
     const HotState &A = g.state[i], &B = g.state[j];
-    const double dx = B.x - A.x, dy = B.y - A.y, reach = A.radius + B.radius;
-    const double d2 = dx * dx + dy * dy;
-    if (d2 >= reach * reach) {
-      f.shear[k] = 0;
-      continue;
-    }
-    const double d = std::sqrt(d2), overlap = reach - d, nx = dx / d, ny = dy / d;
-    const double la = A.radius - 0.5 * overlap, lb = B.radius - 0.5 * overlap;
-    const double rvx = (B.vx + B.w * lb * ny) - (A.vx - A.w * la * ny);
-    const double rvy = (B.vy - B.w * lb * nx) - (A.vy + A.w * la * nx);
-    const double m_eff = A.mass * B.mass / (A.mass + B.mass);
-    const ContactForce c = contact_force(f.law, overlap, -(rvx * nx + rvy * ny), -rvx * ny + rvy * nx, m_eff, dt, f.shear[k]);
-    const double Fx = c.fn * nx - c.fs * ny, Fy = c.fn * ny + c.fs * nx;
-    f.fx[j] += Fx;
-    f.fy[j] += Fy;
-    f.fx[i] -= Fx;
-    f.fy[i] -= Fy;
-    f.tq[i] -= la * c.fs;
-    f.tq[j] -= lb * c.fs;
-    f.nvx[i] += B.vx;
-    f.nvy[i] += B.vy;
-    f.nvx[j] += A.vx;
-    f.nvy[j] += A.vy;
-    f.count[i] += 1;
-    f.count[j] += 1;
+    PairForce p;
+    if (!pair_force(f.law, disk_of(A), disk_of(B), dt, f.shear[k], p)) continue;
+    add_pair(f, i, j, p, disk_of(A), disk_of(B));
   }
 }
 
@@ -262,27 +264,17 @@ void contacts_fixed(Flat& f, Rungs& g, double dt) {
     const int i = kPairRecords ? g.pairs[k].a : f.a[k], j = kPairRecords ? g.pairs[k].b : f.b[k];
     double& shear = kPairRecords ? g.pairs[k].spring.shear : f.shear[k];
     const HotState &A = g.state[i], &B = g.state[j];
-    const double dx = B.x - A.x, dy = B.y - A.y, reach = A.radius + B.radius;
-    const double d2 = dx * dx + dy * dy;
-    if (d2 >= reach * reach) {
-      shear = 0;
-      continue;
-    }
-    const double d = std::sqrt(d2), overlap = reach - d, nx = dx / d, ny = dy / d;
-    const double la = A.radius - 0.5 * overlap, lb = B.radius - 0.5 * overlap;
-    const double rvx = (B.vx + B.w * lb * ny) - (A.vx - A.w * la * ny);
-    const double rvy = (B.vy - B.w * lb * nx) - (A.vy + A.w * la * nx);
-    const double m_eff = A.mass * B.mass / (A.mass + B.mass);
     const PairLaw& law = kPairRecords ? g.laws[int(g.kind[i])][int(g.kind[j])] : f.law;
-    const ContactForce c = contact_force(law, overlap, -(rvx * nx + rvy * ny), -rvx * ny + rvy * nx, m_eff, dt, shear);
-    const std::int64_t qx = fixed(c.fn * nx - c.fs * ny, g.overflow), qy = fixed(c.fn * ny + c.fs * nx, g.overflow);
+    PairForce p;
+    if (!pair_force(law, disk_of(A), disk_of(B), dt, shear, p)) continue;
+    const std::int64_t qx = fixed(p.fx, g.overflow), qy = fixed(p.fy, g.overflow);
     Rungs::Sum &sa = g.sum[i], &sb = g.sum[j];
     sb.x += qx;
     sb.y += qy;
     sa.x -= qx;
     sa.y -= qy;
-    sa.torque -= fixed(la * c.fs, g.overflow);
-    sb.torque -= fixed(lb * c.fs, g.overflow);
+    sa.torque -= fixed(p.ta, g.overflow);
+    sb.torque -= fixed(p.tb, g.overflow);
     sa.vx += fixed(B.vx, g.overflow);
     sa.vy += fixed(B.vy, g.overflow);
     sb.vx += fixed(A.vx, g.overflow);

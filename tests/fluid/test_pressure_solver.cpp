@@ -214,25 +214,28 @@ TEST_CASE("direct solve: kept factors refined while the matrix drifts, within 1e
   CHECK(kept.factorisations() == before + 1);
 }
 
-TEST_CASE("direct solve: a solver restored from the kept matrix continues bit for bit (checkpoints)") {
-  PressureSolver a;
-  std::vector<double> u(24 * 48), ua, ub;
-  for (int i = 0; i < int(u.size()); ++i) u[i] = 1e5 * std::cos(0.05 * i);
-  for (int s = 0; s < 5; ++s) {
-    a.solve(drifting_cells(s, 1e-4), u, 1e-4, 0.6, SolverMethod::direct, 0, ua);
-    u = ua;
-  }
-  PressureSolver b;
-  b.restore_factors(a.factored_values());
-  for (int s = 5; s < 15; ++s) {
-    const FlowCells c = drifting_cells(s, 1e-4);
-    std::vector<double> u_a = u, u_b = u;
-    a.solve(c, u_a, 1e-4, 0.6, SolverMethod::direct, 0, ua);
-    b.solve(c, u_b, 1e-4, 0.6, SolverMethod::direct, 0, ub);
-    CHECK(ua == ub);
-    u = ua;
+TEST_CASE("direct and cg: a solver restored from the kept matrix continues bit for bit (checkpoints)") {
+  for (SolverMethod method : {SolverMethod::direct, SolverMethod::cg}) {
+    PressureSolver a;
+    std::vector<double> u(24 * 48), ua, ub;
+    for (int i = 0; i < int(u.size()); ++i) u[i] = 1e5 * std::cos(0.05 * i);
+    for (int s = 0; s < 5; ++s) {
+      a.solve(drifting_cells(s, 1e-4), u, 1e-4, 0.6, method, 0, ua);
+      u = ua;
+    }
+    PressureSolver b;
+    b.restore_factors(a.factored_values());
+    for (int s = 5; s < 15; ++s) {
+      const FlowCells c = drifting_cells(s, 1e-4);
+      std::vector<double> u_a = u, u_b = u;
+      a.solve(c, u_a, 1e-4, 0.6, method, 0, ua);
+      b.solve(c, u_b, 1e-4, 0.6, method, 0, ub);
+      CHECK(ua == ub);
+      u = ua;
+    }
   }
 }
+
 
 // The right side of the theta scheme, b = D u + (1 - alpha) L u on closed cells, from the
 // faces' conductances, apart from the solver's own assembly.
@@ -287,25 +290,6 @@ TEST_CASE("cg on the kept factors: within its residual's bound of the direct ans
   CHECK(iterations <= steps * PressureSolver::kMaxCgIterations);
   MESSAGE("cg: " << iterations << " iterations and " << cg.factorisations() << " factorisations in " << steps
                  << " steps");
-}
-
-TEST_CASE("cg: a solver restored from the kept matrix continues bit for bit (checkpoints)") {
-  PressureSolver a;
-  std::vector<double> u(24 * 48), ua, ub;
-  for (int i = 0; i < int(u.size()); ++i) u[i] = 1e5 * std::cos(0.05 * i);
-  for (int s = 0; s < 5; ++s) {
-    a.solve(drifting_cells(s, 1e-4), u, 1e-4, 0.6, SolverMethod::cg, 0, ua);
-    u = ua;
-  }
-  PressureSolver b;
-  b.restore_factors(a.factored_values());
-  for (int s = 5; s < 15; ++s) {
-    const FlowCells c = drifting_cells(s, 1e-4);
-    a.solve(c, u, 1e-4, 0.6, SolverMethod::cg, 0, ua);
-    b.solve(c, u, 1e-4, 0.6, SolverMethod::cg, 0, ub);
-    CHECK(ua == ub);
-    u = ua;
-  }
 }
 
 TEST_CASE("fluid.laboratory_strain_rate: k scaled with the loading's speed-up keeps the drainage number") {
