@@ -85,11 +85,19 @@ Stage membrane_stage(const char* name, MembraneLoad& membrane) {
   return stage;
 }
 
-CaseTime run_case(const Scene& scene, const SpecimenState& spec, double dt, int steps, bool shear, const Fluid* fluid) {
+// The specimen as a case steps it: sheared, the top platen moves at the bench's rate
+// (0.5 /s) and grains are damped relative to their neighbours where the scene's shear
+// is (as biaxial_test).
+Assembly case_assembly(const Scene& scene, const SpecimenState& spec, double dt, bool shear) {
   Assembly a = build(spec, scene, shear_friction(scene), dt);
+  if (shear) a.world->set_wall_velocity(a.top, 0, -0.5 * specimen_height(a));
+  a.world->set_damping_relative_to_neighbours(shear && scene.damping.shear_frame == ShearFrame::neighbours);
+  return a;
+}
+
+CaseTime run_case(const Scene& scene, const SpecimenState& spec, double dt, int steps, bool shear, const Fluid* fluid) {
+  Assembly a = case_assembly(scene, spec, dt, shear);
   DemWorld& w = *a.world;
-  if (shear) w.set_wall_velocity(a.top, 0, -0.5 * specimen_height(a));
-  w.set_damping_relative_to_neighbours(shear && scene.damping.shear_frame == ShearFrame::neighbours);  // as biaxial_test
   FluidCoupling coupling;
   if (fluid) coupling.fluid = std::make_unique<PoreFluid>(*fluid, scene.grains.bulk_modulus, median_diameter(a), void_ratio(a));
   int bodies = 0;
@@ -120,13 +128,11 @@ void floor_case(const Scene& scene, const SpecimenState& spec, double dt, int st
   for (int r = 0; r < repeats; ++r) runs.push_back(run_case(scene, spec, dt, steps, true, nullptr));
   std::sort(runs.begin(), runs.end(), [](const CaseTime& x, const CaseTime& y) { return x.ns < y.ns; });
   const StepTimes& p = runs.front().phases;
-  Assembly a = build(spec, scene, shear_friction(scene), dt);
-  a.world->set_wall_velocity(a.top, 0, -0.5 * specimen_height(a));
+  Assembly a = case_assembly(scene, spec, dt, true);
   MembraneLoad membrane;
   const Stage stage = membrane_stage("bench floor", membrane);
   StepContext ctx(a);
   step(stage, ctx);  // Box2D's pairs found
-  a.world->set_damping_relative_to_neighbours(scene.damping.shear_frame == ShearFrame::neighbours);  // as run_case
   const FloorTimes f = measure_floor(a, scene.damping.local, dt, steps, repeats, [&] { step(stage, ctx); });
   std::printf("floor_contact_ns=%.1f floor_integration_ns=%.1f porebox_contact_ns=%.1f "
               "porebox_integration_ns=%.1f contact_phase_over_floor=%.2f integration_phase_over_floor=%.2f\n",
@@ -384,10 +390,8 @@ void scaling(const SpecimenState& spec, const Scene& scene, double dt, int steps
 // radius, x0, y0, x1, y1 (the grid's bounds as FluidCoupling::step lays them), the bead
 // centres (x, y) and the grains (x, y, vx, vy, r).
 void write_overlay_state(const SpecimenState& spec, const Scene& scene, double dt, int steps, const std::string& path) {
-  Assembly a = build(spec, scene, shear_friction(scene), dt);
+  Assembly a = case_assembly(scene, spec, dt, true);
   DemWorld& w = *a.world;
-  w.set_wall_velocity(a.top, 0, -0.5 * specimen_height(a));
-  w.set_damping_relative_to_neighbours(scene.damping.shear_frame == ShearFrame::neighbours);
   Fluid paper;
   FluidCoupling coupling;
   coupling.fluid = std::make_unique<PoreFluid>(paper, scene.grains.bulk_modulus, median_diameter(a), void_ratio(a));

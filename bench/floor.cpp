@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/bodies.h"
+#include "engine/contact_kernel.h"
 #include "engine/contact_law.h"
 #include "engine/fixed_point.h"
 #include "specimen/measure.h"
@@ -206,10 +207,7 @@ void integrate(Flat& f, double alpha, double dt) {
 //            end, the law looked up per pair by the bodies' kinds
 struct Rungs {
   std::vector<HotState> state;
-  struct Sum {
-    std::int64_t x = 0, y = 0, torque = 0, vx = 0, vy = 0, count = 0;
-  };
-  std::vector<Sum> sum;
+  std::vector<ContactKernel::FixedForce> sum;
   struct PairRecord {
     int a = 0, b = 0;
     SpringHistory spring;
@@ -257,7 +255,7 @@ void contacts_records(Flat& f, Rungs& g, double dt) {
 template <bool kPairRecords>
 void contacts_fixed(Flat& f, Rungs& g, double dt) {
   using fixed_point::fixed;
-  std::fill(g.sum.begin(), g.sum.end(), Rungs::Sum());
+  std::fill(g.sum.begin(), g.sum.end(), ContactKernel::FixedForce());
   const std::size_t n = f.a.size();
   for (std::size_t m = 0; m < n; ++m) {
     const std::size_t k = kPairRecords ? n - 1 - m : m;
@@ -268,17 +266,18 @@ void contacts_fixed(Flat& f, Rungs& g, double dt) {
     PairForce p;
     if (!pair_force(law, disk_of(A), disk_of(B), dt, shear, p)) continue;
     const std::int64_t qx = fixed(p.fx, g.overflow), qy = fixed(p.fy, g.overflow);
-    Rungs::Sum &sa = g.sum[i], &sb = g.sum[j];
+    ContactKernel::FixedForce &sa = g.sum[i], &sb = g.sum[j];
     sb.x += qx;
     sb.y += qy;
     sa.x -= qx;
     sa.y -= qy;
     sa.torque -= fixed(p.ta, g.overflow);
     sb.torque -= fixed(p.tb, g.overflow);
-    sa.vx += fixed(B.vx, g.overflow);
-    sa.vy += fixed(B.vy, g.overflow);
-    sb.vx += fixed(A.vx, g.overflow);
-    sb.vy += fixed(A.vy, g.overflow);
+    const ContactKernel::FixedVelocity va = ContactKernel::fixed_velocity(A), vb = ContactKernel::fixed_velocity(B);
+    sa.vx += vb.x;
+    sa.vy += vb.y;
+    sb.vx += va.x;
+    sb.vy += va.y;
     ++sa.count;
     ++sb.count;
   }
@@ -309,15 +308,16 @@ FloorTimes measure_floor(const Assembly& a, double alpha, double dt, int steps, 
       const auto t2 = Clock::now();
       c += seconds(t0, t1);
       i += seconds(t1, t2);
-      for (int k = 0; k < 3; ++k) {
+      auto rung = [&](int k, auto pass) {
         refresh(rung_flat[k], *a.world);
         refresh(rungs[k], rung_flat[k]);
         const auto r0 = Clock::now();
-        if (k == 0) contacts_records(rung_flat[k], rungs[k], dt);
-        if (k == 1) contacts_fixed<false>(rung_flat[k], rungs[k], dt);
-        if (k == 2) contacts_fixed<true>(rung_flat[k], rungs[k], dt);
+        pass(rung_flat[k], rungs[k], dt);
         t[k] += seconds(r0, Clock::now());
-      }
+      };
+      rung(0, contacts_records);
+      rung(1, contacts_fixed<false>);
+      rung(2, contacts_fixed<true>);
     }
     best.contact_ns = std::min(best.contact_ns, c * per);
     best.integration_ns = std::min(best.integration_ns, i * per);

@@ -165,6 +165,30 @@ void PressureSolver::right_side(const FlowCells& c, const std::vector<double>& u
   for (int i = 0; i < n; ++i) rhs_[i] = c.volume[i] / (c.modulus[i] * dt) * start[i] + (1.0 - alpha) * flux_[i];
 }
 
+// Preconditioned conjugate gradients from x_ on the factors ldlt_ holds, at most
+// `allowance` iterations (each counted in `total`); true once |b - A x| <= tolerance.
+bool PressureSolver::cg_run(double tolerance, int allowance, int& total) {
+  r_ = rhs_;
+  r_.noalias() -= matrix_ * x_;
+  if (r_.norm() <= tolerance) return true;
+  dx_ = ldlt_.solve(r_);
+  p_ = dx_;
+  double rz = r_.dot(dx_);
+  for (int k = 0; k < allowance; ++k) {
+    ap_.noalias() = matrix_ * p_;
+    const double step = rz / p_.dot(ap_);
+    x_ += step * p_;
+    r_ -= step * ap_;
+    ++total;
+    if (r_.norm() <= tolerance) return true;
+    dx_ = ldlt_.solve(r_);
+    const double rz_next = r_.dot(dx_);
+    p_ = dx_ + (rz_next / rz) * p_;
+    rz = rz_next;
+  }
+  return false;
+}
+
 // Conjugate gradients preconditioned by the kept factors: the matrix drifts little from
 // step to step, so the preconditioned system's eigenvalues cluster at 1 and a few
 // iterations reach the tolerance (3.1 a step at 24 x 48 in shear, against the direct
@@ -186,41 +210,17 @@ int PressureSolver::solve_cg(const FlowCells& c, const std::vector<double>& u, d
   }
   if (factored_values_.size() != nnz) factorise(v);
   bool own = std::equal(v, v + nnz, factored_values_.begin());  // the factors are this matrix's
-  r_ = rhs_;
-  r_.noalias() -= matrix_ * x_;
+  // Past its allowance on another matrix's factors, A is factorised and the iteration
+  // starts again from where it stands.
   int total = 0;
-  while (r_.norm() > tolerance) {
-    // One run of the iteration on the factors at hand; past its allowance on another
-    // matrix's factors, A is factorised and the iteration starts again from x.
-    const int allowance = own ? kMaxCgIterationsOwn : kMaxCgIterations;
-    dx_ = ldlt_.solve(r_);
-    p_ = dx_;
-    double rz = r_.dot(dx_);
-    bool converged = false;
-    for (int k = 0; k < allowance; ++k) {
-      ap_.noalias() = matrix_ * p_;
-      const double step = rz / p_.dot(ap_);
-      x_ += step * p_;
-      r_ -= step * ap_;
-      ++total;
-      if (r_.norm() <= tolerance) {
-        converged = true;
-        break;
-      }
-      dx_ = ldlt_.solve(r_);
-      const double rz_next = r_.dot(dx_);
-      p_ = dx_ + (rz_next / rz) * p_;
-      rz = rz_next;
-    }
-    if (converged) break;
+  while (!cg_run(tolerance, own ? kMaxCgIterationsOwn : kMaxCgIterations, total)) {
     if (own)
       throw SolverDiverged("pore pressure: conjugate gradients on the matrix's own factors did not reach " +
-                           std::to_string(kCgTolerance) + " of the right side in " + std::to_string(allowance) +
-                           " iterations (residual " + std::to_string(r_.norm() / rhs_.norm()) + ")");
+                           std::to_string(kCgTolerance) + " of the right side in " +
+                           std::to_string(kMaxCgIterationsOwn) + " iterations (residual " +
+                           std::to_string(r_.norm() / rhs_.norm()) + ")");
     factorise(v);
     own = true;
-    r_ = rhs_;
-    r_.noalias() -= matrix_ * x_;
   }
   for (int i = 0; i < n; ++i) u_star[i] = x_[i];
   return total;

@@ -106,6 +106,7 @@ class PressureSolver {
   // to solve_cg and solve_direct.
   void right_side(const FlowCells& c, const std::vector<double>& u, const std::vector<double>& start, double dt,
                   double alpha);  // into rhs_
+  bool cg_run(double tolerance, int allowance, int& total);
   int solve_cg(const FlowCells& c, const std::vector<double>& u, double dt, double alpha, std::vector<double>& u_star);
   void solve_direct(const FlowCells& c, const std::vector<double>& u, double dt, double alpha,
                     std::vector<double>& u_star);
